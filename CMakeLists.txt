@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(stirdem VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(STIRDEM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(STIRDEM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+# Every dependency is a Debian package (scripts/install-deps.sh); nothing is downloaded.
+find_package(OpenMP REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(fmt REQUIRED)
+
+add_library(stirdem_warnings INTERFACE)
+target_compile_options(stirdem_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+add_subdirectory(src)
+
+if(STIRDEM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(STIRDEM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs every Debian package stirdem needs to build, test and benchmark.
+# Does nothing when they are all present.
+set -euo pipefail
+
+packages=(
+  cmake g++ make                 # toolchain
+  libtomlplusplus-dev            # case files (TOML)
+  libcli11-dev                   # command line
+  nlohmann-json3-dev             # JSON summaries
+  libfmt-dev                     # text formatting
+  libgtest-dev libgmock-dev      # tests
+  libbenchmark-dev               # benchmarks
+  clang-format                   # code formatting
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

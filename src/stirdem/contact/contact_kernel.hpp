@@ -1,0 +1,351 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The contact force of one contact for one step, and its energy increments.
+//
+// Slot order (design.md): geometry -> normal -> damping -> friction limit -> tangential ->
+// rolling -> energy. The same kernel serves bead-bead and bead-wall contacts (a wall has
+// infinite mass: m* = m_i, R* = R_i, and its surface velocity enters the relative velocity).
+//
+// Conventions (docs/theory/contact-laws.md):
+//  * Tangential history: the spring xi is rotated onto the current tangent plane and rescaled
+//    to keep its length (LAMMPS, Luding 2008 eq. 17), then incremented by v_t dt.
+//  * The Coulomb limit mu max(F_n, 0) caps the elastic tangential force; when it slides, xi is
+//    set back to -F_t/k_t and there is no tangential damping (LIGGGHTS, EDEM).
+//  * Energies: the work of each force over a step is the trapezoid rule on the relative
+//    displacement of the step, (F_prev + F_now)/2 . v_rel dt, with v_rel the velocity the
+//    drift used; the sum over all forces is then exactly the kinetic-energy change of the
+//    velocity-Verlet half steps. Sliding loss is what the tangential spring-slider lost:
+//    -(work of the elastic tangential force) - (change of its stored energy at constant
+//    stiffness). The change of stored energy caused by a stiffness that varies with overlap
+//    (Mindlin, Hertz EPSD) is reported as `stiffness_work_J`, energy the model itself adds.
+
+#include <algorithm>
+#include <cmath>
+
+#include "stirdem/contact/contact_model.hpp"
+#include "stirdem/contact/contact_state.hpp"
+#include "stirdem/core/vec3.hpp"
+
+namespace stirdem {
+
+struct ContactGeometry {
+  Vec3 normal;  // unit, from j (or the wall) toward i
+  double overlap_m = 0.0;
+  double lever_i_m = 0.0;  // centre of i to the contact point
+  double lever_j_m = 0.0;  // centre of j to the contact point (0 for a wall)
+  double effective_radius_m = 0.0;
+  double effective_mass_kg = 0.0;
+  double rolling_inertia_kg_m2 = 0.0;  // EPSD reduced rolling inertia
+  // Velocities of i's contact point relative to j's. The drift velocity is the one the last
+  // position update used (it moves the springs and measures the work); the dashpots use the
+  // velocity predicted at the force's own time, v(t - dt/2) + a(t - dt) dt/2, so that the
+  // damping does not lag half a step behind (a lag that shifts e by ~4 % at 20 steps/contact).
+  Vec3 relative_velocity_m_s;
+  Vec3 relative_angular_velocity_rad_s;
+  Vec3 predicted_relative_velocity_m_s;
+  Vec3 predicted_relative_angular_velocity_rad_s;
+  // Only for a moving wall: its velocity at the contact point and its angular velocity, so
+  // that the work it does on the particle is known.
+  bool partner_moves = false;
+  Vec3 partner_velocity_m_s;
+  Vec3 partner_angular_velocity_rad_s;
+};
+
+struct ContactOutcome {
+  Vec3 force_on_i_N;  // j gets the opposite
+  Vec3 tangential_force_N;
+  Vec3 rolling_torque_on_i_N_m;  // j gets the opposite
+  double normal_damping_J = 0.0;
+  double tangential_damping_J = 0.0;
+  double sliding_J = 0.0;
+  double rolling_J = 0.0;
+  double stiffness_work_J = 0.0;
+  double stored_normal_J = 0.0;
+  double stored_tangential_J = 0.0;
+  double stored_rolling_J = 0.0;
+  double work_by_partner_J = 0.0;  // work of the contact force done by a moving wall
+  bool started = false;
+};
+
+namespace detail {
+
+// A spring with a history vector s (force = -k s), a Coulomb-type cap on the elastic force and
+// a dashpot that acts only while the spring sticks. Serves the tangential spring (s = xi,
+// rate = v_t) and the EPSD rolling spring (s = theta, rate = omega_r).
+struct SpringSliderStep {
+  Vec3 elastic;
+  Vec3 damping;
+  double damping_J = 0.0;  // dashpot loss of the step
+  double slip_J = 0.0;     // slider loss of the step
+  double stiffness_work_J = 0.0;
+  double stored_J = 0.0;
+};
+
+inline SpringSliderStep spring_slider(Vec3& s, const Vec3& n, const Vec3& rate,
+                                      const Vec3& damping_rate, double dt, double k_now,
+                                      double k_prev, double cap, double gamma,
+                                      const Vec3& prev_elastic, const Vec3& prev_damping) {
+  SpringSliderStep out;
+  // Rotate onto the tangent plane, keeping the length.
+  const double len2 = norm2(s);
+  if (len2 > 0.0) {
+    const Vec3 projected = s - n * dot(s, n);
+    const double p2 = norm2(projected);
+    s = p2 > 0.0 ? projected * std::sqrt(len2 / p2) : Vec3{};
+  }
+  const double stored_before_J = 0.5 * k_now * len2;
+  out.stiffness_work_J = 0.5 * (k_now - k_prev) * len2;
+  s += rate * dt;
+  const Vec3 trial = s * -k_now;
+  const double trial_mag = norm(trial);
+  if (trial_mag > cap) {
+    out.elastic = trial * (cap / trial_mag);
+    s = out.elastic * (-1.0 / k_now);
+  } else {
+    out.elastic = trial;
+    out.damping = damping_rate * -gamma;
+  }
+  out.stored_J = k_now > 0.0 ? 0.5 * norm2(out.elastic) / k_now : 0.0;
+  const double elastic_work_J = 0.5 * dt * dot(prev_elastic + out.elastic, rate);
+  out.slip_J = -elastic_work_J - (out.stored_J - stored_before_J);
+  out.damping_J = -0.5 * dt * dot(prev_damping + out.damping, rate);
+  return out;
+}
+
+}  // namespace detail
+
+namespace detail {
+
+// Elastic normal force, its tangent stiffness S_n = dF/d(delta), its secant stiffness and the
+// stored energy, for the overlap delta.
+struct NormalSpring {
+  double force_N;
+  double tangent_stiffness_N_m;
+  double secant_stiffness_N_m;
+  double energy_J;
+};
+
+template <NormalLaw Law>
+inline NormalSpring normal_spring(const ContactModel& m, double effective_radius_m,
+                                  double overlap_m) {
+  if constexpr (Law == NormalLaw::linear) {
+    const double k = m.normal_stiffness_N_m;
+    return {k * overlap_m, k, k, 0.5 * k * overlap_m * overlap_m};
+  } else {
+    // Hertz: F = (4/3) E* sqrt(R*) delta^(3/2), S_n = 2 E* a, a = sqrt(R* delta),
+    // U = (8/15) E* sqrt(R*) delta^(5/2) (physics-reference 1.2, 2.1).
+    const double a = std::sqrt(effective_radius_m * std::max(overlap_m, 0.0));
+    const double secant = 4.0 / 3.0 * m.youngs_star_Pa * a;
+    const double force = secant * overlap_m;
+    return {force, 2.0 * m.youngs_star_Pa * a, secant, 0.4 * force * overlap_m};
+  }
+}
+
+template <NormalLaw Law>
+inline double tangential_stiffness(const ContactModel& m, const NormalSpring& normal,
+                                   double effective_radius_m, double overlap_m) {
+  if constexpr (Law == NormalLaw::linear) {
+    return m.tangential_stiffness_N_m;
+  } else {
+    if (!m.mindlin) return m.tangential_stiffness_ratio * normal.tangent_stiffness_N_m;
+    // Mindlin no-slip: S_t = 8 G* a.
+    return 8.0 * m.shear_star_Pa * std::sqrt(effective_radius_m * std::max(overlap_m, 0.0));
+  }
+}
+
+// EPSD rolling stiffness k_r = 2.25 k_n mu_r^2 R*^2 (LIGGGHTS rolling_model_epsd.h).
+inline double rolling_stiffness(const ContactModel& m, double secant_stiffness_N_m,
+                                double effective_radius_m) {
+  return 2.25 * secant_stiffness_N_m * m.rolling_friction * m.rolling_friction *
+         effective_radius_m * effective_radius_m;
+}
+
+inline double tangential_damping_coefficient(const ContactModel& m, double gamma_n,
+                                             double effective_mass_kg, double k_t) {
+  switch (m.tangential_damping) {
+    case TangentialDamping::from_stiffness:
+      return m.normal_damping_factor * std::sqrt(effective_mass_kg * k_t);
+    case TangentialDamping::equal_normal:
+      return gamma_n;
+    case TangentialDamping::ratio:
+      break;
+  }
+  return m.tangential_damping_ratio * gamma_n;
+}
+
+inline Vec3 tangential_part(const Vec3& v, const Vec3& n) {
+  return v - n * dot(v, n);
+}
+
+inline Vec3 previous_total_force(const ContactState& st, const Vec3& n) {
+  return n * (st.normal_elastic_N + st.normal_damping_N) + st.tangential_elastic_N +
+         st.tangential_damping_N;
+}
+
+inline double partner_work_J(const ContactGeometry& g, const Vec3& prev_force, const Vec3& force,
+                             const Vec3& prev_torque, const Vec3& torque, double dt) {
+  return 0.5 * dt *
+         (dot(prev_force + force, g.partner_velocity_m_s) +
+          dot(prev_torque + torque, g.partner_angular_velocity_rad_s));
+}
+
+}  // namespace detail
+
+// Evaluates a touching contact (overlap > 0) for the step that ends at time_s, after a drift of
+// dt (0 for the first force evaluation of a run), and updates its history and event totals.
+template <NormalLaw Law>
+inline ContactOutcome evaluate_contact(const ContactModel& m, const ContactGeometry& g,
+                                       ContactState& st, double dt, double time_s) {
+  using namespace detail;
+  ContactOutcome out;
+  const Vec3& n = g.normal;
+  const double delta = g.overlap_m;
+  const double m_eff = g.effective_mass_kg;
+  const double r_eff = g.effective_radius_m;
+
+  if (!st.active) {
+    st = ContactState{};
+    st.active = true;
+    out.started = true;
+  }
+  const Vec3 prev_force = previous_total_force(st, n);
+  const Vec3 prev_rolling_torque = st.rolling_elastic_N_m + st.rolling_damping_N_m;
+
+  // Normal: spring and dashpot.
+  const NormalSpring spring = normal_spring<Law>(m, r_eff, delta);
+  const double v_n = dot(g.relative_velocity_m_s, n);  // < 0 while approaching
+  const double gamma_n = m.normal_damping_factor * std::sqrt(m_eff * spring.tangent_stiffness_N_m);
+  double damping_force = -gamma_n * dot(g.predicted_relative_velocity_m_s, n);
+  if (m.limit_normal_force && spring.force_N + damping_force < 0.0) damping_force = -spring.force_N;
+  const double normal_force = spring.force_N + damping_force;
+  out.normal_damping_J = -0.5 * dt * (st.normal_damping_N + damping_force) * v_n;
+  out.stored_normal_J = spring.energy_J;
+
+  // Friction limit and tangential spring-slider.
+  const double cap = m.sliding_friction * std::max(normal_force, 0.0);
+  const Vec3 v_t = tangential_part(g.relative_velocity_m_s, n);
+  const Vec3 v_t_damping = tangential_part(g.predicted_relative_velocity_m_s, n);
+  const double k_t = tangential_stiffness<Law>(m, spring, r_eff, delta);
+  const NormalSpring prev_spring =
+      out.started ? spring : normal_spring<Law>(m, r_eff, st.overlap_m);
+  const double k_t_prev =
+      out.started ? k_t : tangential_stiffness<Law>(m, prev_spring, r_eff, st.overlap_m);
+  const double gamma_t = tangential_damping_coefficient(m, gamma_n, m_eff, k_t);
+  const SpringSliderStep tangential =
+      spring_slider(st.tangential_spring_m, n, v_t, v_t_damping, dt, k_t, k_t_prev, cap, gamma_t,
+                    st.tangential_elastic_N, st.tangential_damping_N);
+  out.tangential_force_N = tangential.elastic + tangential.damping;
+  out.tangential_damping_J = tangential.damping_J;
+  out.sliding_J = tangential.slip_J;
+  out.stiffness_work_J = tangential.stiffness_work_J;
+  out.stored_tangential_J = tangential.stored_J;
+
+  // Rolling resistance.
+  Vec3 rolling_elastic;
+  Vec3 rolling_damping;
+  if (m.rolling != RollingModel::none) {
+    const Vec3 w_r = tangential_part(g.relative_angular_velocity_rad_s, n);
+    if (m.rolling == RollingModel::constant_torque) {
+      // M_r = -mu_r F_n,el R* w_r/|w_r| (Ai et al. 2011 model A; LIGGGHTS rolling_model_cdt.h).
+      const double w = norm(w_r);
+      if (w > 0.0) rolling_elastic = w_r * (-m.rolling_friction * spring.force_N * r_eff / w);
+      out.rolling_J = -0.5 * dt * dot(st.rolling_elastic_N_m + rolling_elastic, w_r);
+    } else {
+      const double k_r = rolling_stiffness(m, spring.secant_stiffness_N_m, r_eff);
+      const double k_r_prev = rolling_stiffness(m, prev_spring.secant_stiffness_N_m, r_eff);
+      const double c_r = m.rolling_damping_ratio * 2.0 * std::sqrt(g.rolling_inertia_kg_m2 * k_r);
+      const double moment_cap = m.rolling_friction * r_eff * spring.force_N;
+      const SpringSliderStep rolling =
+          spring_slider(st.rolling_spring_rad, n, w_r,
+                        tangential_part(g.predicted_relative_angular_velocity_rad_s, n), dt, k_r,
+                        k_r_prev, moment_cap, c_r, st.rolling_elastic_N_m, st.rolling_damping_N_m);
+      rolling_elastic = rolling.elastic;
+      rolling_damping = rolling.damping;
+      out.rolling_J = rolling.damping_J + rolling.slip_J;
+      out.stiffness_work_J += rolling.stiffness_work_J;
+      out.stored_rolling_J = rolling.stored_J;
+    }
+  }
+  out.rolling_torque_on_i_N_m = rolling_elastic + rolling_damping;
+  out.force_on_i_N = n * normal_force + out.tangential_force_N;
+  if (g.partner_moves)
+    out.work_by_partner_J = partner_work_J(g, prev_force, out.force_on_i_N, prev_rolling_torque,
+                                           out.rolling_torque_on_i_N_m, dt);
+
+  // Event totals. The first touch is placed inside the last drift by the approach speed.
+  if (out.started) {
+    st.impact_speed_m_s = -v_n;
+    st.start_time_s = v_n < 0.0 ? time_s - std::min(delta / -v_n, dt) : time_s;
+  }
+  st.strain_energy_J += 0.5 * (st.normal_elastic_N + spring.force_N) * (delta - st.overlap_m);
+  st.max_strain_energy_J = std::max(st.max_strain_energy_J, st.strain_energy_J);
+  st.max_overlap_m = std::max(st.max_overlap_m, delta);
+  st.max_normal_force_N = std::max(st.max_normal_force_N, normal_force);
+  st.normal_damping_J += out.normal_damping_J;
+  st.tangential_damping_J += out.tangential_damping_J;
+  st.sliding_J += out.sliding_J;
+  st.rolling_J += out.rolling_J;
+
+  st.normal_elastic_N = spring.force_N;
+  st.normal_damping_N = damping_force;
+  st.tangential_elastic_N = tangential.elastic;
+  st.tangential_damping_N = tangential.damping;
+  st.rolling_elastic_N_m = rolling_elastic;
+  st.rolling_damping_N_m = rolling_damping;
+  st.overlap_m = delta;
+  return out;
+}
+
+// Ends an active contact whose overlap became <= 0 during the drift of dt that ended at
+// time_s: the forces of the last touching step do their last half step of work, the energy
+// left in the tangential and rolling springs is lost, and the event is filled in. The state is
+// cleared.
+template <NormalLaw Law>
+inline ContactOutcome finish_contact(const ContactModel& m, const ContactGeometry& g,
+                                     ContactState& st, double dt, double time_s,
+                                     ContactEvent& event) {
+  using namespace detail;
+  ContactOutcome out;
+  const Vec3& n = g.normal;
+  const double v_n = dot(g.relative_velocity_m_s, n);
+  const Vec3 v_t = tangential_part(g.relative_velocity_m_s, n);
+  const Vec3 w_r = tangential_part(g.relative_angular_velocity_rad_s, n);
+
+  out.normal_damping_J = -0.5 * dt * st.normal_damping_N * v_n;
+  out.tangential_damping_J = -0.5 * dt * dot(st.tangential_damping_N, v_t);
+  const NormalSpring prev_spring = normal_spring<Law>(m, g.effective_radius_m, st.overlap_m);
+  const double k_t_prev =
+      tangential_stiffness<Law>(m, prev_spring, g.effective_radius_m, st.overlap_m);
+  const double tangential_stored_J =
+      k_t_prev > 0.0 ? 0.5 * norm2(st.tangential_elastic_N) / k_t_prev : 0.0;
+  out.sliding_J = -0.5 * dt * dot(st.tangential_elastic_N, v_t) + tangential_stored_J;
+  out.rolling_J = -0.5 * dt * dot(st.rolling_elastic_N_m + st.rolling_damping_N_m, w_r);
+  if (m.rolling == RollingModel::epsd) {
+    const double k_r_prev =
+        rolling_stiffness(m, prev_spring.secant_stiffness_N_m, g.effective_radius_m);
+    if (k_r_prev > 0.0) out.rolling_J += 0.5 * norm2(st.rolling_elastic_N_m) / k_r_prev;
+  }
+  if (g.partner_moves)
+    out.work_by_partner_J =
+        partner_work_J(g, previous_total_force(st, n), Vec3{},
+                       st.rolling_elastic_N_m + st.rolling_damping_N_m, Vec3{}, dt);
+
+  event.start_time_s = st.start_time_s;
+  const double separation_time_s = v_n > 0.0 ? time_s - std::min(-g.overlap_m / v_n, dt) : time_s;
+  event.duration_s = separation_time_s - st.start_time_s;
+  event.impact_speed_m_s = st.impact_speed_m_s;
+  event.rebound_speed_m_s = v_n;
+  event.max_overlap_m = st.max_overlap_m;
+  event.max_normal_force_N = st.max_normal_force_N;
+  event.max_strain_energy_J = st.max_strain_energy_J;
+  event.normal_damping_J = st.normal_damping_J + out.normal_damping_J;
+  event.tangential_damping_J = st.tangential_damping_J + out.tangential_damping_J;
+  event.sliding_J = st.sliding_J + out.sliding_J;
+  event.rolling_J = st.rolling_J + out.rolling_J;
+  event.ended_by_separation = true;
+  st = ContactState{};
+  return out;
+}
+
+}  // namespace stirdem

@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "stirdem/particles/material.hpp"
+
+namespace stirdem {
+
+enum class NormalLaw { linear, hertz };
+// How the tangential dashpot coefficient is found:
+//  from_stiffness: gamma_t = (the normal damping factor) * sqrt(m* k_t)   (EDEM, LIGGGHTS hertz)
+//  equal_normal:   gamma_t = gamma_n                                      (LIGGGHTS hooke)
+//  ratio:          gamma_t = ratio * gamma_n                              (LAMMPS x_gamma,t; 0 =
+//  none)
+enum class TangentialDamping { from_stiffness, equal_normal, ratio };
+enum class RollingModel { none, constant_torque, epsd };
+
+// What a case file says about the contact of one pair of materials.
+struct ContactSpec {
+  NormalLaw law = NormalLaw::linear;
+  double normal_stiffness_N_m = 1e7;               // linear law only
+  std::optional<double> tangential_stiffness_N_m;  // linear law: given directly, or ...
+  // ... as k_t / k_n (linear; default 2/7, which gives the tangential and normal oscillations
+  // of a sphere the same period, Schaefer, Dippel & Wolf 1996). For Hertz, unset means Mindlin
+  // k_t = 8 G* a; set means k_t = ratio * S_n.
+  std::optional<double> tangential_stiffness_ratio;
+  double restitution = 0.5;
+  double sliding_friction = 0.5;
+  std::optional<TangentialDamping> tangential_damping;  // default: equal_normal (linear),
+                                                        // from_stiffness (Hertz)
+  double tangential_damping_ratio = 1.0;
+  RollingModel rolling = RollingModel::none;
+  double rolling_friction = 0.0;
+  double rolling_damping_ratio = 0.3;  // EPSD: fraction of critical rolling damping
+  bool limit_normal_force = false;     // clamp F_n >= 0 (no attraction at the end of a contact)
+};
+
+// The contact law of one pair of materials, with everything that does not depend on the two
+// particles' sizes worked out.
+struct ContactModel {
+  NormalLaw law = NormalLaw::linear;
+  double normal_stiffness_N_m = 0.0;      // linear
+  double tangential_stiffness_N_m = 0.0;  // linear
+  double youngs_star_Pa = 0.0;            // Hertz: E*
+  double shear_star_Pa = 0.0;             // Hertz: G*
+  bool mindlin = true;                    // Hertz: k_t = 8 G* a, else ratio * S_n
+  double tangential_stiffness_ratio = 0.0;
+  // gamma_n = normal_damping_factor * sqrt(m* S_n), S_n the normal tangent stiffness.
+  double normal_damping_factor = 0.0;
+  TangentialDamping tangential_damping = TangentialDamping::equal_normal;
+  double tangential_damping_ratio = 1.0;
+  double restitution = 0.0;
+  double sliding_friction = 0.0;
+  RollingModel rolling = RollingModel::none;
+  double rolling_friction = 0.0;
+  double rolling_damping_ratio = 0.0;
+  bool limit_normal_force = false;
+};
+
+// Damping ratio zeta of a linear spring-dashpot that rebounds with restitution e:
+// zeta = -ln e / sqrt(pi^2 + ln^2 e) (exact for F_n allowed to go negative; physics-reference 1.3).
+double damping_ratio_for_restitution(double restitution);
+
+ContactModel resolve_contact(const ContactSpec& spec, const Material& a, const Material& b);
+
+// Effective moduli (LIGGGHTS global_properties.cpp; Mindlin's combination for G*).
+double effective_youngs_modulus_Pa(const Material& a, const Material& b);
+double effective_shear_modulus_Pa(const Material& a, const Material& b);
+
+// Contact durations, used by the time-step rule and the verification tests.
+// Linear: t_c = sqrt(m*/k_n) sqrt(pi^2 + ln^2 e) (damped oscillator, physics-reference 1.3).
+double linear_contact_duration_s(double stiffness_N_m, double effective_mass_kg,
+                                 double restitution);
+// Hertz, elastic: t_c = 2.9432 delta_max / v (Johnson 1985, Contact Mechanics, section 11.4).
+double hertz_contact_duration_s(double youngs_star_Pa, double effective_radius_m,
+                                double effective_mass_kg, double impact_speed_m_s);
+double hertz_max_overlap_m(double youngs_star_Pa, double effective_radius_m,
+                           double effective_mass_kg, double impact_speed_m_s);
+
+// The contact models of every pair of materials (symmetric).
+class ContactTable {
+ public:
+  ContactTable() = default;
+  ContactTable(int material_count, std::vector<ContactModel> models)
+      : count_(material_count), models_(std::move(models)) {}
+  const ContactModel& get(int a, int b) const { return models_[a * count_ + b]; }
+  int material_count() const { return count_; }
+
+ private:
+  int count_ = 0;
+  std::vector<ContactModel> models_;
+};
+
+// A pair of materials whose contact differs from the default.
+struct ContactOverride {
+  int material_a = 0;
+  int material_b = 0;
+  ContactSpec spec;
+};
+
+ContactTable build_contact_table(const std::vector<Material>& materials,
+                                 const ContactSpec& default_spec,
+                                 const std::vector<ContactOverride>& overrides = {});
+
+}  // namespace stirdem

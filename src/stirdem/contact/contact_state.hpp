@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+
+#include "stirdem/core/vec3.hpp"
+
+namespace stirdem {
+
+enum class ContactKind : std::uint8_t { bead_bead, bead_wall, bead_moving_shape };
+
+// What one contact carries from step to step: the spring histories, the forces of the last step
+// (so that the work of each force over a step is integrated with the trapezoid rule along the
+// particles' actual discrete path), and the totals of the contact event so far.
+struct ContactState {
+  Vec3 tangential_spring_m;  // Cundall-Strack displacement xi, F_t,el = -k_t xi
+  Vec3 rolling_spring_rad;   // EPSD rolling angle theta, M_r,el = -k_r theta
+
+  double normal_elastic_N = 0.0;  // along the normal, repulsive > 0
+  double normal_damping_N = 0.0;
+  Vec3 tangential_elastic_N;
+  Vec3 tangential_damping_N;
+  Vec3 rolling_elastic_N_m;  // EPSD spring moment, or the constant directional torque
+  Vec3 rolling_damping_N_m;
+  double overlap_m = 0.0;
+
+  bool active = false;
+  double start_time_s = 0.0;
+  double impact_speed_m_s = 0.0;  // normal approach speed at first touch
+  double max_overlap_m = 0.0;
+  double max_normal_force_N = 0.0;
+  double strain_energy_J = 0.0;  // integral of F_n,el d(delta) along the path
+  double max_strain_energy_J = 0.0;
+  double normal_damping_J = 0.0;
+  double tangential_damping_J = 0.0;
+  double sliding_J = 0.0;
+  double rolling_J = 0.0;
+};
+
+// One finished contact, from first touch to separation, as handed to the analyzers.
+struct ContactEvent {
+  ContactKind kind = ContactKind::bead_bead;
+  std::uint32_t particle_id = 0;
+  std::uint32_t partner = 0;  // particle id, or shape index for wall contacts
+  std::int32_t material_i = 0;
+  std::int32_t material_j = 0;
+  double radius_i_m = 0.0;
+  double radius_j_m = 0.0;  // 0 for walls
+  double start_time_s = 0.0;
+  double duration_s = 0.0;
+  double impact_speed_m_s = 0.0;
+  double rebound_speed_m_s = 0.0;  // normal separation speed
+  double max_overlap_m = 0.0;
+  double max_normal_force_N = 0.0;
+  double max_strain_energy_J = 0.0;
+  double normal_damping_J = 0.0;
+  double tangential_damping_J = 0.0;
+  double sliding_J = 0.0;
+  double rolling_J = 0.0;
+  bool ended_by_separation = true;  // false: the run ended while the contact lasted
+
+  double tangential_dissipation_J() const { return tangential_damping_J + sliding_J; }
+  double total_dissipation_J() const {
+    return normal_damping_J + tangential_damping_J + sliding_J + rolling_J;
+  }
+};
+
+}  // namespace stirdem

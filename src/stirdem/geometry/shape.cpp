@@ -1,0 +1,160 @@
+// SPDX-License-Identifier: MIT
+#include "stirdem/geometry/shape.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace stirdem {
+
+namespace {
+
+// Any unit vector perpendicular to the unit vector u.
+Vec3 any_perpendicular(const Vec3& u) {
+  const Vec3 trial = std::abs(u.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  return normalized(cross(u, trial));
+}
+
+bool parallel(const Vec3& a, const Vec3& b) {
+  return norm(cross(a, b)) < 1e-12;
+}
+
+bool on_line(const Vec3& p, const Vec3& line_point, const Vec3& line_dir) {
+  const Vec3 d = p - line_point;
+  return norm(d - line_dir * dot(d, line_dir)) < 1e-12;
+}
+
+}  // namespace
+
+SurfaceQuery query_surface(const Plane& s, const Vec3& x) {
+  return {dot(x - s.point_m, s.normal), s.normal};
+}
+
+SurfaceQuery query_surface(const CylinderShell& s, const Vec3& x) {
+  const Vec3 d = x - s.axis_point_m;
+  const Vec3 radial = d - s.axis * dot(d, s.axis);
+  const double r = norm(radial);
+  const Vec3 inward = r > 0.0 ? -radial / r : any_perpendicular(s.axis);
+  return {s.radius_m - r, inward};
+}
+
+SurfaceQuery query_surface(const Capsule& s, const Vec3& x) {
+  const Vec3 seg = s.end_m - s.start_m;
+  const double len2 = norm2(seg);
+  const double t = len2 > 0.0 ? std::clamp(dot(x - s.start_m, seg) / len2, 0.0, 1.0) : 0.0;
+  const Vec3 d = x - (s.start_m + seg * t);
+  const double dist = norm(d);
+  const Vec3 n =
+      dist > 0.0 ? d / dist : any_perpendicular(len2 > 0.0 ? seg / std::sqrt(len2) : Vec3{0, 0, 1});
+  return {dist - s.radius_m, n};
+}
+
+SurfaceQuery query_surface(const FiniteCylinder& s, const Vec3& x) {
+  const Vec3 seg = s.end_m - s.start_m;
+  const double length = norm(seg);
+  const Vec3 u = seg / length;
+  const Vec3 d = x - s.start_m;
+  const double axial = dot(d, u);
+  const Vec3 radial = d - u * axial;
+  const double r = norm(radial);
+  const Vec3 radial_dir = r > 0.0 ? radial / r : any_perpendicular(u);
+  const bool within_length = axial >= 0.0 && axial <= length;
+  const bool within_radius = r <= s.radius_m;
+
+  if (within_length && within_radius) {
+    // Inside the solid: the nearest face decides (negative distance).
+    const double to_side = s.radius_m - r;
+    const double to_start = axial;
+    const double to_end = length - axial;
+    if (to_side <= to_start && to_side <= to_end) return {-to_side, radial_dir};
+    if (to_start <= to_end) return {-to_start, -u};
+    return {-to_end, u};
+  }
+  const double axial_excess = axial < 0.0 ? axial : (axial > length ? axial - length : 0.0);
+  const double radial_excess = within_radius ? 0.0 : r - s.radius_m;
+  const Vec3 offset = u * axial_excess + radial_dir * radial_excess;
+  const double dist = norm(offset);
+  return {dist, offset / dist};
+}
+
+SurfaceQuery query_surface(const ShapeGeometry& s, const Vec3& x) {
+  return std::visit([&](const auto& shape) { return query_surface(shape, x); }, s);
+}
+
+double SweptBound::distance_m(const ShapeGroup& group, const Vec3& x) const {
+  if (unbounded) return 0.0;
+  const Vec3 d = x - group.axis_point_m;
+  const double axial = dot(d, group.axis);
+  const double radial = norm(d - group.axis * axial);
+  const double da = std::max({axial_min_m - axial, 0.0, axial - axial_max_m});
+  const double dr = std::max({radial_min_m - radial, 0.0, radial - radial_max_m});
+  return std::sqrt(da * da + dr * dr);
+}
+
+bool is_invariant_under(const ShapeGeometry& s, const ShapeGroup& group) {
+  const Vec3& a = group.axis_point_m;
+  const Vec3& u = group.axis;
+  if (const auto* p = std::get_if<Plane>(&s)) return parallel(p->normal, u);
+  if (const auto* c = std::get_if<CylinderShell>(&s))
+    return parallel(c->axis, u) && on_line(c->axis_point_m, a, u);
+  auto segment_on_axis = [&](const Vec3& p0, const Vec3& p1) {
+    return on_line(p0, a, u) && on_line(p1, a, u);
+  };
+  if (const auto* c = std::get_if<Capsule>(&s)) return segment_on_axis(c->start_m, c->end_m);
+  const auto& f = std::get<FiniteCylinder>(s);
+  return segment_on_axis(f.start_m, f.end_m);
+}
+
+SweptBound swept_bound(const ShapeGeometry& s, const ShapeGroup& group) {
+  SweptBound bound;
+  auto from_segment = [&](const Vec3& p0, const Vec3& p1, double radius) {
+    const Vec3& a = group.axis_point_m;
+    const Vec3& u = group.axis;
+    const double s0 = dot(p0 - a, u);
+    const double s1 = dot(p1 - a, u);
+    bound.axial_min_m = std::min(s0, s1) - radius;
+    bound.axial_max_m = std::max(s0, s1) + radius;
+    // Radial vector along the segment: r(t) = r0 + t * rl; |r(t)| is minimised on [0, 1].
+    const Vec3 r0 = (p0 - a) - u * s0;
+    const Vec3 rl = (p1 - p0) - u * dot(p1 - p0, u);
+    const double rl2 = norm2(rl);
+    const double t = rl2 > 0.0 ? std::clamp(-dot(r0, rl) / rl2, 0.0, 1.0) : 0.0;
+    const double r_min = norm(r0 + rl * t);
+    bound.radial_min_m = std::max(0.0, r_min - radius);
+    bound.radial_max_m = std::max(norm(r0), norm(r0 + rl)) + radius;
+  };
+  if (const auto* c = std::get_if<Capsule>(&s)) {
+    from_segment(c->start_m, c->end_m, c->radius_m);
+  } else if (const auto* f = std::get_if<FiniteCylinder>(&s)) {
+    // Every point of a solid cylinder lies within its radius of the axis segment.
+    from_segment(f->start_m, f->end_m, f->radius_m);
+  } else {
+    bound.unbounded = true;
+  }
+  return bound;
+}
+
+PlacedShape::PlacedShape(const Shape& shape, const ShapeGroup* group)
+    : geometry_(shape.geometry), group_(group) {
+  if (group_ != nullptr && !is_invariant_under(geometry_, *group_)) {
+    rotate_queries_ = true;
+    bound_ = swept_bound(geometry_, *group_);
+  }
+}
+
+SurfaceQuery PlacedShape::query(const Vec3& world_x) const {
+  if (!rotate_queries_) return query_surface(geometry_, world_x);
+  const Vec3& a = group_->axis_point_m;
+  const Vec3& u = group_->axis;
+  const Vec3 body_x = a + rotate_about(world_x - a, u, -angle_rad_);
+  SurfaceQuery q = query_surface(geometry_, body_x);
+  q.normal = rotate_about(q.normal, u, angle_rad_);
+  return q;
+}
+
+double PlacedShape::screening_distance_m(const Vec3& world_x) const {
+  if (!rotate_queries_) return query_surface(geometry_, world_x).distance_m;
+  return bound_.distance_m(*group_, world_x);
+}
+
+}  // namespace stirdem

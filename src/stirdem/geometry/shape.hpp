@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "stirdem/core/vec3.hpp"
+
+namespace stirdem {
+
+// The answer of a shape to "where is your surface nearest to this point?".
+// `distance_m` is signed: positive outside the shape's material (where particles live),
+// negative inside it. `normal` is the unit vector from the surface toward the point.
+struct SurfaceQuery {
+  double distance_m = 0.0;
+  Vec3 normal;
+};
+
+// Infinite plane; particles live on the side the normal points to.
+struct Plane {
+  Vec3 point_m;
+  Vec3 normal;  // unit
+};
+
+// The inside of an infinitely long cylinder shell (a chamber wall); particles live inside.
+struct CylinderShell {
+  Vec3 axis_point_m;
+  Vec3 axis;  // unit
+  double radius_m = 0.0;
+};
+
+// A solid capsule: all points within radius of the segment [start, end] (a rounded pin).
+struct Capsule {
+  Vec3 start_m;
+  Vec3 end_m;
+  double radius_m = 0.0;
+};
+
+// A solid cylinder with flat ends from start to end (a shaft or a flat-ended pin).
+struct FiniteCylinder {
+  Vec3 start_m;
+  Vec3 end_m;
+  double radius_m = 0.0;
+};
+
+using ShapeGeometry = std::variant<Plane, CylinderShell, Capsule, FiniteCylinder>;
+
+SurfaceQuery query_surface(const Plane& s, const Vec3& x);
+SurfaceQuery query_surface(const CylinderShell& s, const Vec3& x);
+SurfaceQuery query_surface(const Capsule& s, const Vec3& x);
+SurfaceQuery query_surface(const FiniteCylinder& s, const Vec3& x);
+SurfaceQuery query_surface(const ShapeGeometry& s, const Vec3& x);
+
+// Rigid motion of a group of shapes: rotation about an axis at a constant angular speed.
+// A group with zero speed is static.
+struct ShapeGroup {
+  std::string name;
+  Vec3 axis_point_m;
+  Vec3 axis{0.0, 0.0, 1.0};  // unit
+  double angular_speed_rad_s = 0.0;
+
+  bool is_moving() const { return angular_speed_rad_s != 0.0; }
+  // Velocity of the group's rigid body at a world point.
+  Vec3 surface_velocity_m_s(const Vec3& world_point_m) const {
+    return cross(axis * angular_speed_rad_s, world_point_m - axis_point_m);
+  }
+  Vec3 angular_velocity_rad_s() const { return axis * angular_speed_rad_s; }
+};
+
+// A wall or stirrer part: geometry in its group's frame at time zero, a material, and the
+// group that moves it (-1: static).
+struct Shape {
+  std::string name;
+  ShapeGeometry geometry;
+  int material = 0;
+  int group = -1;
+};
+
+// Distance from a point to the region that a shape sweeps while its group turns, in the
+// meridional (axial, radial) half-plane of the group's axis: a lower bound of the distance to
+// the shape at any angle. Used to pick the particles that may touch a moving shape.
+struct SweptBound {
+  double axial_min_m = 0.0;
+  double axial_max_m = 0.0;
+  double radial_min_m = 0.0;
+  double radial_max_m = 0.0;
+  bool unbounded = false;
+
+  double distance_m(const ShapeGroup& group, const Vec3& x) const;
+};
+
+// True when the shape looks the same at every angle of its group (a coaxial shell, a coaxial
+// shaft, a plane normal to the axis): its geometry is then static although its surface moves.
+bool is_invariant_under(const ShapeGeometry& s, const ShapeGroup& group);
+SweptBound swept_bound(const ShapeGeometry& s, const ShapeGroup& group);
+
+// A shape placed in the world at time t: answers surface queries in world coordinates.
+class PlacedShape {
+ public:
+  PlacedShape(const Shape& shape, const ShapeGroup* group);
+
+  // Sets the angle (rad) its group has turned through since time zero.
+  void set_angle(double angle_rad) { angle_rad_ = angle_rad; }
+  SurfaceQuery query(const Vec3& world_x) const;
+  // Distance used to decide whether a particle is a candidate for contact (never larger than
+  // the true distance at any time).
+  double screening_distance_m(const Vec3& world_x) const;
+  bool moves() const { return group_ != nullptr && group_->is_moving(); }
+  const ShapeGroup* group() const { return group_; }
+
+ private:
+  ShapeGeometry geometry_;
+  const ShapeGroup* group_;
+  bool rotate_queries_ = false;
+  SweptBound bound_;
+  double angle_rad_ = 0.0;
+};
+
+}  // namespace stirdem

@@ -1,0 +1,572 @@
+// SPDX-License-Identifier: MIT
+#include "stirdem/sim/simulation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "stirdem/contact/contact_kernel.hpp"
+
+namespace stirdem {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// The static share of [0, n) that thread t of T works on.
+std::pair<std::size_t, std::size_t> thread_range(std::size_t n, int t, int threads) {
+  const std::size_t lo = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
+  const std::size_t hi = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads);
+  return {lo, hi};
+}
+
+NormalLaw common_law(const ContactTable& table) {
+  const int n = table.material_count();
+  const NormalLaw law = n > 0 ? table.get(0, 0).law : NormalLaw::linear;
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      if (table.get(a, b).law != law)
+        throw std::invalid_argument("all contacts of a run must use the same normal law");
+  return law;
+}
+
+void add_step_energies(EnergyLedger& sums, const ContactOutcome& out) {
+  sums.normal_damping_J += out.normal_damping_J;
+  sums.tangential_damping_J += out.tangential_damping_J;
+  sums.sliding_J += out.sliding_J;
+  sums.rolling_J += out.rolling_J;
+  sums.stiffness_work_J += out.stiffness_work_J;
+  sums.normal_elastic_J += out.stored_normal_J;
+  sums.tangential_elastic_J += out.stored_tangential_J;
+  sums.rolling_elastic_J += out.stored_rolling_J;
+}
+
+}  // namespace
+
+Simulation::Simulation(SceneSetup setup, SimulationSettings settings)
+    : setup_(std::move(setup)), settings_(settings) {
+  if (settings_.threads < 1) settings_.threads = 1;
+  law_ = common_law(setup_.contacts);
+  placed_shapes_.reserve(setup_.shapes.size());
+  for (const Shape& s : setup_.shapes)
+    placed_shapes_.emplace_back(s, s.group >= 0 ? &setup_.groups[s.group] : nullptr);
+  group_angle_rad_.assign(setup_.groups.size(), 0.0);
+  ledger_.group_work_J.assign(setup_.groups.size(), 0.0);
+  group_loads_.assign(setup_.groups.size(), {});
+  shape_force_N_.assign(setup_.shapes.size(), {});
+  buffers_.resize(static_cast<std::size_t>(settings_.threads));
+}
+
+std::uint32_t Simulation::add_particle(const ParticleInit& init) {
+  const double density = setup_.materials.at(static_cast<std::size_t>(init.material)).density_kg_m3;
+  max_radius_m_ = std::max(max_radius_m_, init.radius_m);
+  needs_rebuild_ = true;
+  if (initialized_) {
+    // Keep the arrays that run parallel to the particles the right length.
+    position_at_build_m_.push_back(init.position_m);
+  }
+  return particles_.add(init, density);
+}
+
+void Simulation::set_group_speed(int group, double angular_speed_rad_s) {
+  setup_.groups.at(static_cast<std::size_t>(group)).angular_speed_rad_s = angular_speed_rad_s;
+}
+
+void Simulation::initialize() {
+  if (initialized_) return;
+  rebuild_neighbors();
+  if (law_ == NormalLaw::linear)
+    compute_forces<NormalLaw::linear>(0.0);
+  else
+    compute_forces<NormalLaw::hertz>(0.0);
+  final_kick(0.0);
+  initialized_ = true;
+}
+
+void Simulation::step() {
+  initialize();
+  const double dt = settings_.time_step_s;
+  step_events_.clear();
+  drift_and_kick(dt);
+  time_s_ += dt;
+  for (std::size_t g = 0; g < setup_.groups.size(); ++g)
+    group_angle_rad_[g] += setup_.groups[g].angular_speed_rad_s * dt;
+  for (std::size_t k = 0; k < placed_shapes_.size(); ++k)
+    if (setup_.shapes[k].group >= 0)
+      placed_shapes_[k].set_angle(
+          group_angle_rad_[static_cast<std::size_t>(setup_.shapes[k].group)]);
+  if (needs_rebuild_) rebuild_neighbors();
+  if (law_ == NormalLaw::linear)
+    compute_forces<NormalLaw::linear>(dt);
+  else
+    compute_forces<NormalLaw::hertz>(dt);
+  final_kick(dt);
+  ++step_count_;
+}
+
+void Simulation::drift_and_kick(double dt) {
+  const auto t0 = Clock::now();
+  ParticleStore& p = particles_;
+  const std::size_t n = p.size();
+  const int threads = settings_.threads;
+  const double half_skin2 = 0.25 * settings_.neighbor_skin_m * settings_.neighbor_skin_m;
+  std::vector<char> moved_far(static_cast<std::size_t>(threads), 0);
+#pragma omp parallel num_threads(threads)
+  {
+    const int tid = omp_get_thread_num();
+    const auto [lo, hi] = thread_range(n, tid, threads);
+    bool far = false;
+    for (std::size_t i = lo; i < hi; ++i) {
+      p.velocity_m_s[i] += p.force_N[i] * (0.5 * dt * p.inv_mass_1_kg[i]);
+      p.angular_velocity_rad_s[i] += p.torque_N_m[i] * (0.5 * dt * p.inv_inertia_1_kg_m2[i]);
+      p.position_m[i] += p.velocity_m_s[i] * dt;
+      far = far || norm2(p.position_m[i] - position_at_build_m_[i]) > half_skin2;
+    }
+    moved_far[static_cast<std::size_t>(tid)] = far;
+  }
+  for (char f : moved_far) needs_rebuild_ = needs_rebuild_ || f;
+  phase_times_.integration_s += seconds_since(t0);
+}
+
+void Simulation::final_kick(double dt) {
+  const auto t0 = Clock::now();
+  ParticleStore& p = particles_;
+  const std::size_t n = p.size();
+  const int threads = settings_.threads;
+  const Vec3 g = settings_.gravity_m_s2;
+  struct Sums {
+    double translational = 0.0, rotational = 0.0, gravitational = 0.0;
+  };
+  std::vector<Sums> sums(static_cast<std::size_t>(threads));
+#pragma omp parallel num_threads(threads)
+  {
+    const int tid = omp_get_thread_num();
+    const auto [lo, hi] = thread_range(n, tid, threads);
+    Sums s;
+    for (std::size_t i = lo; i < hi; ++i) {
+      p.velocity_m_s[i] += p.force_N[i] * (0.5 * dt * p.inv_mass_1_kg[i]);
+      p.angular_velocity_rad_s[i] += p.torque_N_m[i] * (0.5 * dt * p.inv_inertia_1_kg_m2[i]);
+      s.translational += 0.5 * p.mass_kg[i] * norm2(p.velocity_m_s[i]);
+      s.rotational += 0.5 * p.inertia_kg_m2[i] * norm2(p.angular_velocity_rad_s[i]);
+      s.gravitational -= p.mass_kg[i] * dot(g, p.position_m[i]);
+    }
+    sums[static_cast<std::size_t>(tid)] = s;
+  }
+  ledger_.kinetic_translational_J = 0.0;
+  ledger_.kinetic_rotational_J = 0.0;
+  ledger_.gravitational_J = 0.0;
+  for (const Sums& s : sums) {
+    ledger_.kinetic_translational_J += s.translational;
+    ledger_.kinetic_rotational_J += s.rotational;
+    ledger_.gravitational_J += s.gravitational;
+  }
+  phase_times_.integration_s += seconds_since(t0);
+}
+
+void Simulation::rebuild_neighbors() {
+  const auto t0 = Clock::now();
+  ParticleStore& p = particles_;
+  const std::size_t n = p.size();
+  const double skin = settings_.neighbor_skin_m;
+
+  // Keep the old lists (indexed by the old order) to carry the contact histories over.
+  const std::vector<std::uint32_t> old_id = p.id;
+  const std::vector<std::uint32_t> old_pair_offset = std::move(pair_offset_);
+  const std::vector<std::uint32_t> old_pair_partner = std::move(pair_partner_);
+  std::vector<ContactState> old_pair_state = std::move(pair_state_);
+  const std::vector<std::uint32_t> old_wall_offset = std::move(wall_offset_);
+  const std::vector<std::uint16_t> old_wall_shape = std::move(wall_shape_);
+  std::vector<ContactState> old_wall_state = std::move(wall_state_);
+
+  // Sort the particles by cell so that neighbours sit close in memory.
+  grid_.build(p.position_m, 2.0 * max_radius_m_ + skin);
+  p.permute(grid_.order());
+  grid_.build(p.position_m, 2.0 * max_radius_m_ + skin);  // identity order now
+
+  std::uint32_t max_id = 0;
+  for (std::uint32_t id : old_id) max_id = std::max(max_id, id);
+  std::vector<std::uint32_t> old_index_of_id(n > 0 ? max_id + 1 : 0, UINT32_MAX);
+  for (std::size_t i = 0; i < old_id.size(); ++i)
+    old_index_of_id[old_id[i]] = static_cast<std::uint32_t>(i);
+  const bool have_old = !old_pair_offset.empty();
+
+  // Pairs within R_i + R_j + skin, owned by the particle with the smaller id.
+  pair_offset_.assign(n + 1, 0);
+  pair_partner_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 xi = p.position_m[i];
+    const double ri = p.radius_m[i];
+    const std::uint32_t idi = p.id[i];
+    grid_.for_each_neighbor_cell(grid_.coords_of(xi), [&](std::size_t c) {
+      for (std::uint32_t j = grid_.start(c); j < grid_.start(c + 1); ++j) {
+        if (p.id[j] <= idi) continue;
+        const double reach = ri + p.radius_m[j] + skin;
+        if (norm2(xi - p.position_m[j]) < reach * reach) pair_partner_.push_back(j);
+      }
+    });
+    pair_offset_[i + 1] = static_cast<std::uint32_t>(pair_partner_.size());
+  }
+  pair_state_.assign(pair_partner_.size(), ContactState{});
+
+  // Carry the histories over: same owner id, same partner id.
+  std::vector<char> carried(old_pair_state.size(), 0);
+  if (have_old) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t oi = old_index_of_id[p.id[i]];
+      if (oi == UINT32_MAX) continue;
+      for (std::uint32_t e = pair_offset_[i]; e < pair_offset_[i + 1]; ++e) {
+        const std::uint32_t partner_id = p.id[pair_partner_[e]];
+        for (std::uint32_t oe = old_pair_offset[oi]; oe < old_pair_offset[oi + 1]; ++oe) {
+          if (old_id[old_pair_partner[oe]] == partner_id) {
+            if (old_pair_state[oe].active) pair_state_[e] = old_pair_state[oe];
+            carried[oe] = 1;
+            break;
+          }
+        }
+      }
+    }
+  }
+  // An open contact whose pair fell out of the list (a particle jumped more than the skin in
+  // one step) ends here.
+  for (std::size_t oi = 0; have_old && oi + 1 < old_pair_offset.size(); ++oi) {
+    for (std::uint32_t oe = old_pair_offset[oi]; oe < old_pair_offset[oi + 1]; ++oe) {
+      const ContactState& st = old_pair_state[oe];
+      if (!st.active || carried[oe]) continue;
+      ContactEvent ev;
+      ev.kind = ContactKind::bead_bead;
+      ev.particle_id = old_id[oi];
+      ev.partner = old_id[old_pair_partner[oe]];
+      ev.start_time_s = st.start_time_s;
+      ev.duration_s = time_s_ - st.start_time_s;
+      ev.impact_speed_m_s = st.impact_speed_m_s;
+      ev.max_overlap_m = st.max_overlap_m;
+      ev.max_normal_force_N = st.max_normal_force_N;
+      ev.max_strain_energy_J = st.max_strain_energy_J;
+      ev.normal_damping_J = st.normal_damping_J;
+      ev.tangential_damping_J = st.tangential_damping_J;
+      ev.sliding_J = st.sliding_J;
+      ev.rolling_J = st.rolling_J;
+      ev.ended_by_separation = false;
+      step_events_.push_back(ev);
+    }
+  }
+
+  // Wall candidates: shapes within R_i + skin (moving shapes: of the region they sweep).
+  wall_offset_.assign(n + 1, 0);
+  wall_shape_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t s = 0; s < placed_shapes_.size(); ++s) {
+      if (placed_shapes_[s].screening_distance_m(p.position_m[i]) < p.radius_m[i] + skin)
+        wall_shape_.push_back(static_cast<std::uint16_t>(s));
+    }
+    wall_offset_[i + 1] = static_cast<std::uint32_t>(wall_shape_.size());
+  }
+  wall_state_.assign(wall_shape_.size(), ContactState{});
+  if (!old_wall_offset.empty()) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t oi = old_index_of_id[p.id[i]];
+      if (oi == UINT32_MAX) continue;
+      for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e)
+        for (std::uint32_t oe = old_wall_offset[oi]; oe < old_wall_offset[oi + 1]; ++oe)
+          if (old_wall_shape[oe] == wall_shape_[e]) {
+            wall_state_[e] = old_wall_state[oe];
+            break;
+          }
+    }
+  }
+
+  position_at_build_m_ = p.position_m;
+  for (ThreadBuffer& b : buffers_) {
+    b.force_N.resize(n);
+    b.torque_N_m.resize(n);
+  }
+  needs_rebuild_ = false;
+  ++neighbor_builds_;
+  phase_times_.neighbor_s += seconds_since(t0);
+}
+
+template <NormalLaw Law>
+void Simulation::compute_forces(double dt) {
+  ParticleStore& p = particles_;
+  const std::size_t n = p.size();
+  const int threads = settings_.threads;
+  const std::size_t group_count = setup_.groups.size();
+  const ContactTable& table = setup_.contacts;
+  const double t = time_s_;
+  const double half_dt = 0.5 * dt;  // p.force_N still holds the previous step's forces here
+  double pair_s = 0.0;
+  double wall_s = 0.0;
+
+#pragma omp parallel num_threads(threads)
+  {
+    const int tid = omp_get_thread_num();
+    ThreadBuffer& buf = buffers_[static_cast<std::size_t>(tid)];
+    std::fill(buf.force_N.begin(), buf.force_N.end(), Vec3{});
+    std::fill(buf.torque_N_m.begin(), buf.torque_N_m.end(), Vec3{});
+    buf.step = EnergyLedger{};
+    buf.step.group_work_J.assign(group_count, 0.0);
+    buf.loads.assign(group_count, GroupLoad{});
+    buf.shape_force_N.assign(placed_shapes_.size(), Vec3{});
+    buf.events.clear();
+    const auto [lo, hi] = thread_range(n, tid, threads);
+    const auto t_pairs = Clock::now();
+
+    for (std::size_t i = lo; i < hi; ++i) {
+      const Vec3 xi = p.position_m[i];
+      const double ri = p.radius_m[i];
+      for (std::uint32_t e = pair_offset_[i]; e < pair_offset_[i + 1]; ++e) {
+        const std::uint32_t j = pair_partner_[e];
+        ContactState& st = pair_state_[e];
+        const Vec3 r = xi - p.position_m[j];
+        const double dist2 = norm2(r);
+        const double contact_dist = ri + p.radius_m[j];
+        if (!st.active && dist2 >= contact_dist * contact_dist) continue;
+
+        const double dist = std::sqrt(dist2);
+        ContactGeometry g;
+        g.normal = r / dist;
+        g.overlap_m = contact_dist - dist;
+        g.lever_i_m = ri - 0.5 * g.overlap_m;
+        g.lever_j_m = p.radius_m[j] - 0.5 * g.overlap_m;
+        g.effective_radius_m = ri * p.radius_m[j] / contact_dist;
+        g.effective_mass_kg = p.mass_kg[i] * p.mass_kg[j] / (p.mass_kg[i] + p.mass_kg[j]);
+        const double inertia_i = p.inertia_kg_m2[i] + p.mass_kg[i] * g.lever_i_m * g.lever_i_m;
+        const double inertia_j = p.inertia_kg_m2[j] + p.mass_kg[j] * g.lever_j_m * g.lever_j_m;
+        g.rolling_inertia_kg_m2 = inertia_i * inertia_j / (inertia_i + inertia_j);
+        g.relative_velocity_m_s = p.velocity_m_s[i] - p.velocity_m_s[j] -
+                                  cross(p.angular_velocity_rad_s[i] * g.lever_i_m +
+                                            p.angular_velocity_rad_s[j] * g.lever_j_m,
+                                        g.normal);
+        g.relative_angular_velocity_rad_s =
+            p.angular_velocity_rad_s[i] - p.angular_velocity_rad_s[j];
+        {
+          const Vec3 wi =
+              p.angular_velocity_rad_s[i] + p.torque_N_m[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
+          const Vec3 wj =
+              p.angular_velocity_rad_s[j] + p.torque_N_m[j] * (half_dt * p.inv_inertia_1_kg_m2[j]);
+          g.predicted_relative_velocity_m_s =
+              p.velocity_m_s[i] + p.force_N[i] * (half_dt * p.inv_mass_1_kg[i]) -
+              p.velocity_m_s[j] - p.force_N[j] * (half_dt * p.inv_mass_1_kg[j]) -
+              cross(wi * g.lever_i_m + wj * g.lever_j_m, g.normal);
+          g.predicted_relative_angular_velocity_rad_s = wi - wj;
+        }
+        const ContactModel& model = table.get(p.material[i], p.material[j]);
+
+        ContactOutcome out;
+        if (g.overlap_m > 0.0) {
+          out = evaluate_contact<Law>(model, g, st, dt, t);
+        } else {
+          ContactEvent ev;
+          out = finish_contact<Law>(model, g, st, dt, t, ev);
+          ev.kind = ContactKind::bead_bead;
+          ev.particle_id = p.id[i];
+          ev.partner = p.id[j];
+          ev.material_i = p.material[i];
+          ev.material_j = p.material[j];
+          ev.radius_i_m = ri;
+          ev.radius_j_m = p.radius_m[j];
+          buf.events.push_back(ev);
+        }
+        add_step_energies(buf.step, out);
+        const Vec3 tangential_torque = cross(g.normal, out.tangential_force_N);
+        buf.force_N[i] += out.force_on_i_N;
+        buf.force_N[j] -= out.force_on_i_N;
+        buf.torque_N_m[i] += out.rolling_torque_on_i_N_m - tangential_torque * g.lever_i_m;
+        buf.torque_N_m[j] -= out.rolling_torque_on_i_N_m + tangential_torque * g.lever_j_m;
+      }
+    }
+    if (tid == 0) pair_s = seconds_since(t_pairs);
+    const auto t_walls = Clock::now();
+
+    for (std::size_t i = lo; i < hi; ++i) {
+      const Vec3 xi = p.position_m[i];
+      const double ri = p.radius_m[i];
+      for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e) {
+        const std::uint16_t s = wall_shape_[e];
+        ContactState& st = wall_state_[e];
+        const SurfaceQuery q = placed_shapes_[s].query(xi);
+        if (!st.active && q.distance_m >= ri) continue;
+
+        const Shape& shape = setup_.shapes[s];
+        const ShapeGroup* group = placed_shapes_[s].group();
+        ContactGeometry g;
+        g.normal = q.normal;
+        g.overlap_m = ri - q.distance_m;
+        g.lever_i_m = ri - 0.5 * g.overlap_m;
+        g.effective_radius_m = ri;
+        g.effective_mass_kg = p.mass_kg[i];
+        g.rolling_inertia_kg_m2 = p.inertia_kg_m2[i] + p.mass_kg[i] * g.lever_i_m * g.lever_i_m;
+        const Vec3 contact_point = xi - g.normal * g.lever_i_m;
+        g.relative_velocity_m_s =
+            p.velocity_m_s[i] - cross(p.angular_velocity_rad_s[i] * g.lever_i_m, g.normal);
+        g.relative_angular_velocity_rad_s = p.angular_velocity_rad_s[i];
+        {
+          const Vec3 wi =
+              p.angular_velocity_rad_s[i] + p.torque_N_m[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
+          g.predicted_relative_velocity_m_s = p.velocity_m_s[i] +
+                                              p.force_N[i] * (half_dt * p.inv_mass_1_kg[i]) -
+                                              cross(wi * g.lever_i_m, g.normal);
+          g.predicted_relative_angular_velocity_rad_s = wi;
+        }
+        if (group != nullptr && group->is_moving()) {
+          g.partner_moves = true;
+          g.partner_velocity_m_s = group->surface_velocity_m_s(contact_point);
+          g.partner_angular_velocity_rad_s = group->angular_velocity_rad_s();
+          g.relative_velocity_m_s -= g.partner_velocity_m_s;
+          g.relative_angular_velocity_rad_s -= g.partner_angular_velocity_rad_s;
+          g.predicted_relative_velocity_m_s -= g.partner_velocity_m_s;
+          g.predicted_relative_angular_velocity_rad_s -= g.partner_angular_velocity_rad_s;
+        }
+        const ContactModel& model = table.get(p.material[i], shape.material);
+
+        ContactOutcome out;
+        if (g.overlap_m > 0.0) {
+          out = evaluate_contact<Law>(model, g, st, dt, t);
+        } else {
+          ContactEvent ev;
+          out = finish_contact<Law>(model, g, st, dt, t, ev);
+          ev.kind = g.partner_moves ? ContactKind::bead_moving_shape : ContactKind::bead_wall;
+          ev.particle_id = p.id[i];
+          ev.partner = s;
+          ev.material_i = p.material[i];
+          ev.material_j = shape.material;
+          ev.radius_i_m = ri;
+          buf.events.push_back(ev);
+        }
+        add_step_energies(buf.step, out);
+        const Vec3 torque_i =
+            out.rolling_torque_on_i_N_m - cross(g.normal, out.tangential_force_N) * g.lever_i_m;
+        buf.force_N[i] += out.force_on_i_N;
+        buf.torque_N_m[i] += torque_i;
+        buf.shape_force_N[s] += out.force_on_i_N;
+        if (group != nullptr) {
+          // The torque about the axis that drives the group against this contact.
+          const std::size_t gi = static_cast<std::size_t>(shape.group);
+          const double axis_torque =
+              dot(group->axis, cross(contact_point - group->axis_point_m, out.force_on_i_N) +
+                                   out.rolling_torque_on_i_N_m);
+          buf.loads[gi].torque_N_m += axis_torque;
+          buf.step.group_work_J[gi] += out.work_by_partner_J;
+        }
+      }
+    }
+    if (tid == 0) wall_s = seconds_since(t_walls);
+
+#pragma omp barrier
+    // Sum the thread buffers in thread order, with gravity.
+    const Vec3 gravity = settings_.gravity_m_s2;
+    for (std::size_t i = lo; i < hi; ++i) {
+      Vec3 f = gravity * p.mass_kg[i];
+      Vec3 tq;
+      for (const ThreadBuffer& b : buffers_) {
+        f += b.force_N[i];
+        tq += b.torque_N_m[i];
+      }
+      p.force_N[i] = f;
+      p.torque_N_m[i] = tq;
+    }
+  }
+  phase_times_.pair_contacts_s += pair_s;
+  phase_times_.wall_contacts_s += wall_s;
+
+  ledger_.normal_elastic_J = 0.0;
+  ledger_.tangential_elastic_J = 0.0;
+  ledger_.rolling_elastic_J = 0.0;
+  for (GroupLoad& l : group_loads_) l = GroupLoad{};
+  std::fill(shape_force_N_.begin(), shape_force_N_.end(), Vec3{});
+  for (const ThreadBuffer& b : buffers_) {
+    const EnergyLedger& s = b.step;
+    ledger_.normal_damping_J += s.normal_damping_J;
+    ledger_.tangential_damping_J += s.tangential_damping_J;
+    ledger_.sliding_J += s.sliding_J;
+    ledger_.rolling_J += s.rolling_J;
+    ledger_.stiffness_work_J += s.stiffness_work_J;
+    ledger_.normal_elastic_J += s.normal_elastic_J;
+    ledger_.tangential_elastic_J += s.tangential_elastic_J;
+    ledger_.rolling_elastic_J += s.rolling_elastic_J;
+    for (std::size_t g = 0; g < group_count; ++g) {
+      ledger_.group_work_J[g] += s.group_work_J[g];
+      group_loads_[g].torque_N_m += b.loads[g].torque_N_m;
+    }
+    for (std::size_t s = 0; s < shape_force_N_.size(); ++s) shape_force_N_[s] += b.shape_force_N[s];
+    step_events_.insert(step_events_.end(), b.events.begin(), b.events.end());
+  }
+  for (std::size_t g = 0; g < group_count; ++g)
+    group_loads_[g].power_W = group_loads_[g].torque_N_m * setup_.groups[g].angular_speed_rad_s;
+}
+
+void Simulation::close_open_contacts() {
+  const ParticleStore& p = particles_;
+  auto emit = [&](const ContactState& st, ContactEvent ev) {
+    ev.start_time_s = st.start_time_s;
+    ev.duration_s = time_s_ - st.start_time_s;
+    ev.impact_speed_m_s = st.impact_speed_m_s;
+    ev.max_overlap_m = st.max_overlap_m;
+    ev.max_normal_force_N = st.max_normal_force_N;
+    ev.max_strain_energy_J = st.max_strain_energy_J;
+    ev.normal_damping_J = st.normal_damping_J;
+    ev.tangential_damping_J = st.tangential_damping_J;
+    ev.sliding_J = st.sliding_J;
+    ev.rolling_J = st.rolling_J;
+    ev.ended_by_separation = false;
+    step_events_.push_back(ev);
+  };
+  step_events_.clear();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::uint32_t e = pair_offset_[i]; e < pair_offset_[i + 1]; ++e) {
+      if (!pair_state_[e].active) continue;
+      const std::uint32_t j = pair_partner_[e];
+      ContactEvent ev;
+      ev.kind = ContactKind::bead_bead;
+      ev.particle_id = p.id[i];
+      ev.partner = p.id[j];
+      ev.material_i = p.material[i];
+      ev.material_j = p.material[j];
+      ev.radius_i_m = p.radius_m[i];
+      ev.radius_j_m = p.radius_m[j];
+      emit(pair_state_[e], ev);
+    }
+    for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e) {
+      if (!wall_state_[e].active) continue;
+      const Shape& shape = setup_.shapes[wall_shape_[e]];
+      ContactEvent ev;
+      ev.kind = placed_shapes_[wall_shape_[e]].moves() ? ContactKind::bead_moving_shape
+                                                       : ContactKind::bead_wall;
+      ev.particle_id = p.id[i];
+      ev.partner = wall_shape_[e];
+      ev.material_i = p.material[i];
+      ev.material_j = shape.material;
+      ev.radius_i_m = p.radius_m[i];
+      emit(wall_state_[e], ev);
+    }
+  }
+}
+
+std::size_t Simulation::active_contacts() const {
+  std::size_t count = 0;
+  for (const ContactState& s : pair_state_) count += s.active ? 1 : 0;
+  for (const ContactState& s : wall_state_) count += s.active ? 1 : 0;
+  return count;
+}
+
+std::vector<std::pair<std::uint32_t, std::uint32_t>> Simulation::touching_pairs() const {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  const ParticleStore& p = particles_;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t e = pair_offset_[i]; e < pair_offset_[i + 1]; ++e) {
+      const std::uint32_t j = pair_partner_[e];
+      const double reach = p.radius_m[i] + p.radius_m[j];
+      if (norm2(p.position_m[i] - p.position_m[j]) < reach * reach)
+        pairs.emplace_back(p.id[i], p.id[j]);
+    }
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
+}  // namespace stirdem

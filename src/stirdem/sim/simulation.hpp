@@ -1,0 +1,136 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "stirdem/analyze/energy_ledger.hpp"
+#include "stirdem/contact/contact_model.hpp"
+#include "stirdem/contact/contact_state.hpp"
+#include "stirdem/geometry/shape.hpp"
+#include "stirdem/neighbor/cell_grid.hpp"
+#include "stirdem/particles/material.hpp"
+#include "stirdem/particles/particle_store.hpp"
+
+namespace stirdem {
+
+struct SimulationSettings {
+  double time_step_s = 0.0;
+  Vec3 gravity_m_s2{0.0, 0.0, -9.81};
+  double neighbor_skin_m = 0.0;  // Verlet skin; rebuild when a particle moved half of it
+  int threads = 1;
+};
+
+// Everything the contacts and walls are made of; fixed for a run.
+struct SceneSetup {
+  std::vector<Material> materials;
+  ContactTable contacts;
+  std::vector<ShapeGroup> groups;
+  std::vector<Shape> shapes;
+};
+
+// The load on a shape group at the current step: the torque about its axis that drives it
+// against the particles (N m), and the power it puts in (W).
+struct GroupLoad {
+  double torque_N_m = 0.0;
+  double power_W = 0.0;
+};
+
+// Wall-clock seconds spent per phase of the step.
+struct PhaseTimes {
+  double neighbor_s = 0.0;
+  double pair_contacts_s = 0.0;
+  double wall_contacts_s = 0.0;
+  double integration_s = 0.0;
+  double total() const { return neighbor_s + pair_contacts_s + wall_contacts_s + integration_s; }
+};
+
+// The particle system and its contacts, advanced one velocity-Verlet step at a time.
+// One step: half kick + drift -> neighbour rebuild if needed -> contact forces (with the energy
+// ledger and contact events) -> half kick. Analyzers read the state and `step_events()` after
+// each step; they never change it.
+class Simulation {
+ public:
+  Simulation(SceneSetup setup, SimulationSettings settings);
+
+  std::uint32_t add_particle(const ParticleInit& init);
+  // Computes the first forces; called once after the particles are in (step() does it too).
+  void initialize();
+  void step();
+
+  // Ends every contact that is still open, handing it out as an event (at the end of a run).
+  void close_open_contacts();
+
+  const ParticleStore& particles() const { return particles_; }
+  const SceneSetup& setup() const { return setup_; }
+  const SimulationSettings& settings() const { return settings_; }
+  double time_s() const { return time_s_; }
+  std::uint64_t step_count() const { return step_count_; }
+  const EnergyLedger& ledger() const { return ledger_; }
+  std::span<const GroupLoad> group_loads() const { return group_loads_; }
+  // Force that each shape exerts on the particles at the current step (N).
+  std::span<const Vec3> shape_forces() const { return shape_force_N_; }
+  std::span<const ContactEvent> step_events() const { return step_events_; }
+  const PhaseTimes& phase_times() const { return phase_times_; }
+  std::uint64_t neighbor_builds() const { return neighbor_builds_; }
+  std::size_t pair_list_size() const { return pair_partner_.size(); }
+  std::size_t active_contacts() const;
+  // Stable ids of the touching particle pairs (owner id < partner id), for tests.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> touching_pairs() const;
+  // Changes the angular speed of a group from now on (spin-up, stops).
+  void set_group_speed(int group, double angular_speed_rad_s);
+
+ private:
+  template <NormalLaw Law>
+  void compute_forces(double drift_dt);
+  void rebuild_neighbors();
+  void drift_and_kick(double dt);
+  void final_kick(double dt);
+
+  SceneSetup setup_;
+  SimulationSettings settings_;
+  ParticleStore particles_;
+  std::vector<PlacedShape> placed_shapes_;
+  NormalLaw law_ = NormalLaw::linear;
+  double max_radius_m_ = 0.0;
+
+  CellGrid grid_;
+  // Half pair list: entries [pair_offset_[i], pair_offset_[i+1]) of particle i hold partners j
+  // with id[j] > id[i]; each entry carries its contact state.
+  std::vector<std::uint32_t> pair_offset_;
+  std::vector<std::uint32_t> pair_partner_;
+  std::vector<ContactState> pair_state_;
+  // Wall candidates: the shapes near each particle.
+  std::vector<std::uint32_t> wall_offset_;
+  std::vector<std::uint16_t> wall_shape_;
+  std::vector<ContactState> wall_state_;
+  std::vector<Vec3> position_at_build_m_;
+  bool initialized_ = false;
+  bool needs_rebuild_ = true;
+
+  // Per-thread accumulation buffers, summed in thread order (bitwise reproducible).
+  struct ThreadBuffer {
+    std::vector<Vec3> force_N;
+    std::vector<Vec3> torque_N_m;
+    EnergyLedger step;  // this step's increments and stored energies
+    std::vector<GroupLoad> loads;
+    std::vector<Vec3> shape_force_N;
+    std::vector<ContactEvent> events;
+  };
+  std::vector<ThreadBuffer> buffers_;
+
+  double time_s_ = 0.0;
+  std::vector<double> group_angle_rad_;
+  std::uint64_t step_count_ = 0;
+  std::uint64_t neighbor_builds_ = 0;
+  EnergyLedger ledger_;
+  std::vector<GroupLoad> group_loads_;
+  std::vector<Vec3> shape_force_N_;
+  std::vector<ContactEvent> step_events_;
+  PhaseTimes phase_times_;
+};
+
+}  // namespace stirdem

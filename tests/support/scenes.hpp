@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Small builders for test scenes: materials of the Chung & Ooi (2011) benchmarks and a
+// simulation with one contact spec for every pair.
+
+#include <vector>
+
+#include "stirdem/contact/contact_model.hpp"
+#include "stirdem/dynamics/time_step.hpp"
+#include "stirdem/sim/simulation.hpp"
+
+namespace stirdem::test {
+
+inline Material material(const char* name, double rho, double e_mod, double nu) {
+  Material m;
+  m.name = name;
+  m.density_kg_m3 = rho;
+  m.youngs_modulus_Pa = e_mod;
+  m.poisson_ratio = nu;
+  return m;
+}
+
+// A wall material stiff enough to be rigid (Kratos uses 1e20 Pa for the Chung-Ooi walls).
+inline Material rigid_wall() {
+  return material("rigid", 7800.0, 1e20, 0.3);
+}
+
+inline SceneSetup setup_with(std::vector<Material> materials, const ContactSpec& spec,
+                             std::vector<ShapeGroup> groups = {}, std::vector<Shape> shapes = {}) {
+  SceneSetup s;
+  s.contacts = build_contact_table(materials, spec);
+  s.materials = std::move(materials);
+  s.groups = std::move(groups);
+  s.shapes = std::move(shapes);
+  return s;
+}
+
+inline Shape plane_shape(Vec3 point, Vec3 normal, int material, int group = -1) {
+  return Shape{"plane", Plane{point, normalized(normal)}, material, group};
+}
+
+inline SimulationSettings settings(double dt, Vec3 gravity = {}, double skin = 1e-3,
+                                   int threads = 1) {
+  SimulationSettings s;
+  s.time_step_s = dt;
+  s.gravity_m_s2 = gravity;
+  s.neighbor_skin_m = skin;
+  s.threads = threads;
+  return s;
+}
+
+// Runs until the first contact event ends (or max_steps pass); returns the events seen.
+inline std::vector<ContactEvent> run_until_event(Simulation& sim, long max_steps) {
+  std::vector<ContactEvent> events;
+  for (long k = 0; k < max_steps && events.empty(); ++k) {
+    sim.step();
+    for (const ContactEvent& e : sim.step_events()) events.push_back(e);
+  }
+  return events;
+}
+
+}  // namespace stirdem::test
