@@ -61,3 +61,44 @@ inline std::vector<ContactEvent> run_until_event(Simulation& sim, long max_steps
 }
 
 }  // namespace stirdem::test
+
+#include <random>
+
+namespace stirdem::test {
+
+// Six inward-facing planes bounding [0, size]^3.
+inline std::vector<Shape> box_walls(double size, int material, int group = -1) {
+  return {plane_shape({0, 0, 0}, {0, 0, 1}, material, group),
+          plane_shape({0, 0, size}, {0, 0, -1}, material, group),
+          plane_shape({0, 0, 0}, {1, 0, 0}, material, group),
+          plane_shape({size, 0, 0}, {-1, 0, 0}, material, group),
+          plane_shape({0, 0, 0}, {0, 1, 0}, material, group),
+          plane_shape({0, size, 0}, {0, -1, 0}, material, group)};
+}
+
+// Up to `count` non-overlapping spheres with radii in [r_min, r_max] placed at random in the
+// box [lo, hi], with random velocities of magnitude up to `speed`.
+inline std::vector<ParticleInit> random_gas(int count, double r_min, double r_max, Vec3 lo, Vec3 hi,
+                                            double speed, unsigned seed, int material = 0) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<ParticleInit> out;
+  for (int tries = 0; static_cast<int>(out.size()) < count && tries < 200 * count; ++tries) {
+    const double r = r_min + (r_max - r_min) * u(rng);
+    const Vec3 x{lo.x + r + (hi.x - lo.x - 2 * r) * u(rng),
+                 lo.y + r + (hi.y - lo.y - 2 * r) * u(rng),
+                 lo.z + r + (hi.z - lo.z - 2 * r) * u(rng)};
+    bool free = true;
+    for (const ParticleInit& o : out)
+      if (norm(o.position_m - x) < o.radius_m + r) {
+        free = false;
+        break;
+      }
+    if (!free) continue;
+    const Vec3 v{speed * (2 * u(rng) - 1), speed * (2 * u(rng) - 1), speed * (2 * u(rng) - 1)};
+    out.push_back({x, v, {}, r, material});
+  }
+  return out;
+}
+
+}  // namespace stirdem::test

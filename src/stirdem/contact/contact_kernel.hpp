@@ -10,8 +10,10 @@
 // Conventions (docs/theory/contact-laws.md):
 //  * Tangential history: the spring xi is rotated onto the current tangent plane and rescaled
 //    to keep its length (LAMMPS, Luding 2008 eq. 17), then incremented by v_t dt.
-//  * The Coulomb limit mu max(F_n, 0) caps the elastic tangential force; when it slides, xi is
-//    set back to -F_t/k_t and there is no tangential damping (LIGGGHTS, EDEM).
+//  * The Coulomb limit mu max(F_n, 0) caps the total tangential force, elastic + dashpot (as
+//    LAMMPS does, Luding 2008 eq. 20; LIGGGHTS caps only the elastic part, which lets the
+//    dashpot push |F_t| far above mu F_n at first touch). While sliding, the force is the
+//    capped trial force, carried by the spring (xi = -F_t/k_t), with no dashpot part.
 //  * Energies: the work of each force over a step is the trapezoid rule on the relative
 //    displacement of the step, (F_prev + F_now)/2 . v_rel dt, with v_rel the velocity the
 //    drift used; the sum over all forces is then exactly the kinetic-energy change of the
@@ -70,9 +72,12 @@ struct ContactOutcome {
 
 namespace detail {
 
-// A spring with a history vector s (force = -k s), a Coulomb-type cap on the elastic force and
-// a dashpot that acts only while the spring sticks. Serves the tangential spring (s = xi,
-// rate = v_t) and the EPSD rolling spring (s = theta, rate = omega_r).
+// A spring with a history vector s (elastic force -k s) and a dashpot (-gamma rate) in
+// parallel, behind a Coulomb-type slider: when the trial total |elastic + dashpot| exceeds the
+// cap, the contact slides, the whole force is the capped trial force and the spring is set back
+// to carry it (s = -F/k). So |F| never exceeds the cap, and while sliding all of the loss is the
+// slider's. Serves the tangential spring (s = xi, rate = v_t) and the EPSD rolling spring
+// (s = theta, rate = omega_r).
 struct SpringSliderStep {
   Vec3 elastic;
   Vec3 damping;
@@ -97,14 +102,22 @@ inline SpringSliderStep spring_slider(Vec3& s, const Vec3& n, const Vec3& rate,
   const double stored_before_J = 0.5 * k_now * len2;
   out.stiffness_work_J = 0.5 * (k_now - k_prev) * len2;
   s += rate * dt;
-  const Vec3 trial = s * -k_now;
+  const Vec3 trial_elastic = s * -k_now;
+  const Vec3 trial_damping = damping_rate * -gamma;
+  const Vec3 trial = trial_elastic + trial_damping;
   const double trial_mag = norm(trial);
   if (trial_mag > cap) {
-    out.elastic = trial * (cap / trial_mag);
-    s = out.elastic * (-1.0 / k_now);
+    const Vec3 capped = trial * (cap / trial_mag);
+    if (k_now > 0.0) {
+      out.elastic = capped;
+      s = capped * (-1.0 / k_now);
+    } else {
+      out.damping = capped;
+      s = Vec3{};
+    }
   } else {
-    out.elastic = trial;
-    out.damping = damping_rate * -gamma;
+    out.elastic = trial_elastic;
+    out.damping = trial_damping;
   }
   out.stored_J = k_now > 0.0 ? 0.5 * norm2(out.elastic) / k_now : 0.0;
   const double elastic_work_J = 0.5 * dt * dot(prev_elastic + out.elastic, rate);

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: MIT
+// Closed-form checks of the shapes' signed distances and normals, and of moving shapes.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "stirdem/core/constants.hpp"
+#include "stirdem/geometry/shape.hpp"
+
+namespace stirdem {
+namespace {
+
+void expect_vec(const Vec3& a, const Vec3& b, double tol = 1e-12) {
+  EXPECT_NEAR(a.x, b.x, tol);
+  EXPECT_NEAR(a.y, b.y, tol);
+  EXPECT_NEAR(a.z, b.z, tol);
+}
+
+TEST(Shapes, Plane) {
+  const Plane floor{{0, 0, 1}, {0, 0, 1}};
+  const SurfaceQuery q = query_surface(floor, {3, -2, 1.25});
+  EXPECT_DOUBLE_EQ(q.distance_m, 0.25);
+  expect_vec(q.normal, {0, 0, 1});
+  EXPECT_DOUBLE_EQ(query_surface(floor, {0, 0, 0.5}).distance_m, -0.5);
+}
+
+TEST(Shapes, CylinderShellInside) {
+  const CylinderShell chamber{{0, 0, 0}, {0, 0, 1}, 0.09};
+  const SurfaceQuery q = query_surface(chamber, {0.03, 0.04, 0.1});
+  EXPECT_NEAR(q.distance_m, 0.09 - 0.05, 1e-15);
+  expect_vec(q.normal, {-0.6, -0.8, 0});
+}
+
+TEST(Shapes, CapsuleSideAndEnd) {
+  const Capsule pin{{0, 0, 0}, {1, 0, 0}, 0.1};
+  SurfaceQuery q = query_surface(pin, {0.5, 0.3, 0});
+  EXPECT_NEAR(q.distance_m, 0.2, 1e-15);
+  expect_vec(q.normal, {0, 1, 0});
+  q = query_surface(pin, {1.3, 0, 0.4});  // beyond the end: distance to the end point
+  EXPECT_NEAR(q.distance_m, 0.5 - 0.1, 1e-15);
+  expect_vec(q.normal, {0.6, 0, 0.8});
+}
+
+TEST(Shapes, FiniteCylinderSideEndRimInside) {
+  const FiniteCylinder shaft{{0, 0, 0}, {0, 0, 2}, 0.5};
+  SurfaceQuery q = query_surface(shaft, {1.5, 0, 1});  // side
+  EXPECT_NEAR(q.distance_m, 1.0, 1e-15);
+  expect_vec(q.normal, {1, 0, 0});
+  q = query_surface(shaft, {0.2, 0, 2.7});  // flat end
+  EXPECT_NEAR(q.distance_m, 0.7, 1e-15);
+  expect_vec(q.normal, {0, 0, 1});
+  q = query_surface(shaft, {0.5 + 0.3, 0, -0.4});  // rim
+  EXPECT_NEAR(q.distance_m, 0.5, 1e-15);
+  expect_vec(q.normal, {0.6, 0, -0.8});
+  q = query_surface(shaft, {0.4, 0, 1.0});  // inside, nearest the side
+  EXPECT_NEAR(q.distance_m, -0.1, 1e-15);
+  expect_vec(q.normal, {1, 0, 0});
+}
+
+TEST(Shapes, RotatingPinFollowsItsGroup) {
+  // A pin along +x turning about z at omega: after a quarter turn it lies along +y.
+  const ShapeGroup stirrer{"stirrer", {0, 0, 0}, {0, 0, 1}, 2.0};
+  const Shape pin{"pin", FiniteCylinder{{-0.06, 0, 0.1}, {0.06, 0, 0.1}, 0.0085}, 0, 0};
+  PlacedShape placed(pin, &stirrer);
+  placed.set_angle(pi / 2);
+  const SurfaceQuery q = placed.query({0.02, 0.05, 0.1});
+  EXPECT_NEAR(q.distance_m, 0.02 - 0.0085, 1e-14);
+  expect_vec(q.normal, {1, 0, 0}, 1e-14);
+  // Surface velocity omega x r.
+  expect_vec(stirrer.surface_velocity_m_s({0, 0.05, 0.1}), {-0.1, 0, 0});
+}
+
+TEST(Shapes, SweptBoundNeverExceedsTheDistanceAtAnyAngle) {
+  const ShapeGroup stirrer{"stirrer", {0, 0, 0}, {0, 0, 1}, 42.0};
+  const Shape pin{"pin", FiniteCylinder{{-0.06, 0.01, 0.1}, {0.06, 0.01, 0.12}, 0.0085}, 0, 0};
+  PlacedShape placed(pin, &stirrer);
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(-0.1, 0.2);
+  for (int k = 0; k < 2000; ++k) {
+    const Vec3 x{u(rng) - 0.05, u(rng) - 0.05, u(rng)};
+    const double screen = placed.screening_distance_m(x);
+    for (double angle = 0; angle < 2 * pi; angle += 0.05) {
+      placed.set_angle(angle);
+      EXPECT_LE(screen, std::max(placed.query(x).distance_m, 0.0) + 1e-12);
+    }
+  }
+}
+
+TEST(Shapes, CoaxialShapesAreInvariantUnderTheirRotation) {
+  const ShapeGroup g{"g", {0, 0, 0}, {0, 0, 1}, 1.0};
+  EXPECT_TRUE(is_invariant_under(FiniteCylinder{{0, 0, 0.04}, {0, 0, 0.224}, 0.013}, g));
+  EXPECT_TRUE(is_invariant_under(CylinderShell{{0, 0, 5}, {0, 0, -1}, 0.09}, g));
+  EXPECT_TRUE(is_invariant_under(Plane{{1, 2, 3}, {0, 0, 1}}, g));
+  EXPECT_FALSE(is_invariant_under(FiniteCylinder{{-0.06, 0, 0.1}, {0.06, 0, 0.1}, 0.0085}, g));
+}
+
+}  // namespace
+}  // namespace stirdem

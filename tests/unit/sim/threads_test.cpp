@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+// A fixed thread count gives bitwise identical runs; thread counts agree to rounding.
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "stirdem/core/constants.hpp"
+#include "support/scenes.hpp"
+
+namespace stirdem {
+namespace {
+
+struct Outcome {
+  std::vector<Vec3> positions;
+  EnergyLedger ledger;
+  std::size_t events = 0;
+};
+
+Outcome stirred_box(int threads) {
+  const Material bead = test::material("bead", 4000, 5e8, 0.25);
+  ContactSpec spec;
+  spec.restitution = 0.3;
+  spec.sliding_friction = 0.4;
+  spec.normal_stiffness_N_m = 1e5;
+  const double size = 0.03;
+  std::vector<Shape> shapes = test::box_walls(size, 1);
+  shapes.push_back(
+      Shape{"blade", Capsule{{0.005, size / 2, 0.005}, {0.025, size / 2, 0.005}, 0.002}, 1, 0});
+  Simulation sim(
+      test::setup_with({bead, bead}, spec,
+                       {ShapeGroup{"paddle", {size / 2, size / 2, 0}, {0, 0, 1}, 30.0}}, shapes),
+      test::settings(1e-5, {0, 0, -9.81}, 5e-4, threads));
+  for (const ParticleInit& p :
+       test::random_gas(400, 0.001, 0.0015, {0, 0, 0}, {size, size, size}, 0.5, 5))
+    sim.add_particle(p);
+  Outcome o;
+  for (int k = 0; k < 3000; ++k) {
+    sim.step();
+    o.events += sim.step_events().size();
+  }
+  // Report by stable id, since the store's order is the cell order.
+  o.positions.resize(sim.particles().size());
+  for (std::size_t i = 0; i < sim.particles().size(); ++i)
+    o.positions[sim.particles().id[i]] = sim.particles().position_m[i];
+  o.ledger = sim.ledger();
+  return o;
+}
+
+TEST(Threads, FixedThreadCountIsBitwiseReproducible) {
+  const Outcome a = stirred_box(2);
+  const Outcome b = stirred_box(2);
+  ASSERT_EQ(a.positions.size(), b.positions.size());
+  EXPECT_EQ(std::memcmp(a.positions.data(), b.positions.data(), a.positions.size() * sizeof(Vec3)),
+            0);
+  EXPECT_EQ(a.ledger.dissipated_J(), b.ledger.dissipated_J());
+  EXPECT_EQ(a.events, b.events);
+  EXPECT_GT(a.events, 100u);
+}
+
+TEST(Threads, OneAndTwoThreadsAgree) {
+  // Different summation order only: the charge's energy agrees closely after a short run
+  // (trajectories of a chaotic system separate, bulk quantities do not).
+  const Outcome one = stirred_box(1);
+  const Outcome two = stirred_box(2);
+  EXPECT_NEAR(one.ledger.dissipated_J() / two.ledger.dissipated_J(), 1.0, 1e-3);
+}
+
+}  // namespace
+}  // namespace stirdem

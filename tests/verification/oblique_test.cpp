@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: MIT
+// Tangential physics: oblique impacts in gross sliding against the impulse-momentum result,
+// and the sliding-to-rolling transition of a sphere on a plane (physics-reference 6.1, 6.2).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "stirdem/core/constants.hpp"
+#include "support/scenes.hpp"
+
+namespace stirdem {
+namespace {
+
+using test::material;
+
+struct Rebound {
+  Vec3 velocity, angular_velocity;
+  double restitution;
+};
+
+Rebound oblique_on_plane(NormalLaw law, double e, double mu, double v_n, double v_t,
+                         double steps_per_contact, bool limit_normal_force) {
+  const Material bead = material("alumina", 4000, 380e9, 0.23);
+  ContactSpec spec;
+  spec.law = law;
+  spec.restitution = e;
+  spec.sliding_friction = mu;
+  spec.normal_stiffness_N_m = 1e7;
+  spec.limit_normal_force = limit_normal_force;
+  SceneSetup setup = test::setup_with({bead, test::rigid_wall()}, spec, {},
+                                      {test::plane_shape({0, 0, 0}, {0, 0, 1}, 1)});
+  const double radius = 0.0025;
+  const double mass = 4000 * 4.0 / 3.0 * pi * std::pow(radius, 3);
+  const ContactModel& model = setup.contacts.get(0, 1);
+  const double t_c = law == NormalLaw::hertz
+                         ? hertz_contact_duration_s(model.youngs_star_Pa, radius, mass, v_n)
+                         : linear_contact_duration_s(1e7, mass, e);
+  const double dt = t_c / steps_per_contact;
+  Simulation sim(std::move(setup), test::settings(dt, {}, 0.1 * radius));
+  sim.add_particle({{0, 0, radius + 0.5 * v_n * dt}, {v_t, 0, -v_n}, {}, radius, 0});
+  const auto events = test::run_until_event(sim, static_cast<long>(20 * steps_per_contact));
+  EXPECT_EQ(events.size(), 1u);
+  const ParticleStore& p = sim.particles();
+  return {p.velocity_m_s[0], p.angular_velocity_rad_s[0], p.velocity_m_s[0].z / v_n};
+}
+
+TEST(ObliqueImpact, GrossSlidingMatchesImpulseMomentum) {
+  // Sphere on a plane: while it slides throughout, the tangential impulse is mu times the
+  // normal impulse m (1 + e) v_n, so v_t' = v_t - mu (1 + e) v_n and
+  // omega' = (5/2) mu (1 + e) v_n / R (sign from the contact point below the centre).
+  // Gross sliding needs v_t / v_n > 3.5 mu (1 + e); here it is 4 times that.
+  // The impulse argument needs F_n >= 0 throughout, so the normal force is limited to
+  // non-negative values and the realised e (measured) enters.
+  for (NormalLaw law : {NormalLaw::linear, NormalLaw::hertz}) {
+    for (double e : {0.2, 0.5, 0.9}) {
+      SCOPED_TRACE(std::string(law == NormalLaw::hertz ? "hertz" : "linear") +
+                   " e=" + std::to_string(e));
+      const double mu = 0.3, v_n = 1.0, radius = 0.0025;
+      const double v_t = 4.0 * 3.5 * mu * (1 + e) * v_n;
+      const Rebound r = oblique_on_plane(law, e, mu, v_n, v_t, 50, true);
+      const double impulse_per_mass = mu * (1 + r.restitution) * v_n;
+      EXPECT_NEAR((v_t - r.velocity.x) / impulse_per_mass, 1.0, 0.02);
+      EXPECT_NEAR(r.angular_velocity.y * radius / (2.5 * impulse_per_mass), 1.0, 0.02);
+    }
+  }
+}
+
+TEST(ObliqueImpact, GrossSlidingWithInputRestitution) {
+  // Without the limit the dashpot pulls at the end of the contact (F_n < 0), where friction
+  // is off; at e = 0.9 that tail is 0.1 % of the impulse, so the input e gives the answer.
+  for (NormalLaw law : {NormalLaw::linear, NormalLaw::hertz}) {
+    SCOPED_TRACE(law == NormalLaw::hertz ? "hertz" : "linear");
+    const double e = 0.9, mu = 0.3, v_n = 1.0, radius = 0.0025;
+    const double v_t = 4.0 * 3.5 * mu * (1 + e) * v_n;
+    const Rebound r = oblique_on_plane(law, e, mu, v_n, v_t, 50, false);
+    const double impulse_per_mass = mu * (1 + e) * v_n;
+    EXPECT_NEAR((v_t - r.velocity.x) / impulse_per_mass, 1.0, 0.02);
+    EXPECT_NEAR(r.angular_velocity.y * radius / (2.5 * impulse_per_mass), 1.0, 0.02);
+    EXPECT_NEAR(r.restitution / e, 1.0, 0.01);
+  }
+}
+
+TEST(SlidingToRolling, SphereRollsOffAtFiveSeventhsOfItsSpeed) {
+  // A sphere launched sliding without spin: friction slows it and spins it up until the
+  // contact point is at rest, at v = 5/7 v0 (I = 2/5 m R^2). Dissipation and rolling
+  // resistance play no part; the result must not depend on the normal law.
+  for (NormalLaw law : {NormalLaw::linear, NormalLaw::hertz}) {
+    SCOPED_TRACE(law == NormalLaw::hertz ? "hertz" : "linear");
+    const Material bead = material("steel", 7800, 2e11, 0.3);
+    ContactSpec spec;
+    spec.law = law;
+    spec.restitution = 0.3;
+    spec.sliding_friction = 0.4;
+    spec.normal_stiffness_N_m = 1e6;
+    const double radius = 0.005;
+    const double g = 9.81;
+    SceneSetup setup = test::setup_with({bead, test::rigid_wall()}, spec, {},
+                                        {test::plane_shape({0, 0, 0}, {0, 0, 1}, 1)});
+    const double mass = 7800 * 4.0 / 3.0 * pi * std::pow(radius, 3);
+    const double dt =
+        law == NormalLaw::linear ? linear_contact_duration_s(1e6, mass, 0.3) / 50 : 1e-6;
+    Simulation sim(std::move(setup), test::settings(dt, {0, 0, -g}, 0.1 * radius));
+    const double v0 = 1.0;
+    // Start resting on the plane at the static overlap.
+    const double overlap =
+        law == NormalLaw::linear
+            ? mass * g / 1e6
+            : std::pow(mass * g /
+                           (4.0 / 3.0 * effective_youngs_modulus_Pa(bead, test::rigid_wall()) *
+                            std::sqrt(radius)),
+                       2.0 / 3.0);
+    sim.add_particle({{0, 0, radius - overlap}, {v0, 0, 0}, {}, radius, 0});
+    // Sliding lasts 2 v0 / (7 mu g) = 0.073 s; run twice that.
+    const double slide_time = 2 * v0 / (7 * 0.4 * g);
+    const long steps = static_cast<long>(2 * slide_time / dt);
+    for (long k = 0; k < steps; ++k) sim.step();
+    const ParticleStore& p = sim.particles();
+    EXPECT_NEAR(p.velocity_m_s[0].x / (5.0 / 7.0 * v0), 1.0, 0.01);
+    // Rolling without slip: v = omega R.
+    EXPECT_NEAR(p.angular_velocity_rad_s[0].y * radius / p.velocity_m_s[0].x, 1.0, 0.01);
+    // The energy lost, 1/2 m v0^2 (1 - 5/7) = m v0^2 / 7, is lost in the tangential contact:
+    // by sliding, and by the dashpot that damps the spring once the sphere sticks.
+    const EnergyLedger& l = sim.ledger();
+    EXPECT_NEAR((l.sliding_J + l.tangential_damping_J) / (mass * v0 * v0 / 7), 1.0, 0.01);
+    EXPECT_GT(l.sliding_J / (mass * v0 * v0 / 7), 0.8);
+  }
+}
+
+}  // namespace
+}  // namespace stirdem
