@@ -1,14 +1,25 @@
 add_library(stirdem_core
   stirdem/core/error.cpp
+  stirdem/case/option_table.cpp
+  stirdem/case/case_schema.cpp
+  stirdem/case/scene_case.cpp
   stirdem/particles/particle_store.cpp
   stirdem/geometry/shape.cpp
   stirdem/contact/contact_model.cpp
   stirdem/neighbor/cell_grid.cpp
   stirdem/dynamics/time_step.cpp
   stirdem/sim/simulation.cpp
+  stirdem/sim/scene_run.cpp
+  stirdem/analyze/recorders.cpp
+  stirdem/output/run_directory.cpp
+  stirdem/output/csv_writer.cpp
 )
 add_library(stirdem::core ALIAS stirdem_core)
 target_include_directories(stirdem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stirdem_core
   PUBLIC OpenMP::OpenMP_CXX fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
   PRIVATE stirdem_warnings)
+
+add_executable(stirdem cli/main.cpp cli/run_command.cpp cli/check_command.cpp)
+target_include_directories(stirdem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(stirdem PRIVATE stirdem::core CLI11::CLI11 stirdem_warnings)

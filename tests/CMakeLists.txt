@@ -9,7 +9,7 @@ function(stirdem_add_test source)
   target_compile_definitions(${name} PRIVATE
     STIRDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     STIRDEM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
-    )
+    STIRDEM_EXECUTABLE="$<TARGET_FILE:stirdem>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

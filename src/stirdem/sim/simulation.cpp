@@ -569,4 +569,23 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> Simulation::touching_pairs(
   return pairs;
 }
 
+Simulation::Overlap Simulation::deepest_overlap() const {
+  Overlap worst;
+  const ParticleStore& p = particles_;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::uint32_t e = pair_offset_[i]; e < pair_offset_[i + 1]; ++e) {
+      const std::uint32_t j = pair_partner_[e];
+      const double overlap = p.radius_m[i] + p.radius_m[j] - norm(p.position_m[i] - p.position_m[j]);
+      const double fraction = overlap / std::min(p.radius_m[i], p.radius_m[j]);
+      if (fraction > worst.fraction) worst = {fraction, p.id[i], false, p.id[j]};
+    }
+    for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e) {
+      const double overlap = p.radius_m[i] - placed_shapes_[wall_shape_[e]].query(p.position_m[i]).distance_m;
+      const double fraction = overlap / p.radius_m[i];
+      if (fraction > worst.fraction) worst = {fraction, p.id[i], true, wall_shape_[e]};
+    }
+  }
+  return worst;
+}
+
 }  // namespace stirdem

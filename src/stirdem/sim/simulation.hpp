@@ -80,6 +80,16 @@ class Simulation {
   std::size_t active_contacts() const;
   // Stable ids of the touching particle pairs (owner id < partner id), for tests.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> touching_pairs() const;
+  // The deepest overlap of any touching pair or particle-shape contact, as a fraction of the
+  // smaller radius (for the check that a case does not start with particles inside each other
+  // or inside a wall).
+  struct Overlap {
+    double fraction = 0.0;
+    std::uint32_t particle_id = 0;
+    bool with_shape = false;
+    std::uint32_t partner = 0;  // particle id or shape index
+  };
+  Overlap deepest_overlap() const;
   // Changes the angular speed of a group from now on (spin-up, stops).
   void set_group_speed(int group, double angular_speed_rad_s);
 

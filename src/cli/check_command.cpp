@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: MIT
+#include <fmt/format.h>
+
+#include "cli/commands.hpp"
+#include "stirdem/case/scene_case.hpp"
+#include "stirdem/sim/scene_run.hpp"
+
+namespace stirdem::cli {
+
+void add_check_command(CLI::App& app, int& exit_status) {
+  auto* cmd = app.add_subcommand("check", "validate a case and print it resolved (nothing runs)");
+  auto path = std::make_shared<std::string>();
+  cmd->add_option("case", *path, "case file (TOML)")->required();
+  cmd->callback([path, &exit_status] {
+    const SceneCase c = read_scene_case(*path);
+    Simulation sim(c.setup, c.settings);
+    for (const ParticleInit& p : c.particles) sim.add_particle(p);
+    sim.initialize();
+    check_initial_overlaps(c, sim, max_initial_overlap_fraction);
+    fmt::print("{}", resolved_case_toml(c));
+    fmt::print("\n# {} particles, {} shapes, {} groups\n", c.particles.size(), c.setup.shapes.size(),
+               c.setup.groups.size());
+    fmt::print("# time step {:.6g} s, {:.1f} steps per contact (shortest contact {:.6g} s: {})\n",
+               c.settings.time_step_s, c.steps_per_contact, c.time_step_limit.shortest_contact_s,
+               c.time_step_limit.limiting_pair);
+    fmt::print("# {:.0f} steps for {:g} s\n", std::ceil(c.duration_s / c.settings.time_step_s), c.duration_s);
+    exit_status = 0;
+  });
+}
+
+}  // namespace stirdem::cli

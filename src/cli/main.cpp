@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+// stirdem: DEM simulation of stirred media mills, and their lab data.
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <exception>
+
+#include "cli/commands.hpp"
+#include "stirdem/core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"stirdem: discrete element simulation of stirred media mills"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "stirdem 0.1.0");
+  int exit_status = 0;
+  stirdem::cli::add_run_command(app, exit_status);
+  stirdem::cli::add_check_command(app, exit_status);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const stirdem::InputError& e) {
+    std::fprintf(stderr, "stirdem: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "stirdem: internal error: %s\n", e.what());
+    return 1;
+  }
+  return exit_status;
+}

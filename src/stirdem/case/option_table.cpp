@@ -1,0 +1,247 @@
+// SPDX-License-Identifier: MIT
+#include "stirdem/case/option_table.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <toml++/toml.h>
+
+namespace stirdem {
+
+const OptionSpec* TableSpec::find(const std::string& key) const {
+  for (const OptionSpec& o : options)
+    if (o.key == key) return &o;
+  return nullptr;
+}
+
+namespace {
+
+SourceLocation location_of(const toml::node& node, const std::string& file) {
+  const toml::source_position pos = node.source().begin;
+  return {file, static_cast<int>(pos.line), static_cast<int>(pos.column)};
+}
+
+std::string type_words(const OptionSpec& o) {
+  switch (o.type) {
+    case OptionType::real:
+      return "a number";
+    case OptionType::integer:
+      return "an integer";
+    case OptionType::boolean:
+      return "true or false";
+    case OptionType::text:
+      return "a string";
+    case OptionType::vector3:
+      return "an array of 3 numbers";
+    case OptionType::text_pair:
+      return "an array of 2 strings";
+    case OptionType::choice: {
+      std::string s = "one of";
+      for (const std::string& c : o.choices) s += " \"" + c + "\"";
+      return s;
+    }
+  }
+  return "a value";
+}
+
+std::string range_words(const OptionSpec& o) {
+  const bool has_min = o.min > -1e307;
+  const bool has_max = o.max < 1e307;
+  if (has_min && has_max) return fmt::format(" in {}{}, {}]", o.min_exclusive ? "(" : "[", o.min, o.max);
+  if (has_min) return fmt::format(" {} {}", o.min_exclusive ? ">" : ">=", o.min);
+  if (has_max) return fmt::format(" <= {}", o.max);
+  return "";
+}
+
+std::optional<double> as_number(const toml::node& n) {
+  if (const auto* f = n.as_floating_point()) return f->get();
+  if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
+  return std::nullopt;
+}
+
+std::string describe(const toml::node& n) {
+  std::ostringstream out;
+  if (n.is_string())
+    out << '"' << n.as_string()->get() << '"';
+  else if (n.is_table())
+    out << "a table";
+  else if (n.is_array())
+    out << "an array";
+  else
+    n.visit([&](const auto& value) { out << value; });
+  return out.str();
+}
+
+OptionValue convert(const toml::node& n, const OptionSpec& o, const std::string& prefix) {
+  auto fail = [&]() -> InputError {
+    return InputError(fmt::format("{}expected {}{}, got {}", prefix, type_words(o),
+                                  (o.type == OptionType::real || o.type == OptionType::integer)
+                                      ? range_words(o)
+                                      : "",
+                                  describe(n)));
+  };
+  switch (o.type) {
+    case OptionType::real: {
+      const auto v = as_number(n);
+      if (!v || !std::isfinite(*v) || *v < o.min || *v > o.max || (o.min_exclusive && *v <= o.min))
+        throw fail();
+      return *v;
+    }
+    case OptionType::integer: {
+      const auto* i = n.as_integer();
+      if (i == nullptr) throw fail();
+      const double v = static_cast<double>(i->get());
+      if (v < o.min || v > o.max || (o.min_exclusive && v <= o.min)) throw fail();
+      return static_cast<long long>(i->get());
+    }
+    case OptionType::boolean:
+      if (const auto* b = n.as_boolean()) return b->get();
+      throw fail();
+    case OptionType::text:
+      if (const auto* s = n.as_string()) return s->get();
+      throw fail();
+    case OptionType::choice:
+      if (const auto* s = n.as_string())
+        if (std::find(o.choices.begin(), o.choices.end(), s->get()) != o.choices.end())
+          return s->get();
+      throw fail();
+    case OptionType::vector3: {
+      const auto* a = n.as_array();
+      if (a == nullptr || a->size() != 3) throw fail();
+      double c[3];
+      for (std::size_t k = 0; k < 3; ++k) {
+        const auto v = as_number(*a->get(k));
+        if (!v || !std::isfinite(*v)) throw fail();
+        c[k] = *v;
+      }
+      return Vec3{c[0], c[1], c[2]};
+    }
+    case OptionType::text_pair: {
+      const auto* a = n.as_array();
+      if (a == nullptr || a->size() != 2 || !a->get(0)->is_string() || !a->get(1)->is_string())
+        throw fail();
+      return std::make_pair(a->get(0)->as_string()->get(), a->get(1)->as_string()->get());
+    }
+  }
+  throw fail();
+}
+
+}  // namespace
+
+std::string nearest_key(const std::string& key, const std::vector<std::string>& known) {
+  // Levenshtein distance; suggest when at most a third of the letters differ.
+  auto distance = [](const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      std::size_t diag = row[0];
+      row[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        const std::size_t up = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        diag = up;
+      }
+    }
+    return row[b.size()];
+  };
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(2, key.size() / 3) + 1;
+  for (const std::string& k : known) {
+    const std::size_t d = distance(key, k);
+    if (d < best_d) {
+      best_d = d;
+      best = k;
+    }
+  }
+  return best;
+}
+
+void OptionValues::set(const std::string& key, OptionValue v, SourceLocation loc, bool given) {
+  values_[key] = std::move(v);
+  locations_[key] = std::move(loc);
+  if (given) given_[key] = true;
+}
+
+const OptionValue& OptionValues::get(const std::string& key) const {
+  const auto it = values_.find(key);
+  if (it == values_.end())
+    throw InputError(fmt::format("{}missing required key", where(key)));
+  return it->second;
+}
+
+double OptionValues::real(const std::string& key) const { return std::get<double>(get(key)); }
+long long OptionValues::integer(const std::string& key) const {
+  return std::get<long long>(get(key));
+}
+bool OptionValues::boolean(const std::string& key) const { return std::get<bool>(get(key)); }
+const std::string& OptionValues::text(const std::string& key) const {
+  return std::get<std::string>(get(key));
+}
+Vec3 OptionValues::vector3(const std::string& key) const { return std::get<Vec3>(get(key)); }
+std::pair<std::string, std::string> OptionValues::text_pair(const std::string& key) const {
+  return std::get<std::pair<std::string, std::string>>(get(key));
+}
+std::optional<double> OptionValues::optional_real(const std::string& key) const {
+  if (!has(key)) return std::nullopt;
+  return real(key);
+}
+
+std::string OptionValues::where(const std::string& key) const {
+  const auto it = locations_.find(key);
+  const SourceLocation& loc = it != locations_.end() ? it->second : table_location_;
+  const std::string table = spec_ != nullptr ? spec_->name : std::string{};
+  return loc.prefix() + (key.empty() ? table : table + "." + key) + ": ";
+}
+
+OptionValues read_options(const toml::table& table, const TableSpec& spec,
+                          const std::string& file, const std::string& path_for_messages) {
+  OptionValues values(&spec, location_of(table, file));
+  std::vector<std::string> known;
+  for (const OptionSpec& o : spec.options) known.push_back(o.key);
+  for (const auto& [key, node] : table) {
+    const std::string k(key.str());
+    const OptionSpec* o = spec.find(k);
+    const SourceLocation loc{file, static_cast<int>(key.source().begin.line),
+                             static_cast<int>(key.source().begin.column)};
+    const std::string prefix = loc.prefix() + path_for_messages + "." + k + ": ";
+    if (o == nullptr) {
+      const std::string near = nearest_key(k, known);
+      throw InputError(fmt::format("{}unknown key{}", prefix,
+                                   near.empty() ? "" : " (did you mean \"" + near + "\"?)"));
+    }
+    values.set(k, convert(node, *o, prefix), loc, true);
+  }
+  for (const OptionSpec& o : spec.options) {
+    if (values.has(o.key)) continue;
+    if (o.default_value) {
+      values.set(o.key, *o.default_value, location_of(table, file), false);
+    } else if (!o.optional) {
+      throw InputError(fmt::format("{}{}: missing required key \"{}\" ({}{})",
+                                   location_of(table, file).prefix(), path_for_messages, o.key,
+                                   type_words(o), o.unit.empty() ? "" : ", in " + o.unit));
+    }
+  }
+  return values;
+}
+
+std::string format_option_value(const OptionValue& v) {
+  struct Visitor {
+    std::string operator()(double d) const { return fmt::format("{}", d); }
+    std::string operator()(long long i) const { return fmt::format("{}", i); }
+    std::string operator()(bool b) const { return b ? "true" : "false"; }
+    std::string operator()(const std::string& s) const {
+      std::ostringstream out;
+      out << toml::value<std::string>(s);
+      return out.str();
+    }
+    std::string operator()(const Vec3& x) const { return fmt::format("[{}, {}, {}]", x.x, x.y, x.z); }
+    std::string operator()(const std::pair<std::string, std::string>& p) const {
+      return fmt::format("[{}, {}]", (*this)(p.first), (*this)(p.second));
+    }
+  };
+  return std::visit(Visitor{}, v);
+}
+
+}  // namespace stirdem

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "stirdem/case/option_table.hpp"
+#include "stirdem/dynamics/time_step.hpp"
+#include "stirdem/sim/simulation.hpp"
+
+namespace stirdem {
+
+// A scene case: explicit particles and shapes, run for a duration. Validated, in SI units,
+// every default resolved.
+struct SceneCase {
+  std::string source;  // file name, for messages
+  SceneSetup setup;
+  std::vector<ParticleInit> particles;
+  SimulationSettings settings;
+  double duration_s = 0.0;
+  double trajectory_interval_s = 0.0;
+  double energy_interval_s = 0.0;
+  TimeStepLimit time_step_limit;
+  double steps_per_contact = 0.0;
+  // The option tables as read (defaults filled), in file order, for the resolved case.
+  std::vector<OptionValues> tables;
+};
+
+SceneCase parse_scene_case(std::string_view toml_text, const std::string& source);
+SceneCase read_scene_case(const std::string& path);
+
+// Throws InputError when a particle starts more than `max_fraction` of its radius inside
+// another particle or a shape (a particle placed outside a wall, a typo in a position).
+void check_initial_overlaps(const SceneCase& c, const Simulation& initialized, double max_fraction);
+
+// The case as TOML with every option as used (what `case.resolved.toml` holds).
+std::string resolved_case_toml(const SceneCase& c);
+
+}  // namespace stirdem
