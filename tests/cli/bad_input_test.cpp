@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: MIT
+// Bad input: one clear line naming the file, line and field, exit status 2, and no run
+// directory left behind. Interrupted runs keep what they had.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/cli.hpp"
+
+namespace stirdem {
+namespace {
+
+const char* good_case = R"(
+[run]
+duration_s = 1e-4
+
+[[material]]
+name = "bead"
+density_kg_m3 = 4000
+
+[contact]
+normal_stiffness_N_m = 1e7
+
+[[shape]]
+kind = "plane"
+point_m = [0, 0, 0]
+normal = [0, 0, 1]
+material = "bead"
+
+[[particle]]
+position_m = [0, 0, 0.003]
+radius_m = 0.0025
+material = "bead"
+)";
+
+struct Outcome {
+  test::CommandResult result;
+  bool output_left;
+};
+
+Outcome run_text(const std::string& name, const std::string& text, const std::string& extra = "") {
+  const auto dir = test::scratch_dir(name);
+  const auto case_path = dir / "case.toml";
+  std::ofstream(case_path) << text;
+  const auto out = dir / "run";
+  const auto r =
+      test::run_stirdem("run " + case_path.string() + " --out " + out.string() + " " + extra);
+  bool left = std::filesystem::exists(out);
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    left = left || entry.path().filename().string().find(".partial") != std::string::npos;
+  return {r, left};
+}
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+void expect_refused(const std::string& name, const std::string& text, const std::string& message) {
+  SCOPED_TRACE(name);
+  const Outcome o = run_text(name, text);
+  EXPECT_EQ(o.result.exit_status, 2) << o.result.output;
+  EXPECT_NE(o.result.output.find(message), std::string::npos) << o.result.output;
+  EXPECT_EQ(std::count(o.result.output.begin(), o.result.output.end(), '\n'), 1) << o.result.output;
+  EXPECT_FALSE(o.output_left);
+}
+
+TEST(BadInput, TheGoodCaseRuns) {
+  const Outcome o = run_text("good", good_case);
+  EXPECT_EQ(o.result.exit_status, 0) << o.result.output;
+}
+
+TEST(BadInput, EachMistakeGetsOneLineAndStatusTwo) {
+  expect_refused(
+      "unknown_key", replace(good_case, "density_kg_m3", "densty_kg_m3"),
+      "case.toml:7:1: material[0].densty_kg_m3: unknown key (did you mean \"density_kg_m3\"?)");
+  expect_refused("unknown_table", replace(good_case, "[contact]", "[contacts]"),
+                 "unknown table \"contacts\" (did you mean \"contact\"?)");
+  expect_refused("wrong_type", replace(good_case, "radius_m = 0.0025", "radius_m = \"big\""),
+                 "particle[0].radius_m: expected a number > 0, got \"big\"");
+  expect_refused("negative_density", replace(good_case, "4000", "-4000"),
+                 "material[0].density_kg_m3: expected a number > 0, got -4000");
+  expect_refused("restitution_range",
+                 replace(good_case, "normal_stiffness_N_m = 1e7", "restitution = 1.5"),
+                 "contact.restitution: expected a number in [0, 1], got 1.5");
+  expect_refused("missing_material",
+                 replace(good_case, "radius_m = 0.0025\nmaterial = \"bead\"",
+                         "radius_m = 0.0025\nmaterial = \"glass\""),
+                 "no [[material]] named \"glass\"");
+  expect_refused("missing_key", replace(good_case, "radius_m = 0.0025\n", ""),
+                 "missing required key \"radius_m\"");
+  expect_refused("time_step",
+                 replace(good_case, "duration_s = 1e-4", "duration_s = 1e-4\ntime_step_s = 1e-5"),
+                 "run.time_step_s: 1e-05 s gives");
+  expect_refused("inside_wall", replace(good_case, "[0, 0, 0.003]", "[0, 0, 0.001]"),
+                 "particle[0] starts 60 % of its radius inside shape");
+  expect_refused("not_toml", replace(good_case, "[run]", "[run"), "not valid TOML");
+  expect_refused("shape_keys", replace(good_case, "normal = [0, 0, 1]\n", ""),
+                 "a plane needs normal");
+}
+
+TEST(BadInput, MissingCaseFileAndExistingRunDirectory) {
+  auto r = test::run_stirdem("run /nonexistent/case.toml");
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.output.find("/nonexistent/case.toml: cannot open the case file"), std::string::npos);
+  const auto dir = test::scratch_dir("exists");
+  std::ofstream(dir / "case.toml") << good_case;
+  std::filesystem::create_directories(dir / "run");
+  r = test::run_stirdem("run " + (dir / "case.toml").string() + " --out " + (dir / "run").string());
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.output.find("the run directory exists"), std::string::npos);
+}
+
+TEST(BadInput, AnInterruptedRunKeepsWhatItHad) {
+  const auto dir = test::scratch_dir("interrupted");
+  std::ofstream(dir / "case.toml") << replace(good_case, "duration_s = 1e-4", "duration_s = 1000");
+  const auto out = dir / "run";
+  const std::string command = "timeout -s INT 1 " + std::string(STIRDEM_EXECUTABLE) + " run " +
+                              (dir / "case.toml").string() + " --out " + out.string() +
+                              " > /dev/null 2>&1";
+  EXPECT_NE(std::system(command.c_str()), 0);
+  ASSERT_TRUE(std::filesystem::exists(out / "summary.json"));
+  const auto summary = nlohmann::json::parse(test::read_text(out / "summary.json"));
+  EXPECT_FALSE(summary["complete"].get<bool>());
+  EXPECT_GT(summary["steps"].get<long>(), 0);
+  EXPECT_GT(test::read_csv(out / "energy.csv").size(), 1u);
+}
+
+}  // namespace
+}  // namespace stirdem
