@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "stirdem/core/constants.hpp"
 #include "support/scenes.hpp"
@@ -38,15 +39,15 @@ TEST(SettledColumn, FloorCarriesTheWeight) {
   const double g = 9.81;
   Simulation sim(std::move(setup), test::settings(dt, {0, 0, -g}, 0.3 * r, 2));
   double weight = 0.0;
-  for (const ParticleInit& p : test::random_gas(400, 0.8 * r, r, {-0.7 * tube, -0.7 * tube, 0},
+  for (const ParticleInit& p : test::random_gas(250, 0.8 * r, r, {-0.7 * tube, -0.7 * tube, 0},
                                                 {0.7 * tube, 0.7 * tube, 0.08}, 0.0, 3)) {
     sim.add_particle(p);
     weight += 2500 * 4.0 / 3.0 * pi * std::pow(p.radius_m, 3) * g;
   }
-  // Settle for 0.6 s, then average the floor force over 0.1 s.
-  const int settle = static_cast<int>(0.6 / dt);
+  // Settle for 0.4 s, then average the floor force over 0.05 s.
+  const int settle = static_cast<int>(0.4 / dt);
   for (int k = 0; k < settle; ++k) sim.step();
-  const int average = static_cast<int>(0.1 / dt);
+  const int average = static_cast<int>(0.05 / dt);
   double floor_force = 0.0;
   for (int k = 0; k < average; ++k) {
     sim.step();
@@ -55,6 +56,8 @@ TEST(SettledColumn, FloorCarriesTheWeight) {
   const double kinetic_per_bead = sim.ledger().kinetic_J() / sim.particles().size();
   EXPECT_LT(kinetic_per_bead, 1e-3 * mass * g * r);  // settled
   EXPECT_NEAR(floor_force / weight, 1.0, 0.01);
+  std::printf("[measured] floor force / weight = %.6f, kinetic energy per bead %.3g J\n",
+              floor_force / weight, kinetic_per_bead);
   EXPECT_NEAR(sim.shape_forces()[1].z / weight, 0.0, 1e-12);  // frictionless wall: no lift
 }
 

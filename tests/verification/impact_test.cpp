@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "stirdem/core/constants.hpp"
 #include "support/scenes.hpp"
@@ -88,6 +89,9 @@ void expect_hertz(const Impact& got, const Material& m, const Material& wall, do
   EXPECT_NEAR(got.max_force_N / force, 1.0, 0.02);
   EXPECT_NEAR(got.duration_s / duration, 1.0, 0.02);
   EXPECT_NEAR(got.restitution, 1.0, 0.01);
+  std::printf("[measured] %s: overlap %.5f, force %.5f, duration %.5f of Hertz; e %.6f\n",
+              m.name.c_str(), got.max_overlap_m / overlap, got.max_force_N / force,
+              got.duration_s / duration, got.restitution);
 }
 
 TEST(ChungOoi, Test1_TwoEqualSpheresNormalImpact) {
@@ -126,6 +130,8 @@ TEST(ChungOoi, Test3_RestitutionSweepBothLaws) {
         spec.normal_stiffness_N_m = 1e7;
         const Impact got = collide(m, test::rigid_wall(), 0.0025, 3.9, true, spec, 50);
         EXPECT_NEAR(got.restitution / e, 1.0, 0.01);
+        std::printf("[measured] %s %s e=%.1f: e_out/e = %.5f\n", m.name.c_str(),
+                    law == NormalLaw::hertz ? "hertz" : "linear", e, got.restitution / e);
       }
     }
   }
@@ -143,6 +149,8 @@ TEST(ChungOoi, Test3_AtTwentyStepsPerContactTheErrorStaysBelowThreePercent) {
       spec.sliding_friction = 0.0;
       const Impact got = collide(m, test::rigid_wall(), 0.0025, 3.9, true, spec, 20);
       EXPECT_NEAR(got.restitution / e, 1.0, 0.03);
+      std::printf("[measured] 20 steps/contact %s e=%.1f: e_out/e = %.5f\n",
+                  law == NormalLaw::hertz ? "hertz" : "linear", e, got.restitution / e);
     }
   }
 }
@@ -164,6 +172,8 @@ TEST(LinearLaw, ContactDurationMatchesDampedOscillator) {
       const double expected =
           std::sqrt(m_eff / 1e7) * std::sqrt(pi * pi + std::log(e) * std::log(e));
       EXPECT_NEAR(got.duration_s / expected, 1.0, 0.01);
+      std::printf("[measured] linear e=%.2f %s: duration / analytic = %.5f\n", e,
+                  wall ? "wall" : "pair", got.duration_s / expected);
     }
   }
 }

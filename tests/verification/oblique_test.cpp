@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "stirdem/core/constants.hpp"
 #include "support/scenes.hpp"
@@ -62,6 +63,10 @@ TEST(ObliqueImpact, GrossSlidingMatchesImpulseMomentum) {
       const double impulse_per_mass = mu * (1 + r.restitution) * v_n;
       EXPECT_NEAR((v_t - r.velocity.x) / impulse_per_mass, 1.0, 0.02);
       EXPECT_NEAR(r.angular_velocity.y * radius / (2.5 * impulse_per_mass), 1.0, 0.02);
+      std::printf("[measured] oblique %s e=%.1f: dv_t %.5f, spin %.5f of impulse-momentum\n",
+                  law == NormalLaw::hertz ? "hertz" : "linear", e,
+                  (v_t - r.velocity.x) / impulse_per_mass,
+                  r.angular_velocity.y * radius / (2.5 * impulse_per_mass));
     }
   }
 }
@@ -117,6 +122,9 @@ TEST(SlidingToRolling, SphereRollsOffAtFiveSeventhsOfItsSpeed) {
     for (long k = 0; k < steps; ++k) sim.step();
     const ParticleStore& p = sim.particles();
     EXPECT_NEAR(p.velocity_m_s[0].x / (5.0 / 7.0 * v0), 1.0, 0.01);
+    std::printf("[measured] rolling off %s: v / (5/7 v0) = %.6f\n",
+                law == NormalLaw::hertz ? "hertz" : "linear",
+                p.velocity_m_s[0].x / (5.0 / 7.0 * v0));
     // Rolling without slip: v = omega R.
     EXPECT_NEAR(p.angular_velocity_rad_s[0].y * radius / p.velocity_m_s[0].x, 1.0, 0.01);
     // The energy lost, 1/2 m v0^2 (1 - 5/7) = m v0^2 / 7, is lost in the tangential contact:
