@@ -2,6 +2,7 @@ add_library(stirdem_core
   stirdem/core/error.cpp
   stirdem/case/option_table.cpp
   stirdem/case/case_schema.cpp
+  stirdem/case/case_reader.cpp
   stirdem/case/scene_case.cpp
   stirdem/particles/particle_store.cpp
   stirdem/geometry/shape.cpp

@@ -89,7 +89,7 @@ TEST(BadInput, EachMistakeGetsOneLineAndStatusTwo) {
   expect_refused("missing_material",
                  replace(good_case, "radius_m = 0.0025\nmaterial = \"bead\"",
                          "radius_m = 0.0025\nmaterial = \"glass\""),
-                 "no [[material]] named \"glass\"");
+                 "particle[0].material: no material named \"glass\"");
   expect_refused("missing_key", replace(good_case, "radius_m = 0.0025\n", ""),
                  "missing required key \"radius_m\"");
   expect_refused("time_step",

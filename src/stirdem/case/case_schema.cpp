@@ -88,7 +88,60 @@ std::vector<OptionSpec> contact_options(bool with_defaults) {
   };
 }
 
-std::vector<TableSpec> build_schema() {
+TableSpec material_table() {
+  return {"material",
+          true,
+          {
+              other("name", OptionType::text, std::nullopt, "", "name other tables refer to"),
+              required(positive("density_kg_m3", std::nullopt, "kg/m3", "density")),
+              positive("youngs_modulus_Pa", std::nullopt, "Pa",
+                       "Young's modulus E (needed by the Hertz law)"),
+              real("poisson_ratio", std::nullopt, "", -1.0, 0.5,
+                   "Poisson ratio (needed by the Hertz law)"),
+              positive("hardness_Pa", std::nullopt, "Pa", "Vickers hardness (wear models)"),
+              positive("fracture_toughness_Pa_sqrt_m", std::nullopt, "Pa m^0.5",
+                       "fracture toughness K_Ic (wear models)"),
+          },
+          "what particles and walls are made of"};
+}
+
+TableSpec contact_table() {
+  return {"contact", false, contact_options(true),
+          "the contact law of every pair of materials not listed in [[contact.pair]]"};
+}
+
+TableSpec contact_pair_table() {
+  TableSpec pair{"contact.pair", true, contact_options(false),
+                 "a pair of materials whose contact differs from [contact]; keys not given "
+                 "are taken from [contact]"};
+  OptionSpec materials = other("materials", OptionType::text_pair, std::nullopt, "",
+                               "the two material names, e.g. [\"bead\", \"steel\"]");
+  materials.optional = false;
+  pair.options.insert(pair.options.begin(), materials);
+  return pair;
+}
+
+OptionSpec integer(std::string key, long long def, double min, double max, std::string help) {
+  OptionSpec o = real(std::move(key), static_cast<double>(def), "", min, max, std::move(help));
+  o.type = OptionType::integer;
+  o.default_value = def;
+  return o;
+}
+
+OptionSpec list(std::string key, std::string unit, std::string help) {
+  OptionSpec o = positive(std::move(key), std::nullopt, std::move(unit), std::move(help));
+  o.type = OptionType::real_list;
+  return o;
+}
+
+OptionSpec threads_option() { return integer("threads", 1, 1, 256, "OpenMP threads"); }
+
+OptionSpec gravity_option() {
+  return other("gravity_m_s2", OptionType::vector3, Vec3{0, 0, -9.81}, "m/s2",
+               "gravitational acceleration");
+}
+
+std::vector<TableSpec> scene_schema() {
   std::vector<TableSpec> s;
   s.push_back({"run", false,
                {
@@ -96,14 +149,8 @@ std::vector<TableSpec> build_schema() {
                    positive("time_step_s", std::nullopt, "s",
                             "time step (default: the 20-steps-per-contact rule; a larger step is "
                             "refused)"),
-                   [] {
-                     OptionSpec o = real("threads", 1.0, "", 1, 256, "OpenMP threads");
-                     o.type = OptionType::integer;
-                     o.default_value = 1LL;
-                     return o;
-                   }(),
-                   other("gravity_m_s2", OptionType::vector3, Vec3{0, 0, -9.81}, "m/s2",
-                         "gravitational acceleration"),
+                   threads_option(),
+                   gravity_option(),
                    positive("neighbor_skin_m", std::nullopt, "m",
                             "Verlet skin (default: 0.4 x the smallest radius)"),
                    positive("max_impact_speed_m_s", 10.0, "m/s",
@@ -113,37 +160,14 @@ std::vector<TableSpec> build_schema() {
   s.push_back({"output", false,
                {
                    positive("trajectory_interval_s", std::nullopt, "s",
-                            "interval between rows of trajectory.csv (default: duration / 100; "
-                            "0 steps: every step if smaller than the step)"),
+                            "interval between rows of trajectory.csv (default: duration / 100)"),
                    positive("energy_interval_s", std::nullopt, "s",
                             "interval between rows of energy.csv (default: duration / 1000)"),
                },
                "what the run directory records"});
-  s.push_back({"material",
-               true,
-               {
-                   other("name", OptionType::text, std::nullopt, "", "name other tables refer to"),
-                   required(positive("density_kg_m3", std::nullopt, "kg/m3", "density")),
-                   positive("youngs_modulus_Pa", std::nullopt, "Pa",
-                            "Young's modulus E (needed by the Hertz law)"),
-                   real("poisson_ratio", std::nullopt, "", -1.0, 0.5, "Poisson ratio (needed by the Hertz law)"),
-                   positive("hardness_Pa", std::nullopt, "Pa", "Vickers hardness (wear models)"),
-                   positive("fracture_toughness_Pa_sqrt_m", std::nullopt, "Pa m^0.5",
-                            "fracture toughness K_Ic (wear models)"),
-               },
-               "what particles and walls are made of"});
-  s.push_back({"contact", false, contact_options(true),
-               "the contact law of every pair of materials not listed in [[contact.pair]]"});
-  {
-    TableSpec pair{"contact.pair", true, contact_options(false),
-                   "a pair of materials whose contact differs from [contact]; keys not given "
-                   "are taken from [contact]"};
-    pair.options.insert(pair.options.begin(),
-                        other("materials", OptionType::text_pair, std::nullopt, "",
-                              "the two material names, e.g. [\"bead\", \"steel\"]"));
-    pair.options.front().optional = false;
-    s.push_back(std::move(pair));
-  }
+  s.push_back(material_table());
+  s.push_back(contact_table());
+  s.push_back(contact_pair_table());
   s.push_back({"group",
                true,
                {
@@ -188,23 +212,138 @@ std::vector<TableSpec> build_schema() {
                    other("material", OptionType::text, std::nullopt, "", "material name"),
                },
                "one sphere of a scene"});
-  for (TableSpec& t : s)
-    for (OptionSpec& o : t.options)
-      if ((o.key == "name" && t.name != "shape") || o.key == "kind" ||
-          (o.key == "material" && t.name != "material") || o.key == "position_m")
-        o.optional = false;
+  return s;
+}
+
+std::vector<TableSpec> mill_schema() {
+  std::vector<TableSpec> s;
+  s.push_back({"mill",
+               false,
+               {
+                   required(positive("diameter_m", std::nullopt, "m", "chamber inner diameter")),
+                   required(positive("height_m", std::nullopt, "m", "chamber height (flat floor at z = 0)")),
+                   other("lid", OptionType::boolean, true, "", "a flat lid at the top"),
+                   other("wall_material", OptionType::text, std::string("steel"), "",
+                         "material of the chamber wall, floor and lid"),
+               },
+               "the chamber: a vertical cylinder, axis along z through x = y = 0"});
+  s.push_back({"stirrer",
+               false,
+               {
+                   other("kind", OptionType::choice, std::string("pins"), "", "stirrer type", {"pins"}),
+                   required(positive("shaft_diameter_m", std::nullopt, "m", "shaft diameter")),
+                   required(positive("shaft_length_m", std::nullopt, "m",
+                                     "how far the shaft reaches down from the top")),
+                   integer("pin_count", 4, 0, 1000, "number of pins"),
+                   required(positive("pin_diameter_m", std::nullopt, "m", "pin diameter")),
+                   required(positive("pin_length_m", std::nullopt, "m",
+                                     "pin length, through the axis (tips sweep half of it)")),
+                   required(positive("first_pin_from_top_m", std::nullopt, "m",
+                                     "depth of the uppermost pin's centre below the top")),
+                   positive("pin_spacing_m", std::nullopt, "m",
+                            "vertical distance between pin centres (needed for 2 or more pins)"),
+                   real("pin_phase_deg", 90.0, "deg", -360.0, 360.0,
+                        "angle between successive pins about the axis"),
+                   required(real("speed_rpm", std::nullopt, "rpm", 0.0, 1e5, "stirrer speed")),
+                   other("direction", OptionType::choice, std::string("counterclockwise"), "",
+                         "sense of rotation seen from above", {"counterclockwise", "clockwise"}),
+                   other("material", OptionType::text, std::string("steel"), "",
+                         "material of the shaft and pins"),
+               },
+               "the pin stirrer: a shaft on the axis from the top, pins through it"});
+  s.push_back({"species",
+               true,
+               {
+                   other("name", OptionType::text, std::nullopt, "", "name (also its material's name)"),
+                   other("role", OptionType::choice, std::string("media"), "",
+                         "grinding media, or feed (the material being ground)", {"media", "feed"}),
+                   required(positive("density_kg_m3", std::nullopt, "kg/m3", "particle density")),
+                   positive("youngs_modulus_Pa", std::nullopt, "Pa", "Young's modulus (Hertz law)"),
+                   real("poisson_ratio", std::nullopt, "", -1.0, 0.5, "Poisson ratio (Hertz law)"),
+                   positive("hardness_Pa", std::nullopt, "Pa", "Vickers hardness (wear models)"),
+                   positive("fracture_toughness_Pa_sqrt_m", std::nullopt, "Pa m^0.5",
+                            "fracture toughness K_Ic (wear models)"),
+                   list("diameter_range_m", "m",
+                        "diameters uniformly distributed in [smallest, largest]"),
+                   list("diameters_m", "m", "listed diameters, e.g. [0.004, 0.005, 0.006]"),
+                   list("mass_fractions", "",
+                        "mass fraction of each listed diameter (default: equal masses)"),
+                   positive("mass_kg", std::nullopt, "kg", "total mass of the species"),
+                   positive("count", std::nullopt, "", "number of particles (instead of mass_kg)"),
+               },
+               "a kind of particle in the charge"});
+  s.push_back(material_table());
+  s.push_back(contact_table());
+  s.push_back(contact_pair_table());
+  s.push_back({"run",
+               false,
+               {
+                   other("mode", OptionType::choice, std::string("demo"), "",
+                         "demo (short spin-up and sampling) or actual (the study's lengths)",
+                         {"demo", "actual"}),
+                   threads_option(),
+                   integer("seed", 1, 0, 1e15, "random seed of the fill"),
+                   gravity_option(),
+                   positive("time_step_s", std::nullopt, "s",
+                            "time step (default: the 20-steps-per-contact rule; a larger step is "
+                            "refused)"),
+                   positive("neighbor_skin_m", std::nullopt, "m",
+                            "Verlet skin (default: 0.4 x the smallest radius)"),
+                   positive("max_impact_speed_m_s", std::nullopt, "m/s",
+                            "Hertz law: largest impact speed (default: twice the tip speed)"),
+                   positive("settle_kinetic_J", std::nullopt, "J",
+                            "settled when the mean kinetic energy per particle is below this "
+                            "(default: that of the mean bead at 1 cm/s)"),
+                   positive("settle_max_s", 2.0, "s", "longest settling allowed"),
+                   real("spin_up_revolutions", std::nullopt, "", 0.0, 1e6,
+                        "revolutions before sampling (default: demo 2, actual 10)"),
+                   real("spin_up_s", std::nullopt, "s", 0.0, 1e6, "or seconds before sampling"),
+                   real("sampling_revolutions", std::nullopt, "", 0.0, 1e7,
+                        "revolutions sampled (default: demo 8, actual 40)"),
+                   real("sampling_s", std::nullopt, "s", 0.0, 1e6, "or seconds sampled"),
+               },
+               "the stages: fill, settle, spin-up, sampling"});
+  s.push_back({"output",
+               false,
+               {
+                   positive("power_interval_s", std::nullopt, "s",
+                            "interval of the rows of power.csv (default: 1/8 revolution)"),
+                   other("spectrum_classes", OptionType::choice, std::string("log"), "",
+                         "energy classes of spectra.csv: log (per decade) or linear (of width "
+                         "class_width_J)",
+                         {"log", "linear"}),
+                   positive("classes_per_decade", 5.0, "", "log classes per decade"),
+                   positive("class_width_J", 0.05, "J", "width of linear classes (the legacy energy scale)"),
+                   positive("frame_interval_s", std::nullopt, "s",
+                            "interval of the VTK frames (default: none)"),
+               },
+               "what the run directory records"});
   return s;
 }
 
 }  // namespace
 
-const std::vector<TableSpec>& case_schema() {
-  static const std::vector<TableSpec> schema = build_schema();
+namespace {
+// Keys that are required although they have no default value.
+std::vector<TableSpec> with_required_names(std::vector<TableSpec> schema) {
+  for (TableSpec& t : schema)
+    for (OptionSpec& o : t.options)
+      if ((o.key == "name" && t.name != "shape") || (o.key == "kind" && t.name == "shape") ||
+          (o.key == "material" && (t.name == "shape" || t.name == "particle")) ||
+          o.key == "position_m")
+        o.optional = false;
   return schema;
 }
+}  // namespace
 
-const TableSpec& case_table(const std::string& name) {
-  for (const TableSpec& t : case_schema())
+const std::vector<TableSpec>& case_schema(CaseKind kind) {
+  static const std::vector<TableSpec> scene = with_required_names(scene_schema());
+  static const std::vector<TableSpec> mill = with_required_names(mill_schema());
+  return kind == CaseKind::scene ? scene : mill;
+}
+
+const TableSpec& case_table(CaseKind kind, const std::string& name) {
+  for (const TableSpec& t : case_schema(kind))
     if (t.name == name) return t;
   throw std::logic_error("no case table " + name);
 }

@@ -2,6 +2,7 @@
 #include "stirdem/case/option_table.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -23,6 +24,8 @@ SourceLocation location_of(const toml::node& node, const std::string& file) {
   return {file, static_cast<int>(pos.line), static_cast<int>(pos.column)};
 }
 
+std::string range_words(const OptionSpec& o);
+
 std::string type_words(const OptionSpec& o) {
   switch (o.type) {
     case OptionType::real:
@@ -37,6 +40,8 @@ std::string type_words(const OptionSpec& o) {
       return "an array of 3 numbers";
     case OptionType::text_pair:
       return "an array of 2 strings";
+    case OptionType::real_list:
+      return fmt::format("an array of numbers{}", range_words(o));
     case OptionType::choice: {
       std::string s = "one of";
       for (const std::string& c : o.choices) s += " \"" + c + "\"";
@@ -124,6 +129,18 @@ OptionValue convert(const toml::node& n, const OptionSpec& o, const std::string&
         throw fail();
       return std::make_pair(a->get(0)->as_string()->get(), a->get(1)->as_string()->get());
     }
+    case OptionType::real_list: {
+      const auto* a = n.as_array();
+      if (a == nullptr || a->empty()) throw fail();
+      std::vector<double> values;
+      for (const toml::node& element : *a) {
+        const auto v = as_number(element);
+        if (!v || !std::isfinite(*v) || *v < o.min || *v > o.max || (o.min_exclusive && *v <= o.min))
+          throw fail();
+        values.push_back(*v);
+      }
+      return values;
+    }
   }
   throw fail();
 }
@@ -183,6 +200,9 @@ Vec3 OptionValues::vector3(const std::string& key) const { return std::get<Vec3>
 std::pair<std::string, std::string> OptionValues::text_pair(const std::string& key) const {
   return std::get<std::pair<std::string, std::string>>(get(key));
 }
+const std::vector<double>& OptionValues::real_list(const std::string& key) const {
+  return std::get<std::vector<double>>(get(key));
+}
 std::optional<double> OptionValues::optional_real(const std::string& key) const {
   if (!has(key)) return std::nullopt;
   return real(key);
@@ -191,13 +211,12 @@ std::optional<double> OptionValues::optional_real(const std::string& key) const 
 std::string OptionValues::where(const std::string& key) const {
   const auto it = locations_.find(key);
   const SourceLocation& loc = it != locations_.end() ? it->second : table_location_;
-  const std::string table = spec_ != nullptr ? spec_->name : std::string{};
-  return loc.prefix() + (key.empty() ? table : table + "." + key) + ": ";
+  return loc.prefix() + (key.empty() ? path_ : path_ + "." + key) + ": ";
 }
 
 OptionValues read_options(const toml::table& table, const TableSpec& spec,
                           const std::string& file, const std::string& path_for_messages) {
-  OptionValues values(&spec, location_of(table, file));
+  OptionValues values(&spec, location_of(table, file), path_for_messages);
   std::vector<std::string> known;
   for (const OptionSpec& o : spec.options) known.push_back(o.key);
   for (const auto& [key, node] : table) {
@@ -237,6 +256,9 @@ std::string format_option_value(const OptionValue& v) {
       return out.str();
     }
     std::string operator()(const Vec3& x) const { return fmt::format("[{}, {}, {}]", x.x, x.y, x.z); }
+    std::string operator()(const std::vector<double>& list) const {
+      return fmt::format("[{}]", fmt::join(list, ", "));
+    }
     std::string operator()(const std::pair<std::string, std::string>& p) const {
       return fmt::format("[{}, {}]", (*this)(p.first), (*this)(p.second));
     }

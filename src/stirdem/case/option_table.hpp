@@ -22,10 +22,10 @@ class table;
 
 namespace stirdem {
 
-enum class OptionType { real, integer, boolean, text, vector3, choice, text_pair };
+enum class OptionType { real, integer, boolean, text, vector3, choice, text_pair, real_list };
 
-using OptionValue =
-    std::variant<double, long long, bool, std::string, Vec3, std::pair<std::string, std::string>>;
+using OptionValue = std::variant<double, long long, bool, std::string, Vec3,
+                                 std::pair<std::string, std::string>, std::vector<double>>;
 
 struct OptionSpec {
   std::string key;
@@ -54,8 +54,10 @@ struct TableSpec {
 class OptionValues {
  public:
   OptionValues() = default;
-  OptionValues(const TableSpec* spec, SourceLocation table_location)
-      : spec_(spec), table_location_(std::move(table_location)) {}
+  OptionValues(const TableSpec* spec, SourceLocation table_location, std::string path = {})
+      : spec_(spec),
+        table_location_(std::move(table_location)),
+        path_(path.empty() && spec != nullptr ? spec->name : std::move(path)) {}
 
   bool has(const std::string& key) const { return values_.count(key) != 0; }
   bool given(const std::string& key) const { return given_.count(key) != 0; }
@@ -65,6 +67,7 @@ class OptionValues {
   const std::string& text(const std::string& key) const;
   Vec3 vector3(const std::string& key) const;
   std::pair<std::string, std::string> text_pair(const std::string& key) const;
+  const std::vector<double>& real_list(const std::string& key) const;
   std::optional<double> optional_real(const std::string& key) const;
 
   // "file:line:col: table.key: " for messages about this value (or the table).
@@ -78,6 +81,7 @@ class OptionValues {
   const OptionValue& get(const std::string& key) const;
   const TableSpec* spec_ = nullptr;
   SourceLocation table_location_;
+  std::string path_;  // e.g. "particle[3]"
   std::map<std::string, OptionValue> values_;
   std::map<std::string, SourceLocation> locations_;
   std::map<std::string, bool> given_;

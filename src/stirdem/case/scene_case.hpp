@@ -27,6 +27,10 @@ struct SceneCase {
   std::vector<OptionValues> tables;
 };
 
+// The step a case asks for, checked against the 20-steps-per-contact limit, or the
+// recommended one (fallback when the limit is unknown: no particles, no contacts).
+double resolve_time_step(const TimeStepLimit& limit, const OptionValues& run, double fallback_s);
+
 SceneCase parse_scene_case(std::string_view toml_text, const std::string& source);
 SceneCase read_scene_case(const std::string& path);
 
