@@ -4,6 +4,10 @@ add_library(stirdem_core
   stirdem/case/case_schema.cpp
   stirdem/case/case_reader.cpp
   stirdem/case/scene_case.cpp
+  stirdem/case/mill_case.cpp
+  stirdem/case/legacy_input.cpp
+  stirdem/geometry/pin_mill.cpp
+  stirdem/particles/charge.cpp
   stirdem/particles/particle_store.cpp
   stirdem/geometry/shape.cpp
   stirdem/contact/contact_model.cpp
@@ -11,6 +15,11 @@ add_library(stirdem_core
   stirdem/dynamics/time_step.cpp
   stirdem/sim/simulation.cpp
   stirdem/sim/scene_run.cpp
+  stirdem/sim/mill_run.cpp
+  stirdem/analyze/statistics.cpp
+  stirdem/analyze/power_sampler.cpp
+  stirdem/analyze/spectra.cpp
+  stirdem/output/vtk_frames.cpp
   stirdem/analyze/recorders.cpp
   stirdem/output/run_directory.cpp
   stirdem/output/csv_writer.cpp
@@ -21,6 +30,12 @@ target_link_libraries(stirdem_core
   PUBLIC OpenMP::OpenMP_CXX fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
   PRIVATE stirdem_warnings)
 
-add_executable(stirdem cli/main.cpp cli/run_command.cpp cli/check_command.cpp)
+file(READ ${PROJECT_SOURCE_DIR}/examples/05_lab_mill_demo/case.toml DEFAULT_CASE_TOML)
+configure_file(cli/default_case.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_case.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${PROJECT_SOURCE_DIR}/examples/05_lab_mill_demo/case.toml)
+
+add_executable(stirdem cli/main.cpp cli/run_command.cpp cli/check_command.cpp
+               cli/convert_command.cpp ${CMAKE_CURRENT_BINARY_DIR}/default_case.cpp)
 target_include_directories(stirdem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stirdem PRIVATE stirdem::core CLI11::CLI11 stirdem_warnings)

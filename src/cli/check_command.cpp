@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "cli/commands.hpp"
+#include "stirdem/case/case_reader.hpp"
+#include "stirdem/case/mill_case.hpp"
 #include "stirdem/case/scene_case.hpp"
 #include "stirdem/sim/scene_run.hpp"
 
@@ -12,18 +16,31 @@ void add_check_command(CLI::App& app, int& exit_status) {
   auto path = std::make_shared<std::string>();
   cmd->add_option("case", *path, "case file (TOML)")->required();
   cmd->callback([path, &exit_status] {
-    const SceneCase c = read_scene_case(*path);
+    const std::string text = read_file_text(*path, "case file");
+    if (is_mill_case(text, *path)) {
+      const MillCase c = parse_mill_case(text, *path);
+      fmt::print("{}\n", resolved_case_toml(c));
+      std::string report = describe_mill_case(c);
+      for (std::size_t at = 0;
+           (at = report.find('\n', at)) != std::string::npos && at + 1 < report.size(); at += 3)
+        report.replace(at, 1, "\n# ");
+      fmt::print("# {}", report);
+      exit_status = 0;
+      return;
+    }
+    const SceneCase c = parse_scene_case(text, *path);
     Simulation sim(c.setup, c.settings);
     for (const ParticleInit& p : c.particles) sim.add_particle(p);
     sim.initialize();
     check_initial_overlaps(c, sim, max_initial_overlap_fraction);
     fmt::print("{}", resolved_case_toml(c));
-    fmt::print("\n# {} particles, {} shapes, {} groups\n", c.particles.size(), c.setup.shapes.size(),
-               c.setup.groups.size());
+    fmt::print("\n# {} particles, {} shapes, {} groups\n", c.particles.size(),
+               c.setup.shapes.size(), c.setup.groups.size());
     fmt::print("# time step {:.6g} s, {:.1f} steps per contact (shortest contact {:.6g} s: {})\n",
                c.settings.time_step_s, c.steps_per_contact, c.time_step_limit.shortest_contact_s,
                c.time_step_limit.limiting_pair);
-    fmt::print("# {:.0f} steps for {:g} s\n", std::ceil(c.duration_s / c.settings.time_step_s), c.duration_s);
+    fmt::print("# {:.0f} steps for {:g} s\n", std::ceil(c.duration_s / c.settings.time_step_s),
+               c.duration_s);
     exit_status = 0;
   });
 }

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // stirdem: DEM simulation of stirred media mills, and their lab data.
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <exception>
@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   int exit_status = 0;
   stirdem::cli::add_run_command(app, exit_status);
   stirdem::cli::add_check_command(app, exit_status);
+  stirdem::cli::add_convert_command(app, exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -7,16 +7,23 @@
 #include <filesystem>
 
 #include "cli/commands.hpp"
+#include "stirdem/case/case_reader.hpp"
+#include "stirdem/case/mill_case.hpp"
 #include "stirdem/case/scene_case.hpp"
+#include "stirdem/sim/mill_run.hpp"
 #include "stirdem/sim/scene_run.hpp"
 
 namespace stirdem::cli {
+
+extern const char* const default_case_toml;
 
 namespace {
 
 std::atomic<bool> stop_requested{false};
 
-extern "C" void request_stop(int) { stop_requested.store(true); }
+extern "C" void request_stop(int) {
+  stop_requested.store(true);
+}
 
 struct RunOptions {
   std::string case_path;
@@ -26,52 +33,101 @@ struct RunOptions {
 };
 
 void print_progress(const RunProgress& p) {
-  const bool terminal = isatty(STDERR_FILENO) != 0;
   const std::string line =
-      fmt::format("{}: t = {:.4g} / {:.4g} s, {:.0f} steps/s, {:.0f} s left", p.stage, p.time_s,
-                  p.end_time_s, p.steps_per_second, p.remaining_wall_s);
-  if (terminal)
+      fmt::format("{}: {:.4g} of {:.4g} s simulated, {:.0f} steps/s, {:.0f} s left", p.stage,
+                  p.time_s, p.end_time_s, p.steps_per_second, p.remaining_wall_s);
+  if (isatty(STDERR_FILENO) != 0)
     fmt::print(stderr, "\r{:<78}", line);
   else
     fmt::print(stderr, "{}\n", line);
 }
 
+std::filesystem::path out_dir(const RunOptions& opt) {
+  if (!opt.out_dir.empty()) return opt.out_dir;
+  if (opt.case_path.empty()) return std::filesystem::path("runs") / "lab_mill_demo";
+  const std::filesystem::path p(opt.case_path);
+  std::string stem = p.stem().string();
+  if (stem == "case" && p.has_parent_path()) stem = p.parent_path().filename().string();
+  return std::filesystem::path("runs") / stem;
+}
+
+void run_scene_case(SceneCase c, const RunOptions& opt, int& exit_status) {
+  if (opt.threads > 0) c.settings.threads = opt.threads;
+  RunDirectory dir(out_dir(opt), opt.overwrite);
+  const RunSummary s = run_scene(c, dir, stop_requested, print_progress);
+  dir.commit();
+  if (isatty(STDERR_FILENO)) fmt::print(stderr, "\n");
+  fmt::print(
+      "{}: {} particles, {} steps of {:.4g} s ({:.1f} steps per contact) in {:.2f} s wall, "
+      "{:.3g} particle-steps/s\n",
+      s.complete ? "done" : "stopped early", s.particles, s.steps, s.time_step_s,
+      s.steps_per_contact, s.wall_time_s, s.particle_steps_per_second());
+  fmt::print(
+      "energy: work in {:.6g} J, dissipated {:.6g} J (normal damping {:.4g}, tangential "
+      "damping {:.4g}, sliding {:.4g}, rolling {:.4g}), balance error {:.2e}\n",
+      s.end.work_in_J() - s.start.work_in_J(), s.end.dissipated_J() - s.start.dissipated_J(),
+      s.end.normal_damping_J - s.start.normal_damping_J,
+      s.end.tangential_damping_J - s.start.tangential_damping_J,
+      s.end.sliding_J - s.start.sliding_J, s.end.rolling_J - s.start.rolling_J,
+      s.energy_balance_error_rel());
+  fmt::print("results in {}\n", dir.final_path().string());
+  exit_status = s.complete ? 0 : 130;
+}
+
+void run_mill_case(MillCase c, const RunOptions& opt, int& exit_status) {
+  if (opt.threads > 0) c.settings.threads = opt.threads;
+  RunDirectory dir(out_dir(opt), opt.overwrite);
+  fmt::print(
+      "{}: {} particles, time step {:.4g} s ({:.1f} steps per contact), tip speed {:.3g} m/s\n",
+      c.source, c.particle_count(), c.settings.time_step_s, c.steps_per_contact,
+      c.mill.tip_speed_m_s());
+  const MillRunSummary s = run_mill(c, dir, stop_requested, print_progress);
+  dir.commit();
+  if (isatty(STDERR_FILENO)) fmt::print(stderr, "\n");
+  const double d = s.dissipation_W();
+  auto pct = [&](double w) { return d > 0.0 ? 100.0 * w / d : 0.0; };
+  fmt::print(
+      "{} ({}): settled {} in {:.3g} s, spin-up {:.3g} s, sampled {:.3g} s, {:.0f} s wall, "
+      "{:.3g} particle-steps/s\n",
+      s.complete ? "done" : "stopped early", s.last_stage, s.settled ? "yes" : "NO", s.settle_s,
+      s.spin_up_s, s.sampling_s, s.wall_time_s, s.particle_steps_per_second());
+  fmt::print(
+      "power: {:.4g} +- {:.2g} W (mean +- standard error), torque {:.4g} N m, {:.4g} W/kg of "
+      "media\n",
+      s.power.mean, s.power.standard_error, s.torque_mean_N_m,
+      s.media_mass_kg > 0 ? s.power.mean / s.media_mass_kg : 0.0);
+  fmt::print(
+      "dissipation: {:.4g} W = normal {:.1f} % + shear {:.1f} % (tangential damping {:.1f} %, "
+      "sliding {:.1f} %) + rolling {:.1f} %\n",
+      d, pct(s.normal_damping_W), pct(s.tangential_damping_W + s.sliding_W),
+      pct(s.tangential_damping_W), pct(s.sliding_W), pct(s.rolling_W));
+  fmt::print("energy balance error over the sampling window: {:.2e} of the stirrer's work\n",
+             s.energy_balance_error_rel);
+  fmt::print("results in {}\n", dir.final_path().string());
+  exit_status = s.complete ? 0 : 130;
+}
+
 }  // namespace
 
 void add_run_command(CLI::App& app, int& exit_status) {
-  auto* cmd = app.add_subcommand("run", "run a case into a run directory");
+  auto* cmd = app.add_subcommand(
+      "run", "run a case into a run directory (no case: the lab pin mill, demo mode)");
   auto opt = std::make_shared<RunOptions>();
-  cmd->add_option("case", opt->case_path, "case file (TOML)")->required();
+  cmd->add_option("case", opt->case_path, "case file (TOML: a mill case or a scene)");
   cmd->add_option("--out", opt->out_dir, "run directory (default: runs/<case name>)");
-  cmd->add_option("--threads", opt->threads, "OpenMP threads (overrides the case)")->check(CLI::Range(1, 256));
+  cmd->add_option("--threads", opt->threads, "OpenMP threads (overrides the case)")
+      ->check(CLI::Range(1, 256));
   cmd->add_flag("--overwrite", opt->overwrite, "replace an existing run directory");
   cmd->callback([opt, &exit_status] {
-    SceneCase c = read_scene_case(opt->case_path);
-    if (opt->threads > 0) c.settings.threads = opt->threads;
-    const std::filesystem::path case_path(opt->case_path);
-    std::string stem = case_path.stem().string();
-    if (stem == "case" && case_path.has_parent_path()) stem = case_path.parent_path().filename().string();
-    const std::filesystem::path out = opt->out_dir.empty() ? std::filesystem::path("runs") / stem
-                                                           : std::filesystem::path(opt->out_dir);
-    RunDirectory dir(out, opt->overwrite);
+    const std::string source = opt->case_path.empty() ? "<default lab mill case>" : opt->case_path;
+    const std::string text = opt->case_path.empty() ? std::string(default_case_toml)
+                                                    : read_file_text(opt->case_path, "case file");
     std::signal(SIGINT, request_stop);
     std::signal(SIGTERM, request_stop);
-    const RunSummary s = run_scene(c, dir, stop_requested, print_progress);
-    dir.commit();
-    if (isatty(STDERR_FILENO)) fmt::print(stderr, "\n");
-    fmt::print("{}: {} particles, {} steps of {:.4g} s ({:.1f} steps per contact) in {:.2f} s wall, "
-               "{:.3g} particle-steps/s\n",
-               s.complete ? "done" : "stopped early", s.particles, s.steps, s.time_step_s,
-               s.steps_per_contact, s.wall_time_s, s.particle_steps_per_second());
-    fmt::print("energy: work in {:.6g} J, dissipated {:.6g} J (normal damping {:.4g}, tangential "
-               "damping {:.4g}, sliding {:.4g}, rolling {:.4g}), balance error {:.2e}\n",
-               s.end.work_in_J() - s.start.work_in_J(), s.end.dissipated_J() - s.start.dissipated_J(),
-               s.end.normal_damping_J - s.start.normal_damping_J,
-               s.end.tangential_damping_J - s.start.tangential_damping_J,
-               s.end.sliding_J - s.start.sliding_J, s.end.rolling_J - s.start.rolling_J,
-               s.energy_balance_error_rel());
-    fmt::print("results in {}\n", dir.final_path().string());
-    exit_status = s.complete ? 0 : 130;
+    if (is_mill_case(text, source))
+      run_mill_case(parse_mill_case(text, source), *opt, exit_status);
+    else
+      run_scene_case(parse_scene_case(text, source), *opt, exit_status);
   });
 }
 

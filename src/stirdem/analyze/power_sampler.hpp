@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <vector>
+
+#include "stirdem/analyze/energy_ledger.hpp"
+#include "stirdem/sim/simulation.hpp"
+
+namespace stirdem {
+
+// One sampling interval of a mill run: the stirrer's mean torque and power and where the
+// energy went, as rates in W.
+struct PowerSample {
+  double time_s = 0.0;  // end of the interval
+  double torque_N_m = 0.0;
+  double power_W = 0.0;  // work of the stirrer over the interval / its length
+  double normal_damping_W = 0.0;
+  double tangential_damping_W = 0.0;
+  double sliding_W = 0.0;
+  double rolling_W = 0.0;
+  double kinetic_J = 0.0;
+  double balance_error_W = 0.0;  // (work - change of stored - losses) / interval
+  double dissipation_W() const {
+    return normal_damping_W + tangential_damping_W + sliding_W + rolling_W;
+  }
+};
+
+// Cuts the run into intervals of `interval_s` and records a PowerSample for each. The power
+// is the stirrer group's work from the energy ledger (the same numbers the balance uses); the
+// torque is the mean over the interval's steps of the torque that drives the stirrer.
+class PowerSampler {
+ public:
+  PowerSampler(const Simulation& sim, int group, double interval_s);
+  // Returns true when an interval closed at this step.
+  bool on_step(const Simulation& sim);
+  const std::vector<PowerSample>& samples() const { return samples_; }
+  const EnergyLedger& window_start() const { return window_start_; }
+
+ private:
+  int group_;
+  double interval_s_;
+  double interval_start_s_;
+  EnergyLedger interval_start_;
+  EnergyLedger window_start_;
+  double torque_sum_ = 0.0;
+  long torque_steps_ = 0;
+  std::vector<PowerSample> samples_;
+};
+
+}  // namespace stirdem

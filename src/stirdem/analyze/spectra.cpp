@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: MIT
+#include "stirdem/analyze/spectra.hpp"
+
+#include <cmath>
+#include <fstream>
+
+#include "stirdem/analyze/recorders.hpp"
+#include "stirdem/output/csv_writer.hpp"
+
+namespace stirdem {
+
+namespace {
+// Energies at or below this are "no loss" (an elastic touch): log class of its own.
+constexpr double zero_energy_J = 1e-300;
+constexpr int zero_class = -100000;
+}  // namespace
+
+int EnergyClasses::index_of(double energy_J) const {
+  if (log) {
+    if (energy_J <= zero_energy_J) return zero_class;
+    return static_cast<int>(std::floor(std::log10(energy_J) * classes_per_decade));
+  }
+  if (energy_J <= 0.0) return 0;
+  return static_cast<int>(std::ceil(energy_J / width_J));
+}
+
+double EnergyClasses::lower_J(int k) const {
+  if (log) return k == zero_class ? 0.0 : std::pow(10.0, k / classes_per_decade);
+  return k == 0 ? 0.0 : (k - 1) * width_J;
+}
+
+double EnergyClasses::upper_J(int k) const {
+  if (log) return k == zero_class ? 0.0 : std::pow(10.0, (k + 1) / classes_per_decade);
+  return k * width_J;
+}
+
+const char* measure_name(SpectrumMeasure m) {
+  switch (m) {
+    case SpectrumMeasure::normal:
+      return "normal";
+    case SpectrumMeasure::tangential:
+      return "tangential";
+    case SpectrumMeasure::total:
+      return "total";
+  }
+  return "unknown";
+}
+
+SpectrumAnalyzer::SpectrumAnalyzer(EnergyClasses classes, std::vector<Species> species)
+    : classes_(classes), species_(std::move(species)) {}
+
+void SpectrumAnalyzer::add_to(const Key& key, double energy_J) {
+  Bin& b = bins_[key][classes_.index_of(energy_J)];
+  ++b.events;
+  b.energy_J += energy_J;
+}
+
+void SpectrumAnalyzer::add(const ContactEvent& e) {
+  ++events_[static_cast<int>(e.kind)];
+  legacy_normal_J_.push_back(e.normal_damping_J);
+  const double energies[3] = {e.normal_damping_J, e.tangential_dissipation_J(),
+                              e.total_dissipation_J()};
+  auto species_of = [&](int material) {
+    for (std::size_t s = 0; s < species_.size(); ++s)
+      if (species_[s].material == material) return static_cast<int>(s);
+    return -1;
+  };
+  const bool pair = e.kind == ContactKind::bead_bead;
+  for (int m = 0; m < 3; ++m) {
+    const auto measure = static_cast<SpectrumMeasure>(m);
+    add_to({measure, e.kind, -1, -1}, energies[m]);
+    // Each bead's view: half of a bead-bead event's energy is its own.
+    const double share = pair ? 0.5 : 1.0;
+    const int si = species_of(e.material_i);
+    if (si >= 0) {
+      const auto size = static_cast<int>(species_[si].sizes.class_of(2.0 * e.radius_i_m));
+      add_to({measure, e.kind, si, size}, share * energies[m]);
+    }
+    if (pair) {
+      const int sj = species_of(e.material_j);
+      if (sj >= 0) {
+        const auto size = static_cast<int>(species_[sj].sizes.class_of(2.0 * e.radius_j_m));
+        add_to({measure, e.kind, sj, size}, share * energies[m]);
+      }
+    }
+  }
+}
+
+void SpectrumAnalyzer::write_csv(const std::filesystem::path& path, double window_s) const {
+  CsvWriter csv(path, {"measure", "contact_kind", "species", "size_class", "class_lower_J",
+                       "class_upper_J", "events", "dissipated_J", "events_per_s", "dissipation_W"});
+  for (const auto& [key, classes] : bins_) {
+    const std::string species =
+        key.species < 0 ? "all" : species_[static_cast<std::size_t>(key.species)].name;
+    const std::string size = key.species < 0
+                                 ? "all"
+                                 : species_[static_cast<std::size_t>(key.species)].sizes.class_name(
+                                       static_cast<std::size_t>(key.size_class));
+    for (const auto& [k, bin] : classes) {
+      csv.add(measure_name(key.measure)).add(contact_kind_name(key.kind)).add(species).add(size);
+      csv.add(classes_.lower_J(k)).add(classes_.upper_J(k));
+      csv.add(static_cast<long long>(bin.events)).add(bin.energy_J);
+      csv.add(window_s > 0.0 ? static_cast<double>(bin.events) / window_s : 0.0);
+      csv.add(window_s > 0.0 ? bin.energy_J / window_s : 0.0);
+      csv.end_row();
+    }
+  }
+}
+
+void SpectrumAnalyzer::write_legacy_csv(const std::filesystem::path& path, double width_J) const {
+  const EnergyClasses linear{false, 0.0, width_J};
+  std::map<int, std::uint64_t> counts;
+  int last = 0;
+  for (double e : legacy_normal_J_) {
+    const int k = linear.index_of(e);
+    ++counts[k];
+    last = std::max(last, k);
+  }
+  std::ofstream out(path, std::ios::binary);
+  out << "joules ,Events\n";
+  for (int k = 0; k <= last; ++k)
+    out << fmt::format("{:.11e},{}\n", linear.upper_J(k), counts.count(k) ? counts.at(k) : 0);
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+}  // namespace stirdem

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "stirdem/contact/contact_state.hpp"
+#include "stirdem/particles/charge.hpp"
+
+namespace stirdem {
+
+// Energy classes: log classes (a number per decade, edges at 10^(k/n) J) or linear classes
+// of a width w, class k holding (k-1) w < E <= k w as the legacy spectrum does (class 0 holds
+// E = 0).
+struct EnergyClasses {
+  bool log = true;
+  double classes_per_decade = 5.0;
+  double width_J = 0.05;
+
+  int index_of(double energy_J) const;
+  double lower_J(int k) const;
+  double upper_J(int k) const;
+};
+
+enum class SpectrumMeasure { normal, tangential, total };
+
+// Collision energy spectra of a mill run: for each finished contact event, its normal
+// (normal dashpot), tangential (tangential dashpot + sliding) and total dissipated energy,
+// counted by energy class, by contact kind, and by species and size class. The "all" rows
+// count each event once; the per-species rows take the view of each bead in it, so a
+// bead-bead event counts for both beads, each with half its energy.
+class SpectrumAnalyzer {
+ public:
+  SpectrumAnalyzer(EnergyClasses classes, std::vector<Species> species);
+  void add(const ContactEvent& e);
+  // spectra.csv: one row per (measure, kind, species, size class, energy class).
+  void write_csv(const std::filesystem::path& path, double window_s) const;
+  // The legacy layout "joules ,Events" of the normal (damping) energy of all events in linear
+  // classes of `width_J`, as the seed's mill program wrote it.
+  void write_legacy_csv(const std::filesystem::path& path, double width_J) const;
+  std::uint64_t events(ContactKind kind) const { return events_[static_cast<int>(kind)]; }
+
+ private:
+  struct Bin {
+    std::uint64_t events = 0;
+    double energy_J = 0.0;
+  };
+  struct Key {
+    SpectrumMeasure measure;
+    ContactKind kind;
+    int species;     // -1: all
+    int size_class;  // -1: all
+    auto operator<=>(const Key&) const = default;
+  };
+  void add_to(const Key& key, double energy_J);
+
+  EnergyClasses classes_;
+  std::vector<Species> species_;
+  std::map<Key, std::map<int, Bin>> bins_;
+  std::vector<double> legacy_normal_J_;
+  std::uint64_t events_[3] = {0, 0, 0};
+};
+
+const char* measure_name(SpectrumMeasure m);
+
+}  // namespace stirdem

@@ -1,0 +1,321 @@
+// SPDX-License-Identifier: MIT
+#include "stirdem/case/mill_case.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "stirdem/case/case_reader.hpp"
+#include "stirdem/case/scene_case.hpp"
+#include "stirdem/core/constants.hpp"
+
+namespace stirdem {
+
+namespace {
+
+// The random close packing fraction of spheres: a charge takes its solid volume / 0.64 at the
+// least (the lab mill's 7 kg of beads fill half the chamber at about 0.6).
+constexpr double densest_bulk_fraction = 0.64;
+
+Material built_in_steel() {
+  Material m;
+  m.name = "steel";
+  m.density_kg_m3 = 7800.0;
+  m.youngs_modulus_Pa = 2.0e11;
+  m.poisson_ratio = 0.3;
+  return m;
+}
+
+class MillReader {
+ public:
+  MillReader(const toml::table& root, std::string source)
+      : base_(root, std::move(source), CaseKind::mill) {}
+
+  MillCase read() {
+    MillCase c;
+    c.source = base_.source();
+    base_.check_top_level();
+    const OptionValues mill = base_.single("mill", true);
+    const OptionValues stirrer = base_.single("stirrer", true);
+    const OptionValues run = base_.single("run", false);
+    const OptionValues output = base_.single("output", false);
+    std::vector<OptionValues> species_tables = read_species(c);
+    base_.read_materials();
+    c.mill = pin_mill(mill, stirrer);
+    c.setup.contacts = base_.read_contacts();
+    c.setup.materials = base_.materials();
+    const MillGeometry geometry = build_pin_mill(c.mill);
+    c.setup.groups = geometry.groups;
+    c.setup.shapes = geometry.shapes;
+    c.stirrer_group = geometry.stirrer_group;
+
+    c.mode = run.text("mode");
+    c.seed = static_cast<unsigned long long>(run.integer("seed"));
+    std::mt19937_64 rng(c.seed);
+    for (std::size_t k = 0; k < c.species.size(); ++k) {
+      c.diameters_m.push_back(draw_diameters(c.species[k], rng));
+      if (c.diameters_m.back().empty())
+        throw InputError(species_tables[k].where("") + "the mass is less than one particle");
+    }
+    check_charge_fits(c, mill);
+
+    c.settings.threads = static_cast<int>(run.integer("threads"));
+    c.settings.gravity_m_s2 = run.vector3("gravity_m_s2");
+    double d_min = 1e308;
+    double mean_bead_mass = 0.0;
+    for (std::size_t k = 0; k < c.species.size(); ++k)
+      for (double d : c.diameters_m[k]) {
+        d_min = std::min(d_min, d);
+        mean_bead_mass += c.species[k].density_kg_m3 * pi / 6.0 * d * d * d;
+      }
+    mean_bead_mass /= static_cast<double>(c.particle_count());
+    c.settings.neighbor_skin_m = run.optional_real("neighbor_skin_m").value_or(0.2 * d_min);
+    choose_time_step(c, run);
+
+    const double revolution_s = c.mill.speed_rpm > 0.0 ? 60.0 / c.mill.speed_rpm : 0.0;
+    const bool demo = c.mode == "demo";
+    c.settle_kinetic_J =
+        run.optional_real("settle_kinetic_J").value_or(0.5 * mean_bead_mass * 1e-4);
+    c.settle_max_s = run.real("settle_max_s");
+    c.spin_up_s = duration(run, "spin_up", revolution_s, demo ? 2.0 : 10.0);
+    c.sampling_s = duration(run, "sampling", revolution_s, demo ? 8.0 : 40.0);
+    c.power_interval_s = output.optional_real("power_interval_s")
+                             .value_or(revolution_s > 0.0 ? revolution_s / 8.0 : 0.01);
+    c.spectrum_classes =
+        output.text("spectrum_classes") == "log" ? SpectrumClasses::log : SpectrumClasses::linear;
+    c.classes_per_decade = output.real("classes_per_decade");
+    c.class_width_J = output.real("class_width_J");
+    c.frame_interval_s = output.optional_real("frame_interval_s").value_or(0.0);
+
+    c.tables = {mill, stirrer};
+    for (OptionValues& t : species_tables) c.tables.push_back(std::move(t));
+    for (OptionValues& t : base_.tables()) c.tables.push_back(std::move(t));
+    c.tables.push_back(run);
+    c.tables.push_back(output);
+    return c;
+  }
+
+ private:
+  std::vector<OptionValues> read_species(MillCase& c) {
+    std::vector<OptionValues> tables = base_.array(base_.root(), "species", "species");
+    if (tables.empty())
+      throw InputError(SourceLocation{base_.source()}.prefix() +
+                       "a mill case needs at least one [[species]]");
+    for (const OptionValues& v : tables) {
+      Species s;
+      s.name = v.text("name");
+      s.role = v.text("role") == "media" ? SpeciesRole::media : SpeciesRole::feed;
+      s.density_kg_m3 = v.real("density_kg_m3");
+      Material m;
+      m.name = s.name;
+      m.density_kg_m3 = s.density_kg_m3;
+      m.youngs_modulus_Pa = v.optional_real("youngs_modulus_Pa").value_or(0.0);
+      m.poisson_ratio = v.optional_real("poisson_ratio").value_or(0.0);
+      m.hardness_Pa = v.optional_real("hardness_Pa");
+      m.fracture_toughness_Pa_sqrt_m = v.optional_real("fracture_toughness_Pa_sqrt_m");
+      s.material = base_.add_material(m, v);
+      s.sizes = sizes(v);
+      if (v.has("mass_kg") == v.has("count"))
+        throw InputError(v.where("") + "give either mass_kg or count");
+      s.mass_kg = v.optional_real("mass_kg").value_or(0.0);
+      if (v.has("count")) {
+        const double n = v.real("count");
+        if (n != std::floor(n)) throw InputError(v.where("count") + "expected a whole number");
+        s.count = static_cast<long long>(n);
+      }
+      c.species.push_back(s);
+    }
+    return tables;
+  }
+
+  static SizeDistribution sizes(const OptionValues& v) {
+    SizeDistribution d;
+    if (v.has("diameter_range_m") == v.has("diameters_m"))
+      throw InputError(v.where("") +
+                       "give either diameter_range_m = [smallest, largest] or diameters_m");
+    if (v.has("diameter_range_m")) {
+      const auto& r = v.real_list("diameter_range_m");
+      if (r.size() != 2 || r[0] > r[1])
+        throw InputError(v.where("diameter_range_m") + "expected [smallest, largest]");
+      if (v.has("mass_fractions"))
+        throw InputError(v.where("mass_fractions") + "mass fractions go with listed diameters_m");
+      d.min_diameter_m = r[0];
+      d.max_diameter_m = r[1];
+      return d;
+    }
+    d.listed = true;
+    d.diameters_m = v.real_list("diameters_m");
+    if (v.has("mass_fractions")) {
+      d.mass_fractions = v.real_list("mass_fractions");
+      if (d.mass_fractions.size() != d.diameters_m.size())
+        throw InputError(fmt::format("{}expected {} fractions, one per diameter, got {}",
+                                     v.where("mass_fractions"), d.diameters_m.size(),
+                                     d.mass_fractions.size()));
+      const double sum = std::accumulate(d.mass_fractions.begin(), d.mass_fractions.end(), 0.0);
+      if (std::abs(sum - 1.0) > 1e-6)
+        throw InputError(
+            fmt::format("{}the fractions sum to {:g}, expected 1", v.where("mass_fractions"), sum));
+    } else {
+      d.mass_fractions.assign(d.diameters_m.size(),
+                              1.0 / static_cast<double>(d.diameters_m.size()));
+    }
+    return d;
+  }
+
+  PinMill pin_mill(const OptionValues& mill, const OptionValues& stirrer) {
+    PinMill m;
+    m.chamber_diameter_m = mill.real("diameter_m");
+    m.chamber_height_m = mill.real("height_m");
+    m.lid = mill.boolean("lid");
+    m.shaft_diameter_m = stirrer.real("shaft_diameter_m");
+    m.shaft_length_m = stirrer.real("shaft_length_m");
+    m.pin_count = static_cast<int>(stirrer.integer("pin_count"));
+    m.pin_diameter_m = stirrer.real("pin_diameter_m");
+    m.pin_length_m = stirrer.real("pin_length_m");
+    m.first_pin_from_top_m = stirrer.real("first_pin_from_top_m");
+    if (m.pin_count > 1 && !stirrer.has("pin_spacing_m"))
+      throw InputError(stirrer.where("pin_spacing_m") + "needed for 2 or more pins");
+    m.pin_spacing_m = stirrer.optional_real("pin_spacing_m").value_or(0.0);
+    m.pin_phase_rad = stirrer.real("pin_phase_deg") * pi / 180.0;
+    m.speed_rpm = stirrer.real("speed_rpm");
+    m.direction = stirrer.text("direction") == "counterclockwise" ? 1 : -1;
+    const std::string wall = mill.text("wall_material");
+    const std::string stirrer_material = stirrer.text("material");
+    if (wall == "steel" || stirrer_material == "steel") base_.ensure_material(built_in_steel());
+    m.wall_material = base_.material_index(mill, "wall_material", wall);
+    m.stirrer_material = base_.material_index(stirrer, "material", stirrer_material);
+    const std::string problem = pin_mill_problem(m);
+    if (!problem.empty()) throw InputError(stirrer.where("") + problem);
+    return m;
+  }
+
+  static void check_charge_fits(const MillCase& c, const OptionValues& mill) {
+    double solid_m3 = 0.0;
+    for (const auto& ds : c.diameters_m)
+      for (double d : ds) solid_m3 += pi / 6.0 * d * d * d;
+    const double free_m3 = c.mill.chamber_volume_m3() - c.mill.stirrer_volume_m3();
+    if (solid_m3 / densest_bulk_fraction > free_m3)
+      throw InputError(fmt::format(
+          "{}the charge cannot fit: {} particles of {:.4g} cm3 need at least {:.4g} cm3 in bulk "
+          "(at a packing of {:g}); the chamber has {:.4g} cm3 free of the stirrer",
+          mill.where(""), c.particle_count(), 1e6 * solid_m3,
+          1e6 * solid_m3 / densest_bulk_fraction, densest_bulk_fraction, 1e6 * free_m3));
+  }
+
+  static double duration(const OptionValues& run, const std::string& stage, double revolution_s,
+                         double default_revolutions) {
+    const bool by_rev = run.has(stage + "_revolutions");
+    const bool by_time = run.has(stage + "_s");
+    if (by_rev && by_time)
+      throw InputError(run.where(stage + "_s") + "give " + stage + "_revolutions or " + stage +
+                       "_s, not both");
+    if (by_time) return run.real(stage + "_s");
+    const double revolutions = by_rev ? run.real(stage + "_revolutions") : default_revolutions;
+    if (revolution_s == 0.0 && revolutions > 0.0)
+      throw InputError(run.where(stage + "_revolutions") +
+                       "a stirrer at rest makes no revolutions; give " + stage + "_s");
+    return revolutions * revolution_s;
+  }
+
+  void choose_time_step(MillCase& c, const OptionValues& run) {
+    std::vector<MaterialSizes> sizes(c.setup.materials.size());
+    for (std::size_t k = 0; k < c.species.size(); ++k) {
+      MaterialSizes& s = sizes[static_cast<std::size_t>(c.species[k].material)];
+      for (double d : c.diameters_m[k]) {
+        s.min_radius_m = s.count == 0 ? 0.5 * d : std::min(s.min_radius_m, 0.5 * d);
+        s.max_radius_m = std::max(s.max_radius_m, 0.5 * d);
+        ++s.count;
+      }
+    }
+    const double impact = run.optional_real("max_impact_speed_m_s")
+                              .value_or(std::max(2.0 * c.mill.tip_speed_m_s(), 1.0));
+    c.time_step_limit = time_step_limit(c.setup.materials, c.setup.contacts, sizes,
+                                        {c.mill.wall_material, c.mill.stirrer_material}, impact);
+    c.settings.time_step_s = resolve_time_step(c.time_step_limit, run, 1e-5);
+    c.steps_per_contact = c.time_step_limit.shortest_contact_s / c.settings.time_step_s;
+  }
+
+  CaseReader base_;
+};
+
+}  // namespace
+
+std::size_t MillCase::particle_count() const {
+  std::size_t n = 0;
+  for (const auto& d : diameters_m) n += d.size();
+  return n;
+}
+
+double MillCase::media_mass_kg() const {
+  double m = 0.0;
+  for (std::size_t k = 0; k < species.size(); ++k) {
+    if (species[k].role != SpeciesRole::media) continue;
+    for (double d : diameters_m[k]) m += species[k].density_kg_m3 * pi / 6.0 * d * d * d;
+  }
+  return m;
+}
+
+bool is_mill_case(std::string_view toml_text, const std::string& source) {
+  const toml::table root = parse_toml(toml_text, source);
+  return root.contains("mill") || root.contains("stirrer") || root.contains("species");
+}
+
+MillCase parse_mill_case(std::string_view toml_text, const std::string& source) {
+  const toml::table root = parse_toml(toml_text, source);
+  return MillReader(root, source).read();
+}
+
+MillCase read_mill_case(const std::string& path) {
+  return parse_mill_case(read_file_text(path, "case file"), path);
+}
+
+std::string resolved_case_toml(const MillCase& c) {
+  const std::string header = fmt::format(
+      "# stirdem resolved case, from {}\n# time step {:.6g} s = shortest contact ({}) / {:.2f}\n",
+      c.source, c.settings.time_step_s, c.time_step_limit.limiting_pair, c.steps_per_contact);
+  return header +
+         format_resolved_tables(
+             c.tables, {{"run.time_step_s", fmt::format("{}", c.settings.time_step_s)},
+                        {"run.neighbor_skin_m", fmt::format("{}", c.settings.neighbor_skin_m)},
+                        {"run.settle_kinetic_J", fmt::format("{}", c.settle_kinetic_J)},
+                        {"run.spin_up_s", fmt::format("{}", c.spin_up_s)},
+                        {"run.sampling_s", fmt::format("{}", c.sampling_s)},
+                        {"output.power_interval_s", fmt::format("{}", c.power_interval_s)}});
+}
+
+std::string describe_mill_case(const MillCase& c) {
+  std::string out = fmt::format("particles: {}\n", c.particle_count());
+  for (std::size_t k = 0; k < c.species.size(); ++k) {
+    const Species& s = c.species[k];
+    double mass = 0.0;
+    for (double d : c.diameters_m[k]) mass += s.density_kg_m3 * pi / 6.0 * d * d * d;
+    out +=
+        fmt::format("  {} ({}): {} particles, {:.4g} kg\n", s.name,
+                    s.role == SpeciesRole::media ? "media" : "feed", c.diameters_m[k].size(), mass);
+  }
+  out +=
+      fmt::format("time step: {:.4g} s, {:.1f} steps per contact (shortest contact {:.4g} s, {})\n",
+                  c.settings.time_step_s, c.steps_per_contact, c.time_step_limit.shortest_contact_s,
+                  c.time_step_limit.limiting_pair);
+  const double v_t = c.mill.tip_speed_m_s();
+  out += fmt::format("tip speed: {:.4g} m/s ({:g} rpm, tip radius {:g} m)\n", v_t, c.mill.speed_rpm,
+                     c.mill.tip_radius_m());
+  out += "stress energy SE = d^3 rho v_t^2 (Kwade; exponent 2 on the tip speed):\n";
+  for (const Species& s : c.species)
+    for (std::size_t k = 0; k < s.sizes.class_count(); ++k) {
+      const double d = s.sizes.listed ? s.sizes.diameters_m[k]
+                                      : 0.5 * (s.sizes.min_diameter_m + s.sizes.max_diameter_m);
+      out += fmt::format("  {} {}: {:.4g} J\n", s.name, s.sizes.class_name(k),
+                         MillCase::stress_energy_J(d, s.density_kg_m3, v_t));
+    }
+  out += fmt::format(
+      "stages: settle (at most {:g} s), spin-up {:.4g} s, sampling {:.4g} s; {:.0f} steps "
+      "after settling\n",
+      c.settle_max_s, c.spin_up_s, c.sampling_s,
+      std::ceil((c.spin_up_s + c.sampling_s) / c.settings.time_step_s));
+  return out;
+}
+
+}  // namespace stirdem

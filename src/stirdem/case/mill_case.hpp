@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "stirdem/case/option_table.hpp"
+#include "stirdem/dynamics/time_step.hpp"
+#include "stirdem/geometry/pin_mill.hpp"
+#include "stirdem/particles/charge.hpp"
+#include "stirdem/sim/simulation.hpp"
+
+namespace stirdem {
+
+enum class SpectrumClasses { log, linear };
+
+// A mill case, validated, in SI units, every default resolved; the charge's diameters are
+// drawn (from the seed), so the particle count and the time step are known before a run.
+struct MillCase {
+  std::string source;
+  PinMill mill;
+  SceneSetup setup;  // materials, contacts, and the mill's shapes
+  int stirrer_group = 0;
+  std::vector<Species> species;
+  std::vector<std::vector<double>> diameters_m;  // per species
+  SimulationSettings settings;
+  std::string mode;
+  unsigned long long seed = 1;
+  double settle_kinetic_J = 0.0;
+  double settle_max_s = 0.0;
+  double spin_up_s = 0.0;
+  double sampling_s = 0.0;
+  double power_interval_s = 0.0;
+  SpectrumClasses spectrum_classes = SpectrumClasses::log;
+  double classes_per_decade = 5.0;
+  double class_width_J = 0.05;
+  double frame_interval_s = 0.0;  // 0: no frames
+  TimeStepLimit time_step_limit;
+  double steps_per_contact = 0.0;
+  std::vector<OptionValues> tables;
+
+  std::size_t particle_count() const;
+  double media_mass_kg() const;
+  // Kwade's stress energy of the media, SE_GM = d^3 rho v_t^2 (J; Kwade 1999, with the
+  // kinetic-energy exponent 2 on the tip speed, see docs/mission.md).
+  static double stress_energy_J(double diameter_m, double density_kg_m3, double tip_speed_m_s) {
+    return diameter_m * diameter_m * diameter_m * density_kg_m3 * tip_speed_m_s * tip_speed_m_s;
+  }
+};
+
+bool is_mill_case(std::string_view toml_text, const std::string& source);
+MillCase parse_mill_case(std::string_view toml_text, const std::string& source);
+MillCase read_mill_case(const std::string& path);
+std::string resolved_case_toml(const MillCase& c);
+// The check's report: counts, time step, steps per contact, tip speed, stress energies.
+std::string describe_mill_case(const MillCase& c);
+
+}  // namespace stirdem

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: MIT
+#include "stirdem/geometry/pin_mill.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "stirdem/core/constants.hpp"
+
+namespace stirdem {
+
+double PinMill::angular_speed_rad_s() const {
+  return direction * rpm_to_rad_s(speed_rpm);
+}
+
+double PinMill::tip_speed_m_s() const {
+  return rpm_to_rad_s(speed_rpm) * tip_radius_m();
+}
+
+double PinMill::chamber_volume_m3() const {
+  return pi * 0.25 * chamber_diameter_m * chamber_diameter_m * chamber_height_m;
+}
+
+double PinMill::stirrer_volume_m3() const {
+  const double shaft = pi * 0.25 * shaft_diameter_m * shaft_diameter_m * shaft_length_m;
+  const double pin_outside_shaft =
+      pi * 0.25 * pin_diameter_m * pin_diameter_m * std::max(0.0, pin_length_m - shaft_diameter_m);
+  return shaft + pin_count * pin_outside_shaft;
+}
+
+std::string pin_mill_problem(const PinMill& m) {
+  const double chamber_radius = 0.5 * m.chamber_diameter_m;
+  if (m.shaft_length_m > m.chamber_height_m)
+    return fmt::format("the shaft ({:g} m) is longer than the chamber is high ({:g} m)",
+                       m.shaft_length_m, m.chamber_height_m);
+  if (0.5 * m.shaft_diameter_m >= chamber_radius)
+    return fmt::format("the shaft ({:g} m across) does not fit in the chamber ({:g} m across)",
+                       m.shaft_diameter_m, m.chamber_diameter_m);
+  // The corner of a flat pin end sweeps sqrt((L/2)^2 + (d/2)^2).
+  const double sweep = std::hypot(m.tip_radius_m(), 0.5 * m.pin_diameter_m);
+  if (m.pin_count > 0 && sweep >= chamber_radius)
+    return fmt::format(
+        "the pins hit the chamber wall: their tips sweep a radius of {:.4g} m, the "
+        "chamber's is {:.4g} m",
+        sweep, chamber_radius);
+  if (m.pin_count > 0 && m.pin_length_m <= m.shaft_diameter_m)
+    return fmt::format("the pins ({:g} m long) do not reach out of the shaft ({:g} m across)",
+                       m.pin_length_m, m.shaft_diameter_m);
+  if (m.pin_count > 1 && m.pin_spacing_m < m.pin_diameter_m)
+    return fmt::format(
+        "the pins hit each other: {:g} m between pin centres is less than the pin "
+        "diameter {:g} m",
+        m.pin_spacing_m, m.pin_diameter_m);
+  for (int k = 0; k < m.pin_count; ++k) {
+    const double depth = m.pin_depth_m(k);
+    if (depth + 0.5 * m.pin_diameter_m > m.shaft_length_m)
+      return fmt::format(
+          "pin {} (centre {:g} m below the top) is not on the shaft, which reaches "
+          "{:g} m down",
+          k + 1, depth, m.shaft_length_m);
+    if (depth - 0.5 * m.pin_diameter_m < 0.0)
+      return fmt::format("pin {} sticks out of the top of the chamber", k + 1);
+  }
+  return {};
+}
+
+MillGeometry build_pin_mill(const PinMill& m) {
+  MillGeometry g;
+  const double top = m.chamber_height_m;
+  const Vec3 axis{0, 0, 1};
+  g.groups.push_back(ShapeGroup{"stirrer", {0, 0, 0}, axis, m.angular_speed_rad_s()});
+  g.stirrer_group = 0;
+  g.shapes.push_back(Shape{"chamber_wall",
+                           CylinderShell{{0, 0, 0}, axis, 0.5 * m.chamber_diameter_m},
+                           m.wall_material, -1});
+  g.shapes.push_back(Shape{"floor", Plane{{0, 0, 0}, axis}, m.wall_material, -1});
+  if (m.lid) g.shapes.push_back(Shape{"lid", Plane{{0, 0, top}, -axis}, m.wall_material, -1});
+  g.shapes.push_back(
+      Shape{"shaft",
+            FiniteCylinder{{0, 0, top - m.shaft_length_m}, {0, 0, top}, 0.5 * m.shaft_diameter_m},
+            m.stirrer_material, g.stirrer_group});
+  for (int k = 0; k < m.pin_count; ++k) {
+    const double angle = k * m.pin_phase_rad;
+    const Vec3 along{std::cos(angle), std::sin(angle), 0.0};
+    const Vec3 centre{0, 0, top - m.pin_depth_m(k)};
+    g.shapes.push_back(
+        Shape{fmt::format("pin{}", k + 1),
+              FiniteCylinder{centre - along * m.tip_radius_m(), centre + along * m.tip_radius_m(),
+                             0.5 * m.pin_diameter_m},
+              m.stirrer_material, g.stirrer_group});
+  }
+  return g;
+}
+
+}  // namespace stirdem

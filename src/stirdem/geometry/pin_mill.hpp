@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "stirdem/geometry/shape.hpp"
+
+namespace stirdem {
+
+// A batch, vertical, pin-stirred mill (the lab mill of docs/mission.md): a flat-floored
+// cylinder on the z axis, floor at z = 0, an optional flat lid at the top, a shaft hanging
+// from the top on the axis, and pins through the shaft, each turned by the phase angle from
+// the one above. SI units.
+struct PinMill {
+  double chamber_diameter_m = 0.0;
+  double chamber_height_m = 0.0;
+  bool lid = true;
+  double shaft_diameter_m = 0.0;
+  double shaft_length_m = 0.0;  // from the top down
+  int pin_count = 0;
+  double pin_diameter_m = 0.0;
+  double pin_length_m = 0.0;  // through the axis: the tips sweep half of it
+  double first_pin_from_top_m = 0.0;
+  double pin_spacing_m = 0.0;
+  double pin_phase_rad = 0.0;
+  double speed_rpm = 0.0;
+  int direction = 1;  // +1 counterclockwise seen from above (about +z), -1 clockwise
+  int wall_material = 0;
+  int stirrer_material = 0;
+
+  double angular_speed_rad_s() const;
+  double tip_radius_m() const { return 0.5 * pin_length_m; }
+  double tip_speed_m_s() const;
+  double pin_depth_m(int k) const { return first_pin_from_top_m + k * pin_spacing_m; }
+  double chamber_volume_m3() const;
+  // Volume the shaft and pins take up inside the chamber (overlaps at the shaft ignored).
+  double stirrer_volume_m3() const;
+};
+
+// The first geometric problem found, in words ("pin 4 reaches below the floor ..."), or
+// empty when the mill can be built.
+std::string pin_mill_problem(const PinMill& mill);
+
+// Shapes: chamber wall, floor, lid (static) and shaft + pins (group 0, the stirrer).
+struct MillGeometry {
+  std::vector<ShapeGroup> groups;
+  std::vector<Shape> shapes;
+  int stirrer_group = 0;
+};
+MillGeometry build_pin_mill(const PinMill& mill);
+
+}  // namespace stirdem
