@@ -18,6 +18,11 @@ find_package(fmt REQUIRED)
 
 add_library(stirdem_warnings INTERFACE)
 target_compile_options(stirdem_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# GCC 12 at -O3 reports std::string assignments from literals as overlapping memcpy
+# (false positive, GCC bug 105329); the check stays on for other compilers.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(stirdem_warnings INTERFACE -Wno-restrict)
+endif()
 
 add_subdirectory(src)
 

@@ -4,10 +4,10 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <toml++/toml.h>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-#include <toml++/toml.h>
 
 namespace stirdem {
 
@@ -54,7 +54,8 @@ std::string type_words(const OptionSpec& o) {
 std::string range_words(const OptionSpec& o) {
   const bool has_min = o.min > -1e307;
   const bool has_max = o.max < 1e307;
-  if (has_min && has_max) return fmt::format(" in {}{}, {}]", o.min_exclusive ? "(" : "[", o.min, o.max);
+  if (has_min && has_max)
+    return fmt::format(" in {}{}, {}]", o.min_exclusive ? "(" : "[", o.min, o.max);
   if (has_min) return fmt::format(" {} {}", o.min_exclusive ? ">" : ">=", o.min);
   if (has_max) return fmt::format(" <= {}", o.max);
   return "";
@@ -81,11 +82,10 @@ std::string describe(const toml::node& n) {
 
 OptionValue convert(const toml::node& n, const OptionSpec& o, const std::string& prefix) {
   auto fail = [&]() -> InputError {
-    return InputError(fmt::format("{}expected {}{}, got {}", prefix, type_words(o),
-                                  (o.type == OptionType::real || o.type == OptionType::integer)
-                                      ? range_words(o)
-                                      : "",
-                                  describe(n)));
+    return InputError(fmt::format(
+        "{}expected {}{}, got {}", prefix, type_words(o),
+        (o.type == OptionType::real || o.type == OptionType::integer) ? range_words(o) : "",
+        describe(n)));
   };
   switch (o.type) {
     case OptionType::real: {
@@ -135,8 +135,10 @@ OptionValue convert(const toml::node& n, const OptionSpec& o, const std::string&
       std::vector<double> values;
       for (const toml::node& element : *a) {
         const auto v = as_number(element);
-        if (!v || !std::isfinite(*v) || *v < o.min || *v > o.max || (o.min_exclusive && *v <= o.min))
-          throw fail();
+        if (!v || !std::isfinite(*v) || *v < o.min || *v > o.max ||
+            (o.min_exclusive && *v <= o.min))
+          throw InputError(fmt::format("{}expected {}, got {} at position {}", prefix,
+                                       type_words(o), describe(element), values.size() + 1));
         values.push_back(*v);
       }
       return values;
@@ -183,20 +185,25 @@ void OptionValues::set(const std::string& key, OptionValue v, SourceLocation loc
 
 const OptionValue& OptionValues::get(const std::string& key) const {
   const auto it = values_.find(key);
-  if (it == values_.end())
-    throw InputError(fmt::format("{}missing required key", where(key)));
+  if (it == values_.end()) throw InputError(fmt::format("{}missing required key", where(key)));
   return it->second;
 }
 
-double OptionValues::real(const std::string& key) const { return std::get<double>(get(key)); }
+double OptionValues::real(const std::string& key) const {
+  return std::get<double>(get(key));
+}
 long long OptionValues::integer(const std::string& key) const {
   return std::get<long long>(get(key));
 }
-bool OptionValues::boolean(const std::string& key) const { return std::get<bool>(get(key)); }
+bool OptionValues::boolean(const std::string& key) const {
+  return std::get<bool>(get(key));
+}
 const std::string& OptionValues::text(const std::string& key) const {
   return std::get<std::string>(get(key));
 }
-Vec3 OptionValues::vector3(const std::string& key) const { return std::get<Vec3>(get(key)); }
+Vec3 OptionValues::vector3(const std::string& key) const {
+  return std::get<Vec3>(get(key));
+}
 std::pair<std::string, std::string> OptionValues::text_pair(const std::string& key) const {
   return std::get<std::pair<std::string, std::string>>(get(key));
 }
@@ -214,8 +221,8 @@ std::string OptionValues::where(const std::string& key) const {
   return loc.prefix() + (key.empty() ? path_ : path_ + "." + key) + ": ";
 }
 
-OptionValues read_options(const toml::table& table, const TableSpec& spec,
-                          const std::string& file, const std::string& path_for_messages) {
+OptionValues read_options(const toml::table& table, const TableSpec& spec, const std::string& file,
+                          const std::string& path_for_messages) {
   OptionValues values(&spec, location_of(table, file), path_for_messages);
   std::vector<std::string> known;
   for (const OptionSpec& o : spec.options) known.push_back(o.key);
@@ -255,7 +262,9 @@ std::string format_option_value(const OptionValue& v) {
       out << toml::value<std::string>(s);
       return out.str();
     }
-    std::string operator()(const Vec3& x) const { return fmt::format("[{}, {}, {}]", x.x, x.y, x.z); }
+    std::string operator()(const Vec3& x) const {
+      return fmt::format("[{}, {}, {}]", x.x, x.y, x.z);
+    }
     std::string operator()(const std::vector<double>& list) const {
       return fmt::format("[{}]", fmt::join(list, ", "));
     }

@@ -1,0 +1,159 @@
+// SPDX-License-Identifier: MIT
+// `stirdem run`, `check` and `convert` on mill cases: the run directory's files, the legacy
+// layouts, and every bad-input case (one line, exit status 2, nothing left behind).
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/cli.hpp"
+
+namespace stirdem {
+namespace {
+
+using test::num;
+
+std::string small_mill() {
+  return test::read_text(test::example("08_small_pin_mill"));
+}
+
+std::string with(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+TEST(MillCli, RunWritesTheRunDirectory) {
+  const auto out = test::scratch_dir("mill_run") / "run";
+  const auto r =
+      test::run_stirdem("run " + test::example("08_small_pin_mill") + " --out " + out.string());
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  // The headline numbers.
+  EXPECT_NE(r.output.find("power: "), std::string::npos);
+  EXPECT_NE(r.output.find("(mean +- standard error)"), std::string::npos);
+  EXPECT_NE(r.output.find("normal"), std::string::npos);
+  EXPECT_NE(r.output.find("energy balance error"), std::string::npos);
+  EXPECT_NE(r.output.find("results in " + out.string()), std::string::npos);
+
+  const auto summary = nlohmann::json::parse(test::read_text(out / "summary.json"));
+  for (const char* key :
+       {"power_mean_W", "power_std_W", "power_sem_W", "power_max_W", "specific_power_W_kg",
+        "energy_balance_error_rel", "particles", "time_step_s", "steps_per_contact", "steps",
+        "wall_time_s", "particle_steps_per_second", "events_per_s", "dissipation_W",
+        "dissipation_pct_of_power"})
+    EXPECT_TRUE(summary.contains(key)) << key;
+  EXPECT_EQ(summary["particles"].get<int>(), 400);
+
+  // power.csv: the stirrer's power and where it went, per interval; losses are non-negative.
+  const auto power = test::read_csv(out / "power.csv");
+  ASSERT_GT(power.size(), 20u);
+  double mean = 0;
+  for (const auto& row : power) {
+    EXPECT_GE(num(row, "normal_damping_W"), 0.0);
+    EXPECT_GE(num(row, "sliding_W"), -1e-9);
+    EXPECT_NEAR(num(row, "dissipation_W"),
+                num(row, "normal_damping_W") + num(row, "tangential_damping_W") +
+                    num(row, "sliding_W") + num(row, "rolling_W"),
+                1e-9);
+    mean += num(row, "power_W") / power.size();
+  }
+  EXPECT_NEAR(mean / summary["power_mean_W"].get<double>(), 1.0, 1e-9);
+
+  // spectra.csv: the "all" rows of each kind count every event once.
+  const auto spectra = test::read_csv(out / "spectra.csv");
+  double bead_bead_events = 0;
+  for (const auto& row : spectra)
+    if (row.at("measure") == "total" && row.at("contact_kind") == "bead_bead" &&
+        row.at("species") == "all")
+      bead_bead_events += num(row, "events");
+  EXPECT_NEAR(bead_bead_events / summary["sampling_s"].get<double>() /
+                  summary["events_per_s"]["bead_bead"].get<double>(),
+              1.0, 1e-9);
+
+  // The legacy layouts.
+  const std::string detailed = test::read_text(out / "legacy" / "detailed.txt");
+  EXPECT_EQ(detailed.rfind("Report for size,0.00600,0.00600,Speed,3.00000000000e+02,Speed,0\n", 0),
+            0u);
+  EXPECT_NE(
+      detailed.find(
+          "Time (s) ,Power (W) ,Totlss (W) ,Damplss (W) ,Frclss (W) ,Normlss (W) ,Tanglss (W)\n"),
+      std::string::npos);
+  EXPECT_EQ(test::read_text(out / "legacy" / "spectrum.csv")
+                .rfind("joules ,Events\n0.00000000000e+00,", 0),
+            0u);
+  EXPECT_TRUE(std::filesystem::exists(out / "case.resolved.toml"));
+}
+
+TEST(MillCli, CheckPrintsTheResolvedCase) {
+  const auto r = test::run_stirdem("check " + test::example("06_lab_mill_real_beads"));
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  EXPECT_NE(r.output.find("# particles: 31"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("steps per contact"), std::string::npos);
+  EXPECT_NE(r.output.find("tip speed: 2.538 m/s"), std::string::npos);
+  EXPECT_NE(r.output.find("beads 6 mm: 0.005567 J"), std::string::npos);  // 0.006^3 4000 2.538^2
+}
+
+TEST(MillCli, ConvertWritesACaseThatRuns) {
+  const auto r = test::run_stirdem("convert " + std::string(STIRDEM_SHARED_DIR) +
+                                   "/data/seed/legacy_input_StirrExp1.dat");
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  EXPECT_NE(r.output.find("[mill]\ndiameter_m = 0.18\n"), std::string::npos);
+  const auto dir = test::scratch_dir("convert");
+  std::ofstream(dir / "converted.toml") << r.output;
+  const auto check = test::run_stirdem("check " + (dir / "converted.toml").string());
+  EXPECT_EQ(check.exit_status, 0) << check.output;
+}
+
+void expect_refused(const std::string& name, const std::string& text, const std::string& message) {
+  SCOPED_TRACE(name);
+  const auto dir = test::scratch_dir("mill_bad_" + name);
+  std::ofstream(dir / "case.toml") << text;
+  const auto r =
+      test::run_stirdem("run " + (dir / "case.toml").string() + " --out " + (dir / "run").string());
+  EXPECT_EQ(r.exit_status, 2) << r.output;
+  EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "run"));
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos);
+}
+
+TEST(MillCli, BadMillCases) {
+  const std::string m = small_mill();
+  expect_refused("pins_hit_wall", with(m, "pin_length_m = 0.044", "pin_length_m = 0.062"),
+                 "the pins hit the chamber wall");
+  expect_refused("pins_hit_each_other", with(m, "pin_spacing_m = 0.012", "pin_spacing_m = 0.004"),
+                 "the pins hit each other");
+  expect_refused("shaft_too_long", with(m, "shaft_length_m = 0.055", "shaft_length_m = 0.07"),
+                 "longer than the chamber");
+  expect_refused("charge_too_big", with(m, "count = 400", "count = 4000"), "the charge cannot fit");
+  expect_refused("zero_size", with(m, "diameters_m = [0.006]", "diameters_m = [0.0]"),
+                 "species[0].diameters_m: expected an array of numbers > 0, got 0.0 at position 1");
+  expect_refused("negative_density", with(m, "density_kg_m3 = 4000", "density_kg_m3 = -4000"),
+                 "species[0].density_kg_m3: expected a number > 0, got -4000");
+  expect_refused("unknown_key", with(m, "pin_count = 2", "pins_count = 2"),
+                 "unknown key (did you mean \"pin_count\"?)");
+  expect_refused("time_step", with(m, "[run]", "[run]\ntime_step_s = 1e-4"),
+                 "run.time_step_s: 0.0001 s gives");
+  expect_refused("no_species", m.substr(0, m.find("[[species]]")) + m.substr(m.find("[contact]")),
+                 "a mill case needs at least one [[species]]");
+}
+
+TEST(MillCli, BadLegacyInput) {
+  const auto dir = test::scratch_dir("bad_legacy");
+  std::string text =
+      test::read_text(std::string(STIRDEM_SHARED_DIR) + "/data/seed/legacy_input_StirrExp1.dat");
+  text.replace(text.find("0.0245;"), 6, "0,0245");
+  std::ofstream(dir / "bad.dat") << text;
+  const auto r = test::run_stirdem("convert " + (dir / "bad.dat").string());
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(
+      r.output.find(
+          "bad.dat:9: expected the distance between pin centres (m) (a number), got \"0,0245\""),
+      std::string::npos)
+      << r.output;
+}
+
+}  // namespace
+}  // namespace stirdem
