@@ -15,6 +15,9 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
+# libcsv (Debian libcsv-dev) ships no CMake package.
+find_path(CSV_INCLUDE_DIR csv.h REQUIRED)
+find_library(CSV_LIBRARY csv REQUIRED)
 
 add_library(stirdem_warnings INTERFACE)
 target_compile_options(stirdem_warnings INTERFACE -Wall -Wextra -Wpedantic)

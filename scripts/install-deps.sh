@@ -9,6 +9,8 @@ packages=(
   libcli11-dev                   # command line
   nlohmann-json3-dev             # JSON summaries
   libfmt-dev                     # text formatting
+  libcsv-dev                     # lab tables (CSV/TSV tokenising)
+  python3-matplotlib             # figures (python/stirdem_figures.py)
   libgtest-dev libgmock-dev      # tests
   libbenchmark-dev               # benchmarks
   clang-format                   # code formatting

@@ -20,14 +20,22 @@ add_library(stirdem_core
   stirdem/analyze/power_sampler.cpp
   stirdem/analyze/spectra.cpp
   stirdem/output/vtk_frames.cpp
+  stirdem/output/figures.cpp
+  stirdem/lab/table.cpp
+  stirdem/lab/fit.cpp
+  stirdem/lab/mill_log.cpp
+  stirdem/lab/sieve.cpp
+  stirdem/lab/wear.cpp
   stirdem/analyze/recorders.cpp
   stirdem/output/run_directory.cpp
   stirdem/output/csv_writer.cpp
 )
 add_library(stirdem::core ALIAS stirdem_core)
-target_include_directories(stirdem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(stirdem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CSV_INCLUDE_DIR})
+target_compile_definitions(stirdem_core
+  PRIVATE STIRDEM_FIGURES_SCRIPT="${PROJECT_SOURCE_DIR}/python/stirdem_figures.py")
 target_link_libraries(stirdem_core
-  PUBLIC OpenMP::OpenMP_CXX fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+  PUBLIC OpenMP::OpenMP_CXX fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${CSV_LIBRARY}
   PRIVATE stirdem_warnings)
 
 file(READ ${PROJECT_SOURCE_DIR}/examples/05_lab_mill_demo/case.toml DEFAULT_CASE_TOML)
@@ -36,6 +44,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${PROJECT_SOURCE_DIR}/examples/05_lab_mill_demo/case.toml)
 
 add_executable(stirdem cli/main.cpp cli/run_command.cpp cli/check_command.cpp
-               cli/convert_command.cpp ${CMAKE_CURRENT_BINARY_DIR}/default_case.cpp)
+               cli/convert_command.cpp cli/lab_command.cpp cli/compare_command.cpp
+               ${CMAKE_CURRENT_BINARY_DIR}/default_case.cpp)
 target_include_directories(stirdem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stirdem PRIVATE stirdem::core CLI11::CLI11 stirdem_warnings)

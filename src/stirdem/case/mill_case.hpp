@@ -42,11 +42,6 @@ struct MillCase {
 
   std::size_t particle_count() const;
   double media_mass_kg() const;
-  // Kwade's stress energy of the media, SE_GM = d^3 rho v_t^2 (J; Kwade 1999, with the
-  // kinetic-energy exponent 2 on the tip speed, see docs/mission.md).
-  static double stress_energy_J(double diameter_m, double density_kg_m3, double tip_speed_m_s) {
-    return diameter_m * diameter_m * diameter_m * density_kg_m3 * tip_speed_m_s * tip_speed_m_s;
-  }
 };
 
 bool is_mill_case(std::string_view toml_text, const std::string& source);

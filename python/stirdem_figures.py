@@ -1,0 +1,48 @@
+# SPDX-License-Identifier: MIT
+"""Draws stirdem's figures with matplotlib.
+
+stirdem writes a figure as JSON (title, panels, series) and runs
+    python3 stirdem_figures.py FIGURE.json OUT_STEM
+which writes OUT_STEM.png and OUT_STEM.svg. The one home of the plotting style.
+"""
+import json
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def draw(spec, stem):
+    panels = spec["panels"]
+    fig, axes = plt.subplots(len(panels), 1, figsize=(7.0, 2.6 * len(panels) + 0.6), squeeze=False)
+    for ax, panel in zip(axes[:, 0], panels):
+        for series in panel["series"]:
+            style = series.get("style", "line")
+            kwargs = {"label": series.get("label") or None}
+            if style == "points":
+                ax.plot(series["x"], series["y"], "o", markersize=4, **kwargs)
+            elif style == "line_points":
+                ax.plot(series["x"], series["y"], "o-", markersize=4, linewidth=1.2, **kwargs)
+            else:
+                ax.plot(series["x"], series["y"], "-", linewidth=1.2, **kwargs)
+        if panel.get("log_x"):
+            ax.set_xscale("log")
+        ax.set_xlabel(panel.get("x_label", ""))
+        ax.set_ylabel(panel.get("y_label", ""))
+        ax.grid(True, which="both", alpha=0.3)
+        if any(s.get("label") for s in panel["series"]):
+            ax.legend(fontsize=8)
+    fig.suptitle(spec.get("title", ""))
+    fig.tight_layout()
+    for ext in ("png", "svg"):
+        fig.savefig(f"{stem}.{ext}", dpi=120)
+    plt.close(fig)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        sys.exit("usage: stirdem_figures.py FIGURE.json OUT_STEM")
+    with open(sys.argv[1], encoding="utf-8") as f:
+        draw(json.load(f), sys.argv[2])

@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: MIT
+#include "stirdem/lab/table.hpp"
+
+#include <csv.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+
+#include "stirdem/case/case_reader.hpp"
+#include "stirdem/core/error.hpp"
+
+namespace stirdem::lab {
+
+namespace {
+
+struct Collector {
+  std::vector<std::vector<std::string>> rows;
+  std::vector<int> lines;
+  std::vector<std::string> current;
+  int line = 1;
+};
+
+extern "C" void on_field(void* data, std::size_t len, void* user) {
+  auto* c = static_cast<Collector*>(user);
+  c->current.emplace_back(static_cast<const char*>(data), len);
+}
+
+extern "C" void on_row(int, void* user) {
+  auto* c = static_cast<Collector*>(user);
+  const bool empty = std::all_of(c->current.begin(), c->current.end(), [](const std::string& s) {
+    return s.find_first_not_of(" \t\r") == std::string::npos;
+  });
+  if (!empty) {
+    c->rows.push_back(std::move(c->current));
+    c->lines.push_back(c->line);
+  }
+  c->current.clear();
+  ++c->line;
+}
+
+// Only the blank counts as padding; a tab may be the separator.
+extern "C" int is_blank(unsigned char c) {
+  return c == ' ' ? 1 : 0;
+}
+
+char detect_separator(std::string_view text) {
+  const std::string_view first = text.substr(0, text.find('\n'));
+  for (char c : {'\t', ';', ','})
+    if (first.find(c) != std::string_view::npos) return c;
+  return '\t';
+}
+
+}  // namespace
+
+Table parse_table(std::string_view text, const std::string& file) {
+  Table t;
+  t.file = file;
+  // Skip a UTF-8 byte-order mark.
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  t.separator = detect_separator(text);
+  csv_parser parser;
+  if (csv_init(&parser, CSV_APPEND_NULL) != 0)
+    throw std::runtime_error("libcsv: cannot initialise");
+  csv_set_delim(&parser, static_cast<unsigned char>(t.separator));
+  csv_set_space_func(&parser, is_blank);
+  Collector c;
+  const std::size_t parsed = csv_parse(&parser, text.data(), text.size(), on_field, on_row, &c);
+  if (parsed != text.size() || csv_fini(&parser, on_field, on_row, &c) != 0) {
+    const std::string error = csv_strerror(csv_error(&parser));
+    csv_free(&parser);
+    throw InputError(fmt::format("{}:{}: cannot read the table: {}", file, c.line, error));
+  }
+  csv_free(&parser);
+  t.rows = std::move(c.rows);
+  t.lines = std::move(c.lines);
+  if (t.rows.empty()) throw InputError(file + ": the table is empty");
+  return t;
+}
+
+Table read_table(const std::string& path) {
+  return parse_table(read_file_text(path, "table"), path);
+}
+
+std::size_t Table::find_header_row(bool (*is_header_cell)(const std::string&),
+                                   int min_cells) const {
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    int n = 0;
+    for (const std::string& cell : rows[r]) n += is_header_cell(cell) ? 1 : 0;
+    if (n >= min_cells) return r;
+  }
+  return rows.size();
+}
+
+std::optional<double> parse_decimal(std::string_view text) {
+  while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
+  while (!text.empty() && (text.back() == ' ' || text.back() == '\t' || text.back() == '\r'))
+    text.remove_suffix(1);
+  if (text.empty()) return std::nullopt;
+  std::string s(text);
+  const auto commas = std::count(s.begin(), s.end(), ',');
+  const auto points = std::count(s.begin(), s.end(), '.');
+  if (commas + points > 1) return std::nullopt;
+  std::replace(s.begin(), s.end(), ',', '.');
+  if (s.front() == '+') s.erase(s.begin());
+  double v = 0.0;
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::string cell_where(const Table& t, std::size_t row, const std::string& column) {
+  return fmt::format("{}:{}: column \"{}\": ", t.file, t.lines[row], column);
+}
+
+double number_at(const Table& t, std::size_t row, std::size_t col, const std::string& column_name) {
+  const auto& cells = t.rows[row];
+  if (col >= cells.size())
+    throw InputError(cell_where(t, row, column_name) + "expected a number, the row ends before it");
+  const auto v = parse_decimal(cells[col]);
+  if (!v)
+    throw InputError(fmt::format("{}expected a number, got \"{}\"", cell_where(t, row, column_name),
+                                 cells[col]));
+  return *v;
+}
+
+std::string normalized_name(std::string_view s) {
+  std::string out;
+  bool space = false;
+  for (char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (std::isspace(c) || c == '_') {
+      space = !out.empty();
+      continue;
+    }
+    if (space) out += ' ';
+    space = false;
+    out += static_cast<char>(std::tolower(c));
+  }
+  return out;
+}
+
+int find_column(const std::vector<std::string>& header, std::initializer_list<const char*> names) {
+  for (const char* name : names) {
+    const std::string wanted = normalized_name(name);
+    for (std::size_t k = 0; k < header.size(); ++k)
+      if (normalized_name(header[k]) == wanted) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+}  // namespace stirdem::lab

@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Lab tables as the instruments and spreadsheets export them: a header row, then rows;
+// separated by tabs, semicolons or commas (found from the header); numbers with a decimal
+// point or a decimal comma, even mixed in one column. Tokenising is libcsv's; every number is
+// parsed strictly here, without the process locale.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace stirdem::lab {
+
+struct Table {
+  std::string file;
+  char separator = '\t';
+  std::vector<std::vector<std::string>> rows;  // every non-empty row, header rows included
+  std::vector<int> lines;                      // 1-based line of each row in the file
+
+  // The first row with a cell for which `is_header_cell` holds at least `min_cells` times.
+  std::size_t find_header_row(bool (*is_header_cell)(const std::string&), int min_cells) const;
+};
+
+Table read_table(const std::string& path);
+Table parse_table(std::string_view text, const std::string& file);
+
+// A number as lab exports write it: sign, digits, one decimal point or decimal comma,
+// exponent. Anything else (thousands separators, units, "1.234,5") is not a number.
+std::optional<double> parse_decimal(std::string_view text);
+
+// Where a cell is, for messages: "file:line: column "name": ".
+std::string cell_where(const Table& t, std::size_t row, const std::string& column);
+
+// The number in a cell, or InputError naming file, line and column and what was expected.
+double number_at(const Table& t, std::size_t row, std::size_t col, const std::string& column_name);
+
+// The index of the header cell that matches one of the names (case and spacing ignored), or
+// -1.
+int find_column(const std::vector<std::string>& header, std::initializer_list<const char*> names);
+
+std::string normalized_name(std::string_view s);
+
+}  // namespace stirdem::lab

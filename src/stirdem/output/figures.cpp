@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: MIT
+#include "stirdem/output/figures.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+namespace stirdem {
+
+namespace {
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+}  // namespace
+
+void draw_figure(const Figure& figure, const std::filesystem::path& stem) {
+  using nlohmann::json;
+  json panels = json::array();
+  for (const FigurePanel& p : figure.panels) {
+    json series = json::array();
+    for (const FigureSeries& s : p.series)
+      series.push_back({{"label", s.label}, {"x", s.x}, {"y", s.y}, {"style", s.style}});
+    panels.push_back(
+        {{"x_label", p.x_label}, {"y_label", p.y_label}, {"log_x", p.log_x}, {"series", series}});
+  }
+  const std::filesystem::path spec = stem.string() + ".json";
+  {
+    std::ofstream out(spec);
+    out << json{{"title", figure.title}, {"panels", panels}}.dump() << "\n";
+    if (!out) throw std::runtime_error("cannot write " + spec.string());
+  }
+  const char* python = std::getenv("STIRDEM_PYTHON");
+  const char* script = std::getenv("STIRDEM_FIGURES_SCRIPT");
+  const std::string command =
+      fmt::format("{} {} {} {} 2>&1", shell_quote(python ? python : "/usr/bin/python3"),
+                  shell_quote(script ? script : STIRDEM_FIGURES_SCRIPT), shell_quote(spec.string()),
+                  shell_quote(stem.string()));
+  std::string output;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) throw std::runtime_error("cannot run " + command);
+  char buffer[512];
+  while (fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
+  const int status = pclose(pipe);
+  if (status != 0) {
+    const auto last = output.find_last_not_of('\n');
+    const auto line_start = output.rfind('\n', last);
+    throw std::runtime_error(fmt::format(
+        "cannot draw {}.png (python3 with matplotlib from Debian's python3-matplotlib is needed; "
+        "--no-figures skips them): {}",
+        stem.string(),
+        output.substr(line_start == std::string::npos ? 0 : line_start + 1, last - line_start)));
+  }
+}
+
+}  // namespace stirdem

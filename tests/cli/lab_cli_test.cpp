@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: MIT
+// `stirdem lab ...` and `stirdem compare` on the seed's files: outputs, figures, bad input.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/cli.hpp"
+
+namespace stirdem {
+namespace {
+
+const std::string seed = std::string(STIRDEM_SHARED_DIR) + "/data/seed/";
+
+TEST(LabCli, LogOfTheSeedMillLog) {
+  const auto out = test::scratch_dir("lab_log") / "out";
+  const auto r = test::run_stirdem("lab log " + seed + "mill_log_coarse_5kWht_excerpt.tsv --out " +
+                                   out.string() + " --targets-kWh-t 0.5");
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  EXPECT_NE(r.output.find("0.5 kWh/t reached at"), std::string::npos) << r.output;
+  for (const char* f : {"log.csv", "summary.json", "log.png", "log.svg"})
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  const auto j = nlohmann::json::parse(test::read_text(out / "summary.json"));
+  EXPECT_EQ(j["rows"].get<int>(), 26);
+  EXPECT_NEAR(j["steady"]["speed_mean_rpm"].get<double>(), 404, 0.5);
+}
+
+TEST(LabCli, SieveOfTheSeedSieveAnalysis) {
+  const auto out = test::scratch_dir("lab_sieve") / "out";
+  const auto r = test::run_stirdem("lab sieve " + seed +
+                                   "sieve_analysis_tests1-6.tsv --json --out " + out.string());
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  ASSERT_EQ(j["tests"].size(), 6u);
+  for (const auto& t : j["tests"]) {
+    EXPECT_TRUE(t.contains("d50_um"));
+    EXPECT_TRUE(t.contains("d80_um"));
+    EXPECT_TRUE(t.contains("d10_um"));
+    EXPECT_DOUBLE_EQ(t["passing_pct"]["1180"].get<double>(), 100.0);
+  }
+  for (const char* f : {"sieve.csv", "passing.png", "passing.svg", "fineness.png", "fineness.svg"})
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+}
+
+TEST(LabCli, WearStressEnergyAndCompare) {
+  const auto dir = test::scratch_dir("lab_wear");
+  auto r = test::run_stirdem("lab wear " + std::string(STIRDEM_SOURCE_DIR) +
+                             "/examples/09_lab_data/bead_wear_example.tsv --no-figures --out " +
+                             (dir / "out").string());
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  EXPECT_NE(r.output.find("loss against time"), std::string::npos);
+
+  r = test::run_stirdem(
+      "lab stress-energy --diameters-mm 6 --densities-kg-m3 4000 --tip-speed-m-s 2.5 --json");
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  const auto se = nlohmann::json::parse(r.output);
+  EXPECT_NEAR(se["media"][0]["stress_energy_J"].get<double>(),
+              0.006 * 0.006 * 0.006 * 4000 * 2.5 * 2.5, 1e-15);
+
+  std::filesystem::create_directories(dir / "run");
+  std::ofstream(dir / "run" / "summary.json") << R"({"power_mean_W": 100.0, "power_sem_W": 2.0})";
+  r = test::run_stirdem("compare --sim " + (dir / "run").string() + " --measured-W 125 --json");
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  const auto c = nlohmann::json::parse(r.output);
+  EXPECT_DOUBLE_EQ(c["comparisons"][0]["deviation_pct"].get<double>(), 20.0);  // (125 - 100) / 125
+  EXPECT_DOUBLE_EQ(c["comparisons"][0]["not_explained_by_contacts_W"].get<double>(), 25.0);
+}
+
+TEST(LabCli, BadLabInputIsOneLineAndStatusTwo) {
+  const auto dir = test::scratch_dir("lab_bad");
+  std::string log = test::read_text(seed + "mill_log_coarse_5kWht_excerpt.tsv");
+  log.replace(log.find("401,517241"), 10, "401;51");
+  std::ofstream(dir / "log.tsv") << log;
+  auto r = test::run_stirdem("lab log " + (dir / "log.tsv").string() + " --out " +
+                             (dir / "out").string());
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.output.find("log.tsv:4: column \"Mill Speed\": expected a number, got \"401;51\""),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  r = test::run_stirdem("lab sieve /nonexistent.tsv");
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.output.find("/nonexistent.tsv: cannot open the table"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace stirdem
