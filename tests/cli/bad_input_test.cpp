@@ -35,71 +35,43 @@ radius_m = 0.0025
 material = "bead"
 )";
 
-struct Outcome {
-  test::CommandResult result;
-  bool output_left;
-};
-
-Outcome run_text(const std::string& name, const std::string& text, const std::string& extra = "") {
-  const auto dir = test::scratch_dir(name);
-  const auto case_path = dir / "case.toml";
-  std::ofstream(case_path) << text;
-  const auto out = dir / "run";
-  const auto r =
-      test::run_stirdem("run " + case_path.string() + " --out " + out.string() + " " + extra);
-  bool left = std::filesystem::exists(out);
-  for (const auto& entry : std::filesystem::directory_iterator(dir))
-    left = left || entry.path().filename().string().find(".partial") != std::string::npos;
-  return {r, left};
-}
-
-std::string replace(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return text.replace(at, from.size(), to);
-}
-
-void expect_refused(const std::string& name, const std::string& text, const std::string& message) {
-  SCOPED_TRACE(name);
-  const Outcome o = run_text(name, text);
-  EXPECT_EQ(o.result.exit_status, 2) << o.result.output;
-  EXPECT_NE(o.result.output.find(message), std::string::npos) << o.result.output;
-  EXPECT_EQ(std::count(o.result.output.begin(), o.result.output.end(), '\n'), 1) << o.result.output;
-  EXPECT_FALSE(o.output_left);
-}
-
 TEST(BadInput, TheGoodCaseRuns) {
-  const Outcome o = run_text("good", good_case);
-  EXPECT_EQ(o.result.exit_status, 0) << o.result.output;
+  const auto dir = test::scratch_dir("good");
+  std::ofstream(dir / "case.toml") << good_case;
+  const auto r =
+      test::run_stirdem("run " + (dir / "case.toml").string() + " --out " + (dir / "run").string());
+  EXPECT_EQ(r.exit_status, 0) << r.output;
 }
 
 TEST(BadInput, EachMistakeGetsOneLineAndStatusTwo) {
-  expect_refused(
-      "unknown_key", replace(good_case, "density_kg_m3", "densty_kg_m3"),
+  test::expect_run_refused(
+      "unknown_key", test::with(good_case, "density_kg_m3", "densty_kg_m3"),
       "case.toml:7:1: material[0].densty_kg_m3: unknown key (did you mean \"density_kg_m3\"?)");
-  expect_refused("unknown_table", replace(good_case, "[contact]", "[contacts]"),
-                 "unknown table \"contacts\" (did you mean \"contact\"?)");
-  expect_refused("wrong_type", replace(good_case, "radius_m = 0.0025", "radius_m = \"big\""),
-                 "particle[0].radius_m: expected a number > 0, got \"big\"");
-  expect_refused("negative_density", replace(good_case, "4000", "-4000"),
-                 "material[0].density_kg_m3: expected a number > 0, got -4000");
-  expect_refused("restitution_range",
-                 replace(good_case, "normal_stiffness_N_m = 1e7", "restitution = 1.5"),
-                 "contact.restitution: expected a number in [0, 1], got 1.5");
-  expect_refused("missing_material",
-                 replace(good_case, "radius_m = 0.0025\nmaterial = \"bead\"",
-                         "radius_m = 0.0025\nmaterial = \"glass\""),
-                 "particle[0].material: no material named \"glass\"");
-  expect_refused("missing_key", replace(good_case, "radius_m = 0.0025\n", ""),
-                 "missing required key \"radius_m\"");
-  expect_refused("time_step",
-                 replace(good_case, "duration_s = 1e-4", "duration_s = 1e-4\ntime_step_s = 1e-5"),
-                 "run.time_step_s: 1e-05 s gives");
-  expect_refused("inside_wall", replace(good_case, "[0, 0, 0.003]", "[0, 0, 0.001]"),
-                 "particle[0] starts 60 % of its radius inside shape");
-  expect_refused("not_toml", replace(good_case, "[run]", "[run"), "not valid TOML");
-  expect_refused("shape_keys", replace(good_case, "normal = [0, 0, 1]\n", ""),
-                 "a plane needs normal");
+  test::expect_run_refused("unknown_table", test::with(good_case, "[contact]", "[contacts]"),
+                           "unknown table \"contacts\" (did you mean \"contact\"?)");
+  test::expect_run_refused("wrong_type",
+                           test::with(good_case, "radius_m = 0.0025", "radius_m = \"big\""),
+                           "particle[0].radius_m: expected a number > 0, got \"big\"");
+  test::expect_run_refused("negative_density", test::with(good_case, "4000", "-4000"),
+                           "material[0].density_kg_m3: expected a number > 0, got -4000");
+  test::expect_run_refused("restitution_range",
+                           test::with(good_case, "normal_stiffness_N_m = 1e7", "restitution = 1.5"),
+                           "contact.restitution: expected a number in [0, 1], got 1.5");
+  test::expect_run_refused("missing_material",
+                           test::with(good_case, "radius_m = 0.0025\nmaterial = \"bead\"",
+                                      "radius_m = 0.0025\nmaterial = \"glass\""),
+                           "particle[0].material: no material named \"glass\"");
+  test::expect_run_refused("missing_key", test::with(good_case, "radius_m = 0.0025\n", ""),
+                           "missing required key \"radius_m\"");
+  test::expect_run_refused(
+      "time_step",
+      test::with(good_case, "duration_s = 1e-4", "duration_s = 1e-4\ntime_step_s = 1e-5"),
+      "run.time_step_s: 1e-05 s gives");
+  test::expect_run_refused("inside_wall", test::with(good_case, "[0, 0, 0.003]", "[0, 0, 0.001]"),
+                           "particle[0] starts 60 % of its radius inside shape");
+  test::expect_run_refused("not_toml", test::with(good_case, "[run]", "[run"), "not valid TOML");
+  test::expect_run_refused("shape_keys", test::with(good_case, "normal = [0, 0, 1]\n", ""),
+                           "a plane needs normal");
 }
 
 TEST(BadInput, MissingCaseFileAndExistingRunDirectory) {
@@ -116,7 +88,8 @@ TEST(BadInput, MissingCaseFileAndExistingRunDirectory) {
 
 TEST(BadInput, AnInterruptedRunKeepsWhatItHad) {
   const auto dir = test::scratch_dir("interrupted");
-  std::ofstream(dir / "case.toml") << replace(good_case, "duration_s = 1e-4", "duration_s = 1000");
+  std::ofstream(dir / "case.toml")
+      << test::with(good_case, "duration_s = 1e-4", "duration_s = 1000");
   const auto out = dir / "run";
   const std::string command = "timeout -s INT 1 " + std::string(STIRDEM_EXECUTABLE) + " run " +
                               (dir / "case.toml").string() + " --out " + out.string() +

@@ -18,12 +18,6 @@ std::string small_mill() {
   return test::read_text(test::example("08_small_pin_mill"));
 }
 
-std::string with(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return text.replace(at, from.size(), to);
-}
-
 TEST(MillCli, RunWritesTheRunDirectory) {
   const auto out = test::scratch_dir("mill_run") / "run";
   const auto r =
@@ -105,39 +99,32 @@ TEST(MillCli, ConvertWritesACaseThatRuns) {
   EXPECT_EQ(check.exit_status, 0) << check.output;
 }
 
-void expect_refused(const std::string& name, const std::string& text, const std::string& message) {
-  SCOPED_TRACE(name);
-  const auto dir = test::scratch_dir("mill_bad_" + name);
-  std::ofstream(dir / "case.toml") << text;
-  const auto r =
-      test::run_stirdem("run " + (dir / "case.toml").string() + " --out " + (dir / "run").string());
-  EXPECT_EQ(r.exit_status, 2) << r.output;
-  EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
-  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
-  EXPECT_FALSE(std::filesystem::exists(dir / "run"));
-  for (const auto& entry : std::filesystem::directory_iterator(dir))
-    EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos);
-}
-
 TEST(MillCli, BadMillCases) {
   const std::string m = small_mill();
-  expect_refused("pins_hit_wall", with(m, "pin_length_m = 0.044", "pin_length_m = 0.062"),
-                 "the pins hit the chamber wall");
-  expect_refused("pins_hit_each_other", with(m, "pin_spacing_m = 0.012", "pin_spacing_m = 0.004"),
-                 "the pins hit each other");
-  expect_refused("shaft_too_long", with(m, "shaft_length_m = 0.055", "shaft_length_m = 0.07"),
-                 "longer than the chamber");
-  expect_refused("charge_too_big", with(m, "count = 400", "count = 4000"), "the charge cannot fit");
-  expect_refused("zero_size", with(m, "diameters_m = [0.006]", "diameters_m = [0.0]"),
-                 "species[0].diameters_m: expected an array of numbers > 0, got 0.0 at position 1");
-  expect_refused("negative_density", with(m, "density_kg_m3 = 4000", "density_kg_m3 = -4000"),
-                 "species[0].density_kg_m3: expected a number > 0, got -4000");
-  expect_refused("unknown_key", with(m, "pin_count = 2", "pins_count = 2"),
-                 "unknown key (did you mean \"pin_count\"?)");
-  expect_refused("time_step", with(m, "[run]", "[run]\ntime_step_s = 1e-4"),
-                 "run.time_step_s: 0.0001 s gives");
-  expect_refused("no_species", m.substr(0, m.find("[[species]]")) + m.substr(m.find("[contact]")),
-                 "a mill case needs at least one [[species]]");
+  test::expect_run_refused("pins_hit_wall",
+                           test::with(m, "pin_length_m = 0.044", "pin_length_m = 0.062"),
+                           "the pins hit the chamber wall");
+  test::expect_run_refused("pins_hit_each_other",
+                           test::with(m, "pin_spacing_m = 0.012", "pin_spacing_m = 0.004"),
+                           "the pins hit each other");
+  test::expect_run_refused("shaft_too_long",
+                           test::with(m, "shaft_length_m = 0.055", "shaft_length_m = 0.07"),
+                           "longer than the chamber");
+  test::expect_run_refused("charge_too_big", test::with(m, "count = 400", "count = 4000"),
+                           "the charge cannot fit");
+  test::expect_run_refused(
+      "zero_size", test::with(m, "diameters_m = [0.006]", "diameters_m = [0.0]"),
+      "species[0].diameters_m: expected an array of numbers > 0, got 0.0 at position 1");
+  test::expect_run_refused("negative_density",
+                           test::with(m, "density_kg_m3 = 4000", "density_kg_m3 = -4000"),
+                           "species[0].density_kg_m3: expected a number > 0, got -4000");
+  test::expect_run_refused("unknown_key", test::with(m, "pin_count = 2", "pins_count = 2"),
+                           "unknown key (did you mean \"pin_count\"?)");
+  test::expect_run_refused("time_step", test::with(m, "[run]", "[run]\ntime_step_s = 1e-4"),
+                           "run.time_step_s: 0.0001 s gives");
+  test::expect_run_refused("no_species",
+                           m.substr(0, m.find("[[species]]")) + m.substr(m.find("[contact]")),
+                           "a mill case needs at least one [[species]]");
 }
 
 TEST(MillCli, BadLegacyInput) {

@@ -3,8 +3,10 @@
 
 // Running the stirdem program from a test, and reading what it wrote.
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -78,6 +80,31 @@ inline std::string read_text(const std::filesystem::path& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// `text` with the first `from` replaced by `to` (a failure when `from` is not there).
+inline std::string with(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at == std::string::npos) return text;
+  return text.replace(at, from.size(), to);
+}
+
+// Runs `stirdem run` on a case written from `text` and expects it refused: exit status 2, one
+// line of output holding `message`, and no run directory (nor a staging folder) left behind.
+inline void expect_run_refused(const std::string& name, const std::string& text,
+                               const std::string& message) {
+  SCOPED_TRACE(name);
+  const auto dir = scratch_dir("refused_" + name);
+  std::ofstream(dir / "case.toml") << text;
+  const auto r =
+      run_stirdem("run " + (dir / "case.toml").string() + " --out " + (dir / "run").string());
+  EXPECT_EQ(r.exit_status, 2) << r.output;
+  EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "run"));
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos);
 }
 
 }  // namespace stirdem::test

@@ -19,12 +19,6 @@ std::string small_mill() {
   return test::read_text(test::example("08_small_pin_mill"));
 }
 
-std::string with(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return text.replace(at, from.size(), to);
-}
-
 MillRunSummary run(const std::string& text, const std::string& name) {
   const MillCase c = parse_mill_case(text, name);
   RunDirectory dir(test::scratch_dir(name) / "run", false);
@@ -48,10 +42,11 @@ TEST(Mill, EnergyBalancesOverTheSamplingWindow) {
 }
 
 TEST(Mill, PowerIsZeroAtRestAndGrowsWithSpeed) {
-  const std::string base = with(with(small_mill(), "spin_up_revolutions = 2", "spin_up_s = 0.4"),
-                                "sampling_revolutions = 4", "sampling_s = 0.8");
-  const MillRunSummary at_rest = run(with(base, "speed_rpm = 300", "speed_rpm = 0"), "rest");
-  const MillRunSummary slow = run(with(base, "speed_rpm = 300", "speed_rpm = 150"), "slow");
+  const std::string base =
+      test::with(test::with(small_mill(), "spin_up_revolutions = 2", "spin_up_s = 0.4"),
+                 "sampling_revolutions = 4", "sampling_s = 0.8");
+  const MillRunSummary at_rest = run(test::with(base, "speed_rpm = 300", "speed_rpm = 0"), "rest");
+  const MillRunSummary slow = run(test::with(base, "speed_rpm = 300", "speed_rpm = 150"), "slow");
   const MillRunSummary fast = run(base, "fast");
   EXPECT_EQ(at_rest.power.mean, 0.0);
   EXPECT_EQ(at_rest.stirrer_work_J, 0.0);
@@ -70,10 +65,10 @@ TEST(Mill, WithoutLossesTheMeanPowerVanishes) {
   // e = 1, no friction, no dashpots: in a steady state the stirrer's power is what the
   // contacts dissipate, zero. (With frictionless walls the energy in the rotating frame is
   // conserved, so the charge cannot heat up without bound.)
-  std::string text = with(small_mill(), "restitution = 0.3", "restitution = 1.0");
-  text = with(text, "sliding_friction = 0.4", "sliding_friction = 0.0");
-  text = with(text, "spin_up_revolutions = 2", "spin_up_revolutions = 4");
-  text = with(text, "[run]", "[run]\nsettle_max_s = 0.3");
+  std::string text = test::with(small_mill(), "restitution = 0.3", "restitution = 1.0");
+  text = test::with(text, "sliding_friction = 0.4", "sliding_friction = 0.0");
+  text = test::with(text, "spin_up_revolutions = 2", "spin_up_revolutions = 4");
+  text = test::with(text, "[run]", "[run]\nsettle_max_s = 0.3");
   const MillCase c = parse_mill_case(text, "elastic");
   RunDirectory dir(test::scratch_dir("elastic") / "run", false);
   const std::atomic<bool> stop{false};

@@ -344,18 +344,14 @@ inline ContactOutcome finish_contact(const ContactModel& m, const ContactGeometr
         partner_work_J(g, previous_total_force(st, n), Vec3{},
                        st.rolling_elastic_N_m + st.rolling_damping_N_m, Vec3{}, dt);
 
-  event.start_time_s = st.start_time_s;
+  fill_open_event(st, time_s, event);
   const double separation_time_s = v_n > 0.0 ? time_s - std::min(-g.overlap_m / v_n, dt) : time_s;
   event.duration_s = separation_time_s - st.start_time_s;
-  event.impact_speed_m_s = st.impact_speed_m_s;
   event.rebound_speed_m_s = v_n;
-  event.max_overlap_m = st.max_overlap_m;
-  event.max_normal_force_N = st.max_normal_force_N;
-  event.max_strain_energy_J = st.max_strain_energy_J;
-  event.normal_damping_J = st.normal_damping_J + out.normal_damping_J;
-  event.tangential_damping_J = st.tangential_damping_J + out.tangential_damping_J;
-  event.sliding_J = st.sliding_J + out.sliding_J;
-  event.rolling_J = st.rolling_J + out.rolling_J;
+  event.normal_damping_J += out.normal_damping_J;
+  event.tangential_damping_J += out.tangential_damping_J;
+  event.sliding_J += out.sliding_J;
+  event.rolling_J += out.rolling_J;
   event.ended_by_separation = true;
   st = ContactState{};
   return out;

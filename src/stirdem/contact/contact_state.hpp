@@ -65,4 +65,20 @@ struct ContactEvent {
   }
 };
 
+// The event of a contact that is still open at time_s (the run ends, or its pair left the
+// neighbour list): its totals so far. Kind, ids, materials and radii are the caller's.
+inline void fill_open_event(const ContactState& st, double time_s, ContactEvent& ev) {
+  ev.start_time_s = st.start_time_s;
+  ev.duration_s = time_s - st.start_time_s;
+  ev.impact_speed_m_s = st.impact_speed_m_s;
+  ev.max_overlap_m = st.max_overlap_m;
+  ev.max_normal_force_N = st.max_normal_force_N;
+  ev.max_strain_energy_J = st.max_strain_energy_J;
+  ev.normal_damping_J = st.normal_damping_J;
+  ev.tangential_damping_J = st.tangential_damping_J;
+  ev.sliding_J = st.sliding_J;
+  ev.rolling_J = st.rolling_J;
+  ev.ended_by_separation = false;
+}
+
 }  // namespace stirdem

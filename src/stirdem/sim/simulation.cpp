@@ -239,20 +239,10 @@ void Simulation::rebuild_neighbors() {
       const ContactState& st = old_pair_state[oe];
       if (!st.active || carried[oe]) continue;
       ContactEvent ev;
+      fill_open_event(st, time_s_, ev);
       ev.kind = ContactKind::bead_bead;
       ev.particle_id = old_id[oi];
       ev.partner = old_id[old_pair_partner[oe]];
-      ev.start_time_s = st.start_time_s;
-      ev.duration_s = time_s_ - st.start_time_s;
-      ev.impact_speed_m_s = st.impact_speed_m_s;
-      ev.max_overlap_m = st.max_overlap_m;
-      ev.max_normal_force_N = st.max_normal_force_N;
-      ev.max_strain_energy_J = st.max_strain_energy_J;
-      ev.normal_damping_J = st.normal_damping_J;
-      ev.tangential_damping_J = st.tangential_damping_J;
-      ev.sliding_J = st.sliding_J;
-      ev.rolling_J = st.rolling_J;
-      ev.ended_by_separation = false;
       step_events_.push_back(ev);
     }
   }
@@ -504,17 +494,7 @@ void Simulation::compute_forces(double dt) {
 void Simulation::close_open_contacts() {
   const ParticleStore& p = particles_;
   auto emit = [&](const ContactState& st, ContactEvent ev) {
-    ev.start_time_s = st.start_time_s;
-    ev.duration_s = time_s_ - st.start_time_s;
-    ev.impact_speed_m_s = st.impact_speed_m_s;
-    ev.max_overlap_m = st.max_overlap_m;
-    ev.max_normal_force_N = st.max_normal_force_N;
-    ev.max_strain_energy_J = st.max_strain_energy_J;
-    ev.normal_damping_J = st.normal_damping_J;
-    ev.tangential_damping_J = st.tangential_damping_J;
-    ev.sliding_J = st.sliding_J;
-    ev.rolling_J = st.rolling_J;
-    ev.ended_by_separation = false;
+    fill_open_event(st, time_s_, ev);
     step_events_.push_back(ev);
   };
   step_events_.clear();
@@ -575,12 +555,14 @@ Simulation::Overlap Simulation::deepest_overlap() const {
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (std::uint32_t e = pair_offset_[i]; e < pair_offset_[i + 1]; ++e) {
       const std::uint32_t j = pair_partner_[e];
-      const double overlap = p.radius_m[i] + p.radius_m[j] - norm(p.position_m[i] - p.position_m[j]);
+      const double overlap =
+          p.radius_m[i] + p.radius_m[j] - norm(p.position_m[i] - p.position_m[j]);
       const double fraction = overlap / std::min(p.radius_m[i], p.radius_m[j]);
       if (fraction > worst.fraction) worst = {fraction, p.id[i], false, p.id[j]};
     }
     for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e) {
-      const double overlap = p.radius_m[i] - placed_shapes_[wall_shape_[e]].query(p.position_m[i]).distance_m;
+      const double overlap =
+          p.radius_m[i] - placed_shapes_[wall_shape_[e]].query(p.position_m[i]).distance_m;
       const double fraction = overlap / p.radius_m[i];
       if (fraction > worst.fraction) worst = {fraction, p.id[i], true, wall_shape_[e]};
     }
