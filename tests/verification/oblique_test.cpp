@@ -135,5 +135,30 @@ TEST(SlidingToRolling, SphereRollsOffAtFiveSeventhsOfItsSpeed) {
   }
 }
 
+TEST(RollingResistance, ConstantTorqueDeceleratesARollingSphereAtFiveSeventhsMuRG) {
+  // Ai et al. (2011), model A: a sphere rolling on a plane under the constant torque
+  // mu_r F_n R decelerates at (5/7) mu_r g (from m a = -F, I alpha = F R - mu_r m g R, v = w R).
+  const Material steel = material("steel", 7800, 2e11, 0.3);
+  ContactSpec spec;
+  spec.restitution = 0.3;
+  spec.sliding_friction = 0.5;
+  spec.normal_stiffness_N_m = 1e6;
+  spec.rolling = RollingModel::constant_torque;
+  spec.rolling_friction = 0.02;
+  const double radius = 0.005, g = 9.81, v0 = 0.5;
+  const double mass = 7800 * 4.0 / 3.0 * pi * std::pow(radius, 3);
+  Simulation sim(
+      test::setup_with({steel, test::rigid_wall()}, spec, {},
+                       {test::plane_shape({0, 0, 0}, {0, 0, 1}, 1)}),
+      test::settings(linear_contact_duration_s(1e6, mass, 0.3) / 50, {0, 0, -g}, 0.1 * radius));
+  sim.add_particle({{0, 0, radius - mass * g / 1e6}, {v0, 0, 0}, {0, v0 / radius, 0}, radius, 0});
+  const double t = 1.0;  // stops after v0 / (5/7 mu_r g) = 3.6 s
+  for (long k = 0; k < static_cast<long>(t / sim.settings().time_step_s); ++k) sim.step();
+  const double expected = v0 - 5.0 / 7.0 * 0.02 * g * sim.time_s();
+  EXPECT_NEAR(sim.particles().velocity_m_s[0].x / expected, 1.0, 0.01);
+  std::printf("[measured] constant rolling torque: v / (v0 - 5/7 mu_r g t) = %.5f\n",
+              sim.particles().velocity_m_s[0].x / expected);
+}
+
 }  // namespace
 }  // namespace stirdem
