@@ -102,8 +102,6 @@ MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const std::atomic<
   s.steps_per_contact = c.steps_per_contact;
   s.speed_rpm = c.mill.speed_rpm;
   s.tip_speed_m_s = c.mill.tip_speed_m_s();
-  s.spin_up_s = c.spin_up_s;
-  s.sampling_s = c.sampling_s;
 
   Simulation sim(c.setup, c.settings);
   const double omega =
@@ -134,7 +132,9 @@ MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const std::atomic<
   if (running) {
     s.last_stage = "spin-up";
     sim.set_group_speed(c.stirrer_group, omega);
+    const double start = sim.time_s();
     running = run_stage(sim, "spin-up", c.spin_up_s, stop, progress, [] { return true; });
+    s.spin_up_s = sim.time_s() - start;
   }
   PowerSampler sampler(sim, c.stirrer_group, c.power_interval_s);
   if (running) {

@@ -27,8 +27,8 @@ struct MillRunSummary {
   std::uint64_t steps = 0;
   bool settled = false;
   double settle_s = 0.0;
-  double spin_up_s = 0.0;
-  double sampling_s = 0.0;
+  double spin_up_s = 0.0;   // as run
+  double sampling_s = 0.0;  // as run
   double speed_rpm = 0.0;
   double tip_speed_m_s = 0.0;
   SeriesStatistics power;
