@@ -70,11 +70,13 @@ inline Vec3 normalized(const Vec3& a) {
   return a / norm(a);
 }
 
-// Rotation of v about the unit axis u by angle (right-handed), Rodrigues' formula.
-inline Vec3 rotate_about(const Vec3& v, const Vec3& u, double angle_rad) {
-  const double c = std::cos(angle_rad);
-  const double s = std::sin(angle_rad);
+// Rotation of v about the unit axis u by the angle whose cosine and sine are c and s
+// (right-handed), Rodrigues' formula.
+constexpr Vec3 rotate_about(const Vec3& v, const Vec3& u, double c, double s) {
   return v * c + cross(u, v) * s + u * (dot(u, v) * (1.0 - c));
+}
+inline Vec3 rotate_about(const Vec3& v, const Vec3& u, double angle_rad) {
+  return rotate_about(v, u, std::cos(angle_rad), std::sin(angle_rad));
 }
 
 }  // namespace stirdem

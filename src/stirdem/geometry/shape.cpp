@@ -142,13 +142,18 @@ PlacedShape::PlacedShape(const Shape& shape, const ShapeGroup* group)
   }
 }
 
+void PlacedShape::set_angle(double angle_rad) {
+  cos_angle_ = std::cos(angle_rad);
+  sin_angle_ = std::sin(angle_rad);
+}
+
 SurfaceQuery PlacedShape::query(const Vec3& world_x) const {
   if (!rotate_queries_) return query_surface(geometry_, world_x);
   const Vec3& a = group_->axis_point_m;
   const Vec3& u = group_->axis;
-  const Vec3 body_x = a + rotate_about(world_x - a, u, -angle_rad_);
+  const Vec3 body_x = a + rotate_about(world_x - a, u, cos_angle_, -sin_angle_);
   SurfaceQuery q = query_surface(geometry_, body_x);
-  q.normal = rotate_about(q.normal, u, angle_rad_);
+  q.normal = rotate_about(q.normal, u, cos_angle_, sin_angle_);
   return q;
 }
 

@@ -101,7 +101,7 @@ class PlacedShape {
   PlacedShape(const Shape& shape, const ShapeGroup* group);
 
   // Sets the angle (rad) its group has turned through since time zero.
-  void set_angle(double angle_rad) { angle_rad_ = angle_rad; }
+  void set_angle(double angle_rad);
   SurfaceQuery query(const Vec3& world_x) const;
   // Distance used to decide whether a particle is a candidate for contact (never larger than
   // the true distance at any time).
@@ -114,7 +114,8 @@ class PlacedShape {
   const ShapeGroup* group_;
   bool rotate_queries_ = false;
   SweptBound bound_;
-  double angle_rad_ = 0.0;
+  double cos_angle_ = 1.0;  // of the group's angle, kept so that a query costs no trigonometry
+  double sin_angle_ = 0.0;
 };
 
 }  // namespace stirdem
