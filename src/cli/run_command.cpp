@@ -42,8 +42,9 @@ void print_progress(const RunProgress& p) {
     fmt::print(stderr, "{}\n", line);
 }
 
-std::filesystem::path out_dir(const RunOptions& opt) {
+std::filesystem::path out_dir(const RunOptions& opt, const std::string& case_directory) {
   if (!opt.out_dir.empty()) return opt.out_dir;
+  if (!case_directory.empty()) return case_directory;
   if (opt.case_path.empty()) return std::filesystem::path("runs") / "lab_mill_demo";
   const std::filesystem::path p(opt.case_path);
   std::string stem = p.stem().string();
@@ -53,7 +54,7 @@ std::filesystem::path out_dir(const RunOptions& opt) {
 
 void run_scene_case(SceneCase c, const RunOptions& opt, int& exit_status) {
   if (opt.threads > 0) c.settings.threads = opt.threads;
-  RunDirectory dir(out_dir(opt), opt.overwrite);
+  RunDirectory dir(out_dir(opt, c.output_directory), opt.overwrite);
   const RunSummary s = run_scene(c, dir, stop_requested, print_progress);
   dir.commit();
   if (isatty(STDERR_FILENO)) fmt::print(stderr, "\n");
@@ -76,7 +77,7 @@ void run_scene_case(SceneCase c, const RunOptions& opt, int& exit_status) {
 
 void run_mill_case(MillCase c, const RunOptions& opt, int& exit_status) {
   if (opt.threads > 0) c.settings.threads = opt.threads;
-  RunDirectory dir(out_dir(opt), opt.overwrite);
+  RunDirectory dir(out_dir(opt, c.output_directory), opt.overwrite);
   fmt::print(
       "{}: {} particles, time step {:.4g} s ({:.1f} steps per contact), tip speed {:.3g} m/s\n",
       c.source, c.particle_count(), c.settings.time_step_s, c.steps_per_contact,
@@ -114,7 +115,8 @@ void add_run_command(CLI::App& app, int& exit_status) {
       "run", "run a case into a run directory (no case: the lab pin mill, demo mode)");
   auto opt = std::make_shared<RunOptions>();
   cmd->add_option("case", opt->case_path, "case file (TOML: a mill case or a scene)");
-  cmd->add_option("--out", opt->out_dir, "run directory (default: runs/<case name>)");
+  cmd->add_option("--out", opt->out_dir,
+                  "run directory (default: the case's output.directory, else runs/<case name>)");
   cmd->add_option("--threads", opt->threads, "OpenMP threads (overrides the case)")
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--overwrite", opt->overwrite, "replace an existing run directory");

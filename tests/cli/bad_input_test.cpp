@@ -74,6 +74,16 @@ TEST(BadInput, EachMistakeGetsOneLineAndStatusTwo) {
                            "a plane needs normal");
 }
 
+TEST(BadInput, TheCaseNamesItsRunDirectory) {
+  const auto dir = test::scratch_dir("case_directory");
+  std::ofstream(dir / "case.toml")
+      << test::with(good_case, "[contact]",
+                    "[output]\ndirectory = \"" + (dir / "named").string() + "\"\n\n[contact]");
+  const auto r = test::run_stirdem("run " + (dir / "case.toml").string());
+  EXPECT_EQ(r.exit_status, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "named" / "summary.json"));
+}
+
 TEST(BadInput, MissingCaseFileAndExistingRunDirectory) {
   auto r = test::run_stirdem("run /nonexistent/case.toml");
   EXPECT_EQ(r.exit_status, 2);

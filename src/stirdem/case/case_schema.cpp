@@ -35,8 +35,8 @@ OptionSpec required(OptionSpec o) {
   return o;
 }
 
-OptionSpec other(std::string key, OptionType type, std::optional<OptionValue> def,
-                 std::string unit, std::string help, std::vector<std::string> choices = {}) {
+OptionSpec other(std::string key, OptionType type, std::optional<OptionValue> def, std::string unit,
+                 std::string help, std::vector<std::string> choices = {}) {
   OptionSpec o;
   o.key = std::move(key);
   o.type = type;
@@ -134,7 +134,9 @@ OptionSpec list(std::string key, std::string unit, std::string help) {
   return o;
 }
 
-OptionSpec threads_option() { return integer("threads", 1, 1, 256, "OpenMP threads"); }
+OptionSpec threads_option() {
+  return integer("threads", 1, 1, 256, "OpenMP threads");
+}
 
 OptionSpec gravity_option() {
   return other("gravity_m_s2", OptionType::vector3, Vec3{0, 0, -9.81}, "m/s2",
@@ -143,7 +145,8 @@ OptionSpec gravity_option() {
 
 std::vector<TableSpec> scene_schema() {
   std::vector<TableSpec> s;
-  s.push_back({"run", false,
+  s.push_back({"run",
+               false,
                {
                    required(positive("duration_s", std::nullopt, "s", "simulated time of a scene")),
                    positive("time_step_s", std::nullopt, "s",
@@ -157,8 +160,12 @@ std::vector<TableSpec> scene_schema() {
                             "Hertz law: the largest impact speed expected, for the time step"),
                },
                "how long and how finely to simulate"});
-  s.push_back({"output", false,
+  s.push_back({"output",
+               false,
                {
+                   other("directory", OptionType::text, std::nullopt, "",
+                         "run directory (relative to the working directory; --out overrides it; "
+                         "default: runs/<case name>)"),
                    positive("trajectory_interval_s", std::nullopt, "s",
                             "interval between rows of trajectory.csv (default: duration / 100)"),
                    positive("energy_interval_s", std::nullopt, "s",
@@ -179,28 +186,30 @@ std::vector<TableSpec> scene_schema() {
                    real("speed_rpm", 0.0, "rpm", -1e6, 1e6, "rotation speed"),
                },
                "shapes that move together, rotating about an axis"});
-  s.push_back({"shape",
-               true,
-               {
-                   other("name", OptionType::text, std::nullopt, "", "label in outputs"),
-                   other("kind", OptionType::choice, std::nullopt, "",
-                         "plane (point_m, normal), cylinder_shell (inside of; axis_point_m, "
-                         "axis, radius_m), capsule or cylinder (start_m, end_m, radius_m)",
-                         {"plane", "cylinder_shell", "capsule", "cylinder"}),
-                   other("material", OptionType::text, std::nullopt, "", "material name"),
-                   other("group", OptionType::text, std::nullopt, "",
-                         "the group that moves it (default: static)"),
-                   other("point_m", OptionType::vector3, std::nullopt, "m", "plane: a point on it"),
-                   other("normal", OptionType::vector3, std::nullopt, "",
-                         "plane: normal toward the particles"),
-                   other("axis_point_m", OptionType::vector3, std::nullopt, "m",
-                         "cylinder_shell: a point on the axis"),
-                   other("axis", OptionType::vector3, std::nullopt, "", "cylinder_shell: axis direction"),
-                   positive("radius_m", std::nullopt, "m", "cylinder_shell, capsule, cylinder: radius"),
-                   other("start_m", OptionType::vector3, std::nullopt, "m", "capsule, cylinder: axis start"),
-                   other("end_m", OptionType::vector3, std::nullopt, "m", "capsule, cylinder: axis end"),
-               },
-               "a wall or a stirrer part"});
+  s.push_back(
+      {"shape",
+       true,
+       {
+           other("name", OptionType::text, std::nullopt, "", "label in outputs"),
+           other("kind", OptionType::choice, std::nullopt, "",
+                 "plane (point_m, normal), cylinder_shell (inside of; axis_point_m, "
+                 "axis, radius_m), capsule or cylinder (start_m, end_m, radius_m)",
+                 {"plane", "cylinder_shell", "capsule", "cylinder"}),
+           other("material", OptionType::text, std::nullopt, "", "material name"),
+           other("group", OptionType::text, std::nullopt, "",
+                 "the group that moves it (default: static)"),
+           other("point_m", OptionType::vector3, std::nullopt, "m", "plane: a point on it"),
+           other("normal", OptionType::vector3, std::nullopt, "",
+                 "plane: normal toward the particles"),
+           other("axis_point_m", OptionType::vector3, std::nullopt, "m",
+                 "cylinder_shell: a point on the axis"),
+           other("axis", OptionType::vector3, std::nullopt, "", "cylinder_shell: axis direction"),
+           positive("radius_m", std::nullopt, "m", "cylinder_shell, capsule, cylinder: radius"),
+           other("start_m", OptionType::vector3, std::nullopt, "m",
+                 "capsule, cylinder: axis start"),
+           other("end_m", OptionType::vector3, std::nullopt, "m", "capsule, cylinder: axis end"),
+       },
+       "a wall or a stirrer part"});
   s.push_back({"particle",
                true,
                {
@@ -221,57 +230,59 @@ std::vector<TableSpec> mill_schema() {
                false,
                {
                    required(positive("diameter_m", std::nullopt, "m", "chamber inner diameter")),
-                   required(positive("height_m", std::nullopt, "m", "chamber height (flat floor at z = 0)")),
+                   required(positive("height_m", std::nullopt, "m",
+                                     "chamber height (flat floor at z = 0)")),
                    other("lid", OptionType::boolean, true, "", "a flat lid at the top"),
                    other("wall_material", OptionType::text, std::string("steel"), "",
                          "material of the chamber wall, floor and lid"),
                },
                "the chamber: a vertical cylinder, axis along z through x = y = 0"});
-  s.push_back({"stirrer",
-               false,
-               {
-                   other("kind", OptionType::choice, std::string("pins"), "", "stirrer type", {"pins"}),
-                   required(positive("shaft_diameter_m", std::nullopt, "m", "shaft diameter")),
-                   required(positive("shaft_length_m", std::nullopt, "m",
-                                     "how far the shaft reaches down from the top")),
-                   integer("pin_count", 4, 0, 1000, "number of pins"),
-                   required(positive("pin_diameter_m", std::nullopt, "m", "pin diameter")),
-                   required(positive("pin_length_m", std::nullopt, "m",
-                                     "pin length, through the axis (tips sweep half of it)")),
-                   required(positive("first_pin_from_top_m", std::nullopt, "m",
-                                     "depth of the uppermost pin's centre below the top")),
-                   positive("pin_spacing_m", std::nullopt, "m",
-                            "vertical distance between pin centres (needed for 2 or more pins)"),
-                   real("pin_phase_deg", 90.0, "deg", -360.0, 360.0,
-                        "angle between successive pins about the axis"),
-                   required(real("speed_rpm", std::nullopt, "rpm", 0.0, 1e5, "stirrer speed")),
-                   other("direction", OptionType::choice, std::string("counterclockwise"), "",
-                         "sense of rotation seen from above", {"counterclockwise", "clockwise"}),
-                   other("material", OptionType::text, std::string("steel"), "",
-                         "material of the shaft and pins"),
-               },
-               "the pin stirrer: a shaft on the axis from the top, pins through it"});
-  s.push_back({"species",
-               true,
-               {
-                   other("name", OptionType::text, std::nullopt, "", "name (also its material's name)"),
-                   other("role", OptionType::choice, std::string("media"), "",
-                         "grinding media, or feed (the material being ground)", {"media", "feed"}),
-                   required(positive("density_kg_m3", std::nullopt, "kg/m3", "particle density")),
-                   positive("youngs_modulus_Pa", std::nullopt, "Pa", "Young's modulus (Hertz law)"),
-                   real("poisson_ratio", std::nullopt, "", -1.0, 0.5, "Poisson ratio (Hertz law)"),
-                   positive("hardness_Pa", std::nullopt, "Pa", "Vickers hardness (wear models)"),
-                   positive("fracture_toughness_Pa_sqrt_m", std::nullopt, "Pa m^0.5",
-                            "fracture toughness K_Ic (wear models)"),
-                   list("diameter_range_m", "m",
-                        "diameters uniformly distributed in [smallest, largest]"),
-                   list("diameters_m", "m", "listed diameters, e.g. [0.004, 0.005, 0.006]"),
-                   list("mass_fractions", "",
-                        "mass fraction of each listed diameter (default: equal masses)"),
-                   positive("mass_kg", std::nullopt, "kg", "total mass of the species"),
-                   positive("count", std::nullopt, "", "number of particles (instead of mass_kg)"),
-               },
-               "a kind of particle in the charge"});
+  s.push_back(
+      {"stirrer",
+       false,
+       {
+           other("kind", OptionType::choice, std::string("pins"), "", "stirrer type", {"pins"}),
+           required(positive("shaft_diameter_m", std::nullopt, "m", "shaft diameter")),
+           required(positive("shaft_length_m", std::nullopt, "m",
+                             "how far the shaft reaches down from the top")),
+           integer("pin_count", 4, 0, 1000, "number of pins"),
+           required(positive("pin_diameter_m", std::nullopt, "m", "pin diameter")),
+           required(positive("pin_length_m", std::nullopt, "m",
+                             "pin length, through the axis (tips sweep half of it)")),
+           required(positive("first_pin_from_top_m", std::nullopt, "m",
+                             "depth of the uppermost pin's centre below the top")),
+           positive("pin_spacing_m", std::nullopt, "m",
+                    "vertical distance between pin centres (needed for 2 or more pins)"),
+           real("pin_phase_deg", 90.0, "deg", -360.0, 360.0,
+                "angle between successive pins about the axis"),
+           required(real("speed_rpm", std::nullopt, "rpm", 0.0, 1e5, "stirrer speed")),
+           other("direction", OptionType::choice, std::string("counterclockwise"), "",
+                 "sense of rotation seen from above", {"counterclockwise", "clockwise"}),
+           other("material", OptionType::text, std::string("steel"), "",
+                 "material of the shaft and pins"),
+       },
+       "the pin stirrer: a shaft on the axis from the top, pins through it"});
+  s.push_back(
+      {"species",
+       true,
+       {
+           other("name", OptionType::text, std::nullopt, "", "name (also its material's name)"),
+           other("role", OptionType::choice, std::string("media"), "",
+                 "grinding media, or feed (the material being ground)", {"media", "feed"}),
+           required(positive("density_kg_m3", std::nullopt, "kg/m3", "particle density")),
+           positive("youngs_modulus_Pa", std::nullopt, "Pa", "Young's modulus (Hertz law)"),
+           real("poisson_ratio", std::nullopt, "", -1.0, 0.5, "Poisson ratio (Hertz law)"),
+           positive("hardness_Pa", std::nullopt, "Pa", "Vickers hardness (wear models)"),
+           positive("fracture_toughness_Pa_sqrt_m", std::nullopt, "Pa m^0.5",
+                    "fracture toughness K_Ic (wear models)"),
+           list("diameter_range_m", "m", "diameters uniformly distributed in [smallest, largest]"),
+           list("diameters_m", "m", "listed diameters, e.g. [0.004, 0.005, 0.006]"),
+           list("mass_fractions", "",
+                "mass fraction of each listed diameter (default: equal masses)"),
+           positive("mass_kg", std::nullopt, "kg", "total mass of the species"),
+           positive("count", std::nullopt, "", "number of particles (instead of mass_kg)"),
+       },
+       "a kind of particle in the charge"});
   s.push_back(material_table());
   s.push_back(contact_table());
   s.push_back(contact_pair_table());
@@ -306,6 +317,9 @@ std::vector<TableSpec> mill_schema() {
   s.push_back({"output",
                false,
                {
+                   other("directory", OptionType::text, std::nullopt, "",
+                         "run directory (relative to the working directory; --out overrides it; "
+                         "default: runs/<case name>)"),
                    positive("power_interval_s", std::nullopt, "s",
                             "interval of the rows of power.csv (default: 1/8 revolution)"),
                    other("spectrum_classes", OptionType::choice, std::string("log"), "",
@@ -313,7 +327,8 @@ std::vector<TableSpec> mill_schema() {
                          "class_width_J)",
                          {"log", "linear"}),
                    positive("classes_per_decade", 5.0, "", "log classes per decade"),
-                   positive("class_width_J", 0.05, "J", "width of linear classes (the legacy energy scale)"),
+                   positive("class_width_J", 0.05, "J",
+                            "width of linear classes (the legacy energy scale)"),
                    positive("frame_interval_s", std::nullopt, "s",
                             "interval of the VTK frames (default: none)"),
                },

@@ -89,6 +89,7 @@ class MillReader {
     c.classes_per_decade = output.real("classes_per_decade");
     c.class_width_J = output.real("class_width_J");
     c.frame_interval_s = output.optional_real("frame_interval_s").value_or(0.0);
+    if (output.has("directory")) c.output_directory = output.text("directory");
 
     c.tables = {mill, stirrer};
     for (OptionValues& t : species_tables) c.tables.push_back(std::move(t));

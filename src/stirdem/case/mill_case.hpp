@@ -36,6 +36,7 @@ struct MillCase {
   double classes_per_decade = 5.0;
   double class_width_J = 0.05;
   double frame_interval_s = 0.0;  // 0: no frames
+  std::string output_directory;   // empty: the program chooses
   TimeStepLimit time_step_limit;
   double steps_per_contact = 0.0;
   std::vector<OptionValues> tables;

@@ -3,12 +3,12 @@
 
 #include <fmt/format.h>
 
+#include <toml++/toml.h>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "stirdem/case/case_reader.hpp"
 #include "stirdem/core/constants.hpp"
@@ -30,7 +30,8 @@ class SceneReader {
     const OptionValues output = base_.single("output", false);
     base_.read_materials();
     if (base_.materials().empty())
-      throw InputError(SourceLocation{c.source}.prefix() + "a case needs at least one [[material]]");
+      throw InputError(SourceLocation{c.source}.prefix() +
+                       "a case needs at least one [[material]]");
     c.setup.contacts = base_.read_contacts();
     c.setup.materials = base_.materials();
     read_groups(c);
@@ -47,8 +48,10 @@ class SceneReader {
     for (const ParticleInit& p : c.particles) r_min = std::min(r_min, p.radius_m);
     c.settings.neighbor_skin_m = run.optional_real("neighbor_skin_m").value_or(0.4 * r_min);
     choose_time_step(c, run);
-    c.trajectory_interval_s = output.optional_real("trajectory_interval_s").value_or(c.duration_s / 100);
+    c.trajectory_interval_s =
+        output.optional_real("trajectory_interval_s").value_or(c.duration_s / 100);
     c.energy_interval_s = output.optional_real("energy_interval_s").value_or(c.duration_s / 1000);
+    if (output.has("directory")) c.output_directory = output.text("directory");
 
     c.tables.push_back(run);
     c.tables.push_back(output);
@@ -94,7 +97,8 @@ class SceneReader {
         s.geometry = Plane{v.vector3("point_m"), unit_vector(v, "normal")};
       } else if (kind == "cylinder_shell") {
         need({"axis_point_m", "axis", "radius_m"});
-        s.geometry = CylinderShell{v.vector3("axis_point_m"), unit_vector(v, "axis"), v.real("radius_m")};
+        s.geometry =
+            CylinderShell{v.vector3("axis_point_m"), unit_vector(v, "axis"), v.real("radius_m")};
       } else {
         need({"start_m", "end_m", "radius_m"});
         const Vec3 a = v.vector3("start_m");
@@ -175,9 +179,9 @@ SceneCase read_scene_case(const std::string& path) {
 void check_initial_overlaps(const SceneCase& c, const Simulation& sim, double max_fraction) {
   const Simulation::Overlap o = sim.deepest_overlap();
   if (o.fraction <= max_fraction) return;
-  const std::string partner =
-      o.with_shape ? fmt::format("shape \"{}\"", c.setup.shapes[o.partner].name)
-                   : fmt::format("particle[{}]", o.partner);
+  const std::string partner = o.with_shape
+                                  ? fmt::format("shape \"{}\"", c.setup.shapes[o.partner].name)
+                                  : fmt::format("particle[{}]", o.partner);
   throw InputError(fmt::format(
       "{}: particle[{}] starts {:.0f} % of its radius inside {} (at most {:.0f} % is accepted)",
       c.source, o.particle_id, 100 * o.fraction, partner, 100 * max_fraction));
@@ -188,10 +192,11 @@ std::string resolved_case_toml(const SceneCase& c) {
       "# stirdem resolved case, from {}\n# time step {:.6g} s = shortest contact ({}) / {:.2f}\n",
       c.source, c.settings.time_step_s, c.time_step_limit.limiting_pair, c.steps_per_contact);
   return header + format_resolved_tables(
-                      c.tables, {{"run.time_step_s", fmt::format("{}", c.settings.time_step_s)},
-                                 {"run.neighbor_skin_m", fmt::format("{}", c.settings.neighbor_skin_m)},
-                                 {"output.trajectory_interval_s", fmt::format("{}", c.trajectory_interval_s)},
-                                 {"output.energy_interval_s", fmt::format("{}", c.energy_interval_s)}});
+                      c.tables,
+                      {{"run.time_step_s", fmt::format("{}", c.settings.time_step_s)},
+                       {"run.neighbor_skin_m", fmt::format("{}", c.settings.neighbor_skin_m)},
+                       {"output.trajectory_interval_s", fmt::format("{}", c.trajectory_interval_s)},
+                       {"output.energy_interval_s", fmt::format("{}", c.energy_interval_s)}});
 }
 
 }  // namespace stirdem

@@ -21,6 +21,7 @@ struct SceneCase {
   double duration_s = 0.0;
   double trajectory_interval_s = 0.0;
   double energy_interval_s = 0.0;
+  std::string output_directory;  // empty: the program chooses
   TimeStepLimit time_step_limit;
   double steps_per_contact = 0.0;
   // The option tables as read (defaults filled), in file order, for the resolved case.

@@ -15,6 +15,9 @@ namespace stirdem {
 struct SurfaceQuery {
   double distance_m = 0.0;
   Vec3 normal;
+
+  // The point of the surface nearest to the queried point x.
+  Vec3 surface_point_m(const Vec3& x) const { return x - normal * distance_m; }
 };
 
 // Infinite plane; particles live on the side the normal points to.

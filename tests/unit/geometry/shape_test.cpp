@@ -55,6 +55,7 @@ TEST(Shapes, FiniteCylinderSideEndRimInside) {
   q = query_surface(shaft, {0.5 + 0.3, 0, -0.4});  // rim
   EXPECT_NEAR(q.distance_m, 0.5, 1e-15);
   expect_vec(q.normal, {0.6, 0, -0.8});
+  expect_vec(q.surface_point_m({0.8, 0, -0.4}), {0.5, 0, 0}, 1e-15);
   q = query_surface(shaft, {0.4, 0, 1.0});  // inside, nearest the side
   EXPECT_NEAR(q.distance_m, -0.1, 1e-15);
   expect_vec(q.normal, {1, 0, 0});
