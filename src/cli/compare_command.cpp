@@ -34,16 +34,7 @@ void add_compare_command(CLI::App& app, int& exit_status) {
       exp.push_back(a.steady.power_mean_W);
       exp_source = fmt::format("{} (steady mean from {:.0f} s)", *log, a.steady.from_s);
     } else if (!measured->empty()) {
-      std::size_t start = 0;
-      while (start <= measured->size()) {
-        const std::size_t end = std::min(measured->find(',', start), measured->size());
-        const auto v = lab::parse_decimal(measured->substr(start, end - start));
-        if (!v)
-          throw InputError("--measured-W: expected numbers separated by commas, got \"" +
-                           *measured + "\"");
-        exp.push_back(*v);
-        start = end + 1;
-      }
+      exp = lab::parse_decimal_list(*measured, "--measured-W");
       exp_source = "--measured-W";
     } else {
       throw InputError("compare: give --measured-W or --log");

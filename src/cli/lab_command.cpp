@@ -45,22 +45,6 @@ std::filesystem::path out_path(const LabOptions& o, const std::string& kind) {
          (kind + "_" + std::filesystem::path(o.file).stem().string());
 }
 
-std::vector<double> parse_list(const std::string& text, const std::string& option) {
-  std::vector<double> out;
-  std::size_t start = 0;
-  while (start <= text.size() && !text.empty()) {
-    const std::size_t end = std::min(text.find(',', start), text.size());
-    const std::string item = text.substr(start, end - start);
-    const auto v = lab::parse_decimal(item);
-    if (!v)
-      throw InputError(
-          fmt::format("{}: expected numbers separated by commas, got \"{}\"", option, item));
-    out.push_back(*v);
-    start = end + 1;
-  }
-  return out;
-}
-
 void finish(RunDirectory& dir, const LabOptions& o, const std::string& json,
             const std::string& table) {
   dir.write_text("summary.json", json);
@@ -87,7 +71,7 @@ void log_command(CLI::App& lab, int& exit_status) {
   cmd->callback([=, &exit_status] {
     if (*mass > 0.0) opt->mass_kg = *mass;
     if (*steady >= 0.0) opt->steady_from_s = *steady;
-    opt->targets_kWh_t = parse_list(*targets, "--targets-kWh-t");
+    opt->targets_kWh_t = lab::parse_decimal_list(*targets, "--targets-kWh-t");
     const lab::MillLogAnalysis a = lab::analyse_mill_log(lab::read_table(o->file), *opt);
     RunDirectory dir(out_path(*o, "log"), o->overwrite);
     {
@@ -321,8 +305,8 @@ void stress_energy_command(CLI::App& lab, int& exit_status) {
     nlohmann::json rows = nlohmann::json::array();
     std::string table =
         fmt::format("tip speed {:.4g} m/s; SE = d^3 rho v_t^2 (exponent 2, kinetic energy)\n", v_t);
-    for (double rho : parse_list(*densities, "--densities-kg-m3"))
-      for (double d_mm : parse_list(*diameters, "--diameters-mm")) {
+    for (double rho : lab::parse_decimal_list(*densities, "--densities-kg-m3"))
+      for (double d_mm : lab::parse_decimal_list(*diameters, "--diameters-mm")) {
         const double se = lab::media_stress_energy_J(d_mm / 1000.0, rho, v_t);
         rows.push_back({{"diameter_mm", d_mm}, {"density_kg_m3", rho}, {"stress_energy_J", se}});
         table += fmt::format("{:>6g} mm {:>7g} kg/m3: {:.4g} J\n", d_mm, rho, se);

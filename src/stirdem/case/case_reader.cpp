@@ -137,8 +137,8 @@ int CaseReader::ensure_material(const Material& m) {
   material_of_name_[m.name] = index;
   materials_.push_back(m);
   OptionValues built_in(&case_table(kind_, "material"), SourceLocation{source_});
-  built_in.set("youngs_modulus_Pa", m.youngs_modulus_Pa, {}, false);
-  built_in.set("poisson_ratio", m.poisson_ratio, {}, false);
+  built_in.set("youngs_modulus_Pa", m.youngs_modulus_Pa, {});
+  built_in.set("poisson_ratio", m.poisson_ratio, {});
   material_tables_.push_back(built_in);
   return index;
 }
@@ -169,7 +169,8 @@ ContactTable CaseReader::read_contacts() {
   toml::table contact;
   if (const toml::node* node = root_.get("contact")) {
     if (!node->is_table())
-      throw InputError(location_of(*node, source_).prefix() + "contact: expected a table [contact]");
+      throw InputError(location_of(*node, source_).prefix() +
+                       "contact: expected a table [contact]");
     contact = *node->as_table();
   }
   toml::table without_pairs = contact;
@@ -191,8 +192,10 @@ ContactTable CaseReader::read_contacts() {
     for (std::size_t m = 0; m < materials_.size(); ++m) {
       const OptionValues& v = material_tables_[m];
       if (!v.has("youngs_modulus_Pa") || !v.has("poisson_ratio"))
-        throw InputError(v.where("") + "the Hertz-Mindlin law needs youngs_modulus_Pa and "
-                                       "poisson_ratio of \"" + materials_[m].name + "\"");
+        throw InputError(v.where("") +
+                         "the Hertz-Mindlin law needs youngs_modulus_Pa and "
+                         "poisson_ratio of \"" +
+                         materials_[m].name + "\"");
     }
   }
   return build_contact_table(materials_, base, overrides);
@@ -203,7 +206,8 @@ std::string format_resolved_tables(const std::vector<OptionValues>& tables,
   std::string out;
   for (const OptionValues& t : tables) {
     const TableSpec& spec = t.spec();
-    out += spec.is_array ? fmt::format("\n[[{}]]\n", spec.name) : fmt::format("\n[{}]\n", spec.name);
+    out +=
+        spec.is_array ? fmt::format("\n[[{}]]\n", spec.name) : fmt::format("\n[{}]\n", spec.name);
     for (const OptionSpec& o : spec.options) {
       std::string value;
       if (t.has(o.key)) {

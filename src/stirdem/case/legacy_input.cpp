@@ -73,20 +73,20 @@ bool parse_number(const std::string& text, double& value) {
 }  // namespace
 
 std::string convert_legacy_input(std::string_view text, const std::string& source) {
-  std::vector<std::string> values;
+  std::size_t read = 0;  // fields read so far
   std::istringstream in{std::string(text)};
   std::string line;
   std::size_t line_number = 0;
   std::vector<double> numbers(field_count, 0.0);
   std::string file_name;
-  while (std::getline(in, line) && values.size() < field_count) {
+  while (std::getline(in, line) && read < field_count) {
     ++line_number;
     if (trim(line).empty()) {
       throw InputError(fmt::format("{}:{}: expected the {}, got an empty line", source, line_number,
                                    fields[line_number - 1].what));
     }
     const std::string value = trim(std::string_view(line).substr(0, line.find(';')));
-    const Field& f = fields[values.size()];
+    const Field& f = fields[read];
     if (f.kind == Kind::text) {
       if (value.empty())
         throw InputError(fmt::format("{}:{}: expected the {}, got nothing before ';'", source,
@@ -98,13 +98,13 @@ std::string convert_legacy_input(std::string_view text, const std::string& sourc
         throw InputError(
             fmt::format("{}:{}: expected the {} ({}), got \"{}\"", source, line_number, f.what,
                         f.kind == Kind::integer ? "a whole number" : "a number", value));
-      numbers[values.size()] = v;
+      numbers[read] = v;
     }
-    values.push_back(value);
+    ++read;
   }
-  if (values.size() < field_count)
+  if (read < field_count)
     throw InputError(fmt::format("{}:{}: the file ends here; expected line {} with the {}", source,
-                                 line_number, values.size() + 1, fields[values.size()].what));
+                                 line_number, read + 1, fields[read].what));
   const auto& n = numbers;
   const int type = static_cast<int>(n[27]);
   if (type != 0 && type != 1)

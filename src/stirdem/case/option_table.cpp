@@ -177,10 +177,9 @@ std::string nearest_key(const std::string& key, const std::vector<std::string>& 
   return best;
 }
 
-void OptionValues::set(const std::string& key, OptionValue v, SourceLocation loc, bool given) {
+void OptionValues::set(const std::string& key, OptionValue v, SourceLocation loc) {
   values_[key] = std::move(v);
   locations_[key] = std::move(loc);
-  if (given) given_[key] = true;
 }
 
 const OptionValue& OptionValues::get(const std::string& key) const {
@@ -237,12 +236,12 @@ OptionValues read_options(const toml::table& table, const TableSpec& spec, const
       throw InputError(fmt::format("{}unknown key{}", prefix,
                                    near.empty() ? "" : " (did you mean \"" + near + "\"?)"));
     }
-    values.set(k, convert(node, *o, prefix), loc, true);
+    values.set(k, convert(node, *o, prefix), loc);
   }
   for (const OptionSpec& o : spec.options) {
     if (values.has(o.key)) continue;
     if (o.default_value) {
-      values.set(o.key, *o.default_value, location_of(table, file), false);
+      values.set(o.key, *o.default_value, location_of(table, file));
     } else if (!o.optional) {
       throw InputError(fmt::format("{}{}: missing required key \"{}\" ({}{})",
                                    location_of(table, file).prefix(), path_for_messages, o.key,

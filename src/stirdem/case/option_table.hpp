@@ -60,7 +60,6 @@ class OptionValues {
         path_(path.empty() && spec != nullptr ? spec->name : std::move(path)) {}
 
   bool has(const std::string& key) const { return values_.count(key) != 0; }
-  bool given(const std::string& key) const { return given_.count(key) != 0; }
   double real(const std::string& key) const;
   long long integer(const std::string& key) const;
   bool boolean(const std::string& key) const;
@@ -75,7 +74,7 @@ class OptionValues {
   const TableSpec& spec() const { return *spec_; }
   const std::map<std::string, OptionValue>& values() const { return values_; }
 
-  void set(const std::string& key, OptionValue v, SourceLocation loc, bool given);
+  void set(const std::string& key, OptionValue v, SourceLocation loc);
 
  private:
   const OptionValue& get(const std::string& key) const;
@@ -84,13 +83,12 @@ class OptionValues {
   std::string path_;  // e.g. "particle[3]"
   std::map<std::string, OptionValue> values_;
   std::map<std::string, SourceLocation> locations_;
-  std::map<std::string, bool> given_;
 };
 
 // Reads one table against its spec: every key known and of the right type and range, every
 // required key present, defaults filled. Throws InputError naming file, line and key.
-OptionValues read_options(const toml::table& table, const TableSpec& spec,
-                          const std::string& file, const std::string& path_for_messages);
+OptionValues read_options(const toml::table& table, const TableSpec& spec, const std::string& file,
+                          const std::string& path_for_messages);
 
 // The known key nearest to `key` (for "did you mean ...?"), or empty when none is close.
 std::string nearest_key(const std::string& key, const std::vector<std::string>& known);

@@ -111,6 +111,22 @@ std::optional<double> parse_decimal(std::string_view text) {
   return v;
 }
 
+std::vector<double> parse_decimal_list(const std::string& text, const std::string& option) {
+  std::vector<double> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, end - start);
+    const auto v = parse_decimal(item);
+    if (!v)
+      throw InputError(
+          fmt::format("{}: expected numbers separated by commas, got \"{}\"", option, item));
+    out.push_back(*v);
+    start = end + 1;
+  }
+  return out;
+}
+
 std::string cell_where(const Table& t, std::size_t row, const std::string& column) {
   return fmt::format("{}:{}: column \"{}\": ", t.file, t.lines[row], column);
 }

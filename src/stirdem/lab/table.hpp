@@ -30,6 +30,10 @@ Table parse_table(std::string_view text, const std::string& file);
 // exponent. Anything else (thousands separators, units, "1.234,5") is not a number.
 std::optional<double> parse_decimal(std::string_view text);
 
+// Numbers separated by commas on the command line ("4,5,6"), each parsed as parse_decimal
+// does; InputError naming the option otherwise.
+std::vector<double> parse_decimal_list(const std::string& text, const std::string& option);
+
 // Where a cell is, for messages: "file:line: column "name": ".
 std::string cell_where(const Table& t, std::size_t row, const std::string& column);
 

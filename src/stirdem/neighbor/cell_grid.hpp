@@ -20,8 +20,6 @@ class CellGrid {
   // Particle indices sorted by cell; particles of cell c are order()[start(c) .. start(c+1)).
   std::span<const std::uint32_t> order() const { return order_; }
   std::uint32_t start(std::size_t cell) const { return cell_start_[cell]; }
-  std::size_t cell_count() const { return cell_start_.size() - 1; }
-  std::array<int, 3> dims() const { return dims_; }
   std::array<int, 3> coords_of(const Vec3& x) const;
   std::size_t index_of(const std::array<int, 3>& c) const {
     return static_cast<std::size_t>(c[0]) +

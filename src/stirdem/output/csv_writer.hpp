@@ -33,7 +33,6 @@ class CsvWriter {
     return *this;
   }
   void end_row();
-  void flush() { out_.flush(); }
 
  private:
   void separate() {

@@ -76,7 +76,6 @@ class Simulation {
   std::span<const ContactEvent> step_events() const { return step_events_; }
   const PhaseTimes& phase_times() const { return phase_times_; }
   std::uint64_t neighbor_builds() const { return neighbor_builds_; }
-  std::size_t pair_list_size() const { return pair_partner_.size(); }
   std::size_t active_contacts() const;
   // Stable ids of the touching particle pairs (owner id < partner id), for tests.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> touching_pairs() const;
