@@ -10,8 +10,17 @@ function(stirdem_add_test source)
     STIRDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     STIRDEM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
     STIRDEM_EXECUTABLE="$<TARGET_FILE:stirdem>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # A test that runs two OpenMP threads takes both cores, so that `ctest -j 2` never puts
+  # four threads on two cores (spinning OpenMP barriers then wait for descheduled threads).
+  set(processors 1)
+  if(name IN_LIST two_thread_tests)
+    set(processors 2)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 PROCESSORS ${processors})
 endfunction()
+
+# The executables whose tests run simulations on two threads; every other test runs one.
+set(two_thread_tests threads_test run_examples_test)
 
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(source ${test_sources})

@@ -37,7 +37,7 @@ TEST(SettledColumn, FloorCarriesTheWeight) {
   const double mass = 2500 * 4.0 / 3.0 * pi * r * r * r;
   const double dt = linear_contact_duration_s(1e5, 0.5 * mass, 0.3) / 20;
   const double g = 9.81;
-  Simulation sim(std::move(setup), test::settings(dt, {0, 0, -g}, 0.3 * r, 2));
+  Simulation sim(std::move(setup), test::settings(dt, {0, 0, -g}, 0.3 * r, 1));
   double weight = 0.0;
   for (const ParticleInit& p : test::random_gas(250, 0.8 * r, r, {-0.7 * tube, -0.7 * tube, 0},
                                                 {0.7 * tube, 0.7 * tube, 0.08}, 0.0, 3)) {

@@ -39,7 +39,7 @@ double elastic_gas_drift(NormalLaw law, double steps_per_contact, unsigned seed)
           ? linear_contact_duration_s(1e4, 0.5 * mass, 1.0)
           : hertz_contact_duration_s(setup.contacts.get(0, 0).youngs_star_Pa, r / 2, mass / 2, 2.0);
   Simulation sim(std::move(setup),
-                 test::settings(t_c / steps_per_contact, {0, 0, -9.81}, 0.4 * r, 2));
+                 test::settings(t_c / steps_per_contact, {0, 0, -9.81}, 0.4 * r, 1));
   for (const ParticleInit& p :
        test::random_gas(500, r, r, {0, 0, 0}, {size, size, size}, 1.0, seed))
     sim.add_particle(p);
@@ -111,7 +111,7 @@ TEST(Energy, LedgerBalancesWithLossesAndARotatingPaddle) {
                           : hertz_contact_duration_s(setup.contacts.get(0, 0).youngs_star_Pa, r / 2,
                                                      mass / 2, 2.0) /
                                 20;
-    Simulation sim(std::move(setup), test::settings(dt, {0, 0, -9.81}, 0.3 * r, 2));
+    Simulation sim(std::move(setup), test::settings(dt, {0, 0, -9.81}, 0.3 * r, 1));
     for (const ParticleInit& p :
          test::random_gas(300, r, 1.25 * r, {0, 0, 0.01}, {size, size, size}, 0.5, 11))
       sim.add_particle(p);

@@ -39,7 +39,7 @@ TEST(NeighborList, SameContactsAsBruteForceOnDensePackings) {
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const int n = 600 * static_cast<int>(seed);
     const double box = 0.016 * std::cbrt(static_cast<double>(seed));  // solids fraction ~0.6
-    Simulation sim(test::setup_with({bead}, spec), test::settings(1e-5, {}, 2e-4, 2));
+    Simulation sim(test::setup_with({bead}, spec), test::settings(1e-5, {}, 2e-4, 1));
     for (int k = 0; k < n; ++k)
       sim.add_particle({{box * u(rng), box * u(rng), box * u(rng)},
                         {u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5},
