@@ -27,6 +27,11 @@ class CellGrid {
                (static_cast<std::size_t>(c[1]) + static_cast<std::size_t>(dims_[1]) * c[2]);
   }
 
+  std::size_t memory_bytes() const {
+    return (order_.capacity() + cell_start_.capacity() + cell_of_.capacity()) *
+           sizeof(std::uint32_t);
+  }
+
   // Calls f(cell_index) for the up to 27 cells around and including cell coordinates c.
   template <class F>
   void for_each_neighbor_cell(const std::array<int, 3>& c, F&& f) const {

@@ -58,6 +58,21 @@ double MillRunSummary::particle_steps_per_second() const {
              : 0.0;
 }
 
+SamplingRecorders::SamplingRecorders(const Simulation& sim, const MillCase& c)
+    : power_(sim, c.stirrer_group, c.power_interval_s),
+      spectra_({c.spectrum_classes == SpectrumClasses::log, c.classes_per_decade, c.class_width_J},
+               c.species) {}
+
+void SamplingRecorders::on_step(const Simulation& sim) {
+  power_.on_step(sim);
+  for (const ContactEvent& e : sim.step_events()) spectra_.add(e);
+}
+
+void SamplingRecorders::close(Simulation& sim) {
+  sim.close_open_contacts();
+  for (const ContactEvent& e : sim.step_events()) spectra_.add(e);
+}
+
 void fill_mill(Simulation& sim, const MillCase& c) {
   struct Item {
     double diameter_m;
@@ -124,9 +139,6 @@ MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const std::atomic<
   });
   s.settle_s = sim.time_s() - t0;
 
-  SpectrumAnalyzer spectra(
-      {c.spectrum_classes == SpectrumClasses::log, c.classes_per_decade, c.class_width_J},
-      c.species);
   double sampled_s = 0.0;
   if (running) {
     s.last_stage = "spin-up";
@@ -135,7 +147,7 @@ MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const std::atomic<
     running = run_stage(sim, "spin-up", c.spin_up_s, stop, progress, [] { return true; });
     s.spin_up_s = sim.time_s() - start;
   }
-  PowerSampler sampler(sim, c.stirrer_group, c.power_interval_s);
+  SamplingRecorders recorders(sim, c);
   if (running) {
     s.last_stage = "sampling";
     const std::filesystem::path frames = out.staged("frames");
@@ -148,21 +160,20 @@ MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const std::atomic<
       write_vtk_frame(frames / fmt::format("frame_{:06d}.vtk", frame++), sim);
     const auto t_sampling = Clock::now();
     running = run_stage(sim, "sampling", c.sampling_s, stop, progress, [&] {
-      sampler.on_step(sim);
-      for (const ContactEvent& e : sim.step_events()) spectra.add(e);
+      recorders.on_step(sim);
       if (c.frame_interval_s > 0.0 && frame_schedule.due(sim.time_s()))
         write_vtk_frame(frames / fmt::format("frame_{:06d}.vtk", frame++), sim);
       return true;
     });
     s.sampling_wall_time_s = seconds_since(t_sampling);
     sampled_s = sim.time_s() - start;
-    sim.close_open_contacts();
-    for (const ContactEvent& e : sim.step_events()) spectra.add(e);
+    recorders.close(sim);
   }
   s.complete = running;
   if (!running) s.stopped_by = "signal";
-  const std::vector<PowerSample>& samples = sampler.samples();
-  const EnergyLedger& window_start = sampler.window_start();
+  const std::vector<PowerSample>& samples = recorders.power().samples();
+  const EnergyLedger& window_start = recorders.power().window_start();
+  const SpectrumAnalyzer& spectra = recorders.spectra();
   s.sampling_s = sampled_s;
   s.steps = sim.step_count();
   s.phases = sim.phase_times();

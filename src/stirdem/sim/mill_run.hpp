@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "stirdem/analyze/power_sampler.hpp"
+#include "stirdem/analyze/spectra.hpp"
 #include "stirdem/analyze/statistics.hpp"
 #include "stirdem/case/mill_case.hpp"
 #include "stirdem/output/run_directory.hpp"
@@ -55,6 +56,22 @@ struct MillRunSummary {
 // Fill: the charge on a hexagonal close packing of the largest diameter, lowest sites first,
 // clear of the stirrer, in a random order of particles (from the case's seed).
 void fill_mill(Simulation& sim, const MillCase& c);
+
+// What the sampling stage records after every step: the power intervals and the energy
+// spectra of the contact events. `stirdem run` and the benchmark both step through this.
+class SamplingRecorders {
+ public:
+  SamplingRecorders(const Simulation& sim, const MillCase& c);
+  void on_step(const Simulation& sim);
+  // Hands the contacts still open at the end of the window to the spectra.
+  void close(Simulation& sim);
+  const PowerSampler& power() const { return power_; }
+  const SpectrumAnalyzer& spectra() const { return spectra_; }
+
+ private:
+  PowerSampler power_;
+  SpectrumAnalyzer spectra_;
+};
 
 // Runs a mill case into the run directory: fill -> settle -> spin-up -> sampling. Writes
 // case.resolved.toml, power.csv, spectra.csv, summary.json, legacy/ and frames/.

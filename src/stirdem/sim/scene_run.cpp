@@ -11,9 +11,9 @@
 namespace stirdem {
 
 double RunSummary::energy_balance_error_rel() const {
-  const double scale = std::max({std::abs(end.work_in_J() - start.work_in_J()),
-                                 end.dissipated_J() - start.dissipated_J(), start.kinetic_J(),
-                                 1e-300});
+  const double scale =
+      std::max({std::abs(end.work_in_J() - start.work_in_J()),
+                end.dissipated_J() - start.dissipated_J(), start.kinetic_J(), 1e-300});
   return balance_residual_J(start, end) / scale;
 }
 
@@ -43,7 +43,8 @@ RunSummary run_scene(const SceneCase& c, RunDirectory& out, const std::atomic<bo
   s.limiting_pair = c.time_step_limit.limiting_pair;
   s.start = sim.ledger();
 
-  const auto steps = static_cast<std::uint64_t>(std::ceil(c.duration_s / c.settings.time_step_s - 1e-9));
+  const auto steps =
+      static_cast<std::uint64_t>(std::ceil(c.duration_s / c.settings.time_step_s - 1e-9));
   const auto t0 = Clock::now();
   auto last_report = t0;
   for (std::uint64_t k = 0; k < steps; ++k) {
@@ -60,7 +61,8 @@ RunSummary run_scene(const SceneCase& c, RunDirectory& out, const std::atomic<bo
     if (progress && now - last_report > std::chrono::milliseconds(500)) {
       const double wall = std::chrono::duration<double>(now - t0).count();
       const double rate = static_cast<double>(k + 1) / wall;
-      progress({"scene", sim.time_s(), c.duration_s, rate, static_cast<double>(steps - k - 1) / rate});
+      progress(
+          {"scene", sim.time_s(), c.duration_s, rate, static_cast<double>(steps - k - 1) / rate});
       last_report = now;
     }
   }
@@ -125,7 +127,9 @@ std::string summary_json(const RunSummary& s, const std::vector<ShapeGroup>& gro
         {"energy_balance_error_J", balance_residual_J(a, b)},
         {"energy_balance_error_rel", s.energy_balance_error_rel()}}},
       {"events",
-       {{"bead_bead", s.events[0]}, {"bead_wall", s.events[1]}, {"bead_moving_shape", s.events[2]}}},
+       {{"bead_bead", s.events[0]},
+        {"bead_wall", s.events[1]},
+        {"bead_moving_shape", s.events[2]}}},
   };
   return j.dump(2) + "\n";
 }

@@ -46,8 +46,9 @@ struct RunSummary {
   std::uint64_t events[3] = {0, 0, 0};
 
   double particle_steps_per_second() const {
-    return wall_time_s > 0.0 ? static_cast<double>(particles) * static_cast<double>(steps) / wall_time_s
-                             : 0.0;
+    return wall_time_s > 0.0
+               ? static_cast<double>(particles) * static_cast<double>(steps) / wall_time_s
+               : 0.0;
   }
   // The balance error relative to the largest energy flow of the run: the work put in, the
   // energy lost, or the kinetic energy the particles started with.

@@ -78,6 +78,28 @@ void Simulation::set_group_speed(int group, double angular_speed_rad_s) {
   setup_.groups.at(static_cast<std::size_t>(group)).angular_speed_rad_s = angular_speed_rad_s;
 }
 
+std::uint32_t Simulation::StatePool::acquire(std::uint32_t thread) {
+  if (!free.empty()) {
+    const std::uint32_t slot = free.back();
+    free.pop_back();
+    states[slot & ((1u << kSlotBits) - 1)] = ContactState{};
+    return slot;
+  }
+  states.emplace_back();
+  return (thread << kSlotBits) | static_cast<std::uint32_t>(states.size() - 1);
+}
+
+void Simulation::resume_at(double time_s, std::span<const double> group_angles_rad) {
+  if (group_angles_rad.size() != group_angle_rad_.size())
+    throw std::invalid_argument("resume_at: one angle per shape group expected");
+  time_s_ = time_s;
+  group_angle_rad_.assign(group_angles_rad.begin(), group_angles_rad.end());
+  for (std::size_t k = 0; k < placed_shapes_.size(); ++k)
+    if (setup_.shapes[k].group >= 0)
+      placed_shapes_[k].set_angle(
+          group_angle_rad_[static_cast<std::size_t>(setup_.shapes[k].group)]);
+}
+
 void Simulation::initialize() {
   if (initialized_) return;
   rebuild_neighbors();
@@ -179,10 +201,28 @@ void Simulation::rebuild_neighbors() {
   const std::vector<std::uint32_t> old_id = p.id;
   const std::vector<std::uint32_t> old_pair_offset = std::move(pair_offset_);
   const std::vector<std::uint32_t> old_pair_partner = std::move(pair_partner_);
-  std::vector<ContactState> old_pair_state = std::move(pair_state_);
+  const std::vector<std::uint32_t> old_pair_slot = std::move(pair_slot_);
   const std::vector<std::uint32_t> old_wall_offset = std::move(wall_offset_);
   const std::vector<std::uint16_t> old_wall_shape = std::move(wall_shape_);
-  std::vector<ContactState> old_wall_state = std::move(wall_state_);
+  const std::vector<std::uint32_t> old_wall_slot = std::move(wall_slot_);
+  const std::vector<StatePool> old_pools = std::move(pools_);
+  auto old_state = [&](std::uint32_t slot) -> const ContactState& {
+    return old_pools[slot >> kSlotBits].states[slot & ((1u << kSlotBits) - 1)];
+  };
+  // The new owner thread of each particle (the static ranges of compute_forces).
+  const int threads = settings_.threads;
+  pools_.assign(static_cast<std::size_t>(threads), StatePool{});
+  std::vector<std::uint32_t> owner(n);
+  for (int t = 0; t < threads; ++t) {
+    const auto [lo, hi] = thread_range(n, t, threads);
+    std::fill(owner.begin() + static_cast<std::ptrdiff_t>(lo),
+              owner.begin() + static_cast<std::ptrdiff_t>(hi), static_cast<std::uint32_t>(t));
+  }
+  auto carry = [&](std::size_t i, std::uint32_t old_slot) {
+    StatePool& pool = pools_[owner[i]];
+    pool.states.push_back(old_state(old_slot));
+    return (owner[i] << kSlotBits) | static_cast<std::uint32_t>(pool.states.size() - 1);
+  };
 
   // Sort the particles by cell so that neighbours sit close in memory.
   grid_.build(p.position_m, 2.0 * max_radius_m_ + skin);
@@ -212,10 +252,10 @@ void Simulation::rebuild_neighbors() {
     });
     pair_offset_[i + 1] = static_cast<std::uint32_t>(pair_partner_.size());
   }
-  pair_state_.assign(pair_partner_.size(), ContactState{});
+  pair_slot_.assign(pair_partner_.size(), kNoContact);
 
   // Carry the histories over: same owner id, same partner id.
-  std::vector<char> carried(old_pair_state.size(), 0);
+  std::vector<char> carried(old_pair_slot.size(), 0);
   if (have_old) {
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint32_t oi = old_index_of_id[p.id[i]];
@@ -224,7 +264,7 @@ void Simulation::rebuild_neighbors() {
         const std::uint32_t partner_id = p.id[pair_partner_[e]];
         for (std::uint32_t oe = old_pair_offset[oi]; oe < old_pair_offset[oi + 1]; ++oe) {
           if (old_id[old_pair_partner[oe]] == partner_id) {
-            if (old_pair_state[oe].active) pair_state_[e] = old_pair_state[oe];
+            if (old_pair_slot[oe] != kNoContact) pair_slot_[e] = carry(i, old_pair_slot[oe]);
             carried[oe] = 1;
             break;
           }
@@ -236,10 +276,9 @@ void Simulation::rebuild_neighbors() {
   // one step) ends here.
   for (std::size_t oi = 0; have_old && oi + 1 < old_pair_offset.size(); ++oi) {
     for (std::uint32_t oe = old_pair_offset[oi]; oe < old_pair_offset[oi + 1]; ++oe) {
-      const ContactState& st = old_pair_state[oe];
-      if (!st.active || carried[oe]) continue;
+      if (old_pair_slot[oe] == kNoContact || carried[oe]) continue;
       ContactEvent ev;
-      fill_open_event(st, time_s_, ev);
+      fill_open_event(old_state(old_pair_slot[oe]), time_s_, ev);
       ev.kind = ContactKind::bead_bead;
       ev.particle_id = old_id[oi];
       ev.partner = old_id[old_pair_partner[oe]];
@@ -257,7 +296,7 @@ void Simulation::rebuild_neighbors() {
     }
     wall_offset_[i + 1] = static_cast<std::uint32_t>(wall_shape_.size());
   }
-  wall_state_.assign(wall_shape_.size(), ContactState{});
+  wall_slot_.assign(wall_shape_.size(), kNoContact);
   if (!old_wall_offset.empty()) {
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint32_t oi = old_index_of_id[p.id[i]];
@@ -265,7 +304,7 @@ void Simulation::rebuild_neighbors() {
       for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e)
         for (std::uint32_t oe = old_wall_offset[oi]; oe < old_wall_offset[oi + 1]; ++oe)
           if (old_wall_shape[oe] == wall_shape_[e]) {
-            wall_state_[e] = old_wall_state[oe];
+            if (old_wall_slot[oe] != kNoContact) wall_slot_[e] = carry(i, old_wall_slot[oe]);
             break;
           }
     }
@@ -297,10 +336,11 @@ void Simulation::compute_forces(double dt) {
   {
     const int tid = omp_get_thread_num();
     ThreadBuffer& buf = buffers_[static_cast<std::size_t>(tid)];
+    StatePool& pool = pools_[static_cast<std::size_t>(tid)];
     std::fill(buf.force_N.begin(), buf.force_N.end(), Vec3{});
     std::fill(buf.torque_N_m.begin(), buf.torque_N_m.end(), Vec3{});
-    buf.step = EnergyLedger{};
-    buf.step.group_work_J.assign(group_count, 0.0);
+    buf.step.group_work_J.assign(group_count, 0.0);  // keeps its storage
+    buf.step = EnergyLedger{.group_work_J = std::move(buf.step.group_work_J)};
     buf.loads.assign(group_count, GroupLoad{});
     buf.shape_force_N.assign(placed_shapes_.size(), Vec3{});
     buf.events.clear();
@@ -312,16 +352,21 @@ void Simulation::compute_forces(double dt) {
       const double ri = p.radius_m[i];
       for (std::uint32_t e = pair_offset_[i]; e < pair_offset_[i + 1]; ++e) {
         const std::uint32_t j = pair_partner_[e];
-        ContactState& st = pair_state_[e];
+        std::uint32_t& slot = pair_slot_[e];
         const Vec3 r = xi - p.position_m[j];
         const double dist2 = norm2(r);
         const double contact_dist = ri + p.radius_m[j];
-        if (!st.active && dist2 >= contact_dist * contact_dist) continue;
+        if (slot == kNoContact && dist2 >= contact_dist * contact_dist) continue;
 
         const double dist = std::sqrt(dist2);
         ContactGeometry g;
         g.normal = r / dist;
         g.overlap_m = contact_dist - dist;
+        if (slot == kNoContact) {
+          if (g.overlap_m <= 0.0) continue;
+          slot = pool.acquire(static_cast<std::uint32_t>(tid));
+        }
+        ContactState& st = state(slot);
         g.lever_i_m = ri - 0.5 * g.overlap_m;
         g.lever_j_m = p.radius_m[j] - 0.5 * g.overlap_m;
         g.effective_radius_m = ri * p.radius_m[j] / contact_dist;
@@ -362,6 +407,8 @@ void Simulation::compute_forces(double dt) {
           ev.radius_i_m = ri;
           ev.radius_j_m = p.radius_m[j];
           buf.events.push_back(ev);
+          pool.release(slot);
+          slot = kNoContact;
         }
         add_step_energies(buf.step, out);
         const Vec3 tangential_torque = cross(g.normal, out.tangential_force_N);
@@ -379,9 +426,13 @@ void Simulation::compute_forces(double dt) {
       const double ri = p.radius_m[i];
       for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e) {
         const std::uint16_t s = wall_shape_[e];
-        ContactState& st = wall_state_[e];
+        std::uint32_t& slot = wall_slot_[e];
         const SurfaceQuery q = placed_shapes_[s].query(xi);
-        if (!st.active && q.distance_m >= ri) continue;
+        if (slot == kNoContact) {
+          if (q.distance_m >= ri) continue;
+          slot = pool.acquire(static_cast<std::uint32_t>(tid));
+        }
+        ContactState& st = state(slot);
 
         const Shape& shape = setup_.shapes[s];
         const ShapeGroup* group = placed_shapes_[s].group();
@@ -428,6 +479,8 @@ void Simulation::compute_forces(double dt) {
           ev.material_j = shape.material;
           ev.radius_i_m = ri;
           buf.events.push_back(ev);
+          pool.release(slot);
+          slot = kNoContact;
         }
         add_step_energies(buf.step, out);
         const Vec3 torque_i =
@@ -500,7 +553,7 @@ void Simulation::close_open_contacts() {
   step_events_.clear();
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (std::uint32_t e = pair_offset_[i]; e < pair_offset_[i + 1]; ++e) {
-      if (!pair_state_[e].active) continue;
+      if (pair_slot_[e] == kNoContact) continue;
       const std::uint32_t j = pair_partner_[e];
       ContactEvent ev;
       ev.kind = ContactKind::bead_bead;
@@ -510,10 +563,10 @@ void Simulation::close_open_contacts() {
       ev.material_j = p.material[j];
       ev.radius_i_m = p.radius_m[i];
       ev.radius_j_m = p.radius_m[j];
-      emit(pair_state_[e], ev);
+      emit(state(pair_slot_[e]), ev);
     }
     for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e) {
-      if (!wall_state_[e].active) continue;
+      if (wall_slot_[e] == kNoContact) continue;
       const Shape& shape = setup_.shapes[wall_shape_[e]];
       ContactEvent ev;
       ev.kind = placed_shapes_[wall_shape_[e]].moves() ? ContactKind::bead_moving_shape
@@ -523,15 +576,38 @@ void Simulation::close_open_contacts() {
       ev.material_i = p.material[i];
       ev.material_j = shape.material;
       ev.radius_i_m = p.radius_m[i];
-      emit(wall_state_[e], ev);
+      emit(state(wall_slot_[e]), ev);
     }
   }
 }
 
+namespace {
+template <class T>
+std::size_t bytes_of(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+}  // namespace
+
+std::size_t Simulation::memory_bytes() const {
+  const ParticleStore& p = particles_;
+  std::size_t b = bytes_of(p.position_m) + bytes_of(p.velocity_m_s) +
+                  bytes_of(p.angular_velocity_rad_s) + bytes_of(p.force_N) +
+                  bytes_of(p.torque_N_m) + bytes_of(p.radius_m) + bytes_of(p.mass_kg) +
+                  bytes_of(p.inv_mass_1_kg) + bytes_of(p.inertia_kg_m2) +
+                  bytes_of(p.inv_inertia_1_kg_m2) + bytes_of(p.material) + bytes_of(p.id);
+  b += grid_.memory_bytes();
+  b += bytes_of(pair_offset_) + bytes_of(pair_partner_) + bytes_of(pair_slot_);
+  b += bytes_of(wall_offset_) + bytes_of(wall_shape_) + bytes_of(wall_slot_);
+  for (const StatePool& pool : pools_) b += bytes_of(pool.states) + bytes_of(pool.free);
+  b += bytes_of(position_at_build_m_);
+  for (const ThreadBuffer& t : buffers_)
+    b += bytes_of(t.force_N) + bytes_of(t.torque_N_m) + bytes_of(t.events);
+  return b;
+}
+
 std::size_t Simulation::active_contacts() const {
   std::size_t count = 0;
-  for (const ContactState& s : pair_state_) count += s.active ? 1 : 0;
-  for (const ContactState& s : wall_state_) count += s.active ? 1 : 0;
+  for (const StatePool& pool : pools_) count += pool.states.size() - pool.free.size();
   return count;
 }
 

@@ -91,6 +91,13 @@ class Simulation {
   Overlap deepest_overlap() const;
   // Changes the angular speed of a group from now on (spin-up, stops).
   void set_group_speed(int group, double angular_speed_rad_s);
+  // Sets the clock and the angle each group has turned through, for a run that continues from
+  // a saved state (before the first step).
+  void resume_at(double time_s, std::span<const double> group_angles_rad);
+  const std::vector<double>& group_angles_rad() const { return group_angle_rad_; }
+  // Bytes held by the particles, the neighbour lists, the contact states and the thread
+  // buffers (capacities, not sizes).
+  std::size_t memory_bytes() const;
 
  private:
   template <NormalLaw Law>
@@ -108,14 +115,34 @@ class Simulation {
 
   CellGrid grid_;
   // Half pair list: entries [pair_offset_[i], pair_offset_[i+1]) of particle i hold partners j
-  // with id[j] > id[i]; each entry carries its contact state.
+  // with id[j] > id[i], and the slot of their contact state (kNoContact while apart).
   std::vector<std::uint32_t> pair_offset_;
   std::vector<std::uint32_t> pair_partner_;
-  std::vector<ContactState> pair_state_;
-  // Wall candidates: the shapes near each particle.
+  std::vector<std::uint32_t> pair_slot_;
+  // Wall candidates: the shapes near each particle, and the slots of their contact states.
   std::vector<std::uint32_t> wall_offset_;
   std::vector<std::uint16_t> wall_shape_;
-  std::vector<ContactState> wall_state_;
+  std::vector<std::uint32_t> wall_slot_;
+
+  // The states of the open contacts, one pool per thread: between rebuilds a thread alone
+  // starts, updates and ends the contacts of its own particles, so it needs no lock. A slot is
+  // (thread << kSlotBits) | index in that thread's pool. Only touching pairs hold a state, so a
+  // list entry costs 8 bytes, not a whole contact history.
+  static constexpr std::uint32_t kNoContact = UINT32_MAX;
+  static constexpr int kSlotBits = 26;
+  struct StatePool {
+    std::vector<ContactState> states;
+    std::vector<std::uint32_t> free;
+    std::uint32_t acquire(std::uint32_t thread);
+    void release(std::uint32_t slot) { free.push_back(slot); }
+  };
+  std::vector<StatePool> pools_;
+  ContactState& state(std::uint32_t slot) {
+    return pools_[slot >> kSlotBits].states[slot & ((1u << kSlotBits) - 1)];
+  }
+  const ContactState& state(std::uint32_t slot) const {
+    return pools_[slot >> kSlotBits].states[slot & ((1u << kSlotBits) - 1)];
+  }
   std::vector<Vec3> position_at_build_m_;
   bool initialized_ = false;
   bool needs_rebuild_ = true;

@@ -1,0 +1,376 @@
+// SPDX-License-Identifier: MIT
+// The real-bead lab mill (examples/06_lab_mill_real_beads) and geometrically similar mills of
+// other sizes, timed in the sampling stage exactly as `stirdem run` steps it: contacts with the
+// energy ledger and contact events, walls and the rotating stirrer, integration, and the
+// recorders of power and spectra.
+//
+//   build/release/bench/stirdem-bench                      # 8k, 31.5k, 250k beads; 1 and 2 threads
+//   build/release/bench/stirdem-bench --sizes 31500 --threads 2 --json
+//
+// A mill of N beads is the lab mill with every length scaled by s = (N / N_lab)^(1/3), the
+// speed by 1/s (the same tip speed) and the charge mass by s^3: the same beads, the same
+// packing, the same kind of flow. Its settled, stirred state is prepared once and cached
+// (--cache): filled, settled and stirred for a while with the contact stiffness divided by 100
+// (a 10 times longer step, the same restitution), then switched to the real stiffness. The
+// timed window starts after --warmup steps at the real stiffness, so that the contacts are
+// the real ones.
+//
+// Each measurement runs in its own child process, so that its peak memory is its own.
+
+#include <fmt/format.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <toml++/toml.h>
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "stirdem/core/error.hpp"
+#include "stirdem/sim/mill_run.hpp"
+
+namespace stirdem {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
+
+constexpr double kSoftening = 1.0 / 256.0;  // stiffness factor while preparing the state
+
+struct Options {
+  std::vector<long> sizes{8000, 31500, 250000};
+  std::vector<int> threads{1, 2};
+  double particle_steps = 2e8;  // per measurement: steps = particle_steps / beads
+  long warmup_steps = 500;
+  // The fill's layers are 0.1 % of a diameter apart, so the kinetic energy stays small while
+  // the bed sinks into place: settle for a fixed time (the contact count levels off by then).
+  double prepare_settle_s = 0.15;
+  double prepare_stir_s = 0.05;
+  std::string cache_dir = "bench-cache";
+  std::string lab_case =
+      std::string(STIRDEM_SOURCE_DIR) + "/examples/06_lab_mill_real_beads/case.toml";
+  bool json = false;
+};
+
+// The lab case text scaled to about `beads` beads.
+std::string scaled_case(const std::string& lab_text, double scale) {
+  toml::table t = toml::parse(lab_text);
+  auto times = [](toml::table& s, const std::string& key, double factor) {
+    s.insert_or_assign(key, s[key].value<double>().value() * factor);
+  };
+  for (const char* section : {"mill", "stirrer"}) {
+    toml::table& s = *t[section].as_table();
+    std::vector<std::string> lengths;
+    for (auto&& [key, value] : s)
+      if (key.str().ends_with("_m") && value.is_number()) lengths.emplace_back(key.str());
+    for (const std::string& key : lengths) times(s, key, scale);
+  }
+  times(*t["stirrer"].as_table(), "speed_rpm", 1.0 / scale);
+  for (auto&& sp : *t["species"].as_array()) {
+    times(*sp.as_table(), "mass_kg", scale * scale * scale);
+  }
+  std::ostringstream out;
+  out << t;
+  return out.str();
+}
+
+// The same contacts with every stiffness times `factor` (linear law: the restitution, and so
+// the damping factor, stays).
+ContactTable softened(const ContactTable& table, double factor) {
+  const int n = table.material_count();
+  std::vector<ContactModel> models;
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) {
+      ContactModel m = table.get(a, b);
+      m.normal_stiffness_N_m *= factor;
+      m.tangential_stiffness_N_m *= factor;
+      m.youngs_star_Pa *= factor;
+      m.shear_star_Pa *= factor;
+      models.push_back(m);
+    }
+  return ContactTable(n, std::move(models));
+}
+
+// The state of the beads and the stirrer, as cached.
+struct SavedState {
+  double time_s = 0.0;
+  std::vector<double> group_angles_rad;
+  std::vector<ParticleInit> particles;
+};
+
+template <class T>
+void put(std::ofstream& f, const T& v) {
+  f.write(reinterpret_cast<const char*>(&v), sizeof v);
+}
+template <class T>
+void get(std::ifstream& f, T& v) {
+  f.read(reinterpret_cast<char*>(&v), sizeof v);
+}
+
+SavedState saved_state(const Simulation& sim) {
+  SavedState s;
+  s.time_s = sim.time_s();
+  s.group_angles_rad = sim.group_angles_rad();
+  const ParticleStore& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    s.particles.push_back({p.position_m[i], p.velocity_m_s[i], p.angular_velocity_rad_s[i],
+                           p.radius_m[i], p.material[i]});
+  return s;
+}
+
+void save(const fs::path& path, const SavedState& s) {
+  const fs::path tmp = path.string() + ".partial";
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    put(f, s.time_s);
+    put(f, s.group_angles_rad.size());
+    for (double a : s.group_angles_rad) put(f, a);
+    put(f, s.particles.size());
+    for (const ParticleInit& p : s.particles) put(f, p);
+    if (!f) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, path);
+}
+
+SavedState load(const fs::path& path) {
+  std::ifstream f(path, std::ios::binary);
+  SavedState s;
+  std::size_t n = 0;
+  get(f, s.time_s);
+  get(f, n);
+  s.group_angles_rad.resize(n);
+  for (double& a : s.group_angles_rad) get(f, a);
+  get(f, n);
+  s.particles.resize(n);
+  for (ParticleInit& p : s.particles) get(f, p);
+  if (!f) throw std::runtime_error(path.string() + ": truncated benchmark state");
+  return s;
+}
+
+// Fill, settle and stir at the softened stiffness, then raise the stiffness in steps of 4 (each
+// rise leaves the beads near the bottom a little energy, 4x less than the one before, which
+// the contacts damp within a few contact times), and save.
+void prepare(const MillCase& c, const fs::path& path, int threads) {
+  const double omega =
+      c.setup.groups[static_cast<std::size_t>(c.stirrer_group)].angular_speed_rad_s;
+  const auto t0 = Clock::now();
+  std::fprintf(stderr, "preparing %s (%zu beads) in %s\n", c.source.c_str(), c.particle_count(),
+               path.string().c_str());
+  SavedState state;
+  for (double factor = kSoftening; factor < 1.5; factor *= 4.0) {
+    factor = std::min(factor, 1.0);
+    SceneSetup setup = c.setup;
+    setup.contacts = softened(c.setup.contacts, factor);
+    SimulationSettings settings = c.settings;
+    settings.threads = threads;
+    settings.time_step_s /= std::sqrt(factor);
+    Simulation sim(std::move(setup), settings);
+    const double n = static_cast<double>(c.particle_count());
+    if (state.particles.empty()) {
+      sim.set_group_speed(c.stirrer_group, 0.0);
+      fill_mill(sim, c);
+      sim.initialize();
+      while (sim.time_s() < Options{}.prepare_settle_s) sim.step();
+      std::fprintf(stderr, "  settled for %.3g s at %.3g x the stiffness: %.2f contacts per bead\n",
+                   sim.time_s(), factor, static_cast<double>(sim.active_contacts()) / n);
+      sim.set_group_speed(c.stirrer_group, omega);
+      const double until = sim.time_s() + Options{}.prepare_stir_s;
+      while (sim.time_s() < until) sim.step();
+    } else {
+      for (const ParticleInit& p : state.particles) sim.add_particle(p);
+      sim.resume_at(state.time_s, state.group_angles_rad);
+      for (int k = 0; k < 400; ++k) sim.step();
+    }
+    std::fprintf(stderr,
+                 "  %.3g x the stiffness: t = %.4g s, %.2f contacts per bead, %.3g s wall\n",
+                 factor, sim.time_s(), static_cast<double>(sim.active_contacts()) / n,
+                 std::chrono::duration<double>(Clock::now() - t0).count());
+    state = saved_state(sim);
+  }
+  fs::create_directories(path.parent_path());
+  save(path, state);
+}
+
+struct Result {
+  long beads = 0;
+  long steps = 0;
+  int threads = 0;
+  double wall_s = 0.0;
+  PhaseTimes phases;
+  double recorders_s = 0.0;
+  std::size_t simulation_bytes = 0;
+  long peak_rss_bytes = 0;
+  double contacts_per_bead = 0.0;  // open contacts (bead-bead and bead-wall) at the end
+  double particle_steps_per_second() const { return beads * static_cast<double>(steps) / wall_s; }
+};
+
+nlohmann::json to_json(const Result& r) {
+  const double wall = r.wall_s;
+  const double rest = std::max(0.0, wall - r.phases.total() - r.recorders_s);  // step bookkeeping
+  return {{"beads", r.beads},
+          {"steps", r.steps},
+          {"threads", r.threads},
+          {"wall_s", wall},
+          {"particle_steps_per_second", r.particle_steps_per_second()},
+          {"phase_share",
+           {{"neighbor_build", r.phases.neighbor_s / wall},
+            {"bead_bead_contacts", r.phases.pair_contacts_s / wall},
+            {"bead_wall_contacts", r.phases.wall_contacts_s / wall},
+            {"integration", r.phases.integration_s / wall},
+            {"recorders", r.recorders_s / wall},
+            {"other", rest / wall}}},
+          {"contacts_per_bead", r.contacts_per_bead},
+          {"peak_rss_bytes", r.peak_rss_bytes},
+          {"simulation_bytes", r.simulation_bytes},
+          {"simulation_bytes_per_bead", static_cast<double>(r.simulation_bytes) / r.beads}};
+}
+
+// One measurement (in the child process).
+Result measure(const Options& o, long beads, int threads) {
+  const std::string lab_text = [&] {
+    std::ifstream f(o.lab_case);
+    if (!f) throw std::runtime_error("cannot read " + o.lab_case);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  }();
+  const double scale = std::cbrt(static_cast<double>(beads) / 31500.0);
+  MillCase c =
+      parse_mill_case(scaled_case(lab_text, scale), fmt::format("lab mill x{:.3f}", scale));
+  const fs::path path = fs::path(o.cache_dir) / fmt::format("mill_{}.state", beads);
+  if (!fs::exists(path)) prepare(c, path, threads);
+  const SavedState state = load(path);
+
+  SimulationSettings settings = c.settings;
+  settings.threads = threads;
+  Simulation sim(c.setup, settings);
+  for (const ParticleInit& p : state.particles) sim.add_particle(p);
+  sim.resume_at(state.time_s, state.group_angles_rad);
+  sim.initialize();
+  SamplingRecorders recorders(sim, c);
+  for (long k = 0; k < o.warmup_steps; ++k) {
+    sim.step();
+    recorders.on_step(sim);
+  }
+  Result r;
+  r.beads = static_cast<long>(sim.particles().size());
+  r.threads = threads;
+  r.steps = std::max(100L, static_cast<long>(o.particle_steps / r.beads));
+  const PhaseTimes before = sim.phase_times();
+  const auto t0 = Clock::now();
+  for (long k = 0; k < r.steps; ++k) {
+    sim.step();
+    const auto t_rec = Clock::now();
+    recorders.on_step(sim);
+    r.recorders_s += std::chrono::duration<double>(Clock::now() - t_rec).count();
+  }
+  r.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  const PhaseTimes& after = sim.phase_times();
+  r.phases = {after.neighbor_s - before.neighbor_s, after.pair_contacts_s - before.pair_contacts_s,
+              after.wall_contacts_s - before.wall_contacts_s,
+              after.integration_s - before.integration_s};
+  r.simulation_bytes = sim.memory_bytes();
+  r.contacts_per_bead = static_cast<double>(sim.active_contacts()) / r.beads;
+  return r;
+}
+
+// Runs `measure` in a child process; its peak resident memory comes from wait4.
+Result measure_in_child(const Options& o, long beads, int threads) {
+  int fds[2];
+  if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fds[0]);
+    int status = 0;
+    std::string text;
+    try {
+      text = to_json(measure(o, beads, threads)).dump();
+    } catch (const std::exception& e) {
+      text = nlohmann::json{{"error", e.what()}}.dump();
+      status = 1;
+    }
+    const ssize_t written = write(fds[1], text.data(), text.size());
+    _exit(written == static_cast<ssize_t>(text.size()) ? status : 1);
+  }
+  close(fds[1]);
+  std::string text;
+  char buf[4096];
+  for (ssize_t k; (k = read(fds[0], buf, sizeof buf)) > 0;)
+    text.append(buf, static_cast<std::size_t>(k));
+  close(fds[0]);
+  int status = 0;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  const nlohmann::json j = nlohmann::json::parse(text.empty() ? "{}" : text);
+  if (j.contains("error") || !j.contains("beads"))
+    throw std::runtime_error(j.value("error", std::string("the measurement process failed")));
+  Result r;
+  r.beads = j["beads"];
+  r.steps = j["steps"];
+  r.threads = j["threads"];
+  r.wall_s = j["wall_s"];
+  const auto& s = j["phase_share"];
+  r.phases = {s["neighbor_build"].get<double>() * r.wall_s,
+              s["bead_bead_contacts"].get<double>() * r.wall_s,
+              s["bead_wall_contacts"].get<double>() * r.wall_s,
+              s["integration"].get<double>() * r.wall_s};
+  r.recorders_s = s["recorders"].get<double>() * r.wall_s;
+  r.simulation_bytes = j["simulation_bytes"];
+  r.contacts_per_bead = j["contacts_per_bead"];
+  r.peak_rss_bytes = usage.ru_maxrss * 1024L;  // KiB on Linux
+  return r;
+}
+
+int run(int argc, char** argv) {
+  Options o;
+  CLI::App app{"stirdem-bench: the lab pin mill's sampling stage, particle-steps per second"};
+  app.add_option("--sizes", o.sizes, "bead counts (the lab mill scaled to each)")->delimiter(',');
+  app.add_option("--threads", o.threads, "thread counts")->delimiter(',');
+  app.add_option("--particle-steps", o.particle_steps,
+                 "work per measurement: steps = this / beads");
+  app.add_option("--warmup", o.warmup_steps, "untimed steps at the real stiffness first");
+  app.add_option("--cache", o.cache_dir, "directory of the prepared states");
+  app.add_option("--case", o.lab_case, "the lab mill case the sizes are scaled from");
+  app.add_flag("--json", o.json, "print JSON (one object per measurement, in an array)");
+  CLI11_PARSE(app, argc, argv);
+
+  nlohmann::json all = nlohmann::json::array();
+  if (!o.json)
+    std::printf("%8s %7s %3s %8s %12s %7s %7s %7s %7s %7s %7s %9s %10s %9s\n", "beads", "steps",
+                "thr", "wall_s", "p-steps/s", "neigh", "pairs", "walls", "integr", "record",
+                "other", "contacts", "peak_MiB", "sim_B/bead");
+  for (long beads : o.sizes)
+    for (int threads : o.threads) {
+      const Result r = measure_in_child(o, beads, threads);
+      const nlohmann::json j = to_json(r);
+      all.push_back(j);
+      if (o.json) continue;
+      const auto& s = j["phase_share"];
+      std::printf(
+          "%8ld %7ld %3d %8.2f %12.4g %6.1f%% %6.1f%% %6.1f%% %6.1f%% %6.1f%% %6.1f%% %9.2f %10.1f "
+          "%9.0f\n",
+          r.beads, r.steps, r.threads, r.wall_s, r.particle_steps_per_second(),
+          100 * s["neighbor_build"].get<double>(), 100 * s["bead_bead_contacts"].get<double>(),
+          100 * s["bead_wall_contacts"].get<double>(), 100 * s["integration"].get<double>(),
+          100 * s["recorders"].get<double>(), 100 * s["other"].get<double>(), r.contacts_per_bead,
+          r.peak_rss_bytes / 1048576.0, j["simulation_bytes_per_bead"].get<double>());
+      std::fflush(stdout);
+    }
+  if (o.json) std::printf("%s\n", all.dump(2).c_str());
+  return 0;
+}
+
+}  // namespace
+}  // namespace stirdem
+
+int main(int argc, char** argv) {
+  try {
+    return stirdem::run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "stirdem-bench: %s\n", e.what());
+    return 1;
+  }
+}
