@@ -206,6 +206,9 @@ struct Result {
   std::size_t simulation_bytes = 0;
   long peak_rss_bytes = 0;
   double contacts_per_bead = 0.0;  // open contacts (bead-bead and bead-wall) at the end
+  double pair_entries_per_bead = 0.0;
+  double wall_entries_per_bead = 0.0;
+  double steps_per_build = 0.0;
   double particle_steps_per_second() const { return beads * static_cast<double>(steps) / wall_s; }
 };
 
@@ -225,6 +228,9 @@ nlohmann::json to_json(const Result& r) {
             {"recorders", r.recorders_s / wall},
             {"other", rest / wall}}},
           {"contacts_per_bead", r.contacts_per_bead},
+          {"pair_entries_per_bead", r.pair_entries_per_bead},
+          {"wall_entries_per_bead", r.wall_entries_per_bead},
+          {"steps_per_neighbor_build", r.steps_per_build},
           {"peak_rss_bytes", r.peak_rss_bytes},
           {"simulation_bytes", r.simulation_bytes},
           {"simulation_bytes_per_bead", static_cast<double>(r.simulation_bytes) / r.beads}};
@@ -274,6 +280,9 @@ Result measure(const Options& o, long beads, int threads) {
               after.integration_s - before.integration_s};
   r.simulation_bytes = sim.memory_bytes();
   r.contacts_per_bead = static_cast<double>(sim.active_contacts()) / r.beads;
+  r.pair_entries_per_bead = static_cast<double>(sim.list_entries().first) / r.beads;
+  r.wall_entries_per_bead = static_cast<double>(sim.list_entries().second) / r.beads;
+  r.steps_per_build = static_cast<double>(r.steps + o.warmup_steps) / sim.neighbor_builds();
   return r;
 }
 
@@ -320,6 +329,9 @@ Result measure_in_child(const Options& o, long beads, int threads) {
   r.recorders_s = s["recorders"].get<double>() * r.wall_s;
   r.simulation_bytes = j["simulation_bytes"];
   r.contacts_per_bead = j["contacts_per_bead"];
+  r.pair_entries_per_bead = j["pair_entries_per_bead"];
+  r.wall_entries_per_bead = j["wall_entries_per_bead"];
+  r.steps_per_build = j["steps_per_neighbor_build"];
   r.peak_rss_bytes = usage.ru_maxrss * 1024L;  // KiB on Linux
   return r;
 }
@@ -357,6 +369,9 @@ int run(int argc, char** argv) {
           100 * s["bead_wall_contacts"].get<double>(), 100 * s["integration"].get<double>(),
           100 * s["recorders"].get<double>(), 100 * s["other"].get<double>(), r.contacts_per_bead,
           r.peak_rss_bytes / 1048576.0, j["simulation_bytes_per_bead"].get<double>());
+      std::printf(
+          "%8s per bead: %.2f pair and %.2f shape list entries; a rebuild every %.0f steps\n", "",
+          r.pair_entries_per_bead, r.wall_entries_per_bead, r.steps_per_build);
       std::fflush(stdout);
     }
   if (o.json) std::printf("%s\n", all.dump(2).c_str());

@@ -140,11 +140,40 @@ PlacedShape::PlacedShape(const Shape& shape, const ShapeGroup* group)
     rotate_queries_ = true;
     bound_ = swept_bound(geometry_, *group_);
   }
+  auto segment = [&](const Vec3& start, const Vec3& end, double radius) {
+    kind_ = Kind::segment;
+    body_point_m_ = start;
+    length_m_ = norm(end - start);
+    body_direction_ = length_m_ > 0.0 ? (end - start) / length_m_ : Vec3{0, 0, 1};
+    radius_m_ = radius;
+  };
+  if (const auto* p = std::get_if<Plane>(&geometry_)) {
+    kind_ = Kind::plane;
+    body_point_m_ = p->point_m;
+    body_direction_ = p->normal;
+  } else if (const auto* c = std::get_if<CylinderShell>(&geometry_)) {
+    kind_ = Kind::shell;
+    body_point_m_ = c->axis_point_m;
+    body_direction_ = c->axis;
+    radius_m_ = c->radius_m;
+  } else if (const auto* k = std::get_if<Capsule>(&geometry_)) {
+    segment(k->start_m, k->end_m, k->radius_m);
+  } else {
+    const auto& f = std::get<FiniteCylinder>(geometry_);
+    segment(f.start_m, f.end_m, f.radius_m);
+  }
+  point_m_ = body_point_m_;
+  direction_ = body_direction_;
 }
 
 void PlacedShape::set_angle(double angle_rad) {
   cos_angle_ = std::cos(angle_rad);
   sin_angle_ = std::sin(angle_rad);
+  if (!rotate_queries_) return;
+  const Vec3& a = group_->axis_point_m;
+  const Vec3& u = group_->axis;
+  point_m_ = a + rotate_about(body_point_m_ - a, u, cos_angle_, sin_angle_);
+  direction_ = rotate_about(body_direction_, u, cos_angle_, sin_angle_);
 }
 
 SurfaceQuery PlacedShape::query(const Vec3& world_x) const {

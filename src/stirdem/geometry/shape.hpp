@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <algorithm>
+#include <cstdint>
 #include <string>
 #include <variant>
 #include <vector>
@@ -109,6 +111,27 @@ class PlacedShape {
   // Distance used to decide whether a particle is a candidate for contact (never larger than
   // the true distance at any time).
   double screening_distance_m(const Vec3& world_x) const;
+  // True when the point is certainly farther than `reach` from the surface: a test without
+  // square roots or divisions that spares the full query for most candidates.
+  bool is_beyond(const Vec3& world_x, double reach_m) const {
+    switch (kind_) {
+      case Kind::plane:
+        return dot(world_x - point_m_, direction_) >= reach_m;
+      case Kind::shell: {
+        const Vec3 d = world_x - point_m_;
+        const double inner = radius_m_ - reach_m;
+        return inner > 0.0 && norm2(d - direction_ * dot(d, direction_)) <= inner * inner;
+      }
+      case Kind::segment: {
+        // The capsule around the segment holds a flat-ended cylinder of the same radius.
+        const Vec3 d = world_x - point_m_;
+        const double t = std::clamp(dot(d, direction_), 0.0, length_m_);
+        const double out = radius_m_ + reach_m;
+        return norm2(d - direction_ * t) >= out * out;
+      }
+    }
+    return false;
+  }
   bool moves() const { return group_ != nullptr && group_->is_moving(); }
   const ShapeGroup* group() const { return group_; }
 
@@ -119,6 +142,16 @@ class PlacedShape {
   SweptBound bound_;
   double cos_angle_ = 1.0;  // of the group's angle, kept so that a query costs no trigonometry
   double sin_angle_ = 0.0;
+  // For is_beyond, in world coordinates at the current angle: a plane (point, normal), a shell
+  // (axis point, axis, radius) or a segment (start, unit direction, length, radius).
+  enum class Kind : std::uint8_t { plane, shell, segment };
+  Kind kind_ = Kind::plane;
+  Vec3 point_m_;
+  Vec3 direction_;
+  double length_m_ = 0.0;
+  double radius_m_ = 0.0;
+  Vec3 body_point_m_;  // the same point and direction at angle zero
+  Vec3 body_direction_;
 };
 
 }  // namespace stirdem

@@ -427,6 +427,7 @@ void Simulation::compute_forces(double dt) {
       for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e) {
         const std::uint16_t s = wall_shape_[e];
         std::uint32_t& slot = wall_slot_[e];
+        if (slot == kNoContact && placed_shapes_[s].is_beyond(xi, ri)) continue;
         const SurfaceQuery q = placed_shapes_[s].query(xi);
         if (slot == kNoContact) {
           if (q.distance_m >= ri) continue;

@@ -77,6 +77,10 @@ class Simulation {
   const PhaseTimes& phase_times() const { return phase_times_; }
   std::uint64_t neighbor_builds() const { return neighbor_builds_; }
   std::size_t active_contacts() const;
+  // Entries of the pair list and of the particle-shape candidate list.
+  std::pair<std::size_t, std::size_t> list_entries() const {
+    return {pair_partner_.size(), wall_shape_.size()};
+  }
   // Stable ids of the touching particle pairs (owner id < partner id), for tests.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> touching_pairs() const;
   // The deepest overlap of any touching pair or particle-shape contact, as a fraction of the

@@ -98,5 +98,39 @@ TEST(Shapes, CoaxialShapesAreInvariantUnderTheirRotation) {
   EXPECT_FALSE(is_invariant_under(FiniteCylinder{{-0.06, 0, 0.1}, {0.06, 0, 0.1}, 0.0085}, g));
 }
 
+TEST(Shapes, IsBeyondIsASafeAndTightPreTest) {
+  // is_beyond(x, reach) may only say yes where the true distance is at least reach, and must say
+  // yes for most of the points well away (it is the step's filter before the full query).
+  const ShapeGroup stirrer{"stirrer", {0.01, -0.02, 0}, normalized(Vec3{0.1, 0.2, 1.0}), 40.0};
+  const std::vector<Shape> shapes = {
+      {"floor", Plane{{0, 0, -0.05}, normalized(Vec3{0.1, 0, 1})}, 0, -1},
+      {"chamber", CylinderShell{{0, 0, 0}, {0, 0, 1}, 0.05}, 0, -1},
+      {"pin", FiniteCylinder{{0.01, -0.02, 0.01}, {0.04, 0.0, 0.012}, 0.004}, 0, 0},
+      {"rounded pin", Capsule{{0.0, 0.0, -0.01}, {-0.03, 0.01, -0.012}, 0.003}, 0, 0}};
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-0.06, 0.06);
+  for (const Shape& shape : shapes) {
+    SCOPED_TRACE(shape.name);
+    PlacedShape placed(shape, shape.group >= 0 ? &stirrer : nullptr);
+    int far = 0, said_beyond = 0;
+    for (int k = 0; k < 20000; ++k) {
+      if (k % 1000 == 0) placed.set_angle(0.37 * k);
+      const Vec3 x{u(rng), u(rng), u(rng)};
+      const double reach = 0.003;
+      const double distance = placed.query(x).distance_m;
+      const bool beyond = placed.is_beyond(x, reach);
+      if (beyond) {
+        EXPECT_GE(distance, reach) << x.x << " " << x.y << " " << x.z;
+      }
+      if (distance > 2 * reach + 0.004) {  // farther than the capsule bound can miss
+        ++far;
+        said_beyond += beyond ? 1 : 0;
+      }
+    }
+    EXPECT_GT(far, 1000);
+    EXPECT_EQ(said_beyond, far);
+  }
+}
+
 }  // namespace
 }  // namespace stirdem
