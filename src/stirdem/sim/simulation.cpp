@@ -104,10 +104,9 @@ void Simulation::initialize() {
   if (initialized_) return;
   rebuild_neighbors();
   if (law_ == NormalLaw::linear)
-    compute_forces<NormalLaw::linear>(0.0);
+    forces_and_kick<NormalLaw::linear>(0.0);
   else
-    compute_forces<NormalLaw::hertz>(0.0);
-  final_kick(0.0);
+    forces_and_kick<NormalLaw::hertz>(0.0);
   initialized_ = true;
 }
 
@@ -125,10 +124,9 @@ void Simulation::step() {
           group_angle_rad_[static_cast<std::size_t>(setup_.shapes[k].group)]);
   if (needs_rebuild_) rebuild_neighbors();
   if (law_ == NormalLaw::linear)
-    compute_forces<NormalLaw::linear>(dt);
+    forces_and_kick<NormalLaw::linear>(dt);
   else
-    compute_forces<NormalLaw::hertz>(dt);
-  final_kick(dt);
+    forces_and_kick<NormalLaw::hertz>(dt);
   ++step_count_;
 }
 
@@ -138,7 +136,6 @@ void Simulation::drift_and_kick(double dt) {
   const std::size_t n = p.size();
   const int threads = settings_.threads;
   const double half_skin2 = 0.25 * settings_.neighbor_skin_m * settings_.neighbor_skin_m;
-  std::vector<char> moved_far(static_cast<std::size_t>(threads), 0);
 #pragma omp parallel num_threads(threads)
   {
     const int tid = omp_get_thread_num();
@@ -150,44 +147,9 @@ void Simulation::drift_and_kick(double dt) {
       p.position_m[i] += p.velocity_m_s[i] * dt;
       far = far || norm2(p.position_m[i] - position_at_build_m_[i]) > half_skin2;
     }
-    moved_far[static_cast<std::size_t>(tid)] = far;
+    buffers_[static_cast<std::size_t>(tid)].moved_far = far;
   }
-  for (char f : moved_far) needs_rebuild_ = needs_rebuild_ || f;
-  phase_times_.integration_s += seconds_since(t0);
-}
-
-void Simulation::final_kick(double dt) {
-  const auto t0 = Clock::now();
-  ParticleStore& p = particles_;
-  const std::size_t n = p.size();
-  const int threads = settings_.threads;
-  const Vec3 g = settings_.gravity_m_s2;
-  struct Sums {
-    double translational = 0.0, rotational = 0.0, gravitational = 0.0;
-  };
-  std::vector<Sums> sums(static_cast<std::size_t>(threads));
-#pragma omp parallel num_threads(threads)
-  {
-    const int tid = omp_get_thread_num();
-    const auto [lo, hi] = thread_range(n, tid, threads);
-    Sums s;
-    for (std::size_t i = lo; i < hi; ++i) {
-      p.velocity_m_s[i] += p.force_N[i] * (0.5 * dt * p.inv_mass_1_kg[i]);
-      p.angular_velocity_rad_s[i] += p.torque_N_m[i] * (0.5 * dt * p.inv_inertia_1_kg_m2[i]);
-      s.translational += 0.5 * p.mass_kg[i] * norm2(p.velocity_m_s[i]);
-      s.rotational += 0.5 * p.inertia_kg_m2[i] * norm2(p.angular_velocity_rad_s[i]);
-      s.gravitational -= p.mass_kg[i] * dot(g, p.position_m[i]);
-    }
-    sums[static_cast<std::size_t>(tid)] = s;
-  }
-  ledger_.kinetic_translational_J = 0.0;
-  ledger_.kinetic_rotational_J = 0.0;
-  ledger_.gravitational_J = 0.0;
-  for (const Sums& s : sums) {
-    ledger_.kinetic_translational_J += s.translational;
-    ledger_.kinetic_rotational_J += s.rotational;
-    ledger_.gravitational_J += s.gravitational;
-  }
+  for (const ThreadBuffer& b : buffers_) needs_rebuild_ = needs_rebuild_ || b.moved_far;
   phase_times_.integration_s += seconds_since(t0);
 }
 
@@ -209,23 +171,11 @@ void Simulation::rebuild_neighbors() {
   auto old_state = [&](std::uint32_t slot) -> const ContactState& {
     return old_pools[slot >> kSlotBits].states[slot & ((1u << kSlotBits) - 1)];
   };
-  // The new owner thread of each particle (the static ranges of compute_forces).
-  const int threads = settings_.threads;
-  pools_.assign(static_cast<std::size_t>(threads), StatePool{});
-  std::vector<std::uint32_t> owner(n);
-  for (int t = 0; t < threads; ++t) {
-    const auto [lo, hi] = thread_range(n, t, threads);
-    std::fill(owner.begin() + static_cast<std::ptrdiff_t>(lo),
-              owner.begin() + static_cast<std::ptrdiff_t>(hi), static_cast<std::uint32_t>(t));
-  }
-  auto carry = [&](std::size_t i, std::uint32_t old_slot) {
-    StatePool& pool = pools_[owner[i]];
-    pool.states.push_back(old_state(old_slot));
-    return (owner[i] << kSlotBits) | static_cast<std::uint32_t>(pool.states.size() - 1);
-  };
-
   // Sort the particles by cell so that neighbours sit close in memory.
   grid_.build(p.position_m, 2.0 * max_radius_m_ + skin);
+  std::vector<std::uint32_t> new_index_of_old(n);
+  for (std::size_t k = 0; k < n; ++k)
+    new_index_of_old[grid_.order()[k]] = static_cast<std::uint32_t>(k);
   p.permute(grid_.order());
   grid_.build(p.position_m, 2.0 * max_radius_m_ + skin);  // identity order now
 
@@ -254,6 +204,46 @@ void Simulation::rebuild_neighbors() {
   }
   pair_slot_.assign(pair_partner_.size(), kNoContact);
 
+  // Wall candidates: shapes within R_i + skin (moving shapes: of the region they sweep).
+  wall_offset_.assign(n + 1, 0);
+  wall_shape_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t s = 0; s < placed_shapes_.size(); ++s) {
+      if (placed_shapes_[s].screening_distance_m(p.position_m[i]) < p.radius_m[i] + skin)
+        wall_shape_.push_back(static_cast<std::uint16_t>(s));
+    }
+    wall_offset_[i + 1] = static_cast<std::uint32_t>(wall_shape_.size());
+  }
+  // The threads' shares of the particles, balanced by the list entries each particle brings
+  // (plus two for its own integration and bookkeeping), and the pools of their contacts.
+  const int threads = settings_.threads;
+  thread_begin_.assign(static_cast<std::size_t>(threads) + 1, n);
+  thread_begin_[0] = 0;
+  {
+    const double total = 2.0 * static_cast<double>(n) + static_cast<double>(pair_partner_.size()) +
+                         static_cast<double>(wall_shape_.size());
+    double work = 0.0;
+    std::size_t t = 1;
+    for (std::size_t i = 0; i < n && t < static_cast<std::size_t>(threads); ++i) {
+      while (t < static_cast<std::size_t>(threads) &&
+             work >= total * static_cast<double>(t) / threads)
+        thread_begin_[t++] = i;
+      work +=
+          2.0 + (pair_offset_[i + 1] - pair_offset_[i]) + (wall_offset_[i + 1] - wall_offset_[i]);
+    }
+  }
+  pools_.assign(static_cast<std::size_t>(threads), StatePool{});
+  std::vector<std::uint32_t> owner(n);
+  for (int t = 0; t < threads; ++t)
+    std::fill(owner.begin() + static_cast<std::ptrdiff_t>(thread_begin_[t]),
+              owner.begin() + static_cast<std::ptrdiff_t>(thread_begin_[t + 1]),
+              static_cast<std::uint32_t>(t));
+  auto carry = [&](std::size_t i, std::uint32_t old_slot) {
+    StatePool& pool = pools_[owner[i]];
+    pool.states.push_back(old_state(old_slot));
+    return (owner[i] << kSlotBits) | static_cast<std::uint32_t>(pool.states.size() - 1);
+  };
+
   // Carry the histories over: same owner id, same partner id.
   std::vector<char> carried(old_pair_slot.size(), 0);
   if (have_old) {
@@ -279,23 +269,19 @@ void Simulation::rebuild_neighbors() {
       if (old_pair_slot[oe] == kNoContact || carried[oe]) continue;
       ContactEvent ev;
       fill_open_event(old_state(old_pair_slot[oe]), time_s_, ev);
+      const std::uint32_t i = new_index_of_old[oi];
+      const std::uint32_t j = new_index_of_old[old_pair_partner[oe]];
       ev.kind = ContactKind::bead_bead;
-      ev.particle_id = old_id[oi];
-      ev.partner = old_id[old_pair_partner[oe]];
+      ev.particle_id = p.id[i];
+      ev.partner = p.id[j];
+      ev.material_i = p.material[i];
+      ev.material_j = p.material[j];
+      ev.radius_i_m = p.radius_m[i];
+      ev.radius_j_m = p.radius_m[j];
       step_events_.push_back(ev);
     }
   }
 
-  // Wall candidates: shapes within R_i + skin (moving shapes: of the region they sweep).
-  wall_offset_.assign(n + 1, 0);
-  wall_shape_.clear();
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t s = 0; s < placed_shapes_.size(); ++s) {
-      if (placed_shapes_[s].screening_distance_m(p.position_m[i]) < p.radius_m[i] + skin)
-        wall_shape_.push_back(static_cast<std::uint16_t>(s));
-    }
-    wall_offset_[i + 1] = static_cast<std::uint32_t>(wall_shape_.size());
-  }
   wall_slot_.assign(wall_shape_.size(), kNoContact);
   if (!old_wall_offset.empty()) {
     for (std::size_t i = 0; i < n; ++i) {
@@ -311,19 +297,16 @@ void Simulation::rebuild_neighbors() {
   }
 
   position_at_build_m_ = p.position_m;
-  for (ThreadBuffer& b : buffers_) {
-    b.force_N.resize(n);
-    b.torque_N_m.resize(n);
-  }
+  force_next_N_.resize(n);
+  torque_next_N_m_.resize(n);
   needs_rebuild_ = false;
   ++neighbor_builds_;
   phase_times_.neighbor_s += seconds_since(t0);
 }
 
 template <NormalLaw Law>
-void Simulation::compute_forces(double dt) {
+void Simulation::forces_and_kick(double dt) {
   ParticleStore& p = particles_;
-  const std::size_t n = p.size();
   const int threads = settings_.threads;
   const std::size_t group_count = setup_.groups.size();
   const ContactTable& table = setup_.contacts;
@@ -331,21 +314,29 @@ void Simulation::compute_forces(double dt) {
   const double half_dt = 0.5 * dt;  // p.force_N still holds the previous step's forces here
   double pair_s = 0.0;
   double wall_s = 0.0;
+  double kick_s = 0.0;
+  const Vec3 gravity = settings_.gravity_m_s2;
 
 #pragma omp parallel num_threads(threads)
   {
     const int tid = omp_get_thread_num();
     ThreadBuffer& buf = buffers_[static_cast<std::size_t>(tid)];
     StatePool& pool = pools_[static_cast<std::size_t>(tid)];
-    std::fill(buf.force_N.begin(), buf.force_N.end(), Vec3{});
-    std::fill(buf.torque_N_m.begin(), buf.torque_N_m.end(), Vec3{});
     buf.step.group_work_J.assign(group_count, 0.0);  // keeps its storage
     buf.step = EnergyLedger{.group_work_J = std::move(buf.step.group_work_J)};
     buf.loads.assign(group_count, GroupLoad{});
     buf.shape_force_N.assign(placed_shapes_.size(), Vec3{});
     buf.events.clear();
-    const auto [lo, hi] = thread_range(n, tid, threads);
+    buf.spills.clear();
+    const std::size_t lo = thread_begin_[static_cast<std::size_t>(tid)];
+    const std::size_t hi = thread_begin_[static_cast<std::size_t>(tid) + 1];
     const auto t_pairs = Clock::now();
+    Vec3* force = force_next_N_.data();
+    Vec3* torque = torque_next_N_m_.data();
+    for (std::size_t i = lo; i < hi; ++i) {
+      force[i] = gravity * p.mass_kg[i];
+      torque[i] = Vec3{};
+    }
 
     for (std::size_t i = lo; i < hi; ++i) {
       const Vec3 xi = p.position_m[i];
@@ -412,10 +403,15 @@ void Simulation::compute_forces(double dt) {
         }
         add_step_energies(buf.step, out);
         const Vec3 tangential_torque = cross(g.normal, out.tangential_force_N);
-        buf.force_N[i] += out.force_on_i_N;
-        buf.force_N[j] -= out.force_on_i_N;
-        buf.torque_N_m[i] += out.rolling_torque_on_i_N_m - tangential_torque * g.lever_i_m;
-        buf.torque_N_m[j] -= out.rolling_torque_on_i_N_m + tangential_torque * g.lever_j_m;
+        force[i] += out.force_on_i_N;
+        torque[i] += out.rolling_torque_on_i_N_m - tangential_torque * g.lever_i_m;
+        const Vec3 torque_j = out.rolling_torque_on_i_N_m + tangential_torque * g.lever_j_m;
+        if (j >= lo && j < hi) {
+          force[j] -= out.force_on_i_N;
+          torque[j] -= torque_j;
+        } else {
+          buf.spills.push_back({j, -out.force_on_i_N, -torque_j});
+        }
       }
     }
     if (tid == 0) pair_s = seconds_since(t_pairs);
@@ -486,8 +482,8 @@ void Simulation::compute_forces(double dt) {
         add_step_energies(buf.step, out);
         const Vec3 torque_i =
             out.rolling_torque_on_i_N_m - cross(g.normal, out.tangential_force_N) * g.lever_i_m;
-        buf.force_N[i] += out.force_on_i_N;
-        buf.torque_N_m[i] += torque_i;
+        force[i] += out.force_on_i_N;
+        torque[i] += torque_i;
         buf.shape_force_N[s] += out.force_on_i_N;
         if (group != nullptr) {
           // The torque about the axis that drives the group against this contact.
@@ -503,25 +499,40 @@ void Simulation::compute_forces(double dt) {
     if (tid == 0) wall_s = seconds_since(t_walls);
 
 #pragma omp barrier
-    // Sum the thread buffers in thread order, with gravity.
-    const Vec3 gravity = settings_.gravity_m_s2;
+    // The other threads' spills onto this thread's particles, in thread order; then the half
+    // kick with the new forces, and this share's energies.
+    const auto t_kick = Clock::now();
+    for (const ThreadBuffer& b : buffers_)
+      for (const Spill& sp : b.spills)
+        if (sp.particle >= lo && sp.particle < hi) {
+          force[sp.particle] += sp.force_N;
+          torque[sp.particle] += sp.torque_N_m;
+        }
+    double translational = 0.0, rotational = 0.0, gravitational = 0.0;
     for (std::size_t i = lo; i < hi; ++i) {
-      Vec3 f = gravity * p.mass_kg[i];
-      Vec3 tq;
-      for (const ThreadBuffer& b : buffers_) {
-        f += b.force_N[i];
-        tq += b.torque_N_m[i];
-      }
-      p.force_N[i] = f;
-      p.torque_N_m[i] = tq;
+      p.velocity_m_s[i] += force[i] * (half_dt * p.inv_mass_1_kg[i]);
+      p.angular_velocity_rad_s[i] += torque[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
+      translational += 0.5 * p.mass_kg[i] * norm2(p.velocity_m_s[i]);
+      rotational += 0.5 * p.inertia_kg_m2[i] * norm2(p.angular_velocity_rad_s[i]);
+      gravitational -= p.mass_kg[i] * dot(gravity, p.position_m[i]);
     }
+    buf.step.kinetic_translational_J = translational;
+    buf.step.kinetic_rotational_J = rotational;
+    buf.step.gravitational_J = gravitational;
+    if (tid == 0) kick_s = seconds_since(t_kick);
   }
+  p.force_N.swap(force_next_N_);
+  p.torque_N_m.swap(torque_next_N_m_);
   phase_times_.pair_contacts_s += pair_s;
   phase_times_.wall_contacts_s += wall_s;
+  phase_times_.integration_s += kick_s;
 
   ledger_.normal_elastic_J = 0.0;
   ledger_.tangential_elastic_J = 0.0;
   ledger_.rolling_elastic_J = 0.0;
+  ledger_.kinetic_translational_J = 0.0;
+  ledger_.kinetic_rotational_J = 0.0;
+  ledger_.gravitational_J = 0.0;
   for (GroupLoad& l : group_loads_) l = GroupLoad{};
   std::fill(shape_force_N_.begin(), shape_force_N_.end(), Vec3{});
   for (const ThreadBuffer& b : buffers_) {
@@ -534,6 +545,9 @@ void Simulation::compute_forces(double dt) {
     ledger_.normal_elastic_J += s.normal_elastic_J;
     ledger_.tangential_elastic_J += s.tangential_elastic_J;
     ledger_.rolling_elastic_J += s.rolling_elastic_J;
+    ledger_.kinetic_translational_J += s.kinetic_translational_J;
+    ledger_.kinetic_rotational_J += s.kinetic_rotational_J;
+    ledger_.gravitational_J += s.gravitational_J;
     for (std::size_t g = 0; g < group_count; ++g) {
       ledger_.group_work_J[g] += s.group_work_J[g];
       group_loads_[g].torque_N_m += b.loads[g].torque_N_m;
@@ -601,8 +615,8 @@ std::size_t Simulation::memory_bytes() const {
   b += bytes_of(wall_offset_) + bytes_of(wall_shape_) + bytes_of(wall_slot_);
   for (const StatePool& pool : pools_) b += bytes_of(pool.states) + bytes_of(pool.free);
   b += bytes_of(position_at_build_m_);
-  for (const ThreadBuffer& t : buffers_)
-    b += bytes_of(t.force_N) + bytes_of(t.torque_N_m) + bytes_of(t.events);
+  b += bytes_of(force_next_N_) + bytes_of(torque_next_N_m_);
+  for (const ThreadBuffer& t : buffers_) b += bytes_of(t.spills) + bytes_of(t.events);
   return b;
 }
 

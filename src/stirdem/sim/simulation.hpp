@@ -104,11 +104,12 @@ class Simulation {
   std::size_t memory_bytes() const;
 
  private:
+  // The contact forces at the drifted positions (with the ledger and events), then the second
+  // half kick and the kinetic and potential energies, in one parallel pass.
   template <NormalLaw Law>
-  void compute_forces(double drift_dt);
+  void forces_and_kick(double drift_dt);
   void rebuild_neighbors();
   void drift_and_kick(double dt);
-  void final_kick(double dt);
 
   SceneSetup setup_;
   SimulationSettings settings_;
@@ -151,14 +152,26 @@ class Simulation {
   bool initialized_ = false;
   bool needs_rebuild_ = true;
 
-  // Per-thread accumulation buffers, summed in thread order (bitwise reproducible).
+  // Thread t works on the particles [thread_begin_[t], thread_begin_[t+1]) (set at each rebuild).
+  // It adds the forces of its contacts straight into the next force arrays where the particle
+  // is its own, and hands the few on another thread's particles over as spills, which their
+  // owner adds after a barrier in thread order: no atomics, bitwise reproducible for a fixed
+  // thread count.
+  std::vector<std::size_t> thread_begin_;
+  std::vector<Vec3> force_next_N_;
+  std::vector<Vec3> torque_next_N_m_;
+  struct Spill {
+    std::uint32_t particle;
+    Vec3 force_N;
+    Vec3 torque_N_m;
+  };
   struct ThreadBuffer {
-    std::vector<Vec3> force_N;
-    std::vector<Vec3> torque_N_m;
+    std::vector<Spill> spills;
     EnergyLedger step;  // this step's increments and stored energies
     std::vector<GroupLoad> loads;
     std::vector<Vec3> shape_force_N;
     std::vector<ContactEvent> events;
+    bool moved_far = false;
   };
   std::vector<ThreadBuffer> buffers_;
 
