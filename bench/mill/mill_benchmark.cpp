@@ -47,6 +47,7 @@ struct Options {
   std::vector<int> threads{1, 2};
   double particle_steps = 2e8;  // per measurement: steps = particle_steps / beads
   long warmup_steps = 500;
+  int repeat = 3;
   // The fill's layers are 0.1 % of a diameter apart, so the kinetic energy stays small while
   // the bed sinks into place: settle for a fixed time (the contact count levels off by then).
   double prepare_settle_s = 0.15;
@@ -265,24 +266,32 @@ Result measure(const Options& o, long beads, int threads) {
   r.beads = static_cast<long>(sim.particles().size());
   r.threads = threads;
   r.steps = std::max(100L, static_cast<long>(o.particle_steps / r.beads));
-  const PhaseTimes before = sim.phase_times();
-  const auto t0 = Clock::now();
-  for (long k = 0; k < r.steps; ++k) {
-    sim.step();
-    const auto t_rec = Clock::now();
-    recorders.on_step(sim);
-    r.recorders_s += std::chrono::duration<double>(Clock::now() - t_rec).count();
+  // The machine is shared (a virtual machine): the best of --repeat windows is the one least
+  // disturbed.
+  for (int window = 0; window < o.repeat; ++window) {
+    const PhaseTimes before = sim.phase_times();
+    double recorders_s = 0.0;
+    const auto t0 = Clock::now();
+    for (long k = 0; k < r.steps; ++k) {
+      sim.step();
+      const auto t_rec = Clock::now();
+      recorders.on_step(sim);
+      recorders_s += std::chrono::duration<double>(Clock::now() - t_rec).count();
+    }
+    const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (window > 0 && wall_s >= r.wall_s) continue;
+    r.wall_s = wall_s;
+    r.recorders_s = recorders_s;
+    const PhaseTimes& after = sim.phase_times();
+    r.phases = {
+        after.neighbor_s - before.neighbor_s, after.pair_contacts_s - before.pair_contacts_s,
+        after.wall_contacts_s - before.wall_contacts_s, after.integration_s - before.integration_s};
   }
-  r.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  const PhaseTimes& after = sim.phase_times();
-  r.phases = {after.neighbor_s - before.neighbor_s, after.pair_contacts_s - before.pair_contacts_s,
-              after.wall_contacts_s - before.wall_contacts_s,
-              after.integration_s - before.integration_s};
   r.simulation_bytes = sim.memory_bytes();
   r.contacts_per_bead = static_cast<double>(sim.active_contacts()) / r.beads;
   r.pair_entries_per_bead = static_cast<double>(sim.list_entries().first) / r.beads;
   r.wall_entries_per_bead = static_cast<double>(sim.list_entries().second) / r.beads;
-  r.steps_per_build = static_cast<double>(r.steps + o.warmup_steps) / sim.neighbor_builds();
+  r.steps_per_build = static_cast<double>(sim.step_count()) / sim.neighbor_builds();
   return r;
 }
 
@@ -344,6 +353,8 @@ int run(int argc, char** argv) {
   app.add_option("--particle-steps", o.particle_steps,
                  "work per measurement: steps = this / beads");
   app.add_option("--warmup", o.warmup_steps, "untimed steps at the real stiffness first");
+  app.add_option("--repeat", o.repeat, "timed windows, one after another; the fastest is reported")
+      ->check(CLI::PositiveNumber);
   app.add_option("--cache", o.cache_dir, "directory of the prepared states");
   app.add_option("--case", o.lab_case, "the lab mill case the sizes are scaled from");
   app.add_flag("--json", o.json, "print JSON (one object per measurement, in an array)");

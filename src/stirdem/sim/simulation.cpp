@@ -19,13 +19,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// The static share of [0, n) that thread t of T works on.
-std::pair<std::size_t, std::size_t> thread_range(std::size_t n, int t, int threads) {
-  const std::size_t lo = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
-  const std::size_t hi = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads);
-  return {lo, hi};
-}
-
 NormalLaw common_law(const ContactTable& table) {
   const int n = table.material_count();
   const NormalLaw law = n > 0 ? table.get(0, 0).law : NormalLaw::linear;
@@ -60,7 +53,7 @@ Simulation::Simulation(SceneSetup setup, SimulationSettings settings)
   ledger_.group_work_J.assign(setup_.groups.size(), 0.0);
   group_loads_.assign(setup_.groups.size(), {});
   shape_force_N_.assign(setup_.shapes.size(), {});
-  buffers_.resize(static_cast<std::size_t>(settings_.threads));
+  moved_far_.assign(static_cast<std::size_t>(settings_.threads), 0);
 }
 
 std::uint32_t Simulation::add_particle(const ParticleInit& init) {
@@ -78,7 +71,30 @@ void Simulation::set_group_speed(int group, double angular_speed_rad_s) {
   setup_.groups.at(static_cast<std::size_t>(group)).angular_speed_rad_s = angular_speed_rad_s;
 }
 
-std::uint32_t Simulation::StatePool::acquire(std::uint32_t thread) {
+void Simulation::balance_threads() {
+  const std::size_t chunk_count = chunks_.size();
+  const auto threads = static_cast<std::size_t>(settings_.threads);
+  // Each chunk's cost: its measured contact time since the last rebuild (when the chunks are
+  // the same ones), plus a share for its integration; equal costs before the first measure.
+  if (chunk_cost_s_.size() != chunk_count) chunk_cost_s_.assign(chunk_count, 0.0);
+  double measured = 0.0;
+  for (double t : chunk_cost_s_) measured += t;
+  const double floor_s = measured > 0.0 ? 0.1 * measured / static_cast<double>(chunk_count) : 1.0;
+  double total = 0.0;
+  for (double& t : chunk_cost_s_) total += (t += floor_s);
+  thread_chunk_begin_.assign(threads + 1, chunk_count);
+  thread_chunk_begin_[0] = 0;
+  double sum = 0.0;
+  std::size_t t = 1;
+  for (std::size_t c = 0; c < chunk_count && t < threads; ++c) {
+    while (t < threads && sum >= total * static_cast<double>(t) / static_cast<double>(threads))
+      thread_chunk_begin_[t++] = c;
+    sum += chunk_cost_s_[c];
+  }
+  chunk_cost_s_.assign(chunk_count, 0.0);
+}
+
+std::uint32_t Simulation::StatePool::acquire(std::uint32_t chunk) {
   if (!free.empty()) {
     const std::uint32_t slot = free.back();
     free.pop_back();
@@ -86,7 +102,7 @@ std::uint32_t Simulation::StatePool::acquire(std::uint32_t thread) {
     return slot;
   }
   states.emplace_back();
-  return (thread << kSlotBits) | static_cast<std::uint32_t>(states.size() - 1);
+  return (chunk << kSlotBits) | static_cast<std::uint32_t>(states.size() - 1);
 }
 
 void Simulation::resume_at(double time_s, std::span<const double> group_angles_rad) {
@@ -138,8 +154,11 @@ void Simulation::drift_and_kick(double dt) {
   const double half_skin2 = 0.25 * settings_.neighbor_skin_m * settings_.neighbor_skin_m;
 #pragma omp parallel num_threads(threads)
   {
-    const int tid = omp_get_thread_num();
-    const auto [lo, hi] = thread_range(n, tid, threads);
+    const auto tid = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t lo = chunk_begin_[thread_chunk_begin_[tid]];
+    // (Particles added since the last rebuild are the last thread's.)
+    const std::size_t hi =
+        tid + 1 == moved_far_.size() ? n : chunk_begin_[thread_chunk_begin_[tid + 1]];
     bool far = false;
     for (std::size_t i = lo; i < hi; ++i) {
       p.velocity_m_s[i] += p.force_N[i] * (0.5 * dt * p.inv_mass_1_kg[i]);
@@ -147,9 +166,9 @@ void Simulation::drift_and_kick(double dt) {
       p.position_m[i] += p.velocity_m_s[i] * dt;
       far = far || norm2(p.position_m[i] - position_at_build_m_[i]) > half_skin2;
     }
-    buffers_[static_cast<std::size_t>(tid)].moved_far = far;
+    moved_far_[tid] = far;
   }
-  for (const ThreadBuffer& b : buffers_) needs_rebuild_ = needs_rebuild_ || b.moved_far;
+  for (char far : moved_far_) needs_rebuild_ = needs_rebuild_ || far;
   phase_times_.integration_s += seconds_since(t0);
 }
 
@@ -214,36 +233,6 @@ void Simulation::rebuild_neighbors() {
     }
     wall_offset_[i + 1] = static_cast<std::uint32_t>(wall_shape_.size());
   }
-  // The threads' shares of the particles, balanced by the list entries each particle brings
-  // (plus two for its own integration and bookkeeping), and the pools of their contacts.
-  const int threads = settings_.threads;
-  thread_begin_.assign(static_cast<std::size_t>(threads) + 1, n);
-  thread_begin_[0] = 0;
-  {
-    const double total = 2.0 * static_cast<double>(n) + static_cast<double>(pair_partner_.size()) +
-                         static_cast<double>(wall_shape_.size());
-    double work = 0.0;
-    std::size_t t = 1;
-    for (std::size_t i = 0; i < n && t < static_cast<std::size_t>(threads); ++i) {
-      while (t < static_cast<std::size_t>(threads) &&
-             work >= total * static_cast<double>(t) / threads)
-        thread_begin_[t++] = i;
-      work +=
-          2.0 + (pair_offset_[i + 1] - pair_offset_[i]) + (wall_offset_[i + 1] - wall_offset_[i]);
-    }
-  }
-  pools_.assign(static_cast<std::size_t>(threads), StatePool{});
-  std::vector<std::uint32_t> owner(n);
-  for (int t = 0; t < threads; ++t)
-    std::fill(owner.begin() + static_cast<std::ptrdiff_t>(thread_begin_[t]),
-              owner.begin() + static_cast<std::ptrdiff_t>(thread_begin_[t + 1]),
-              static_cast<std::uint32_t>(t));
-  auto carry = [&](std::size_t i, std::uint32_t old_slot) {
-    StatePool& pool = pools_[owner[i]];
-    pool.states.push_back(old_state(old_slot));
-    return (owner[i] << kSlotBits) | static_cast<std::uint32_t>(pool.states.size() - 1);
-  };
-
   // Carry the histories over: same owner id, same partner id.
   std::vector<char> carried(old_pair_slot.size(), 0);
   if (have_old) {
@@ -254,7 +243,7 @@ void Simulation::rebuild_neighbors() {
         const std::uint32_t partner_id = p.id[pair_partner_[e]];
         for (std::uint32_t oe = old_pair_offset[oi]; oe < old_pair_offset[oi + 1]; ++oe) {
           if (old_id[old_pair_partner[oe]] == partner_id) {
-            if (old_pair_slot[oe] != kNoContact) pair_slot_[e] = carry(i, old_pair_slot[oe]);
+            pair_slot_[e] = old_pair_slot[oe];  // moved into the new pools below
             carried[oe] = 1;
             break;
           }
@@ -290,10 +279,36 @@ void Simulation::rebuild_neighbors() {
       for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e)
         for (std::uint32_t oe = old_wall_offset[oi]; oe < old_wall_offset[oi + 1]; ++oe)
           if (old_wall_shape[oe] == wall_shape_[e]) {
-            if (old_wall_slot[oe] != kNoContact) wall_slot_[e] = carry(i, old_wall_slot[oe]);
+            wall_slot_[e] = old_wall_slot[oe];
             break;
           }
     }
+  }
+
+  // The chunks, and the pools of their contacts (the open ones move in below).
+  const std::size_t chunk_size = std::max(kChunkParticles, (n >> (32 - kSlotBits)) + 1);
+  const std::size_t chunk_count = std::max<std::size_t>(1, (n + chunk_size - 1) / chunk_size);
+  chunk_begin_.resize(chunk_count + 1);
+  for (std::size_t c = 0; c <= chunk_count; ++c) chunk_begin_[c] = n * c / chunk_count;
+  chunks_.resize(chunk_count);
+  balance_threads();
+  pools_.assign(chunk_count, StatePool{});
+  std::vector<std::uint32_t> owner(n);
+  for (std::size_t c = 0; c < chunk_count; ++c)
+    std::fill(owner.begin() + static_cast<std::ptrdiff_t>(chunk_begin_[c]),
+              owner.begin() + static_cast<std::ptrdiff_t>(chunk_begin_[c + 1]),
+              static_cast<std::uint32_t>(c));
+  auto carry = [&](std::size_t i, std::uint32_t old_slot) {
+    StatePool& pool = pools_[owner[i]];
+    pool.states.push_back(old_state(old_slot));
+    return (owner[i] << kSlotBits) | static_cast<std::uint32_t>(pool.states.size() - 1);
+  };
+
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t e = pair_offset_[i]; e < pair_offset_[i + 1]; ++e)
+      if (pair_slot_[e] != kNoContact) pair_slot_[e] = carry(i, pair_slot_[e]);
+    for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e)
+      if (wall_slot_[e] != kNoContact) wall_slot_[e] = carry(i, wall_slot_[e]);
   }
 
   position_at_build_m_ = p.position_m;
@@ -312,219 +327,236 @@ void Simulation::forces_and_kick(double dt) {
   const ContactTable& table = setup_.contacts;
   const double t = time_s_;
   const double half_dt = 0.5 * dt;  // p.force_N still holds the previous step's forces here
-  double pair_s = 0.0;
-  double wall_s = 0.0;
   double kick_s = 0.0;
+  Clock::time_point t_kick;
   const Vec3 gravity = settings_.gravity_m_s2;
+  const std::size_t chunk_count = chunks_.size();
+  Vec3* force = force_next_N_.data();
+  Vec3* torque = torque_next_N_m_.data();
 
 #pragma omp parallel num_threads(threads)
   {
-    const int tid = omp_get_thread_num();
-    ThreadBuffer& buf = buffers_[static_cast<std::size_t>(tid)];
-    StatePool& pool = pools_[static_cast<std::size_t>(tid)];
-    buf.step.group_work_J.assign(group_count, 0.0);  // keeps its storage
-    buf.step = EnergyLedger{.group_work_J = std::move(buf.step.group_work_J)};
-    buf.loads.assign(group_count, GroupLoad{});
-    buf.shape_force_N.assign(placed_shapes_.size(), Vec3{});
-    buf.events.clear();
-    buf.spills.clear();
-    const std::size_t lo = thread_begin_[static_cast<std::size_t>(tid)];
-    const std::size_t hi = thread_begin_[static_cast<std::size_t>(tid) + 1];
-    const auto t_pairs = Clock::now();
-    Vec3* force = force_next_N_.data();
-    Vec3* torque = torque_next_N_m_.data();
-    for (std::size_t i = lo; i < hi; ++i) {
-      force[i] = gravity * p.mass_kg[i];
-      torque[i] = Vec3{};
-    }
+    const auto tid = static_cast<std::size_t>(omp_get_thread_num());
+    for (std::size_t c = thread_chunk_begin_[tid]; c < thread_chunk_begin_[tid + 1]; ++c) {
+      ChunkBuffer& buf = chunks_[c];
+      StatePool& pool = pools_[c];
+      buf.step.group_work_J.assign(group_count, 0.0);  // keeps its storage
+      buf.step = EnergyLedger{.group_work_J = std::move(buf.step.group_work_J)};
+      buf.loads.assign(group_count, GroupLoad{});
+      buf.shape_force_N.assign(placed_shapes_.size(), Vec3{});
+      buf.events.clear();
+      buf.spills.clear();
+      const std::size_t lo = chunk_begin_[c];
+      const std::size_t hi = chunk_begin_[c + 1];
+      const auto t_pairs = Clock::now();
+      for (std::size_t i = lo; i < hi; ++i) {
+        force[i] = gravity * p.mass_kg[i];
+        torque[i] = Vec3{};
+      }
 
-    for (std::size_t i = lo; i < hi; ++i) {
-      const Vec3 xi = p.position_m[i];
-      const double ri = p.radius_m[i];
-      for (std::uint32_t e = pair_offset_[i]; e < pair_offset_[i + 1]; ++e) {
-        const std::uint32_t j = pair_partner_[e];
-        std::uint32_t& slot = pair_slot_[e];
-        const Vec3 r = xi - p.position_m[j];
-        const double dist2 = norm2(r);
-        const double contact_dist = ri + p.radius_m[j];
-        if (slot == kNoContact && dist2 >= contact_dist * contact_dist) continue;
+      for (std::size_t i = lo; i < hi; ++i) {
+        const Vec3 xi = p.position_m[i];
+        const double ri = p.radius_m[i];
+        for (std::uint32_t e = pair_offset_[i]; e < pair_offset_[i + 1]; ++e) {
+          const std::uint32_t j = pair_partner_[e];
+          std::uint32_t& slot = pair_slot_[e];
+          const Vec3 r = xi - p.position_m[j];
+          const double dist2 = norm2(r);
+          const double contact_dist = ri + p.radius_m[j];
+          if (slot == kNoContact && dist2 >= contact_dist * contact_dist) continue;
 
-        const double dist = std::sqrt(dist2);
-        ContactGeometry g;
-        g.normal = r / dist;
-        g.overlap_m = contact_dist - dist;
-        if (slot == kNoContact) {
-          if (g.overlap_m <= 0.0) continue;
-          slot = pool.acquire(static_cast<std::uint32_t>(tid));
-        }
-        ContactState& st = state(slot);
-        g.lever_i_m = ri - 0.5 * g.overlap_m;
-        g.lever_j_m = p.radius_m[j] - 0.5 * g.overlap_m;
-        g.effective_radius_m = ri * p.radius_m[j] / contact_dist;
-        g.effective_mass_kg = p.mass_kg[i] * p.mass_kg[j] / (p.mass_kg[i] + p.mass_kg[j]);
-        const double inertia_i = p.inertia_kg_m2[i] + p.mass_kg[i] * g.lever_i_m * g.lever_i_m;
-        const double inertia_j = p.inertia_kg_m2[j] + p.mass_kg[j] * g.lever_j_m * g.lever_j_m;
-        g.rolling_inertia_kg_m2 = inertia_i * inertia_j / (inertia_i + inertia_j);
-        g.relative_velocity_m_s = p.velocity_m_s[i] - p.velocity_m_s[j] -
-                                  cross(p.angular_velocity_rad_s[i] * g.lever_i_m +
-                                            p.angular_velocity_rad_s[j] * g.lever_j_m,
-                                        g.normal);
-        g.relative_angular_velocity_rad_s =
-            p.angular_velocity_rad_s[i] - p.angular_velocity_rad_s[j];
-        {
-          const Vec3 wi =
-              p.angular_velocity_rad_s[i] + p.torque_N_m[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
-          const Vec3 wj =
-              p.angular_velocity_rad_s[j] + p.torque_N_m[j] * (half_dt * p.inv_inertia_1_kg_m2[j]);
-          g.predicted_relative_velocity_m_s =
-              p.velocity_m_s[i] + p.force_N[i] * (half_dt * p.inv_mass_1_kg[i]) -
-              p.velocity_m_s[j] - p.force_N[j] * (half_dt * p.inv_mass_1_kg[j]) -
-              cross(wi * g.lever_i_m + wj * g.lever_j_m, g.normal);
-          g.predicted_relative_angular_velocity_rad_s = wi - wj;
-        }
-        const ContactModel& model = table.get(p.material[i], p.material[j]);
+          const double dist = std::sqrt(dist2);
+          ContactGeometry g;
+          g.normal = r / dist;
+          g.overlap_m = contact_dist - dist;
+          if (slot == kNoContact) {
+            if (g.overlap_m <= 0.0) continue;
+            slot = pool.acquire(static_cast<std::uint32_t>(c));
+          }
+          ContactState& st = state(slot);
+          g.lever_i_m = ri - 0.5 * g.overlap_m;
+          g.lever_j_m = p.radius_m[j] - 0.5 * g.overlap_m;
+          g.effective_radius_m = ri * p.radius_m[j] / contact_dist;
+          g.effective_mass_kg = p.mass_kg[i] * p.mass_kg[j] / (p.mass_kg[i] + p.mass_kg[j]);
+          const double inertia_i = p.inertia_kg_m2[i] + p.mass_kg[i] * g.lever_i_m * g.lever_i_m;
+          const double inertia_j = p.inertia_kg_m2[j] + p.mass_kg[j] * g.lever_j_m * g.lever_j_m;
+          g.rolling_inertia_kg_m2 = inertia_i * inertia_j / (inertia_i + inertia_j);
+          g.relative_velocity_m_s = p.velocity_m_s[i] - p.velocity_m_s[j] -
+                                    cross(p.angular_velocity_rad_s[i] * g.lever_i_m +
+                                              p.angular_velocity_rad_s[j] * g.lever_j_m,
+                                          g.normal);
+          g.relative_angular_velocity_rad_s =
+              p.angular_velocity_rad_s[i] - p.angular_velocity_rad_s[j];
+          {
+            const Vec3 wi = p.angular_velocity_rad_s[i] +
+                            p.torque_N_m[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
+            const Vec3 wj = p.angular_velocity_rad_s[j] +
+                            p.torque_N_m[j] * (half_dt * p.inv_inertia_1_kg_m2[j]);
+            g.predicted_relative_velocity_m_s =
+                p.velocity_m_s[i] + p.force_N[i] * (half_dt * p.inv_mass_1_kg[i]) -
+                p.velocity_m_s[j] - p.force_N[j] * (half_dt * p.inv_mass_1_kg[j]) -
+                cross(wi * g.lever_i_m + wj * g.lever_j_m, g.normal);
+            g.predicted_relative_angular_velocity_rad_s = wi - wj;
+          }
+          const ContactModel& model = table.get(p.material[i], p.material[j]);
 
-        ContactOutcome out;
-        if (g.overlap_m > 0.0) {
-          out = evaluate_contact<Law>(model, g, st, dt, t);
-        } else {
-          ContactEvent ev;
-          out = finish_contact<Law>(model, g, st, dt, t, ev);
-          ev.kind = ContactKind::bead_bead;
-          ev.particle_id = p.id[i];
-          ev.partner = p.id[j];
-          ev.material_i = p.material[i];
-          ev.material_j = p.material[j];
-          ev.radius_i_m = ri;
-          ev.radius_j_m = p.radius_m[j];
-          buf.events.push_back(ev);
-          pool.release(slot);
-          slot = kNoContact;
-        }
-        add_step_energies(buf.step, out);
-        const Vec3 tangential_torque = cross(g.normal, out.tangential_force_N);
-        force[i] += out.force_on_i_N;
-        torque[i] += out.rolling_torque_on_i_N_m - tangential_torque * g.lever_i_m;
-        const Vec3 torque_j = out.rolling_torque_on_i_N_m + tangential_torque * g.lever_j_m;
-        if (j >= lo && j < hi) {
-          force[j] -= out.force_on_i_N;
-          torque[j] -= torque_j;
-        } else {
-          buf.spills.push_back({j, -out.force_on_i_N, -torque_j});
+          ContactOutcome out;
+          if (g.overlap_m > 0.0) {
+            out = evaluate_contact<Law>(model, g, st, dt, t);
+          } else {
+            ContactEvent ev;
+            out = finish_contact<Law>(model, g, st, dt, t, ev);
+            ev.kind = ContactKind::bead_bead;
+            ev.particle_id = p.id[i];
+            ev.partner = p.id[j];
+            ev.material_i = p.material[i];
+            ev.material_j = p.material[j];
+            ev.radius_i_m = ri;
+            ev.radius_j_m = p.radius_m[j];
+            buf.events.push_back(ev);
+            pool.release(slot);
+            slot = kNoContact;
+          }
+          add_step_energies(buf.step, out);
+          const Vec3 tangential_torque = cross(g.normal, out.tangential_force_N);
+          force[i] += out.force_on_i_N;
+          torque[i] += out.rolling_torque_on_i_N_m - tangential_torque * g.lever_i_m;
+          const Vec3 torque_j = out.rolling_torque_on_i_N_m + tangential_torque * g.lever_j_m;
+          if (j >= lo && j < hi) {
+            force[j] -= out.force_on_i_N;
+            torque[j] -= torque_j;
+          } else {
+            buf.spills.push_back({j, -out.force_on_i_N, -torque_j});
+          }
         }
       }
-    }
-    if (tid == 0) pair_s = seconds_since(t_pairs);
-    const auto t_walls = Clock::now();
+      const auto t_walls = Clock::now();
+      buf.pair_s = std::chrono::duration<double>(t_walls - t_pairs).count();
 
-    for (std::size_t i = lo; i < hi; ++i) {
-      const Vec3 xi = p.position_m[i];
-      const double ri = p.radius_m[i];
-      for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e) {
-        const std::uint16_t s = wall_shape_[e];
-        std::uint32_t& slot = wall_slot_[e];
-        if (slot == kNoContact && placed_shapes_[s].is_beyond(xi, ri)) continue;
-        const SurfaceQuery q = placed_shapes_[s].query(xi);
-        if (slot == kNoContact) {
-          if (q.distance_m >= ri) continue;
-          slot = pool.acquire(static_cast<std::uint32_t>(tid));
-        }
-        ContactState& st = state(slot);
+      for (std::size_t i = lo; i < hi; ++i) {
+        const Vec3 xi = p.position_m[i];
+        const double ri = p.radius_m[i];
+        for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e) {
+          const std::uint16_t s = wall_shape_[e];
+          std::uint32_t& slot = wall_slot_[e];
+          if (slot == kNoContact && placed_shapes_[s].is_beyond(xi, ri)) continue;
+          const SurfaceQuery q = placed_shapes_[s].query(xi);
+          if (slot == kNoContact) {
+            if (q.distance_m >= ri) continue;
+            slot = pool.acquire(static_cast<std::uint32_t>(c));
+          }
+          ContactState& st = state(slot);
 
-        const Shape& shape = setup_.shapes[s];
-        const ShapeGroup* group = placed_shapes_[s].group();
-        ContactGeometry g;
-        g.normal = q.normal;
-        g.overlap_m = ri - q.distance_m;
-        g.lever_i_m = ri - 0.5 * g.overlap_m;
-        g.effective_radius_m = ri;
-        g.effective_mass_kg = p.mass_kg[i];
-        g.rolling_inertia_kg_m2 = p.inertia_kg_m2[i] + p.mass_kg[i] * g.lever_i_m * g.lever_i_m;
-        const Vec3 contact_point = xi - g.normal * g.lever_i_m;
-        g.relative_velocity_m_s =
-            p.velocity_m_s[i] - cross(p.angular_velocity_rad_s[i] * g.lever_i_m, g.normal);
-        g.relative_angular_velocity_rad_s = p.angular_velocity_rad_s[i];
-        {
-          const Vec3 wi =
-              p.angular_velocity_rad_s[i] + p.torque_N_m[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
-          g.predicted_relative_velocity_m_s = p.velocity_m_s[i] +
-                                              p.force_N[i] * (half_dt * p.inv_mass_1_kg[i]) -
-                                              cross(wi * g.lever_i_m, g.normal);
-          g.predicted_relative_angular_velocity_rad_s = wi;
-        }
-        if (group != nullptr && group->is_moving()) {
-          g.partner_moves = true;
-          g.partner_velocity_m_s = group->surface_velocity_m_s(contact_point);
-          g.partner_angular_velocity_rad_s = group->angular_velocity_rad_s();
-          g.relative_velocity_m_s -= g.partner_velocity_m_s;
-          g.relative_angular_velocity_rad_s -= g.partner_angular_velocity_rad_s;
-          g.predicted_relative_velocity_m_s -= g.partner_velocity_m_s;
-          g.predicted_relative_angular_velocity_rad_s -= g.partner_angular_velocity_rad_s;
-        }
-        const ContactModel& model = table.get(p.material[i], shape.material);
+          const Shape& shape = setup_.shapes[s];
+          const ShapeGroup* group = placed_shapes_[s].group();
+          ContactGeometry g;
+          g.normal = q.normal;
+          g.overlap_m = ri - q.distance_m;
+          g.lever_i_m = ri - 0.5 * g.overlap_m;
+          g.effective_radius_m = ri;
+          g.effective_mass_kg = p.mass_kg[i];
+          g.rolling_inertia_kg_m2 = p.inertia_kg_m2[i] + p.mass_kg[i] * g.lever_i_m * g.lever_i_m;
+          const Vec3 contact_point = xi - g.normal * g.lever_i_m;
+          g.relative_velocity_m_s =
+              p.velocity_m_s[i] - cross(p.angular_velocity_rad_s[i] * g.lever_i_m, g.normal);
+          g.relative_angular_velocity_rad_s = p.angular_velocity_rad_s[i];
+          {
+            const Vec3 wi = p.angular_velocity_rad_s[i] +
+                            p.torque_N_m[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
+            g.predicted_relative_velocity_m_s = p.velocity_m_s[i] +
+                                                p.force_N[i] * (half_dt * p.inv_mass_1_kg[i]) -
+                                                cross(wi * g.lever_i_m, g.normal);
+            g.predicted_relative_angular_velocity_rad_s = wi;
+          }
+          if (group != nullptr && group->is_moving()) {
+            g.partner_moves = true;
+            g.partner_velocity_m_s = group->surface_velocity_m_s(contact_point);
+            g.partner_angular_velocity_rad_s = group->angular_velocity_rad_s();
+            g.relative_velocity_m_s -= g.partner_velocity_m_s;
+            g.relative_angular_velocity_rad_s -= g.partner_angular_velocity_rad_s;
+            g.predicted_relative_velocity_m_s -= g.partner_velocity_m_s;
+            g.predicted_relative_angular_velocity_rad_s -= g.partner_angular_velocity_rad_s;
+          }
+          const ContactModel& model = table.get(p.material[i], shape.material);
 
-        ContactOutcome out;
-        if (g.overlap_m > 0.0) {
-          out = evaluate_contact<Law>(model, g, st, dt, t);
-        } else {
-          ContactEvent ev;
-          out = finish_contact<Law>(model, g, st, dt, t, ev);
-          ev.kind = g.partner_moves ? ContactKind::bead_moving_shape : ContactKind::bead_wall;
-          ev.particle_id = p.id[i];
-          ev.partner = s;
-          ev.material_i = p.material[i];
-          ev.material_j = shape.material;
-          ev.radius_i_m = ri;
-          buf.events.push_back(ev);
-          pool.release(slot);
-          slot = kNoContact;
-        }
-        add_step_energies(buf.step, out);
-        const Vec3 torque_i =
-            out.rolling_torque_on_i_N_m - cross(g.normal, out.tangential_force_N) * g.lever_i_m;
-        force[i] += out.force_on_i_N;
-        torque[i] += torque_i;
-        buf.shape_force_N[s] += out.force_on_i_N;
-        if (group != nullptr) {
-          // The torque about the axis that drives the group against this contact.
-          const std::size_t gi = static_cast<std::size_t>(shape.group);
-          const double axis_torque =
-              dot(group->axis, cross(contact_point - group->axis_point_m, out.force_on_i_N) +
-                                   out.rolling_torque_on_i_N_m);
-          buf.loads[gi].torque_N_m += axis_torque;
-          buf.step.group_work_J[gi] += out.work_by_partner_J;
+          ContactOutcome out;
+          if (g.overlap_m > 0.0) {
+            out = evaluate_contact<Law>(model, g, st, dt, t);
+          } else {
+            ContactEvent ev;
+            out = finish_contact<Law>(model, g, st, dt, t, ev);
+            ev.kind = g.partner_moves ? ContactKind::bead_moving_shape : ContactKind::bead_wall;
+            ev.particle_id = p.id[i];
+            ev.partner = s;
+            ev.material_i = p.material[i];
+            ev.material_j = shape.material;
+            ev.radius_i_m = ri;
+            buf.events.push_back(ev);
+            pool.release(slot);
+            slot = kNoContact;
+          }
+          add_step_energies(buf.step, out);
+          const Vec3 torque_i =
+              out.rolling_torque_on_i_N_m - cross(g.normal, out.tangential_force_N) * g.lever_i_m;
+          force[i] += out.force_on_i_N;
+          torque[i] += torque_i;
+          buf.shape_force_N[s] += out.force_on_i_N;
+          if (group != nullptr) {
+            // The torque about the axis that drives the group against this contact.
+            const std::size_t gi = static_cast<std::size_t>(shape.group);
+            const double axis_torque =
+                dot(group->axis, cross(contact_point - group->axis_point_m, out.force_on_i_N) +
+                                     out.rolling_torque_on_i_N_m);
+            buf.loads[gi].torque_N_m += axis_torque;
+            buf.step.group_work_J[gi] += out.work_by_partner_J;
+          }
         }
       }
+      buf.wall_s = seconds_since(t_walls);
     }
-    if (tid == 0) wall_s = seconds_since(t_walls);
+#pragma omp barrier  // every chunk's forces are in
 
-#pragma omp barrier
-    // The other threads' spills onto this thread's particles, in thread order; then the half
-    // kick with the new forces, and this share's energies.
-    const auto t_kick = Clock::now();
-    for (const ThreadBuffer& b : buffers_)
-      for (const Spill& sp : b.spills)
-        if (sp.particle >= lo && sp.particle < hi) {
+    // The spills, in chunk order (few: only touching pairs across a chunk boundary).
+#pragma omp single
+    {
+      t_kick = Clock::now();
+      for (const ChunkBuffer& b : chunks_)
+        for (const Spill& sp : b.spills) {
           force[sp.particle] += sp.force_N;
           torque[sp.particle] += sp.torque_N_m;
         }
-    double translational = 0.0, rotational = 0.0, gravitational = 0.0;
-    for (std::size_t i = lo; i < hi; ++i) {
-      p.velocity_m_s[i] += force[i] * (half_dt * p.inv_mass_1_kg[i]);
-      p.angular_velocity_rad_s[i] += torque[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
-      translational += 0.5 * p.mass_kg[i] * norm2(p.velocity_m_s[i]);
-      rotational += 0.5 * p.inertia_kg_m2[i] * norm2(p.angular_velocity_rad_s[i]);
-      gravitational -= p.mass_kg[i] * dot(gravity, p.position_m[i]);
+    }  // implicit barrier
+
+    // The second half kick with the new forces, and each chunk's energies.
+    for (std::size_t c = thread_chunk_begin_[tid]; c < thread_chunk_begin_[tid + 1]; ++c) {
+      double translational = 0.0, rotational = 0.0, gravitational = 0.0;
+      for (std::size_t i = chunk_begin_[c]; i < chunk_begin_[c + 1]; ++i) {
+        p.velocity_m_s[i] += force[i] * (half_dt * p.inv_mass_1_kg[i]);
+        p.angular_velocity_rad_s[i] += torque[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
+        translational += 0.5 * p.mass_kg[i] * norm2(p.velocity_m_s[i]);
+        rotational += 0.5 * p.inertia_kg_m2[i] * norm2(p.angular_velocity_rad_s[i]);
+        gravitational -= p.mass_kg[i] * dot(gravity, p.position_m[i]);
+      }
+      EnergyLedger& step = chunks_[c].step;
+      step.kinetic_translational_J = translational;
+      step.kinetic_rotational_J = rotational;
+      step.gravitational_J = gravitational;
     }
-    buf.step.kinetic_translational_J = translational;
-    buf.step.kinetic_rotational_J = rotational;
-    buf.step.gravitational_J = gravitational;
-    if (tid == 0) kick_s = seconds_since(t_kick);
+#pragma omp barrier
+#pragma omp single nowait
+    kick_s = seconds_since(t_kick);
   }
   p.force_N.swap(force_next_N_);
   p.torque_N_m.swap(torque_next_N_m_);
-  phase_times_.pair_contacts_s += pair_s;
-  phase_times_.wall_contacts_s += wall_s;
+  // Chunk times are thread times: divided by the threads, they are shares of the wall clock.
+  double pair_s = 0.0, wall_s = 0.0;
+  for (std::size_t c = 0; c < chunk_count; ++c) {
+    pair_s += chunks_[c].pair_s;
+    wall_s += chunks_[c].wall_s;
+    chunk_cost_s_[c] += chunks_[c].pair_s + chunks_[c].wall_s;
+  }
+  phase_times_.pair_contacts_s += pair_s / threads;
+  phase_times_.wall_contacts_s += wall_s / threads;
   phase_times_.integration_s += kick_s;
 
   ledger_.normal_elastic_J = 0.0;
@@ -535,7 +567,7 @@ void Simulation::forces_and_kick(double dt) {
   ledger_.gravitational_J = 0.0;
   for (GroupLoad& l : group_loads_) l = GroupLoad{};
   std::fill(shape_force_N_.begin(), shape_force_N_.end(), Vec3{});
-  for (const ThreadBuffer& b : buffers_) {
+  for (const ChunkBuffer& b : chunks_) {
     const EnergyLedger& s = b.step;
     ledger_.normal_damping_J += s.normal_damping_J;
     ledger_.tangential_damping_J += s.tangential_damping_J;
@@ -616,7 +648,7 @@ std::size_t Simulation::memory_bytes() const {
   for (const StatePool& pool : pools_) b += bytes_of(pool.states) + bytes_of(pool.free);
   b += bytes_of(position_at_build_m_);
   b += bytes_of(force_next_N_) + bytes_of(torque_next_N_m_);
-  for (const ThreadBuffer& t : buffers_) b += bytes_of(t.spills) + bytes_of(t.events);
+  for (const ChunkBuffer& c : chunks_) b += bytes_of(c.spills) + bytes_of(c.events);
   return b;
 }
 

@@ -109,6 +109,7 @@ class Simulation {
   template <NormalLaw Law>
   void forces_and_kick(double drift_dt);
   void rebuild_neighbors();
+  void balance_threads();
   void drift_and_kick(double dt);
 
   SceneSetup setup_;
@@ -129,16 +130,16 @@ class Simulation {
   std::vector<std::uint16_t> wall_shape_;
   std::vector<std::uint32_t> wall_slot_;
 
-  // The states of the open contacts, one pool per thread: between rebuilds a thread alone
-  // starts, updates and ends the contacts of its own particles, so it needs no lock. A slot is
-  // (thread << kSlotBits) | index in that thread's pool. Only touching pairs hold a state, so a
+  // The states of the open contacts, one pool per chunk (below): between rebuilds only the chunk
+  // that owns a particle starts, updates and ends its contacts, so a pool needs no lock. A slot
+  // is (chunk << kSlotBits) | index in that chunk's pool. Only touching pairs hold a state, so a
   // list entry costs 8 bytes, not a whole contact history.
   static constexpr std::uint32_t kNoContact = UINT32_MAX;
-  static constexpr int kSlotBits = 26;
-  struct StatePool {
+  static constexpr int kSlotBits = 20;
+  struct alignas(64) StatePool {  // a cache line of its own
     std::vector<ContactState> states;
     std::vector<std::uint32_t> free;
-    std::uint32_t acquire(std::uint32_t thread);
+    std::uint32_t acquire(std::uint32_t chunk);
     void release(std::uint32_t slot) { free.push_back(slot); }
   };
   std::vector<StatePool> pools_;
@@ -152,12 +153,14 @@ class Simulation {
   bool initialized_ = false;
   bool needs_rebuild_ = true;
 
-  // Thread t works on the particles [thread_begin_[t], thread_begin_[t+1]) (set at each rebuild).
-  // It adds the forces of its contacts straight into the next force arrays where the particle
-  // is its own, and hands the few on another thread's particles over as spills, which their
-  // owner adds after a barrier in thread order: no atomics, bitwise reproducible for a fixed
-  // thread count.
-  std::vector<std::size_t> thread_begin_;
+  // The particles are cut into chunks of consecutive indices (in cell order), fixed at each
+  // rebuild by the particle count alone. The threads take chunks as they come free (load
+  // balance), but everything a chunk adds up is its own: the forces of its contacts go straight
+  // into the next force arrays where the particle is the chunk's, the few on another chunk's
+  // particles are spills added afterwards in chunk order, and its ledger sums and events are
+  // merged in chunk order. So a run is bitwise the same for any thread count.
+  static constexpr std::size_t kChunkParticles = 512;
+  std::vector<std::size_t> chunk_begin_;
   std::vector<Vec3> force_next_N_;
   std::vector<Vec3> torque_next_N_m_;
   struct Spill {
@@ -165,15 +168,23 @@ class Simulation {
     Vec3 force_N;
     Vec3 torque_N_m;
   };
-  struct ThreadBuffer {
+  struct alignas(64) ChunkBuffer {  // a cache line of its own: chunks run side by side
     std::vector<Spill> spills;
     EnergyLedger step;  // this step's increments and stored energies
     std::vector<GroupLoad> loads;
     std::vector<Vec3> shape_force_N;
     std::vector<ContactEvent> events;
-    bool moved_far = false;
+    double pair_s = 0.0;  // time spent on its pairs and shapes this step
+    double wall_s = 0.0;
   };
-  std::vector<ThreadBuffer> buffers_;
+  std::vector<ChunkBuffer> chunks_;
+  // Thread t works on the chunks [thread_chunk_begin_[t], thread_chunk_begin_[t+1]) in every
+  // pass of a step (its particles stay in its cache). The ranges are balanced at each rebuild
+  // by the time each chunk took since the last one; since no result depends on which thread
+  // computes a chunk, balancing by the clock keeps runs reproducible.
+  std::vector<std::size_t> thread_chunk_begin_;
+  std::vector<double> chunk_cost_s_;
+  std::vector<char> moved_far_;  // per thread, from the drift
 
   double time_s_ = 0.0;
   std::vector<double> group_angle_rad_;

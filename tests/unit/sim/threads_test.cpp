@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// A fixed thread count gives bitwise identical runs; thread counts agree to rounding.
+// A run is bitwise the same for a fixed thread count, and for any thread count (the particles
+// are cut into chunks whose sums do not depend on the thread that computes them).
 
 #include <gtest/gtest.h>
 
@@ -23,16 +24,16 @@ Outcome stirred_box(int threads) {
   spec.restitution = 0.3;
   spec.sliding_friction = 0.4;
   spec.normal_stiffness_N_m = 1e5;
-  const double size = 0.03;
+  const double size = 0.045;
   std::vector<Shape> shapes = test::box_walls(size, 1);
   shapes.push_back(
-      Shape{"blade", Capsule{{0.005, size / 2, 0.005}, {0.025, size / 2, 0.005}, 0.002}, 1, 0});
+      Shape{"blade", Capsule{{0.0075, size / 2, 0.005}, {0.0375, size / 2, 0.005}, 0.002}, 1, 0});
   Simulation sim(
       test::setup_with({bead, bead}, spec,
                        {ShapeGroup{"paddle", {size / 2, size / 2, 0}, {0, 0, 1}, 30.0}}, shapes),
       test::settings(1e-5, {0, 0, -9.81}, 5e-4, threads));
   for (const ParticleInit& p :
-       test::random_gas(400, 0.001, 0.0015, {0, 0, 0}, {size, size, size}, 0.5, 5))
+       test::random_gas(1600, 0.001, 0.0015, {0, 0, 0}, {size, size, size}, 0.5, 5))
     sim.add_particle(p);
   Outcome o;
   for (int k = 0; k < 3000; ++k) {
@@ -58,12 +59,17 @@ TEST(Threads, FixedThreadCountIsBitwiseReproducible) {
   EXPECT_GT(a.events, 100u);
 }
 
-TEST(Threads, OneAndTwoThreadsAgree) {
-  // Different summation order only: the charge's energy agrees closely after a short run
-  // (trajectories of a chaotic system separate, bulk quantities do not).
+TEST(Threads, OneAndTwoThreadsGiveTheSameRun) {
+  // 1600 particles make four chunks, so the two threads split the work and hand forces across.
   const Outcome one = stirred_box(1);
   const Outcome two = stirred_box(2);
-  EXPECT_NEAR(one.ledger.dissipated_J() / two.ledger.dissipated_J(), 1.0, 1e-3);
+  ASSERT_EQ(one.positions.size(), two.positions.size());
+  EXPECT_EQ(
+      std::memcmp(one.positions.data(), two.positions.data(), one.positions.size() * sizeof(Vec3)),
+      0);
+  EXPECT_EQ(one.ledger.dissipated_J(), two.ledger.dissipated_J());
+  EXPECT_EQ(one.ledger.group_work_J, two.ledger.group_work_J);
+  EXPECT_EQ(one.events, two.events);
 }
 
 }  // namespace
