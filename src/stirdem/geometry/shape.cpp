@@ -81,16 +81,6 @@ SurfaceQuery query_surface(const ShapeGeometry& s, const Vec3& x) {
   return std::visit([&](const auto& shape) { return query_surface(shape, x); }, s);
 }
 
-double SweptBound::distance_m(const ShapeGroup& group, const Vec3& x) const {
-  if (unbounded) return 0.0;
-  const Vec3 d = x - group.axis_point_m;
-  const double axial = dot(d, group.axis);
-  const double radial = norm(d - group.axis * axial);
-  const double da = std::max({axial_min_m - axial, 0.0, axial - axial_max_m});
-  const double dr = std::max({radial_min_m - radial, 0.0, radial - radial_max_m});
-  return std::sqrt(da * da + dr * dr);
-}
-
 bool is_invariant_under(const ShapeGeometry& s, const ShapeGroup& group) {
   const Vec3& a = group.axis_point_m;
   const Vec3& u = group.axis;
@@ -105,41 +95,9 @@ bool is_invariant_under(const ShapeGeometry& s, const ShapeGroup& group) {
   return segment_on_axis(f.start_m, f.end_m);
 }
 
-SweptBound swept_bound(const ShapeGeometry& s, const ShapeGroup& group) {
-  SweptBound bound;
-  auto from_segment = [&](const Vec3& p0, const Vec3& p1, double radius) {
-    const Vec3& a = group.axis_point_m;
-    const Vec3& u = group.axis;
-    const double s0 = dot(p0 - a, u);
-    const double s1 = dot(p1 - a, u);
-    bound.axial_min_m = std::min(s0, s1) - radius;
-    bound.axial_max_m = std::max(s0, s1) + radius;
-    // Radial vector along the segment: r(t) = r0 + t * rl; |r(t)| is minimised on [0, 1].
-    const Vec3 r0 = (p0 - a) - u * s0;
-    const Vec3 rl = (p1 - p0) - u * dot(p1 - p0, u);
-    const double rl2 = norm2(rl);
-    const double t = rl2 > 0.0 ? std::clamp(-dot(r0, rl) / rl2, 0.0, 1.0) : 0.0;
-    const double r_min = norm(r0 + rl * t);
-    bound.radial_min_m = std::max(0.0, r_min - radius);
-    bound.radial_max_m = std::max(norm(r0), norm(r0 + rl)) + radius;
-  };
-  if (const auto* c = std::get_if<Capsule>(&s)) {
-    from_segment(c->start_m, c->end_m, c->radius_m);
-  } else if (const auto* f = std::get_if<FiniteCylinder>(&s)) {
-    // Every point of a solid cylinder lies within its radius of the axis segment.
-    from_segment(f->start_m, f->end_m, f->radius_m);
-  } else {
-    bound.unbounded = true;
-  }
-  return bound;
-}
-
 PlacedShape::PlacedShape(const Shape& shape, const ShapeGroup* group)
     : geometry_(shape.geometry), group_(group) {
-  if (group_ != nullptr && !is_invariant_under(geometry_, *group_)) {
-    rotate_queries_ = true;
-    bound_ = swept_bound(geometry_, *group_);
-  }
+  rotate_queries_ = group_ != nullptr && !is_invariant_under(geometry_, *group_);
   auto segment = [&](const Vec3& start, const Vec3& end, double radius) {
     kind_ = Kind::segment;
     body_point_m_ = start;
@@ -164,6 +122,19 @@ PlacedShape::PlacedShape(const Shape& shape, const ShapeGroup* group)
   }
   point_m_ = body_point_m_;
   direction_ = body_direction_;
+  if (rotate_queries_) {
+    // Every point of a capsule or a flat-ended cylinder lies within its radius of the axis
+    // segment, whose ends are its farthest points from the rotation axis.
+    auto from_axis = [&](const Vec3& x) {
+      const Vec3 d = x - group_->axis_point_m;
+      return norm(d - group_->axis * dot(d, group_->axis));
+    };
+    sweep_radius_m_ = kind_ == Kind::segment
+                          ? std::max(from_axis(body_point_m_),
+                                     from_axis(body_point_m_ + body_direction_ * length_m_)) +
+                                radius_m_
+                          : std::numeric_limits<double>::infinity();  // a tilted plane or shell
+  }
 }
 
 void PlacedShape::set_angle(double angle_rad) {
@@ -184,11 +155,6 @@ SurfaceQuery PlacedShape::query(const Vec3& world_x) const {
   SurfaceQuery q = query_surface(geometry_, body_x);
   q.normal = rotate_about(q.normal, u, cos_angle_, sin_angle_);
   return q;
-}
-
-double PlacedShape::screening_distance_m(const Vec3& world_x) const {
-  if (!rotate_queries_) return query_surface(geometry_, world_x).distance_m;
-  return bound_.distance_m(*group_, world_x);
 }
 
 }  // namespace stirdem

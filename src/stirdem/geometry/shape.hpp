@@ -82,23 +82,9 @@ struct Shape {
   int group = -1;
 };
 
-// Distance from a point to the region that a shape sweeps while its group turns, in the
-// meridional (axial, radial) half-plane of the group's axis: a lower bound of the distance to
-// the shape at any angle. Used to pick the particles that may touch a moving shape.
-struct SweptBound {
-  double axial_min_m = 0.0;
-  double axial_max_m = 0.0;
-  double radial_min_m = 0.0;
-  double radial_max_m = 0.0;
-  bool unbounded = false;
-
-  double distance_m(const ShapeGroup& group, const Vec3& x) const;
-};
-
 // True when the shape looks the same at every angle of its group (a coaxial shell, a coaxial
 // shaft, a plane normal to the axis): its geometry is then static although its surface moves.
 bool is_invariant_under(const ShapeGeometry& s, const ShapeGroup& group);
-SweptBound swept_bound(const ShapeGeometry& s, const ShapeGroup& group);
 
 // A shape placed in the world at time t: answers surface queries in world coordinates.
 class PlacedShape {
@@ -108,9 +94,12 @@ class PlacedShape {
   // Sets the angle (rad) its group has turned through since time zero.
   void set_angle(double angle_rad);
   SurfaceQuery query(const Vec3& world_x) const;
-  // Distance used to decide whether a particle is a candidate for contact (never larger than
-  // the true distance at any time).
-  double screening_distance_m(const Vec3& world_x) const;
+  // How far the surface moves when the group turns through one radian (m/rad): the largest
+  // distance of the shape's points from the axis; 0 for a shape whose geometry does not change
+  // as it turns (a coaxial shaft or shell). The neighbour lists use it: a moving shape's
+  // candidates are the particles near it at the build angle, valid while it has moved less
+  // than half the skin.
+  double sweep_radius_m() const { return sweep_radius_m_; }
   // True when the point is certainly farther than `reach` from the surface: a test without
   // square roots or divisions that spares the full query for most candidates.
   bool is_beyond(const Vec3& world_x, double reach_m) const {
@@ -139,7 +128,7 @@ class PlacedShape {
   ShapeGeometry geometry_;
   const ShapeGroup* group_;
   bool rotate_queries_ = false;
-  SweptBound bound_;
+  double sweep_radius_m_ = 0.0;
   double cos_angle_ = 1.0;  // of the group's angle, kept so that a query costs no trigonometry
   double sin_angle_ = 0.0;
   // For is_beyond, in world coordinates at the current angle: a plane (point, normal), a shell

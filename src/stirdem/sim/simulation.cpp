@@ -50,6 +50,13 @@ Simulation::Simulation(SceneSetup setup, SimulationSettings settings)
   for (const Shape& s : setup_.shapes)
     placed_shapes_.emplace_back(s, s.group >= 0 ? &setup_.groups[s.group] : nullptr);
   group_angle_rad_.assign(setup_.groups.size(), 0.0);
+  group_angle_at_build_rad_.assign(setup_.groups.size(), 0.0);
+  group_sweep_radius_m_.assign(setup_.groups.size(), 0.0);
+  for (std::size_t k = 0; k < placed_shapes_.size(); ++k)
+    if (setup_.shapes[k].group >= 0) {
+      double& r = group_sweep_radius_m_[static_cast<std::size_t>(setup_.shapes[k].group)];
+      r = std::max(r, placed_shapes_[k].sweep_radius_m());
+    }
   ledger_.group_work_J.assign(setup_.groups.size(), 0.0);
   group_loads_.assign(setup_.groups.size(), {});
   shape_force_N_.assign(setup_.shapes.size(), {});
@@ -138,6 +145,11 @@ void Simulation::step() {
     if (setup_.shapes[k].group >= 0)
       placed_shapes_[k].set_angle(
           group_angle_rad_[static_cast<std::size_t>(setup_.shapes[k].group)]);
+  // A turning shape's candidates hold while its surface moved less than half the skin.
+  for (std::size_t g = 0; g < setup_.groups.size(); ++g)
+    if (std::abs(group_angle_rad_[g] - group_angle_at_build_rad_[g]) * group_sweep_radius_m_[g] >
+        0.5 * settings_.neighbor_skin_m)
+      needs_rebuild_ = true;
   if (needs_rebuild_) rebuild_neighbors();
   if (law_ == NormalLaw::linear)
     forces_and_kick<NormalLaw::linear>(dt);
@@ -223,12 +235,12 @@ void Simulation::rebuild_neighbors() {
   }
   pair_slot_.assign(pair_partner_.size(), kNoContact);
 
-  // Wall candidates: shapes within R_i + skin (moving shapes: of the region they sweep).
+  // Shape candidates: shapes within R_i + skin, turning shapes at their angle now.
   wall_offset_.assign(n + 1, 0);
   wall_shape_.clear();
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t s = 0; s < placed_shapes_.size(); ++s) {
-      if (placed_shapes_[s].screening_distance_m(p.position_m[i]) < p.radius_m[i] + skin)
+      if (placed_shapes_[s].query(p.position_m[i]).distance_m < p.radius_m[i] + skin)
         wall_shape_.push_back(static_cast<std::uint16_t>(s));
     }
     wall_offset_[i + 1] = static_cast<std::uint32_t>(wall_shape_.size());
@@ -312,6 +324,7 @@ void Simulation::rebuild_neighbors() {
   }
 
   position_at_build_m_ = p.position_m;
+  group_angle_at_build_rad_ = group_angle_rad_;
   force_next_N_.resize(n);
   torque_next_N_m_.resize(n);
   needs_rebuild_ = false;
@@ -670,6 +683,17 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> Simulation::touching_pairs(
     }
   std::sort(pairs.begin(), pairs.end());
   return pairs;
+}
+
+std::vector<std::pair<std::uint32_t, std::uint32_t>> Simulation::touching_shapes() const {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> touching;
+  const ParticleStore& p = particles_;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e)
+      if (placed_shapes_[wall_shape_[e]].query(p.position_m[i]).distance_m < p.radius_m[i])
+        touching.emplace_back(p.id[i], wall_shape_[e]);
+  std::sort(touching.begin(), touching.end());
+  return touching;
 }
 
 Simulation::Overlap Simulation::deepest_overlap() const {

@@ -83,6 +83,9 @@ class Simulation {
   }
   // Stable ids of the touching particle pairs (owner id < partner id), for tests.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> touching_pairs() const;
+  // (stable id, shape index) of the particles touching a shape, found through the candidate
+  // lists, for tests.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> touching_shapes() const;
   // The deepest overlap of any touching pair or particle-shape contact, as a fraction of the
   // smaller radius (for the check that a case does not start with particles inside each other
   // or inside a wall).
@@ -188,6 +191,8 @@ class Simulation {
 
   double time_s_ = 0.0;
   std::vector<double> group_angle_rad_;
+  std::vector<double> group_angle_at_build_rad_;
+  std::vector<double> group_sweep_radius_m_;  // the largest sweep radius of a group's shapes
   std::uint64_t step_count_ = 0;
   std::uint64_t neighbor_builds_ = 0;
   EnergyLedger ledger_;

@@ -74,20 +74,30 @@ TEST(Shapes, RotatingPinFollowsItsGroup) {
   expect_vec(stirrer.surface_velocity_m_s({0, 0.05, 0.1}), {-0.1, 0, 0});
 }
 
-TEST(Shapes, SweptBoundNeverExceedsTheDistanceAtAnyAngle) {
-  const ShapeGroup stirrer{"stirrer", {0, 0, 0}, {0, 0, 1}, 42.0};
-  const Shape pin{"pin", FiniteCylinder{{-0.06, 0.01, 0.1}, {0.06, 0.01, 0.12}, 0.0085}, 0, 0};
-  PlacedShape placed(pin, &stirrer);
-  std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> u(-0.1, 0.2);
-  for (int k = 0; k < 2000; ++k) {
-    const Vec3 x{u(rng) - 0.05, u(rng) - 0.05, u(rng)};
-    const double screen = placed.screening_distance_m(x);
-    for (double angle = 0; angle < 2 * pi; angle += 0.05) {
-      placed.set_angle(angle);
-      EXPECT_LE(screen, std::max(placed.query(x).distance_m, 0.0) + 1e-12);
+TEST(Shapes, NoSurfacePointIsFartherFromTheAxisThanTheSweepRadius) {
+  // A turn of d(angle) moves every surface point by at most sweep_radius * d(angle).
+  const ShapeGroup stirrer{"stirrer", {0.001, 0, 0}, {0, 0, 1}, 42.0};
+  const Shape pin{"pin", FiniteCylinder{{-0.06, 0.01, 0.1}, {0.05, 0.01, 0.12}, 0.0085}, 0, 0};
+  const Shape knob{"knob", Capsule{{0.01, 0.02, 0.1}, {0.03, -0.01, 0.1}, 0.004}, 0, 0};
+  for (const Shape& shape : {pin, knob}) {
+    PlacedShape placed(shape, &stirrer);
+    std::mt19937_64 rng(1);
+    std::uniform_real_distribution<double> u(-0.1, 0.1);
+    double farthest = 0.0;
+    for (int k = 0; k < 20000; ++k) {
+      placed.set_angle(0.001 * k);
+      const Vec3 x{u(rng), u(rng), 0.11 + 0.2 * u(rng)};
+      const Vec3 on_surface = placed.query(x).surface_point_m(x);
+      const Vec3 d = on_surface - stirrer.axis_point_m;
+      farthest = std::max(farthest, std::hypot(d.x, d.y));
     }
+    EXPECT_LE(farthest, placed.sweep_radius_m() + 1e-12) << shape.name;
+    // Tight for a capsule (its ends are spheres); a flat end's rim lies a little inside.
+    EXPECT_GT(farthest, (shape.name == "knob" ? 0.98 : 0.9) * placed.sweep_radius_m())
+        << shape.name;
   }
+  const Shape shaft{"shaft", FiniteCylinder{{0.001, 0, 0}, {0.001, 0, 0.2}, 0.013}, 0, 0};
+  EXPECT_EQ(PlacedShape(shaft, &stirrer).sweep_radius_m(), 0.0);  // coaxial: nothing moves
 }
 
 TEST(Shapes, CoaxialShapesAreInvariantUnderTheirRotation) {

@@ -56,6 +56,50 @@ TEST(NeighborList, SameContactsAsBruteForceOnDensePackings) {
   }
 }
 
+TEST(NeighborList, TurningPinsFindEveryParticleTheyTouch) {
+  // Two pins turning fast through a bed of slow particles: the candidates are taken at the build
+  // angle and rebuilt when the pin tips moved half the skin. At every step the particles
+  // touching a shape are the ones a brute-force query of every particle and shape finds.
+  const Material bead = material("bead", 2500, 1e9, 0.25);
+  ContactSpec spec;
+  spec.normal_stiffness_N_m = 1e4;
+  const ShapeGroup stirrer{"stirrer", {0, 0, 0}, {0, 0, 1}, 60.0};
+  std::vector<Shape> shapes = {
+      {"pin", FiniteCylinder{{-0.02, 0, 0.004}, {0.02, 0, 0.004}, 0.002}, 1, 0},
+      {"pin 2", Capsule{{0, -0.02, 0.009}, {0, 0.02, 0.009}, 0.002}, 1, 0},
+      {"shaft", FiniteCylinder{{0, 0, 0}, {0, 0, 0.02}, 0.003}, 1, 0}};
+  Simulation sim(test::setup_with({bead, test::rigid_wall()}, spec, {stirrer}, shapes),
+                 test::settings(2e-6, {}, 4e-4, 1));
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 3000; ++k) {
+    const Vec3 x{0.025 * u(rng), 0.025 * u(rng), 0.0065 + 0.006 * u(rng)};
+    if (std::hypot(x.x, x.y) > 0.004) sim.add_particle({x, {}, {}, 0.0008, 0});
+  }
+  auto brute_force = [&] {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> touching;
+    std::vector<PlacedShape> placed;
+    for (const Shape& s : sim.setup().shapes) placed.emplace_back(s, &sim.setup().groups[0]);
+    for (PlacedShape& s : placed) s.set_angle(60.0 * sim.time_s());
+    const ParticleStore& p = sim.particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::uint32_t s = 0; s < placed.size(); ++s)
+        if (placed[s].query(p.position_m[i]).distance_m < p.radius_m[i])
+          touching.emplace_back(p.id[i], s);
+    std::sort(touching.begin(), touching.end());
+    return touching;
+  };
+  std::size_t most = 0;
+  for (int k = 0; k < 1500; ++k) {
+    sim.step();
+    const auto touching = sim.touching_shapes();
+    ASSERT_EQ(touching, brute_force()) << "step " << k;
+    most = std::max(most, touching.size());
+  }
+  EXPECT_GT(most, 20u);                   // the pins did meet particles
+  EXPECT_GT(sim.neighbor_builds(), 10u);  // and the lists were rebuilt as they turned
+}
+
 TEST(NeighborList, HistorySurvivesRebuilds) {
   // A sphere rolling on a plane against a resting sphere keeps pressing: the same run with a
   // skin so small that the list is rebuilt almost every step must give the same trajectory.
