@@ -237,8 +237,12 @@ nlohmann::json to_json(const Result& r) {
           {"simulation_bytes_per_bead", static_cast<double>(r.simulation_bytes) / r.beads}};
 }
 
-// One measurement (in the child process).
-Result measure(const Options& o, long beads, int threads) {
+fs::path cache_path(const Options& o, long beads) {
+  return fs::path(o.cache_dir) / fmt::format("mill_{}.state", beads);
+}
+
+// One measurement (in the child process); with prepare_only, only the cached state.
+Result measure(const Options& o, long beads, int threads, bool prepare_only) {
   const std::string lab_text = [&] {
     std::ifstream f(o.lab_case);
     if (!f) throw std::runtime_error("cannot read " + o.lab_case);
@@ -247,8 +251,15 @@ Result measure(const Options& o, long beads, int threads) {
   const double scale = std::cbrt(static_cast<double>(beads) / 31500.0);
   MillCase c =
       parse_mill_case(scaled_case(lab_text, scale), fmt::format("lab mill x{:.3f}", scale));
-  const fs::path path = fs::path(o.cache_dir) / fmt::format("mill_{}.state", beads);
-  if (!fs::exists(path)) prepare(c, path, threads);
+  const fs::path path = cache_path(o, beads);
+  if (prepare_only) {
+    prepare(c, path, threads);
+    Result r;
+    r.beads = static_cast<long>(c.particle_count());
+    r.threads = threads;
+    r.wall_s = 1.0;
+    return r;
+  }
   const SavedState state = load(path);
 
   SimulationSettings settings = c.settings;
@@ -296,7 +307,7 @@ Result measure(const Options& o, long beads, int threads) {
 }
 
 // Runs `measure` in a child process; its peak resident memory comes from wait4.
-Result measure_in_child(const Options& o, long beads, int threads) {
+Result measure_in_child(const Options& o, long beads, int threads, bool prepare_only = false) {
   int fds[2];
   if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
   const pid_t pid = fork();
@@ -305,7 +316,7 @@ Result measure_in_child(const Options& o, long beads, int threads) {
     int status = 0;
     std::string text;
     try {
-      text = to_json(measure(o, beads, threads)).dump();
+      text = to_json(measure(o, beads, threads, prepare_only)).dump();
     } catch (const std::exception& e) {
       text = nlohmann::json{{"error", e.what()}}.dump();
       status = 1;
@@ -365,7 +376,10 @@ int run(int argc, char** argv) {
     std::printf("%8s %7s %3s %8s %12s %7s %7s %7s %7s %7s %7s %9s %10s %9s\n", "beads", "steps",
                 "thr", "wall_s", "p-steps/s", "neigh", "pairs", "walls", "integr", "record",
                 "other", "contacts", "peak_MiB", "sim_B/bead");
-  for (long beads : o.sizes)
+  for (long beads : o.sizes) {
+    // Prepared in a process of its own, so that the measurements' peak memory is theirs.
+    if (!fs::exists(cache_path(o, beads)))
+      measure_in_child(o, beads, *std::max_element(o.threads.begin(), o.threads.end()), true);
     for (int threads : o.threads) {
       const Result r = measure_in_child(o, beads, threads);
       const nlohmann::json j = to_json(r);
@@ -385,6 +399,7 @@ int run(int argc, char** argv) {
           r.pair_entries_per_bead, r.wall_entries_per_bead, r.steps_per_build);
       std::fflush(stdout);
     }
+  }
   if (o.json) std::printf("%s\n", all.dump(2).c_str());
   return 0;
 }

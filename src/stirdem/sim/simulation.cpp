@@ -367,16 +367,33 @@ void Simulation::forces_and_kick(double dt) {
         torque[i] = Vec3{};
       }
 
+      // First the entries that touch or have a contact open, in a tight loop without branches
+      // (most entries are apart); then their contacts.
+      const Vec3* position = p.position_m.data();
+      const double* radius = p.radius_m.data();
+      buf.candidates.resize(pair_offset_[hi] - pair_offset_[lo]);
+      std::size_t candidates = 0;
       for (std::size_t i = lo; i < hi; ++i) {
-        const Vec3 xi = p.position_m[i];
-        const double ri = p.radius_m[i];
+        const Vec3 xi = position[i];
+        const double ri = radius[i];
         for (std::uint32_t e = pair_offset_[i]; e < pair_offset_[i + 1]; ++e) {
+          const std::uint32_t j = pair_partner_[e];
+          const double reach = ri + radius[j];
+          buf.candidates[candidates] = {static_cast<std::uint32_t>(i), e};
+          candidates += (pair_slot_[e] != kNoContact) | (norm2(xi - position[j]) < reach * reach);
+        }
+      }
+      for (std::size_t k = 0; k < candidates; ++k) {
+        const auto [i32, e] = buf.candidates[k];
+        const std::size_t i = i32;
+        const Vec3 xi = position[i];
+        const double ri = radius[i];
+        {
           const std::uint32_t j = pair_partner_[e];
           std::uint32_t& slot = pair_slot_[e];
           const Vec3 r = xi - p.position_m[j];
           const double dist2 = norm2(r);
           const double contact_dist = ri + p.radius_m[j];
-          if (slot == kNoContact && dist2 >= contact_dist * contact_dist) continue;
 
           const double dist = std::sqrt(dist2);
           ContactGeometry g;

@@ -173,6 +173,7 @@ class Simulation {
   };
   struct alignas(64) ChunkBuffer {  // a cache line of its own: chunks run side by side
     std::vector<Spill> spills;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> candidates;  // (particle, pair entry)
     EnergyLedger step;  // this step's increments and stored energies
     std::vector<GroupLoad> loads;
     std::vector<Vec3> shape_force_N;
