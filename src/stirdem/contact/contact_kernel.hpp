@@ -208,8 +208,10 @@ inline double partner_work_J(const ContactGeometry& g, const Vec3& prev_force, c
 // Evaluates a touching contact (overlap > 0) for the step that ends at time_s, after a drift of
 // dt (0 for the first force evaluation of a run), and updates its history and event totals.
 template <NormalLaw Law>
-inline ContactOutcome evaluate_contact(const ContactModel& m, const ContactGeometry& g,
-                                       ContactState& st, double dt, double time_s) {
+[[gnu::always_inline]] inline ContactOutcome evaluate_contact(const ContactModel& m,
+                                                              const ContactGeometry& g,
+                                                              ContactState& st, double dt,
+                                                              double time_s) {
   using namespace detail;
   ContactOutcome out;
   const Vec3& n = g.normal;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 namespace stirdem {
 
@@ -38,32 +39,32 @@ SurfaceQuery query_surface(const CylinderShell& s, const Vec3& x) {
   return {s.radius_m - r, inward};
 }
 
-SurfaceQuery query_surface(const Capsule& s, const Vec3& x) {
-  const Vec3 seg = s.end_m - s.start_m;
-  const double len2 = norm2(seg);
-  const double t = len2 > 0.0 ? std::clamp(dot(x - s.start_m, seg) / len2, 0.0, 1.0) : 0.0;
-  const Vec3 d = x - (s.start_m + seg * t);
+namespace {
+
+// The capsule and the flat-ended cylinder around the segment from `start` along the unit
+// vector u over `length`.
+SurfaceQuery capsule_query(const Vec3& start, const Vec3& u, double length, double radius,
+                           const Vec3& x) {
+  const double t = std::clamp(dot(x - start, u), 0.0, length);
+  const Vec3 d = x - (start + u * t);
   const double dist = norm(d);
-  const Vec3 n =
-      dist > 0.0 ? d / dist : any_perpendicular(len2 > 0.0 ? seg / std::sqrt(len2) : Vec3{0, 0, 1});
-  return {dist - s.radius_m, n};
+  const Vec3 n = dist > 0.0 ? d / dist : any_perpendicular(u);
+  return {dist - radius, n};
 }
 
-SurfaceQuery query_surface(const FiniteCylinder& s, const Vec3& x) {
-  const Vec3 seg = s.end_m - s.start_m;
-  const double length = norm(seg);
-  const Vec3 u = seg / length;
-  const Vec3 d = x - s.start_m;
+SurfaceQuery flat_cylinder_query(const Vec3& start, const Vec3& u, double length, double radius,
+                                 const Vec3& x) {
+  const Vec3 d = x - start;
   const double axial = dot(d, u);
   const Vec3 radial = d - u * axial;
   const double r = norm(radial);
   const Vec3 radial_dir = r > 0.0 ? radial / r : any_perpendicular(u);
   const bool within_length = axial >= 0.0 && axial <= length;
-  const bool within_radius = r <= s.radius_m;
+  const bool within_radius = r <= radius;
 
   if (within_length && within_radius) {
     // Inside the solid: the nearest face decides (negative distance).
-    const double to_side = s.radius_m - r;
+    const double to_side = radius - r;
     const double to_start = axial;
     const double to_end = length - axial;
     if (to_side <= to_start && to_side <= to_end) return {-to_side, radial_dir};
@@ -71,10 +72,28 @@ SurfaceQuery query_surface(const FiniteCylinder& s, const Vec3& x) {
     return {-to_end, u};
   }
   const double axial_excess = axial < 0.0 ? axial : (axial > length ? axial - length : 0.0);
-  const double radial_excess = within_radius ? 0.0 : r - s.radius_m;
+  const double radial_excess = within_radius ? 0.0 : r - radius;
   const Vec3 offset = u * axial_excess + radial_dir * radial_excess;
   const double dist = norm(offset);
   return {dist, offset / dist};
+}
+
+// The unit direction and length of a segment (a zero-length one points along z).
+std::pair<Vec3, double> direction_and_length(const Vec3& start, const Vec3& end) {
+  const double length = norm(end - start);
+  return {length > 0.0 ? (end - start) / length : Vec3{0, 0, 1}, length};
+}
+
+}  // namespace
+
+SurfaceQuery query_surface(const Capsule& s, const Vec3& x) {
+  const auto [u, length] = direction_and_length(s.start_m, s.end_m);
+  return capsule_query(s.start_m, u, length, s.radius_m, x);
+}
+
+SurfaceQuery query_surface(const FiniteCylinder& s, const Vec3& x) {
+  const auto [u, length] = direction_and_length(s.start_m, s.end_m);
+  return flat_cylinder_query(s.start_m, u, length, s.radius_m, x);
 }
 
 SurfaceQuery query_surface(const ShapeGeometry& s, const Vec3& x) {
@@ -101,8 +120,7 @@ PlacedShape::PlacedShape(const Shape& shape, const ShapeGroup* group)
   auto segment = [&](const Vec3& start, const Vec3& end, double radius) {
     kind_ = Kind::segment;
     body_point_m_ = start;
-    length_m_ = norm(end - start);
-    body_direction_ = length_m_ > 0.0 ? (end - start) / length_m_ : Vec3{0, 0, 1};
+    std::tie(body_direction_, length_m_) = direction_and_length(start, end);
     radius_m_ = radius;
   };
   if (const auto* p = std::get_if<Plane>(&geometry_)) {
@@ -148,6 +166,11 @@ void PlacedShape::set_angle(double angle_rad) {
 }
 
 SurfaceQuery PlacedShape::query(const Vec3& world_x) const {
+  // A segment shape is queried in the world, where set_angle has placed its axis.
+  if (kind_ == Kind::segment)
+    return std::holds_alternative<Capsule>(geometry_)
+               ? capsule_query(point_m_, direction_, length_m_, radius_m_, world_x)
+               : flat_cylinder_query(point_m_, direction_, length_m_, radius_m_, world_x);
   if (!rotate_queries_) return query_surface(geometry_, world_x);
   const Vec3& a = group_->axis_point_m;
   const Vec3& u = group_->axis;
