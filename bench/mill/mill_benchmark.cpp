@@ -10,10 +10,10 @@
 // A mill of N beads is the lab mill with every length scaled by s = (N / N_lab)^(1/3), the
 // speed by 1/s (the same tip speed) and the charge mass by s^3: the same beads, the same
 // packing, the same kind of flow. Its settled, stirred state is prepared once and cached
-// (--cache): filled, settled and stirred for a while with the contact stiffness divided by 100
-// (a 10 times longer step, the same restitution), then switched to the real stiffness. The
-// timed window starts after --warmup steps at the real stiffness, so that the contacts are
-// the real ones.
+// (--cache): filled, settled for 0.15 s and stirred for one revolution with the contact
+// stiffness divided by 256 (a 16 times longer step, the same restitution), then brought to
+// the real stiffness in steps of 4. The timed windows start after --warmup steps at the real
+// stiffness, so that the contacts are the real ones.
 //
 // Each measurement runs in its own child process, so that its peak memory is its own.
 
@@ -31,6 +31,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "stirdem/core/constants.hpp"
 #include "stirdem/core/error.hpp"
 #include "stirdem/sim/mill_run.hpp"
 
@@ -51,7 +52,7 @@ struct Options {
   // The fill's layers are 0.1 % of a diameter apart, so the kinetic energy stays small while
   // the bed sinks into place: settle for a fixed time (the contact count levels off by then).
   double prepare_settle_s = 0.15;
-  double prepare_stir_s = 0.05;
+  double prepare_stir_revolutions = 1.0;  // the same flow state for every size
   std::string cache_dir = "bench-cache";
   std::string lab_case =
       std::string(STIRDEM_SOURCE_DIR) + "/examples/06_lab_mill_real_beads/case.toml";
@@ -180,7 +181,8 @@ void prepare(const MillCase& c, const fs::path& path, int threads) {
       std::fprintf(stderr, "  settled for %.3g s at %.3g x the stiffness: %.2f contacts per bead\n",
                    sim.time_s(), factor, static_cast<double>(sim.active_contacts()) / n);
       sim.set_group_speed(c.stirrer_group, omega);
-      const double until = sim.time_s() + Options{}.prepare_stir_s;
+      const double until =
+          sim.time_s() + Options{}.prepare_stir_revolutions * 2.0 * pi / std::abs(omega);
       while (sim.time_s() < until) sim.step();
     } else {
       for (const ParticleInit& p : state.particles) sim.add_particle(p);
