@@ -131,8 +131,9 @@ class PlacedShape {
   double sweep_radius_m_ = 0.0;
   double cos_angle_ = 1.0;  // of the group's angle, kept so that a query costs no trigonometry
   double sin_angle_ = 0.0;
-  // For is_beyond, in world coordinates at the current angle: a plane (point, normal), a shell
-  // (axis point, axis, radius) or a segment (start, unit direction, length, radius).
+  // For is_beyond and the segment queries, in world coordinates at the current angle: a plane
+  // (point, normal), a shell (axis point, axis, radius) or a segment (start, unit direction,
+  // length, radius).
   enum class Kind : std::uint8_t { plane, shell, segment };
   Kind kind_ = Kind::plane;
   Vec3 point_m_;

@@ -102,7 +102,7 @@ class Simulation {
   // a saved state (before the first step).
   void resume_at(double time_s, std::span<const double> group_angles_rad);
   const std::vector<double>& group_angles_rad() const { return group_angle_rad_; }
-  // Bytes held by the particles, the neighbour lists, the contact states and the thread
+  // Bytes held by the particles, the neighbour lists, the contact states and the chunk
   // buffers (capacities, not sizes).
   std::size_t memory_bytes() const;
 
