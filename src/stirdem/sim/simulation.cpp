@@ -678,7 +678,8 @@ std::size_t Simulation::memory_bytes() const {
   for (const StatePool& pool : pools_) b += bytes_of(pool.states) + bytes_of(pool.free);
   b += bytes_of(position_at_build_m_);
   b += bytes_of(force_next_N_) + bytes_of(torque_next_N_m_);
-  for (const ChunkBuffer& c : chunks_) b += bytes_of(c.spills) + bytes_of(c.events);
+  for (const ChunkBuffer& c : chunks_)
+    b += bytes_of(c.spills) + bytes_of(c.events) + bytes_of(c.candidates);
   return b;
 }
 
