@@ -41,7 +41,13 @@ namespace {
 using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
 
-constexpr double kSoftening = 1.0 / 256.0;  // stiffness factor while preparing the state
+// The preparation of a state: the stiffness factor to start from; the settling time (the
+// fill's layers are 0.1 % of a diameter apart, so the kinetic energy stays small while the bed
+// sinks into place: settle for a fixed time, by which the contact count has levelled off); the
+// stirring, in revolutions, so that every size reaches the same flow state.
+constexpr double kSoftening = 1.0 / 256.0;
+constexpr double kSettleS = 0.15;
+constexpr double kStirRevolutions = 1.0;
 
 struct Options {
   std::vector<long> sizes{8000, 31500, 250000};
@@ -49,10 +55,6 @@ struct Options {
   double particle_steps = 2e8;  // per measurement: steps = particle_steps / beads
   long warmup_steps = 500;
   int repeat = 3;
-  // The fill's layers are 0.1 % of a diameter apart, so the kinetic energy stays small while
-  // the bed sinks into place: settle for a fixed time (the contact count levels off by then).
-  double prepare_settle_s = 0.15;
-  double prepare_stir_revolutions = 1.0;  // the same flow state for every size
   std::string cache_dir = "bench-cache";
   std::string lab_case =
       std::string(STIRDEM_SOURCE_DIR) + "/examples/06_lab_mill_real_beads/case.toml";
@@ -177,12 +179,11 @@ void prepare(const MillCase& c, const fs::path& path, int threads) {
       sim.set_group_speed(c.stirrer_group, 0.0);
       fill_mill(sim, c);
       sim.initialize();
-      while (sim.time_s() < Options{}.prepare_settle_s) sim.step();
+      while (sim.time_s() < kSettleS) sim.step();
       std::fprintf(stderr, "  settled for %.3g s at %.3g x the stiffness: %.2f contacts per bead\n",
                    sim.time_s(), factor, static_cast<double>(sim.active_contacts()) / n);
       sim.set_group_speed(c.stirrer_group, omega);
-      const double until =
-          sim.time_s() + Options{}.prepare_stir_revolutions * 2.0 * pi / std::abs(omega);
+      const double until = sim.time_s() + kStirRevolutions * 2.0 * pi / std::abs(omega);
       while (sim.time_s() < until) sim.step();
     } else {
       for (const ParticleInit& p : state.particles) sim.add_particle(p);

@@ -29,6 +29,17 @@ NormalLaw common_law(const ContactTable& table) {
   return law;
 }
 
+// Who an event between particles i and j is about: kind, ids, materials and radii.
+void name_bead_pair(ContactEvent& ev, const ParticleStore& p, std::size_t i, std::size_t j) {
+  ev.kind = ContactKind::bead_bead;
+  ev.particle_id = p.id[i];
+  ev.partner = p.id[j];
+  ev.material_i = p.material[i];
+  ev.material_j = p.material[j];
+  ev.radius_i_m = p.radius_m[i];
+  ev.radius_j_m = p.radius_m[j];
+}
+
 void add_step_energies(EnergyLedger& sums, const ContactOutcome& out) {
   sums.normal_damping_J += out.normal_damping_J;
   sums.tangential_damping_J += out.tangential_damping_J;
@@ -102,14 +113,11 @@ void Simulation::balance_threads() {
 }
 
 std::uint32_t Simulation::StatePool::acquire(std::uint32_t chunk) {
-  if (!free.empty()) {
-    const std::uint32_t slot = free.back();
-    free.pop_back();
-    states[slot & ((1u << kSlotBits) - 1)] = ContactState{};
-    return slot;
-  }
-  states.emplace_back();
-  return (chunk << kSlotBits) | static_cast<std::uint32_t>(states.size() - 1);
+  if (free.empty()) return add(chunk, ContactState{});
+  const std::uint32_t slot = free.back();
+  free.pop_back();
+  states[slot & ((1u << kSlotBits) - 1)] = ContactState{};
+  return slot;
 }
 
 void Simulation::resume_at(double time_s, std::span<const double> group_angles_rad) {
@@ -199,9 +207,6 @@ void Simulation::rebuild_neighbors() {
   const std::vector<std::uint16_t> old_wall_shape = std::move(wall_shape_);
   const std::vector<std::uint32_t> old_wall_slot = std::move(wall_slot_);
   const std::vector<StatePool> old_pools = std::move(pools_);
-  auto old_state = [&](std::uint32_t slot) -> const ContactState& {
-    return old_pools[slot >> kSlotBits].states[slot & ((1u << kSlotBits) - 1)];
-  };
   // Sort the particles by cell so that neighbours sit close in memory.
   grid_.build(p.position_m, 2.0 * max_radius_m_ + skin);
   std::vector<std::uint32_t> new_index_of_old(n);
@@ -269,16 +274,8 @@ void Simulation::rebuild_neighbors() {
     for (std::uint32_t oe = old_pair_offset[oi]; oe < old_pair_offset[oi + 1]; ++oe) {
       if (old_pair_slot[oe] == kNoContact || carried[oe]) continue;
       ContactEvent ev;
-      fill_open_event(old_state(old_pair_slot[oe]), time_s_, ev);
-      const std::uint32_t i = new_index_of_old[oi];
-      const std::uint32_t j = new_index_of_old[old_pair_partner[oe]];
-      ev.kind = ContactKind::bead_bead;
-      ev.particle_id = p.id[i];
-      ev.partner = p.id[j];
-      ev.material_i = p.material[i];
-      ev.material_j = p.material[j];
-      ev.radius_i_m = p.radius_m[i];
-      ev.radius_j_m = p.radius_m[j];
+      fill_open_event(state_in(old_pools, old_pair_slot[oe]), time_s_, ev);
+      name_bead_pair(ev, p, new_index_of_old[oi], new_index_of_old[old_pair_partner[oe]]);
       step_events_.push_back(ev);
     }
   }
@@ -305,22 +302,16 @@ void Simulation::rebuild_neighbors() {
   chunks_.resize(chunk_count);
   balance_threads();
   pools_.assign(chunk_count, StatePool{});
-  std::vector<std::uint32_t> owner(n);
-  for (std::size_t c = 0; c < chunk_count; ++c)
-    std::fill(owner.begin() + static_cast<std::ptrdiff_t>(chunk_begin_[c]),
-              owner.begin() + static_cast<std::ptrdiff_t>(chunk_begin_[c + 1]),
-              static_cast<std::uint32_t>(c));
-  auto carry = [&](std::size_t i, std::uint32_t old_slot) {
-    StatePool& pool = pools_[owner[i]];
-    pool.states.push_back(old_state(old_slot));
-    return (owner[i] << kSlotBits) | static_cast<std::uint32_t>(pool.states.size() - 1);
-  };
-
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::uint32_t e = pair_offset_[i]; e < pair_offset_[i + 1]; ++e)
-      if (pair_slot_[e] != kNoContact) pair_slot_[e] = carry(i, pair_slot_[e]);
-    for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e)
-      if (wall_slot_[e] != kNoContact) wall_slot_[e] = carry(i, wall_slot_[e]);
+  for (std::uint32_t c = 0; c < chunk_count; ++c) {
+    StatePool& pool = pools_[c];
+    for (std::size_t i = chunk_begin_[c]; i < chunk_begin_[c + 1]; ++i) {
+      for (std::uint32_t e = pair_offset_[i]; e < pair_offset_[i + 1]; ++e)
+        if (pair_slot_[e] != kNoContact)
+          pair_slot_[e] = pool.add(c, state_in(old_pools, pair_slot_[e]));
+      for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e)
+        if (wall_slot_[e] != kNoContact)
+          wall_slot_[e] = pool.add(c, state_in(old_pools, wall_slot_[e]));
+    }
   }
 
   position_at_build_m_ = p.position_m;
@@ -436,13 +427,7 @@ void Simulation::forces_and_kick(double dt) {
           } else {
             ContactEvent ev;
             out = finish_contact<Law>(model, g, st, dt, t, ev);
-            ev.kind = ContactKind::bead_bead;
-            ev.particle_id = p.id[i];
-            ev.partner = p.id[j];
-            ev.material_i = p.material[i];
-            ev.material_j = p.material[j];
-            ev.radius_i_m = ri;
-            ev.radius_j_m = p.radius_m[j];
+            name_bead_pair(ev, p, i, j);
             buf.events.push_back(ev);
             pool.release(slot);
             slot = kNoContact;
@@ -631,15 +616,8 @@ void Simulation::close_open_contacts() {
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (std::uint32_t e = pair_offset_[i]; e < pair_offset_[i + 1]; ++e) {
       if (pair_slot_[e] == kNoContact) continue;
-      const std::uint32_t j = pair_partner_[e];
       ContactEvent ev;
-      ev.kind = ContactKind::bead_bead;
-      ev.particle_id = p.id[i];
-      ev.partner = p.id[j];
-      ev.material_i = p.material[i];
-      ev.material_j = p.material[j];
-      ev.radius_i_m = p.radius_m[i];
-      ev.radius_j_m = p.radius_m[j];
+      name_bead_pair(ev, p, i, pair_partner_[e]);
       emit(state(pair_slot_[e]), ev);
     }
     for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e) {

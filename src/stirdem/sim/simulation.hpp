@@ -142,16 +142,22 @@ class Simulation {
   struct alignas(64) StatePool {  // a cache line of its own
     std::vector<ContactState> states;
     std::vector<std::uint32_t> free;
+    // A fresh state for a contact that starts in this pool's chunk; returns its slot.
     std::uint32_t acquire(std::uint32_t chunk);
+    // Appends a state (carried over at a rebuild); returns its slot.
+    std::uint32_t add(std::uint32_t chunk, const ContactState& st) {
+      states.push_back(st);
+      return (chunk << kSlotBits) | static_cast<std::uint32_t>(states.size() - 1);
+    }
     void release(std::uint32_t slot) { free.push_back(slot); }
   };
+  template <class Pools>  // std::vector<StatePool>, const or not
+  static auto& state_in(Pools& pools, std::uint32_t slot) {
+    return pools[slot >> kSlotBits].states[slot & ((1u << kSlotBits) - 1)];
+  }
   std::vector<StatePool> pools_;
-  ContactState& state(std::uint32_t slot) {
-    return pools_[slot >> kSlotBits].states[slot & ((1u << kSlotBits) - 1)];
-  }
-  const ContactState& state(std::uint32_t slot) const {
-    return pools_[slot >> kSlotBits].states[slot & ((1u << kSlotBits) - 1)];
-  }
+  ContactState& state(std::uint32_t slot) { return state_in(pools_, slot); }
+  const ContactState& state(std::uint32_t slot) const { return state_in(pools_, slot); }
   std::vector<Vec3> position_at_build_m_;
   bool initialized_ = false;
   bool needs_rebuild_ = true;
