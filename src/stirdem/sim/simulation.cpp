@@ -78,6 +78,7 @@ std::uint32_t Simulation::add_particle(const ParticleInit& init) {
   const double density = setup_.materials.at(static_cast<std::size_t>(init.material)).density_kg_m3;
   max_radius_m_ = std::max(max_radius_m_, init.radius_m);
   needs_rebuild_ = true;
+  next_ready_ = false;  // the next drift is made afresh, with this particle
   if (initialized_) {
     // Keep the arrays that run parallel to the particles the right length.
     position_at_build_m_.push_back(init.position_m);
@@ -135,9 +136,9 @@ void Simulation::initialize() {
   if (initialized_) return;
   rebuild_neighbors();
   if (law_ == NormalLaw::linear)
-    forces_and_kick<NormalLaw::linear>(0.0);
+    forces_and_kick<NormalLaw::linear>(0.0, false);
   else
-    forces_and_kick<NormalLaw::hertz>(0.0);
+    forces_and_kick<NormalLaw::hertz>(0.0, false);
   initialized_ = true;
 }
 
@@ -145,7 +146,16 @@ void Simulation::step() {
   initialize();
   const double dt = settings_.time_step_s;
   step_events_.clear();
-  drift_and_kick(dt);
+  if (next_ready_) {
+    // The last pass made this step's half kick and drift; the particles take them over.
+    ParticleStore& p = particles_;
+    p.position_m.swap(next_position_m_);
+    p.velocity_m_s.swap(next_velocity_m_s_);
+    p.angular_velocity_rad_s.swap(next_angular_velocity_rad_s_);
+    for (char far : moved_far_) needs_rebuild_ = needs_rebuild_ || far;
+  } else {
+    drift_and_kick(dt);
+  }
   time_s_ += dt;
   for (std::size_t g = 0; g < setup_.groups.size(); ++g)
     group_angle_rad_[g] += setup_.groups[g].angular_speed_rad_s * dt;
@@ -160,9 +170,9 @@ void Simulation::step() {
       needs_rebuild_ = true;
   if (needs_rebuild_) rebuild_neighbors();
   if (law_ == NormalLaw::linear)
-    forces_and_kick<NormalLaw::linear>(dt);
+    forces_and_kick<NormalLaw::linear>(dt, true);
   else
-    forces_and_kick<NormalLaw::hertz>(dt);
+    forces_and_kick<NormalLaw::hertz>(dt, true);
   ++step_count_;
 }
 
@@ -318,13 +328,16 @@ void Simulation::rebuild_neighbors() {
   group_angle_at_build_rad_ = group_angle_rad_;
   force_next_N_.resize(n);
   torque_next_N_m_.resize(n);
+  next_position_m_.resize(n);
+  next_velocity_m_s_.resize(n);
+  next_angular_velocity_rad_s_.resize(n);
   needs_rebuild_ = false;
   ++neighbor_builds_;
   phase_times_.neighbor_s += seconds_since(t0);
 }
 
 template <NormalLaw Law>
-void Simulation::forces_and_kick(double dt) {
+void Simulation::forces_and_kick(double dt, bool drift_next) {
   ParticleStore& p = particles_;
   const int threads = settings_.threads;
   const std::size_t group_count = setup_.groups.size();
@@ -542,27 +555,43 @@ void Simulation::forces_and_kick(double dt) {
         }
     }  // implicit barrier
 
-    // The second half kick with the new forces, and each chunk's energies.
+    // The second half kick with the new forces, and each chunk's energies; then the next
+    // step's half kick and drift (the arithmetic of drift_and_kick, into the next_* arrays).
+    const double half_skin2 = 0.25 * settings_.neighbor_skin_m * settings_.neighbor_skin_m;
+    bool far = false;
     for (std::size_t c = thread_chunk_begin_[tid]; c < thread_chunk_begin_[tid + 1]; ++c) {
       double translational = 0.0, rotational = 0.0, gravitational = 0.0;
       for (std::size_t i = chunk_begin_[c]; i < chunk_begin_[c + 1]; ++i) {
-        p.velocity_m_s[i] += force[i] * (half_dt * p.inv_mass_1_kg[i]);
-        p.angular_velocity_rad_s[i] += torque[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
-        translational += 0.5 * p.mass_kg[i] * norm2(p.velocity_m_s[i]);
-        rotational += 0.5 * p.inertia_kg_m2[i] * norm2(p.angular_velocity_rad_s[i]);
+        const Vec3 v = p.velocity_m_s[i] + force[i] * (half_dt * p.inv_mass_1_kg[i]);
+        const Vec3 w =
+            p.angular_velocity_rad_s[i] + torque[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
+        p.velocity_m_s[i] = v;
+        p.angular_velocity_rad_s[i] = w;
+        translational += 0.5 * p.mass_kg[i] * norm2(v);
+        rotational += 0.5 * p.inertia_kg_m2[i] * norm2(w);
         gravitational -= p.mass_kg[i] * dot(gravity, p.position_m[i]);
+        if (drift_next) {
+          const Vec3 v_half = v + force[i] * (half_dt * p.inv_mass_1_kg[i]);
+          next_velocity_m_s_[i] = v_half;
+          next_angular_velocity_rad_s_[i] = w + torque[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
+          const Vec3 x = p.position_m[i] + v_half * dt;
+          next_position_m_[i] = x;
+          far = far || norm2(x - position_at_build_m_[i]) > half_skin2;
+        }
       }
       EnergyLedger& step = chunks_[c].step;
       step.kinetic_translational_J = translational;
       step.kinetic_rotational_J = rotational;
       step.gravitational_J = gravitational;
     }
+    moved_far_[tid] = far;
 #pragma omp barrier
 #pragma omp single nowait
     kick_s = seconds_since(t_kick);
   }
   p.force_N.swap(force_next_N_);
   p.torque_N_m.swap(torque_next_N_m_);
+  next_ready_ = drift_next;
   // Chunk times are thread times: divided by the threads, they are shares of the wall clock.
   double pair_s = 0.0, wall_s = 0.0;
   for (std::size_t c = 0; c < chunk_count; ++c) {
@@ -656,6 +685,8 @@ std::size_t Simulation::memory_bytes() const {
   for (const StatePool& pool : pools_) b += bytes_of(pool.states) + bytes_of(pool.free);
   b += bytes_of(position_at_build_m_);
   b += bytes_of(force_next_N_) + bytes_of(torque_next_N_m_);
+  b += bytes_of(next_position_m_) + bytes_of(next_velocity_m_s_) +
+       bytes_of(next_angular_velocity_rad_s_);
   for (const ChunkBuffer& c : chunks_)
     b += bytes_of(c.spills) + bytes_of(c.events) + bytes_of(c.candidates);
   return b;

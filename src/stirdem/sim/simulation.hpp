@@ -51,7 +51,9 @@ struct PhaseTimes {
 // The particle system and its contacts, advanced one velocity-Verlet step at a time.
 // One step: half kick + drift -> neighbour rebuild if needed -> contact forces (with the energy
 // ledger and contact events) -> half kick. Analyzers read the state and `step_events()` after
-// each step; they never change it.
+// each step; they never change it. The half kick and drift of the next step are done in the
+// same pass as the closing half kick, into arrays of their own, so that between steps the
+// particles show the full step while the particle arrays are streamed once per step.
 class Simulation {
  public:
   Simulation(SceneSetup setup, SimulationSettings settings);
@@ -108,9 +110,10 @@ class Simulation {
 
  private:
   // The contact forces at the drifted positions (with the ledger and events), then the second
-  // half kick and the kinetic and potential energies, in one parallel pass.
+  // half kick and the kinetic and potential energies, in one parallel pass; with
+  // `drift_next`, that pass also makes the next step's half kick and drift (into next_*).
   template <NormalLaw Law>
-  void forces_and_kick(double drift_dt);
+  void forces_and_kick(double drift_dt, bool drift_next);
   void rebuild_neighbors();
   void balance_threads();
   void drift_and_kick(double dt);
@@ -159,6 +162,12 @@ class Simulation {
   ContactState& state(std::uint32_t slot) { return state_in(pools_, slot); }
   const ContactState& state(std::uint32_t slot) const { return state_in(pools_, slot); }
   std::vector<Vec3> position_at_build_m_;
+  // The next step's drift, made by the last pass of this one: positions after the drift and the
+  // half-step velocities. Valid while `next_ready_`; step() swaps them in.
+  std::vector<Vec3> next_position_m_;
+  std::vector<Vec3> next_velocity_m_s_;
+  std::vector<Vec3> next_angular_velocity_rad_s_;
+  bool next_ready_ = false;
   bool initialized_ = false;
   bool needs_rebuild_ = true;
 
