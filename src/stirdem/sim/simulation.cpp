@@ -40,6 +40,30 @@ void name_bead_pair(ContactEvent& ev, const ParticleStore& p, std::size_t i, std
   ev.radius_j_m = p.radius_m[j];
 }
 
+// The pair pass's first loop: the entries of particles [lo, hi) that touch or have a contact
+// open, as (particle, entry), in a loop without branches (most entries are apart). Returns
+// their count. (Restrict pointers: nothing is reloaded for fear of the stores.)
+std::size_t gather_touching(std::size_t lo, std::size_t hi, const std::uint32_t* __restrict offset,
+                            const std::uint32_t* __restrict partner,
+                            const std::uint32_t* __restrict slot, const Vec3* __restrict position,
+                            const double* __restrict radius,
+                            std::pair<std::uint32_t, std::uint32_t>* __restrict out) {
+  std::size_t count = 0;
+  for (std::size_t i = lo; i < hi; ++i) {
+    const double xi = position[i].x, yi = position[i].y, zi = position[i].z;
+    const double ri = radius[i];
+    const std::uint32_t end = offset[i + 1];
+    for (std::uint32_t e = offset[i]; e < end; ++e) {
+      const std::uint32_t j = partner[e];
+      const double dx = xi - position[j].x, dy = yi - position[j].y, dz = zi - position[j].z;
+      const double reach = ri + radius[j];
+      out[count] = {static_cast<std::uint32_t>(i), e};
+      count += (slot[e] != UINT32_MAX) | (dx * dx + dy * dy + dz * dz < reach * reach);
+    }
+  }
+  return count;
+}
+
 void add_step_energies(EnergyLedger& sums, const ContactOutcome& out) {
   sums.normal_damping_J += out.normal_damping_J;
   sums.tangential_damping_J += out.tangential_damping_J;
@@ -253,10 +277,13 @@ void Simulation::rebuild_neighbors() {
   // Shape candidates: shapes within R_i + skin, turning shapes at their angle now.
   wall_offset_.assign(n + 1, 0);
   wall_shape_.clear();
+  wall_particle_.clear();
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t s = 0; s < placed_shapes_.size(); ++s) {
-      if (placed_shapes_[s].query(p.position_m[i]).distance_m < p.radius_m[i] + skin)
+      if (placed_shapes_[s].query(p.position_m[i]).distance_m < p.radius_m[i] + skin) {
         wall_shape_.push_back(static_cast<std::uint16_t>(s));
+        wall_particle_.push_back(static_cast<std::uint32_t>(i));
+      }
     }
     wall_offset_[i + 1] = static_cast<std::uint32_t>(wall_shape_.size());
   }
@@ -373,20 +400,12 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
 
       // First the entries that touch or have a contact open, in a tight loop without branches
       // (most entries are apart); then their contacts.
+      buf.candidates.resize(pair_offset_[hi] - pair_offset_[lo]);
+      const std::size_t candidates =
+          gather_touching(lo, hi, pair_offset_.data(), pair_partner_.data(), pair_slot_.data(),
+                          p.position_m.data(), p.radius_m.data(), buf.candidates.data());
       const Vec3* position = p.position_m.data();
       const double* radius = p.radius_m.data();
-      buf.candidates.resize(pair_offset_[hi] - pair_offset_[lo]);
-      std::size_t candidates = 0;
-      for (std::size_t i = lo; i < hi; ++i) {
-        const Vec3 xi = position[i];
-        const double ri = radius[i];
-        for (std::uint32_t e = pair_offset_[i]; e < pair_offset_[i + 1]; ++e) {
-          const std::uint32_t j = pair_partner_[e];
-          const double reach = ri + radius[j];
-          buf.candidates[candidates] = {static_cast<std::uint32_t>(i), e};
-          candidates += (pair_slot_[e] != kNoContact) | (norm2(xi - position[j]) < reach * reach);
-        }
-      }
       for (std::size_t k = 0; k < candidates; ++k) {
         const auto [i32, e] = buf.candidates[k];
         const std::size_t i = i32;
@@ -461,10 +480,11 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
       const auto t_walls = Clock::now();
       buf.pair_s = std::chrono::duration<double>(t_walls - t_pairs).count();
 
-      for (std::size_t i = lo; i < hi; ++i) {
-        const Vec3 xi = p.position_m[i];
-        const double ri = p.radius_m[i];
-        for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e) {
+      {  // (the entries of the chunk's particles, which are few: no loop over every particle)
+        for (std::uint32_t e = wall_offset_[lo]; e < wall_offset_[hi]; ++e) {
+          const std::size_t i = wall_particle_[e];
+          const Vec3 xi = p.position_m[i];
+          const double ri = p.radius_m[i];
           const std::uint16_t s = wall_shape_[e];
           std::uint32_t& slot = wall_slot_[e];
           if (slot == kNoContact && placed_shapes_[s].is_beyond(xi, ri)) continue;
@@ -681,7 +701,8 @@ std::size_t Simulation::memory_bytes() const {
                   bytes_of(p.inv_inertia_1_kg_m2) + bytes_of(p.material) + bytes_of(p.id);
   b += grid_.memory_bytes();
   b += bytes_of(pair_offset_) + bytes_of(pair_partner_) + bytes_of(pair_slot_);
-  b += bytes_of(wall_offset_) + bytes_of(wall_shape_) + bytes_of(wall_slot_);
+  b += bytes_of(wall_offset_) + bytes_of(wall_shape_) + bytes_of(wall_slot_) +
+       bytes_of(wall_particle_);
   for (const StatePool& pool : pools_) b += bytes_of(pool.states) + bytes_of(pool.free);
   b += bytes_of(position_at_build_m_);
   b += bytes_of(force_next_N_) + bytes_of(torque_next_N_m_);

@@ -134,6 +134,7 @@ class Simulation {
   // Wall candidates: the shapes near each particle, and the slots of their contact states.
   std::vector<std::uint32_t> wall_offset_;
   std::vector<std::uint16_t> wall_shape_;
+  std::vector<std::uint32_t> wall_particle_;  // the particle of each entry
   std::vector<std::uint32_t> wall_slot_;
 
   // The states of the open contacts, one pool per chunk (below): between rebuilds only the chunk
