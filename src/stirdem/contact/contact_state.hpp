@@ -12,7 +12,7 @@ enum class ContactKind : std::uint8_t { bead_bead, bead_wall, bead_moving_shape 
 // What one contact carries from step to step: the spring histories, the forces of the last step
 // (so that the work of each force over a step is integrated with the trapezoid rule along the
 // particles' actual discrete path), and the totals of the contact event so far.
-struct ContactState {
+struct alignas(64) ContactState {  // whole cache lines (the pair pass prefetches them)
   Vec3 tangential_spring_m;  // Cundall-Strack displacement xi, F_t,el = -k_t xi
   Vec3 rolling_spring_rad;   // EPSD rolling angle theta, M_r,el = -k_r theta
 

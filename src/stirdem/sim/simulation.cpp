@@ -117,14 +117,15 @@ void Simulation::set_group_speed(int group, double angular_speed_rad_s) {
 void Simulation::balance_threads() {
   const std::size_t chunk_count = chunks_.size();
   const auto threads = static_cast<std::size_t>(settings_.threads);
-  // Each chunk's cost: its measured contact time since the last rebuild (when the chunks are
-  // the same ones), plus a share for its integration; equal costs before the first measure.
+  // Each chunk's cost: all of its force-pass time since the last balance (when the chunks are
+  // the same ones; equal costs before the first measure).
   if (chunk_cost_s_.size() != chunk_count) chunk_cost_s_.assign(chunk_count, 0.0);
-  double measured = 0.0;
-  for (double t : chunk_cost_s_) measured += t;
-  const double floor_s = measured > 0.0 ? 0.1 * measured / static_cast<double>(chunk_count) : 1.0;
   double total = 0.0;
-  for (double& t : chunk_cost_s_) total += (t += floor_s);
+  for (double t : chunk_cost_s_) total += t;
+  if (total <= 0.0) {
+    chunk_cost_s_.assign(chunk_count, 1.0);
+    total = static_cast<double>(chunk_count);
+  }
   thread_chunk_begin_.assign(threads + 1, chunk_count);
   thread_chunk_begin_[0] = 0;
   double sum = 0.0;
@@ -192,7 +193,10 @@ void Simulation::step() {
     if (std::abs(group_angle_rad_[g] - group_angle_at_build_rad_[g]) * group_sweep_radius_m_[g] >
         0.5 * settings_.neighbor_skin_m)
       needs_rebuild_ = true;
-  if (needs_rebuild_) rebuild_neighbors();
+  if (needs_rebuild_)
+    rebuild_neighbors();
+  else if (step_count_ % kBalanceSteps == 0)
+    balance_threads();
   if (law_ == NormalLaw::linear)
     forces_and_kick<NormalLaw::linear>(dt, true);
   else
@@ -384,6 +388,7 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
     for (std::size_t c = thread_chunk_begin_[tid]; c < thread_chunk_begin_[tid + 1]; ++c) {
       ChunkBuffer& buf = chunks_[c];
       StatePool& pool = pools_[c];
+      const auto t_chunk = Clock::now();
       buf.step.group_work_J.assign(group_count, 0.0);  // keeps its storage
       buf.step = EnergyLedger{.group_work_J = std::move(buf.step.group_work_J)};
       buf.loads.assign(group_count, GroupLoad{});
@@ -406,7 +411,18 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
                           p.position_m.data(), p.radius_m.data(), buf.candidates.data());
       const Vec3* position = p.position_m.data();
       const double* radius = p.radius_m.data();
+      // The open contacts' states are where this loop waits on memory (they sit in their pool
+      // in the order the contacts started): each is asked for a few candidates ahead.
+      constexpr std::size_t kAhead = 6;
+      auto prefetch_state = [&](std::size_t k) {
+        const std::uint32_t ahead_slot = pair_slot_[buf.candidates[k].second];
+        if (ahead_slot == kNoContact) return;
+        const char* line = reinterpret_cast<const char*>(&state(ahead_slot));
+        for (std::size_t b = 0; b < sizeof(ContactState); b += 64) __builtin_prefetch(line + b, 1);
+      };
+      for (std::size_t k = 0; k < std::min(kAhead, candidates); ++k) prefetch_state(k);
       for (std::size_t k = 0; k < candidates; ++k) {
+        if (k + kAhead < candidates) prefetch_state(k + kAhead);
         const auto [i32, e] = buf.candidates[k];
         const std::size_t i = i32;
         const Vec3 xi = position[i];
@@ -560,7 +576,9 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
           }
         }
       }
-      buf.wall_s = seconds_since(t_walls);
+      const auto t_end = Clock::now();
+      buf.wall_s = std::chrono::duration<double>(t_end - t_walls).count();
+      buf.cost_s = std::chrono::duration<double>(t_end - t_chunk).count();
     }
 #pragma omp barrier  // every chunk's forces are in
 
@@ -617,7 +635,7 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
   for (std::size_t c = 0; c < chunk_count; ++c) {
     pair_s += chunks_[c].pair_s;
     wall_s += chunks_[c].wall_s;
-    chunk_cost_s_[c] += chunks_[c].pair_s + chunks_[c].wall_s;
+    chunk_cost_s_[c] += chunks_[c].cost_s;
   }
   phase_times_.pair_contacts_s += pair_s / threads;
   phase_times_.wall_contacts_s += wall_s / threads;

@@ -173,8 +173,8 @@ class Simulation {
   bool needs_rebuild_ = true;
 
   // The particles are cut into chunks of consecutive indices (in cell order), fixed at each
-  // rebuild by the particle count alone. The threads take chunks as they come free (load
-  // balance), but everything a chunk adds up is its own: the forces of its contacts go straight
+  // rebuild by the particle count alone. Each thread takes a contiguous range of them (below),
+  // but everything a chunk adds up is its own: the forces of its contacts go straight
   // into the next force arrays where the particle is the chunk's, the few on another chunk's
   // particles are spills added afterwards in chunk order, and its ledger sums and events are
   // merged in chunk order. So a run is bitwise the same for any thread count.
@@ -196,12 +196,17 @@ class Simulation {
     std::vector<ContactEvent> events;
     double pair_s = 0.0;  // time spent on its pairs and shapes this step
     double wall_s = 0.0;
+    double cost_s = 0.0;  // all of its work in the force pass this step (for the balance)
   };
   std::vector<ChunkBuffer> chunks_;
   // Thread t works on the chunks [thread_chunk_begin_[t], thread_chunk_begin_[t+1]) in every
-  // pass of a step (its particles stay in its cache). The ranges are balanced at each rebuild
-  // by the time each chunk took since the last one; since no result depends on which thread
-  // computes a chunk, balancing by the clock keeps runs reproducible.
+  // pass of a step (its particles stay in its cache: on this project's 2-core machine a kick of
+  // particles whose forces the other core computed took twice as long, and taking chunks as
+  // threads came free made a step 30 % slower). The ranges are balanced every kBalanceSteps
+  // steps and at each rebuild by the time each chunk took in the force pass since the last
+  // balance; since no result depends on which thread computes a chunk, balancing by the clock
+  // keeps runs reproducible.
+  static constexpr std::uint64_t kBalanceSteps = 32;
   std::vector<std::size_t> thread_chunk_begin_;
   std::vector<double> chunk_cost_s_;
   std::vector<char> moved_far_;  // per thread, from the drift
