@@ -260,41 +260,86 @@ void Simulation::rebuild_neighbors() {
     old_index_of_id[old_id[i]] = static_cast<std::uint32_t>(i);
   const bool have_old = !old_pair_offset.empty();
 
-  // Pairs within R_i + R_j + skin, owned by the particle with the smaller id.
-  pair_offset_.assign(n + 1, 0);
-  pair_partner_.clear();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 xi = p.position_m[i];
-    const double ri = p.radius_m[i];
-    const std::uint32_t idi = p.id[i];
-    grid_.for_each_neighbor_cell(grid_.coords_of(xi), [&](std::size_t c) {
-      for (std::uint32_t j = grid_.start(c); j < grid_.start(c + 1); ++j) {
-        if (p.id[j] <= idi) continue;
-        const double reach = ri + p.radius_m[j] + skin;
-        if (norm2(xi - p.position_m[j]) < reach * reach) pair_partner_.push_back(j);
-      }
-    });
-    pair_offset_[i + 1] = static_cast<std::uint32_t>(pair_partner_.size());
-  }
-  pair_slot_.assign(pair_partner_.size(), kNoContact);
+  // The chunks (below: their pools of contact states).
+  const std::size_t chunk_size = std::max(kChunkParticles, (n >> (32 - kSlotBits)) + 1);
+  const std::size_t chunk_count = std::max<std::size_t>(1, (n + chunk_size - 1) / chunk_size);
+  chunk_begin_.resize(chunk_count + 1);
+  for (std::size_t c = 0; c <= chunk_count; ++c) chunk_begin_[c] = n * c / chunk_count;
+  chunks_.resize(chunk_count);
+  balance_threads();
+  pools_.assign(chunk_count, StatePool{});
 
-  // Shape candidates: shapes within R_i + skin, turning shapes at their angle now.
+  // The lists, in parallel: each thread lists a contiguous range of particles into buffers of
+  // its own, joined in order, so that the lists are entry for entry those of one thread.
+  const auto threads = static_cast<std::size_t>(settings_.threads);
+  struct ListPart {
+    std::vector<std::uint32_t> partner;
+    std::vector<std::uint16_t> shape;
+    std::vector<std::uint32_t> shape_particle;
+  };
+  std::vector<ListPart> parts(threads);
+  pair_offset_.assign(n + 1, 0);
   wall_offset_.assign(n + 1, 0);
-  wall_shape_.clear();
-  wall_particle_.clear();
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t s = 0; s < placed_shapes_.size(); ++s) {
-      if (placed_shapes_[s].query(p.position_m[i]).distance_m < p.radius_m[i] + skin) {
-        wall_shape_.push_back(static_cast<std::uint16_t>(s));
-        wall_particle_.push_back(static_cast<std::uint32_t>(i));
-      }
-    }
-    wall_offset_[i + 1] = static_cast<std::uint32_t>(wall_shape_.size());
-  }
-  // Carry the histories over: same owner id, same partner id.
   std::vector<char> carried(old_pair_slot.size(), 0);
-  if (have_old) {
-    for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel num_threads(settings_.threads)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t lo = n * t / threads;
+    const std::size_t hi = n * (t + 1) / threads;
+    ListPart& part = parts[t];
+    for (std::size_t i = lo; i < hi; ++i) {
+      // Pairs within R_i + R_j + skin, owned by the particle with the smaller id.
+      const Vec3 xi = p.position_m[i];
+      const double ri = p.radius_m[i];
+      const std::uint32_t idi = p.id[i];
+      grid_.for_each_neighbor_cell(grid_.coords_of(xi), [&](std::size_t c) {
+        for (std::uint32_t j = grid_.start(c); j < grid_.start(c + 1); ++j) {
+          if (p.id[j] <= idi) continue;
+          const double reach = ri + p.radius_m[j] + skin;
+          if (norm2(xi - p.position_m[j]) < reach * reach) part.partner.push_back(j);
+        }
+      });
+      pair_offset_[i + 1] = static_cast<std::uint32_t>(part.partner.size());
+      // Shape candidates: shapes within R_i + skin, turning shapes at their angle now.
+      for (std::size_t s = 0; s < placed_shapes_.size(); ++s) {
+        if (placed_shapes_[s].query(xi).distance_m < ri + skin) {
+          part.shape.push_back(static_cast<std::uint16_t>(s));
+          part.shape_particle.push_back(static_cast<std::uint32_t>(i));
+        }
+      }
+      wall_offset_[i + 1] = static_cast<std::uint32_t>(part.shape.size());
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      std::size_t pairs = 0, walls = 0;
+      for (const ListPart& q : parts) {
+        pairs += q.partner.size();
+        walls += q.shape.size();
+      }
+      pair_partner_.resize(pairs);
+      pair_slot_.assign(pairs, kNoContact);
+      wall_shape_.resize(walls);
+      wall_particle_.resize(walls);
+      wall_slot_.assign(walls, kNoContact);
+    }  // (a barrier)
+    std::uint32_t pair_base = 0, wall_base = 0;
+    for (std::size_t u = 0; u < t; ++u) {
+      pair_base += static_cast<std::uint32_t>(parts[u].partner.size());
+      wall_base += static_cast<std::uint32_t>(parts[u].shape.size());
+    }
+    for (std::size_t i = lo; i < hi; ++i) {
+      pair_offset_[i + 1] += pair_base;
+      wall_offset_[i + 1] += wall_base;
+    }
+    std::copy(part.partner.begin(), part.partner.end(), pair_partner_.begin() + pair_base);
+    std::copy(part.shape.begin(), part.shape.end(), wall_shape_.begin() + wall_base);
+    std::copy(part.shape_particle.begin(), part.shape_particle.end(),
+              wall_particle_.begin() + wall_base);
+#pragma omp barrier
+
+    // Carry the histories over: same owner id, same partner id (or shape).
+    for (std::size_t i = lo; have_old && i < hi; ++i) {
       const std::uint32_t oi = old_index_of_id[p.id[i]];
       if (oi == UINT32_MAX) continue;
       for (std::uint32_t e = pair_offset_[i]; e < pair_offset_[i + 1]; ++e) {
@@ -307,6 +352,28 @@ void Simulation::rebuild_neighbors() {
           }
         }
       }
+      if (old_wall_offset.empty()) continue;
+      for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e)
+        for (std::uint32_t oe = old_wall_offset[oi]; oe < old_wall_offset[oi + 1]; ++oe)
+          if (old_wall_shape[oe] == wall_shape_[e]) {
+            wall_slot_[e] = old_wall_slot[oe];
+            break;
+          }
+    }
+#pragma omp barrier
+    // The open contacts move into the pools of their chunks.
+#pragma omp for schedule(dynamic, 1)
+    for (std::size_t c = 0; c < chunk_count; ++c) {
+      StatePool& pool = pools_[c];
+      const auto chunk = static_cast<std::uint32_t>(c);
+      for (std::size_t i = chunk_begin_[c]; i < chunk_begin_[c + 1]; ++i) {
+        for (std::uint32_t e = pair_offset_[i]; e < pair_offset_[i + 1]; ++e)
+          if (pair_slot_[e] != kNoContact)
+            pair_slot_[e] = pool.add(chunk, state_in(old_pools, pair_slot_[e]));
+        for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e)
+          if (wall_slot_[e] != kNoContact)
+            wall_slot_[e] = pool.add(chunk, state_in(old_pools, wall_slot_[e]));
+      }
     }
   }
   // An open contact whose pair fell out of the list (a particle jumped more than the skin in
@@ -318,40 +385,6 @@ void Simulation::rebuild_neighbors() {
       fill_open_event(state_in(old_pools, old_pair_slot[oe]), time_s_, ev);
       name_bead_pair(ev, p, new_index_of_old[oi], new_index_of_old[old_pair_partner[oe]]);
       step_events_.push_back(ev);
-    }
-  }
-
-  wall_slot_.assign(wall_shape_.size(), kNoContact);
-  if (!old_wall_offset.empty()) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t oi = old_index_of_id[p.id[i]];
-      if (oi == UINT32_MAX) continue;
-      for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e)
-        for (std::uint32_t oe = old_wall_offset[oi]; oe < old_wall_offset[oi + 1]; ++oe)
-          if (old_wall_shape[oe] == wall_shape_[e]) {
-            wall_slot_[e] = old_wall_slot[oe];
-            break;
-          }
-    }
-  }
-
-  // The chunks, and the pools of their contacts (the open ones move in below).
-  const std::size_t chunk_size = std::max(kChunkParticles, (n >> (32 - kSlotBits)) + 1);
-  const std::size_t chunk_count = std::max<std::size_t>(1, (n + chunk_size - 1) / chunk_size);
-  chunk_begin_.resize(chunk_count + 1);
-  for (std::size_t c = 0; c <= chunk_count; ++c) chunk_begin_[c] = n * c / chunk_count;
-  chunks_.resize(chunk_count);
-  balance_threads();
-  pools_.assign(chunk_count, StatePool{});
-  for (std::uint32_t c = 0; c < chunk_count; ++c) {
-    StatePool& pool = pools_[c];
-    for (std::size_t i = chunk_begin_[c]; i < chunk_begin_[c + 1]; ++i) {
-      for (std::uint32_t e = pair_offset_[i]; e < pair_offset_[i + 1]; ++e)
-        if (pair_slot_[e] != kNoContact)
-          pair_slot_[e] = pool.add(c, state_in(old_pools, pair_slot_[e]));
-      for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e)
-        if (wall_slot_[e] != kNoContact)
-          wall_slot_[e] = pool.add(c, state_in(old_pools, wall_slot_[e]));
     }
   }
 
@@ -445,11 +478,17 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
           ContactState& st = state(slot);
           g.lever_i_m = ri - 0.5 * g.overlap_m;
           g.lever_j_m = p.radius_m[j] - 0.5 * g.overlap_m;
-          g.effective_radius_m = ri * p.radius_m[j] / contact_dist;
+          const ContactModel& model = table.get(p.material[i], p.material[j]);
+          // (Divisions only where the model uses them: the linear law without rolling needs no
+          // effective radius, and only EPSD rolling an inertia.)
+          if (Law == NormalLaw::hertz || model.rolling != RollingModel::none)
+            g.effective_radius_m = ri * p.radius_m[j] / contact_dist;
           g.effective_mass_kg = p.mass_kg[i] * p.mass_kg[j] / (p.mass_kg[i] + p.mass_kg[j]);
-          const double inertia_i = p.inertia_kg_m2[i] + p.mass_kg[i] * g.lever_i_m * g.lever_i_m;
-          const double inertia_j = p.inertia_kg_m2[j] + p.mass_kg[j] * g.lever_j_m * g.lever_j_m;
-          g.rolling_inertia_kg_m2 = inertia_i * inertia_j / (inertia_i + inertia_j);
+          if (model.rolling == RollingModel::epsd) {
+            const double inertia_i = p.inertia_kg_m2[i] + p.mass_kg[i] * g.lever_i_m * g.lever_i_m;
+            const double inertia_j = p.inertia_kg_m2[j] + p.mass_kg[j] * g.lever_j_m * g.lever_j_m;
+            g.rolling_inertia_kg_m2 = inertia_i * inertia_j / (inertia_i + inertia_j);
+          }
           g.relative_velocity_m_s = p.velocity_m_s[i] - p.velocity_m_s[j] -
                                     cross(p.angular_velocity_rad_s[i] * g.lever_i_m +
                                               p.angular_velocity_rad_s[j] * g.lever_j_m,
@@ -467,7 +506,6 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
                 cross(wi * g.lever_i_m + wj * g.lever_j_m, g.normal);
             g.predicted_relative_angular_velocity_rad_s = wi - wj;
           }
-          const ContactModel& model = table.get(p.material[i], p.material[j]);
 
           ContactOutcome out;
           if (g.overlap_m > 0.0) {
