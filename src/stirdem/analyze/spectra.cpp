@@ -47,10 +47,26 @@ const char* measure_name(SpectrumMeasure m) {
 }
 
 SpectrumAnalyzer::SpectrumAnalyzer(EnergyClasses classes, std::vector<Species> species)
-    : classes_(classes), species_(std::move(species)) {}
+    : classes_(classes), species_(std::move(species)) {
+  for (const Species& sp : species_)
+    size_slots_ = std::max(size_slots_, sp.sizes.class_count() + 1);
+  row_of_.assign(3 * 3 * (species_.size() + 1) * size_slots_, nullptr);
+}
 
-void SpectrumAnalyzer::add_to(const Key& key, double energy_J) {
-  Bin& b = bins_[key][classes_.index_of(energy_J)];
+SpectrumAnalyzer::Row& SpectrumAnalyzer::row(const Key& key) {
+  const std::size_t slot =
+      ((static_cast<std::size_t>(key.measure) * 3 + static_cast<std::size_t>(key.kind)) *
+           (species_.size() + 1) +
+       static_cast<std::size_t>(key.species + 1)) *
+          size_slots_ +
+      static_cast<std::size_t>(key.size_class + 1);
+  Row*& r = row_of_[slot];
+  if (r == nullptr) r = &bins_[key];
+  return *r;
+}
+
+void SpectrumAnalyzer::add_to(Row& row, double energy_J) {
+  Bin& b = row[classes_.index_of(energy_J)];
   ++b.events;
   b.energy_J += energy_J;
 }
@@ -68,19 +84,19 @@ void SpectrumAnalyzer::add(const ContactEvent& e) {
   const bool pair = e.kind == ContactKind::bead_bead;
   for (int m = 0; m < 3; ++m) {
     const auto measure = static_cast<SpectrumMeasure>(m);
-    add_to({measure, e.kind, -1, -1}, energies[m]);
+    add_to(row({measure, e.kind, -1, -1}), energies[m]);
     // Each bead's view: half of a bead-bead event's energy is its own.
     const double share = pair ? 0.5 : 1.0;
     const int si = species_of(e.material_i);
     if (si >= 0) {
       const auto size = static_cast<int>(species_[si].sizes.class_of(2.0 * e.radius_i_m));
-      add_to({measure, e.kind, si, size}, share * energies[m]);
+      add_to(row({measure, e.kind, si, size}), share * energies[m]);
     }
     if (pair) {
       const int sj = species_of(e.material_j);
       if (sj >= 0) {
         const auto size = static_cast<int>(species_[sj].sizes.class_of(2.0 * e.radius_j_m));
-        add_to({measure, e.kind, sj, size}, share * energies[m]);
+        add_to(row({measure, e.kind, sj, size}), share * energies[m]);
       }
     }
   }

@@ -54,11 +54,16 @@ class SpectrumAnalyzer {
     int size_class;  // -1: all
     auto operator<=>(const Key&) const = default;
   };
-  void add_to(const Key& key, double energy_J);
+  using Row = std::map<int, Bin>;  // energy class -> bin
+  // The row of a key, found in the map once and then through row_of_ (map nodes stay put).
+  Row& row(const Key& key);
+  void add_to(Row& row, double energy_J);
 
   EnergyClasses classes_;
   std::vector<Species> species_;
-  std::map<Key, std::map<int, Bin>> bins_;
+  std::map<Key, Row> bins_;
+  std::size_t size_slots_ = 1;  // the most size classes of a species, + 1 for "all"
+  std::vector<Row*> row_of_;    // (measure, kind, species + 1, size class + 1) -> row
   std::vector<double> legacy_normal_J_;
   std::uint64_t events_[3] = {0, 0, 0};
 };
