@@ -103,6 +103,7 @@ std::uint32_t Simulation::add_particle(const ParticleInit& init) {
   max_radius_m_ = std::max(max_radius_m_, init.radius_m);
   needs_rebuild_ = true;
   next_ready_ = false;  // the next drift is made afresh, with this particle
+  forces_preset_ = false;
   if (initialized_) {
     // Keep the arrays that run parallel to the particles the right length.
     position_at_build_m_.push_back(init.position_m);
@@ -392,6 +393,7 @@ void Simulation::rebuild_neighbors() {
   group_angle_at_build_rad_ = group_angle_rad_;
   force_next_N_.resize(n);
   torque_next_N_m_.resize(n);
+  forces_preset_ = false;  // (set in the old order)
   next_position_m_.resize(n);
   next_velocity_m_s_.resize(n);
   next_angular_velocity_rad_s_.resize(n);
@@ -431,10 +433,11 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
       const std::size_t lo = chunk_begin_[c];
       const std::size_t hi = chunk_begin_[c + 1];
       const auto t_pairs = Clock::now();
-      for (std::size_t i = lo; i < hi; ++i) {
-        force[i] = gravity * p.mass_kg[i];
-        torque[i] = Vec3{};
-      }
+      if (!forces_preset_)
+        for (std::size_t i = lo; i < hi; ++i) {
+          force[i] = gravity * p.mass_kg[i];
+          torque[i] = Vec3{};
+        }
 
       // First the entries that touch or have a contact open, in a tight loop without branches
       // (most entries are apart); then their contacts.
@@ -653,6 +656,10 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
           const Vec3 x = p.position_m[i] + v_half * dt;
           next_position_m_[i] = x;
           far = far || norm2(x - position_at_build_m_[i]) > half_skin2;
+          // The last forces are read no more (the contacts are done): their arrays become the
+          // next step's, set here to the body forces.
+          p.force_N[i] = gravity * p.mass_kg[i];
+          p.torque_N_m[i] = Vec3{};
         }
       }
       EnergyLedger& step = chunks_[c].step;
@@ -668,6 +675,7 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
   p.force_N.swap(force_next_N_);
   p.torque_N_m.swap(torque_next_N_m_);
   next_ready_ = drift_next;
+  forces_preset_ = drift_next;
   // Chunk times are thread times: divided by the threads, they are shares of the wall clock.
   double pair_s = 0.0, wall_s = 0.0;
   for (std::size_t c = 0; c < chunk_count; ++c) {

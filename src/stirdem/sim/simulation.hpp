@@ -169,6 +169,9 @@ class Simulation {
   std::vector<Vec3> next_velocity_m_s_;
   std::vector<Vec3> next_angular_velocity_rad_s_;
   bool next_ready_ = false;
+  // force_next_N_ and torque_next_N_m_ already hold the body forces (set by the last pass), until
+  // a rebuild re-sorts the particles.
+  bool forces_preset_ = false;
   bool initialized_ = false;
   bool needs_rebuild_ = true;
 
