@@ -623,16 +623,19 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
     }
 #pragma omp barrier  // every chunk's forces are in
 
-    // The spills, in chunk order (few: only touching pairs across a chunk boundary).
-#pragma omp single
+    // The spills (only touching pairs across a chunk boundary), in chunk order: each thread
+    // adds those on its own particles, which are the only ones it kicks below.
+    if (tid == 0) t_kick = Clock::now();
     {
-      t_kick = Clock::now();
+      const std::size_t own_lo = chunk_begin_[thread_chunk_begin_[tid]];
+      const std::size_t own_hi = chunk_begin_[thread_chunk_begin_[tid + 1]];
       for (const ChunkBuffer& b : chunks_)
-        for (const Spill& sp : b.spills) {
-          force[sp.particle] += sp.force_N;
-          torque[sp.particle] += sp.torque_N_m;
-        }
-    }  // implicit barrier
+        for (const Spill& sp : b.spills)
+          if (sp.particle >= own_lo && sp.particle < own_hi) {
+            force[sp.particle] += sp.force_N;
+            torque[sp.particle] += sp.torque_N_m;
+          }
+    }
 
     // The second half kick with the new forces, and each chunk's energies; then the next
     // step's half kick and drift (the arithmetic of drift_and_kick, into the next_* arrays).
@@ -669,8 +672,7 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
     }
     moved_far_[tid] = far;
 #pragma omp barrier
-#pragma omp single nowait
-    kick_s = seconds_since(t_kick);
+    if (tid == 0) kick_s = seconds_since(t_kick);
   }
   p.force_N.swap(force_next_N_);
   p.torque_N_m.swap(torque_next_N_m_);
