@@ -46,8 +46,9 @@ const char* measure_name(SpectrumMeasure m) {
   return "unknown";
 }
 
-SpectrumAnalyzer::SpectrumAnalyzer(EnergyClasses classes, std::vector<Species> species)
-    : classes_(classes), species_(std::move(species)) {
+SpectrumAnalyzer::SpectrumAnalyzer(EnergyClasses classes, std::vector<Species> species,
+                                   double legacy_width_J)
+    : classes_(classes), species_(std::move(species)), legacy_classes_{false, 0.0, legacy_width_J} {
   for (const Species& sp : species_)
     size_slots_ = std::max(size_slots_, sp.sizes.class_count() + 1);
   row_of_.assign(3 * 3 * (species_.size() + 1) * size_slots_, nullptr);
@@ -73,7 +74,7 @@ void SpectrumAnalyzer::add_to(Row& row, double energy_J) {
 
 void SpectrumAnalyzer::add(const ContactEvent& e) {
   ++events_[static_cast<int>(e.kind)];
-  legacy_normal_J_.push_back(e.normal_damping_J);
+  ++legacy_counts_[legacy_classes_.index_of(e.normal_damping_J)];
   const double energies[3] = {e.normal_damping_J, e.tangential_dissipation_J(),
                               e.total_dissipation_J()};
   auto species_of = [&](int material) {
@@ -123,19 +124,15 @@ void SpectrumAnalyzer::write_csv(const std::filesystem::path& path, double windo
   }
 }
 
-void SpectrumAnalyzer::write_legacy_csv(const std::filesystem::path& path, double width_J) const {
-  const EnergyClasses linear{false, 0.0, width_J};
-  std::map<int, std::uint64_t> counts;
-  int last = 0;
-  for (double e : legacy_normal_J_) {
-    const int k = linear.index_of(e);
-    ++counts[k];
-    last = std::max(last, k);
-  }
+void SpectrumAnalyzer::write_legacy_csv(const std::filesystem::path& path) const {
+  const int last = legacy_counts_.empty() ? 0 : std::max(0, legacy_counts_.rbegin()->first);
   std::ofstream out(path, std::ios::binary);
   out << "joules ,Events\n";
-  for (int k = 0; k <= last; ++k)
-    out << fmt::format("{:.11e},{}\n", linear.upper_J(k), counts.count(k) ? counts.at(k) : 0);
+  for (int k = 0; k <= last; ++k) {
+    const auto it = legacy_counts_.find(k);
+    out << fmt::format("{:.11e},{}\n", legacy_classes_.upper_J(k),
+                       it != legacy_counts_.end() ? it->second : 0);
+  }
   if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 

@@ -33,13 +33,14 @@ enum class SpectrumMeasure { normal, tangential, total };
 // bead-bead event counts for both beads, each with half its energy.
 class SpectrumAnalyzer {
  public:
-  SpectrumAnalyzer(EnergyClasses classes, std::vector<Species> species);
+  // `legacy_width_J`: the class width of the legacy spectrum (below).
+  SpectrumAnalyzer(EnergyClasses classes, std::vector<Species> species, double legacy_width_J);
   void add(const ContactEvent& e);
   // spectra.csv: one row per (measure, kind, species, size class, energy class).
   void write_csv(const std::filesystem::path& path, double window_s) const;
   // The legacy layout "joules ,Events" of the normal (damping) energy of all events in linear
-  // classes of `width_J`, as the seed's mill program wrote it.
-  void write_legacy_csv(const std::filesystem::path& path, double width_J) const;
+  // classes of the legacy width, as the seed's mill program wrote it.
+  void write_legacy_csv(const std::filesystem::path& path) const;
   std::uint64_t events(ContactKind kind) const { return events_[static_cast<int>(kind)]; }
 
  private:
@@ -64,7 +65,8 @@ class SpectrumAnalyzer {
   std::map<Key, Row> bins_;
   std::size_t size_slots_ = 1;  // the most size classes of a species, + 1 for "all"
   std::vector<Row*> row_of_;    // (measure, kind, species + 1, size class + 1) -> row
-  std::vector<double> legacy_normal_J_;
+  EnergyClasses legacy_classes_;
+  std::map<int, std::uint64_t> legacy_counts_;  // counted as they come: a run's events are many
   std::uint64_t events_[3] = {0, 0, 0};
 };
 

@@ -61,7 +61,7 @@ double MillRunSummary::particle_steps_per_second() const {
 SamplingRecorders::SamplingRecorders(const Simulation& sim, const MillCase& c)
     : power_(sim, c.stirrer_group, c.power_interval_s),
       spectra_({c.spectrum_classes == SpectrumClasses::log, c.classes_per_decade, c.class_width_J},
-               c.species) {}
+               c.species, c.class_width_J) {}
 
 void SamplingRecorders::on_step(const Simulation& sim) {
   power_.on_step(sim);
@@ -222,7 +222,7 @@ MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const std::atomic<
   }
   spectra.write_csv(out.staged("spectra.csv"), sampled_s);
   std::filesystem::create_directories(out.staged("legacy"));
-  spectra.write_legacy_csv(out.staged("legacy") / "spectrum.csv", c.class_width_J);
+  spectra.write_legacy_csv(out.staged("legacy") / "spectrum.csv");
   {
     // The seed program's detailed report (legacy_output_detailed_excerpt.txt).
     double d_max = 0.0, d_min = 1e300;
