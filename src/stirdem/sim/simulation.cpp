@@ -64,6 +64,21 @@ std::size_t gather_touching(std::size_t lo, std::size_t hi, const std::uint32_t*
   return count;
 }
 
+// The half kick and drift that open a step, for one particle. Both the plain pass
+// (drift_and_kick) and the one fused into the last step's kick use it, so that they agree bit
+// for bit.
+struct Drifted {
+  Vec3 velocity_m_s, angular_velocity_rad_s, position_m;
+};
+inline Drifted kick_and_drift(const Vec3& x, const Vec3& v, const Vec3& w, const Vec3& force,
+                              const Vec3& torque, double inv_mass, double inv_inertia, double dt) {
+  Drifted d;
+  d.velocity_m_s = v + force * (0.5 * dt * inv_mass);
+  d.angular_velocity_rad_s = w + torque * (0.5 * dt * inv_inertia);
+  d.position_m = x + d.velocity_m_s * dt;
+  return d;
+}
+
 void add_step_energies(EnergyLedger& sums, const ContactOutcome& out) {
   sums.normal_damping_J += out.normal_damping_J;
   sums.tangential_damping_J += out.tangential_damping_J;
@@ -220,10 +235,13 @@ void Simulation::drift_and_kick(double dt) {
         tid + 1 == moved_far_.size() ? n : chunk_begin_[thread_chunk_begin_[tid + 1]];
     bool far = false;
     for (std::size_t i = lo; i < hi; ++i) {
-      p.velocity_m_s[i] += p.force_N[i] * (0.5 * dt * p.inv_mass_1_kg[i]);
-      p.angular_velocity_rad_s[i] += p.torque_N_m[i] * (0.5 * dt * p.inv_inertia_1_kg_m2[i]);
-      p.position_m[i] += p.velocity_m_s[i] * dt;
-      far = far || norm2(p.position_m[i] - position_at_build_m_[i]) > half_skin2;
+      const Drifted d = kick_and_drift(p.position_m[i], p.velocity_m_s[i],
+                                       p.angular_velocity_rad_s[i], p.force_N[i], p.torque_N_m[i],
+                                       p.inv_mass_1_kg[i], p.inv_inertia_1_kg_m2[i], dt);
+      p.velocity_m_s[i] = d.velocity_m_s;
+      p.angular_velocity_rad_s[i] = d.angular_velocity_rad_s;
+      p.position_m[i] = d.position_m;
+      far = far || norm2(d.position_m - position_at_build_m_[i]) > half_skin2;
     }
     moved_far_[tid] = far;
   }
@@ -638,7 +656,7 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
     }
 
     // The second half kick with the new forces, and each chunk's energies; then the next
-    // step's half kick and drift (the arithmetic of drift_and_kick, into the next_* arrays).
+    // step's half kick and drift (kick_and_drift, as drift_and_kick, into the next_* arrays).
     const double half_skin2 = 0.25 * settings_.neighbor_skin_m * settings_.neighbor_skin_m;
     bool far = false;
     for (std::size_t c = thread_chunk_begin_[tid]; c < thread_chunk_begin_[tid + 1]; ++c) {
@@ -653,12 +671,12 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
         rotational += 0.5 * p.inertia_kg_m2[i] * norm2(w);
         gravitational -= p.mass_kg[i] * dot(gravity, p.position_m[i]);
         if (drift_next) {
-          const Vec3 v_half = v + force[i] * (half_dt * p.inv_mass_1_kg[i]);
-          next_velocity_m_s_[i] = v_half;
-          next_angular_velocity_rad_s_[i] = w + torque[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
-          const Vec3 x = p.position_m[i] + v_half * dt;
-          next_position_m_[i] = x;
-          far = far || norm2(x - position_at_build_m_[i]) > half_skin2;
+          const Drifted d = kick_and_drift(p.position_m[i], v, w, force[i], torque[i],
+                                           p.inv_mass_1_kg[i], p.inv_inertia_1_kg_m2[i], dt);
+          next_velocity_m_s_[i] = d.velocity_m_s;
+          next_angular_velocity_rad_s_[i] = d.angular_velocity_rad_s;
+          next_position_m_[i] = d.position_m;
+          far = far || norm2(d.position_m - position_at_build_m_[i]) > half_skin2;
           // The last forces are read no more (the contacts are done): their arrays become the
           // next step's, set here to the body forces.
           p.force_N[i] = gravity * p.mass_kg[i];
