@@ -154,14 +154,6 @@ void Simulation::balance_threads() {
   chunk_cost_s_.assign(chunk_count, 0.0);
 }
 
-std::uint32_t Simulation::StatePool::acquire(std::uint32_t chunk) {
-  if (free.empty()) return add(chunk, ContactState{});
-  const std::uint32_t slot = free.back();
-  free.pop_back();
-  states[slot & ((1u << kSlotBits) - 1)] = ContactState{};
-  return slot;
-}
-
 void Simulation::resume_at(double time_s, std::span<const double> group_angles_rad) {
   if (group_angles_rad.size() != group_angle_rad_.size())
     throw std::invalid_argument("resume_at: one angle per shape group expected");
@@ -393,6 +385,7 @@ void Simulation::rebuild_neighbors() {
           if (wall_slot_[e] != kNoContact)
             wall_slot_[e] = pool.add(chunk, state_in(old_pools, wall_slot_[e]));
       }
+      pool.next.reserve(pool.states.size() + pool.states.size() / 4 + 16);
     }
   }
   // An open contact whose pair fell out of the list (a particle jumped more than the skin in
@@ -441,6 +434,7 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
     for (std::size_t c = thread_chunk_begin_[tid]; c < thread_chunk_begin_[tid + 1]; ++c) {
       ChunkBuffer& buf = chunks_[c];
       StatePool& pool = pools_[c];
+      const auto chunk = static_cast<std::uint32_t>(c);
       const auto t_chunk = Clock::now();
       buf.step.group_work_J.assign(group_count, 0.0);  // keeps its storage
       buf.step = EnergyLedger{.group_work_J = std::move(buf.step.group_work_J)};
@@ -492,11 +486,7 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
           ContactGeometry g;
           g.normal = r / dist;
           g.overlap_m = contact_dist - dist;
-          if (slot == kNoContact) {
-            if (g.overlap_m <= 0.0) continue;
-            slot = pool.acquire(static_cast<std::uint32_t>(c));
-          }
-          ContactState& st = state(slot);
+          if (slot == kNoContact && g.overlap_m <= 0.0) continue;
           g.lever_i_m = ri - 0.5 * g.overlap_m;
           g.lever_j_m = p.radius_m[j] - 0.5 * g.overlap_m;
           const ContactModel& model = table.get(p.material[i], p.material[j]);
@@ -530,13 +520,12 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
 
           ContactOutcome out;
           if (g.overlap_m > 0.0) {
-            out = evaluate_contact<Law>(model, g, st, dt, t);
+            out = evaluate_contact<Law>(model, g, pool.keep(chunk, slot), dt, t);
           } else {
             ContactEvent ev;
-            out = finish_contact<Law>(model, g, st, dt, t, ev);
+            out = finish_contact<Law>(model, g, state(slot), dt, t, ev);
             name_bead_pair(ev, p, i, j);
             buf.events.push_back(ev);
-            pool.release(slot);
             slot = kNoContact;
           }
           add_step_energies(buf.step, out);
@@ -564,11 +553,7 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
           std::uint32_t& slot = wall_slot_[e];
           if (slot == kNoContact && placed_shapes_[s].is_beyond(xi, ri)) continue;
           const SurfaceQuery q = placed_shapes_[s].query(xi);
-          if (slot == kNoContact) {
-            if (q.distance_m >= ri) continue;
-            slot = pool.acquire(static_cast<std::uint32_t>(c));
-          }
-          ContactState& st = state(slot);
+          if (slot == kNoContact && q.distance_m >= ri) continue;
 
           const Shape& shape = setup_.shapes[s];
           const ShapeGroup* group = placed_shapes_[s].group();
@@ -604,10 +589,10 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
 
           ContactOutcome out;
           if (g.overlap_m > 0.0) {
-            out = evaluate_contact<Law>(model, g, st, dt, t);
+            out = evaluate_contact<Law>(model, g, pool.keep(chunk, slot), dt, t);
           } else {
             ContactEvent ev;
-            out = finish_contact<Law>(model, g, st, dt, t, ev);
+            out = finish_contact<Law>(model, g, state(slot), dt, t, ev);
             ev.kind = g.partner_moves ? ContactKind::bead_moving_shape : ContactKind::bead_wall;
             ev.particle_id = p.id[i];
             ev.partner = s;
@@ -615,7 +600,6 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
             ev.material_j = shape.material;
             ev.radius_i_m = ri;
             buf.events.push_back(ev);
-            pool.release(slot);
             slot = kNoContact;
           }
           add_step_energies(buf.step, out);
@@ -635,6 +619,7 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
           }
         }
       }
+      pool.turn_over();
       const auto t_end = Clock::now();
       buf.wall_s = std::chrono::duration<double>(t_end - t_walls).count();
       buf.cost_s = std::chrono::duration<double>(t_end - t_chunk).count();
@@ -787,7 +772,7 @@ std::size_t Simulation::memory_bytes() const {
   b += bytes_of(pair_offset_) + bytes_of(pair_partner_) + bytes_of(pair_slot_);
   b += bytes_of(wall_offset_) + bytes_of(wall_shape_) + bytes_of(wall_slot_) +
        bytes_of(wall_particle_);
-  for (const StatePool& pool : pools_) b += bytes_of(pool.states) + bytes_of(pool.free);
+  for (const StatePool& pool : pools_) b += bytes_of(pool.states) + bytes_of(pool.next);
   b += bytes_of(position_at_build_m_);
   b += bytes_of(force_next_N_) + bytes_of(torque_next_N_m_);
   b += bytes_of(next_position_m_) + bytes_of(next_velocity_m_s_) +
@@ -799,7 +784,7 @@ std::size_t Simulation::memory_bytes() const {
 
 std::size_t Simulation::active_contacts() const {
   std::size_t count = 0;
-  for (const StatePool& pool : pools_) count += pool.states.size() - pool.free.size();
+  for (const StatePool& pool : pools_) count += pool.states.size();
   return count;
 }
 

@@ -140,20 +140,35 @@ class Simulation {
   // The states of the open contacts, one pool per chunk (below): between rebuilds only the chunk
   // that owns a particle starts, updates and ends its contacts, so a pool needs no lock. A slot
   // is (chunk << kSlotBits) | index in that chunk's pool. Only touching pairs hold a state, so a
-  // list entry costs 8 bytes, not a whole contact history.
+  // list entry costs 8 bytes, not a whole contact history. Each step a chunk moves the states of
+  // the contacts that go on into `next`, in the order it visits them, and the two swap: the next
+  // step reads them nearly in order (in place, with freed slots reused, a contact that started
+  // later sat anywhere in the pool and its first read was a tenth of the step).
   static constexpr std::uint32_t kNoContact = UINT32_MAX;
   static constexpr int kSlotBits = 20;
   struct alignas(64) StatePool {  // a cache line of its own
     std::vector<ContactState> states;
-    std::vector<std::uint32_t> free;
-    // A fresh state for a contact that starts in this pool's chunk; returns its slot.
-    std::uint32_t acquire(std::uint32_t chunk);
+    std::vector<ContactState> next;
     // Appends a state (carried over at a rebuild); returns its slot.
     std::uint32_t add(std::uint32_t chunk, const ContactState& st) {
       states.push_back(st);
       return (chunk << kSlotBits) | static_cast<std::uint32_t>(states.size() - 1);
     }
-    void release(std::uint32_t slot) { free.push_back(slot); }
+    // The state of a contact that goes on this step (a fresh one where `slot` is kNoContact),
+    // moved to the end of `next`; `slot` becomes its place there.
+    ContactState& keep(std::uint32_t chunk, std::uint32_t& slot) {
+      if (slot == kNoContact)
+        next.emplace_back();
+      else
+        next.push_back(states[slot & ((1u << kSlotBits) - 1)]);
+      slot = (chunk << kSlotBits) | static_cast<std::uint32_t>(next.size() - 1);
+      return next.back();
+    }
+    // After the chunk's contacts: the kept states are the pool.
+    void turn_over() {
+      states.swap(next);
+      next.clear();
+    }
   };
   template <class Pools>  // std::vector<StatePool>, const or not
   static auto& state_in(Pools& pools, std::uint32_t slot) {
