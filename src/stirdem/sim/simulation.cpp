@@ -29,6 +29,13 @@ NormalLaw common_law(const ContactTable& table) {
   return law;
 }
 
+// Inside a spin-wait: tells the core it is one.
+inline void spin_pause() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
 // Who an event between particles i and j is about: kind, ids, materials and radii.
 void name_bead_pair(ContactEvent& ev, const ParticleStore& p, std::size_t i, std::size_t j) {
   ev.kind = ContactKind::bead_bead;
@@ -111,6 +118,7 @@ Simulation::Simulation(SceneSetup setup, SimulationSettings settings)
   group_loads_.assign(setup_.groups.size(), {});
   shape_force_N_.assign(setup_.shapes.size(), {});
   moved_far_.assign(static_cast<std::size_t>(settings_.threads), 0);
+  thread_kick_s_.assign(static_cast<std::size_t>(settings_.threads), 0.0);
 }
 
 std::uint32_t Simulation::add_particle(const ParticleInit& init) {
@@ -133,8 +141,8 @@ void Simulation::set_group_speed(int group, double angular_speed_rad_s) {
 void Simulation::balance_threads() {
   const std::size_t chunk_count = chunks_.size();
   const auto threads = static_cast<std::size_t>(settings_.threads);
-  // Each chunk's cost: all of its force-pass time since the last balance (when the chunks are
-  // the same ones; equal costs before the first measure).
+  // Each chunk's cost: its time in the force pass and the kick since the last balance (when the
+  // chunks are the same ones; equal costs before the first measure).
   if (chunk_cost_s_.size() != chunk_count) chunk_cost_s_.assign(chunk_count, 0.0);
   double total = 0.0;
   for (double t : chunk_cost_s_) total += t;
@@ -388,6 +396,21 @@ void Simulation::rebuild_neighbors() {
       pool.next.reserve(pool.states.size() + pool.states.size() / 4 + 16);
     }
   }
+  // Which chunks reach into which (the kick of a chunk waits for its sources' forces).
+  forces_done_ = std::make_unique<DoneFlag[]>(chunk_count);
+  for (std::size_t c = 0; c < chunk_count; ++c)
+    chunks_[c].first_source = chunks_[c].last_source = c;
+  for (std::size_t a = 0; a < chunk_count; ++a)
+    for (std::uint32_t e = pair_offset_[chunk_begin_[a]]; e < pair_offset_[chunk_begin_[a + 1]];
+         ++e) {
+      const std::uint32_t j = pair_partner_[e];
+      std::size_t b = std::min(chunk_count - 1, j * chunk_count / n);  // then exact:
+      while (j < chunk_begin_[b]) --b;
+      while (j >= chunk_begin_[b + 1]) ++b;
+      chunks_[b].first_source = std::min(chunks_[b].first_source, a);
+      chunks_[b].last_source = std::max(chunks_[b].last_source, a);
+    }
+
   // An open contact whose pair fell out of the list (a particle jumped more than the skin in
   // one step) ends here.
   for (std::size_t oi = 0; have_old && oi + 1 < old_pair_offset.size(); ++oi) {
@@ -421,8 +444,7 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
   const ContactTable& table = setup_.contacts;
   const double t = time_s_;
   const double half_dt = 0.5 * dt;  // p.force_N still holds the previous step's forces here
-  double kick_s = 0.0;
-  Clock::time_point t_kick;
+  const std::uint64_t pass = ++pass_;
   const Vec3 gravity = settings_.gravity_m_s2;
   const std::size_t chunk_count = chunks_.size();
   Vec3* force = force_next_N_.data();
@@ -623,30 +645,34 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
       const auto t_end = Clock::now();
       buf.wall_s = std::chrono::duration<double>(t_end - t_walls).count();
       buf.cost_s = std::chrono::duration<double>(t_end - t_chunk).count();
+      forces_done_[c].pass.store(pass, std::memory_order_release);
     }
-#pragma omp barrier  // every chunk's forces are in
 
-    // The spills (only touching pairs across a chunk boundary), in chunk order: each thread
-    // adds those on its own particles, which are the only ones it kicks below.
-    if (tid == 0) t_kick = Clock::now();
-    {
-      const std::size_t own_lo = chunk_begin_[thread_chunk_begin_[tid]];
-      const std::size_t own_hi = chunk_begin_[thread_chunk_begin_[tid + 1]];
-      for (const ChunkBuffer& b : chunks_)
-        for (const Spill& sp : b.spills)
-          if (sp.particle >= own_lo && sp.particle < own_hi) {
+    // The kick of each chunk, once the chunks that reach into it are done: first the spills onto
+    // its particles (only touching pairs across a chunk boundary), in the order of their chunks;
+    // then the second half kick with the new forces and the chunk's energies; then the next
+    // step's half kick and drift (kick_and_drift, as drift_and_kick, into the next_* arrays).
+    // The chunks that wait on the thread below (its last chunks, done last) go last.
+    const auto kick_t0 = Clock::now();
+    const double half_skin2 = 0.25 * settings_.neighbor_skin_m * settings_.neighbor_skin_m;
+    bool far = false;
+    const std::size_t own_begin = thread_chunk_begin_[tid];
+    const std::size_t own_end = thread_chunk_begin_[tid + 1];
+    auto kick_chunk = [&](std::size_t c) {
+      ChunkBuffer& buf = chunks_[c];
+      for (std::size_t a = buf.first_source; a <= buf.last_source; ++a)
+        while (forces_done_[a].pass.load(std::memory_order_acquire) != pass) spin_pause();
+      const auto t0 = Clock::now();
+      const std::size_t lo = chunk_begin_[c];
+      const std::size_t hi = chunk_begin_[c + 1];
+      for (std::size_t a = buf.first_source; a <= buf.last_source; ++a)
+        for (const Spill& sp : chunks_[a].spills)
+          if (sp.particle >= lo && sp.particle < hi) {
             force[sp.particle] += sp.force_N;
             torque[sp.particle] += sp.torque_N_m;
           }
-    }
-
-    // The second half kick with the new forces, and each chunk's energies; then the next
-    // step's half kick and drift (kick_and_drift, as drift_and_kick, into the next_* arrays).
-    const double half_skin2 = 0.25 * settings_.neighbor_skin_m * settings_.neighbor_skin_m;
-    bool far = false;
-    for (std::size_t c = thread_chunk_begin_[tid]; c < thread_chunk_begin_[tid + 1]; ++c) {
       double translational = 0.0, rotational = 0.0, gravitational = 0.0;
-      for (std::size_t i = chunk_begin_[c]; i < chunk_begin_[c + 1]; ++i) {
+      for (std::size_t i = lo; i < hi; ++i) {
         const Vec3 v = p.velocity_m_s[i] + force[i] * (half_dt * p.inv_mass_1_kg[i]);
         const Vec3 w =
             p.angular_velocity_rad_s[i] + torque[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
@@ -662,20 +688,23 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
           next_angular_velocity_rad_s_[i] = d.angular_velocity_rad_s;
           next_position_m_[i] = d.position_m;
           far = far || norm2(d.position_m - position_at_build_m_[i]) > half_skin2;
-          // The last forces are read no more (the contacts are done): their arrays become the
-          // next step's, set here to the body forces.
+          // The last forces are read no more (the contacts that read them are done): their
+          // arrays become the next step's, set here to the body forces.
           p.force_N[i] = gravity * p.mass_kg[i];
           p.torque_N_m[i] = Vec3{};
         }
       }
-      EnergyLedger& step = chunks_[c].step;
-      step.kinetic_translational_J = translational;
-      step.kinetic_rotational_J = rotational;
-      step.gravitational_J = gravitational;
-    }
+      buf.step.kinetic_translational_J = translational;
+      buf.step.kinetic_rotational_J = rotational;
+      buf.step.gravitational_J = gravitational;
+      buf.cost_s += seconds_since(t0);
+    };
+    for (std::size_t c = own_begin; c < own_end; ++c)
+      if (chunks_[c].first_source >= own_begin) kick_chunk(c);
+    for (std::size_t c = own_begin; c < own_end; ++c)
+      if (chunks_[c].first_source < own_begin) kick_chunk(c);
     moved_far_[tid] = far;
-#pragma omp barrier
-    if (tid == 0) kick_s = seconds_since(t_kick);
+    thread_kick_s_[tid] = seconds_since(kick_t0);
   }
   p.force_N.swap(force_next_N_);
   p.torque_N_m.swap(torque_next_N_m_);
@@ -690,7 +719,7 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
   }
   phase_times_.pair_contacts_s += pair_s / threads;
   phase_times_.wall_contacts_s += wall_s / threads;
-  phase_times_.integration_s += kick_s;
+  for (double k : thread_kick_s_) phase_times_.integration_s += k / threads;
 
   ledger_.normal_elastic_J = 0.0;
   ledger_.tangential_elastic_J = 0.0;

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -214,20 +216,34 @@ class Simulation {
     std::vector<ContactEvent> events;
     double pair_s = 0.0;  // time spent on its pairs and shapes this step
     double wall_s = 0.0;
-    double cost_s = 0.0;  // all of its work in the force pass this step (for the balance)
+    double cost_s = 0.0;  // all of its work this step, forces and kick (for the balance)
+    // The chunks whose pairs reach into this one's particles, [first_source, last_source]
+    // (itself included; set at each rebuild): they read its particles' velocities and old
+    // forces and they spill onto them, so it is kicked only once they are all done.
+    std::size_t first_source = 0;
+    std::size_t last_source = 0;
   };
   std::vector<ChunkBuffer> chunks_;
+  // Per chunk, the pass (forces_and_kick calls so far) whose forces it has finished.
+  struct alignas(64) DoneFlag {
+    std::atomic<std::uint64_t> pass{0};
+  };
+  std::unique_ptr<DoneFlag[]> forces_done_;
+  std::uint64_t pass_ = 0;
   // Thread t works on the chunks [thread_chunk_begin_[t], thread_chunk_begin_[t+1]) in every
-  // pass of a step (its particles stay in its cache: on this project's 2-core machine a kick of
-  // particles whose forces the other core computed took twice as long, and taking chunks as
-  // threads came free made a step 30 % slower). The ranges are balanced every kBalanceSteps
-  // steps and at each rebuild by the time each chunk took in the force pass since the last
-  // balance; since no result depends on which thread computes a chunk, balancing by the clock
-  // keeps runs reproducible.
+  // pass of a step, so that its particles stay in its cache (on this project's 2-core machine a
+  // kick of particles whose forces the other core computed took twice as long, and taking chunks
+  // as threads came free made a step 30 % slower). There is no barrier between the force pass
+  // and the kick: a thread kicks each of its chunks as soon as the chunks that reach into it have
+  // their forces, so only the few chunks at the ends of a range wait for the neighbouring
+  // thread. The ranges are balanced every kBalanceSteps steps and at each rebuild by the time
+  // each chunk took (forces and kick) since the last balance; since no result depends on which
+  // thread computes a chunk, balancing by the clock keeps runs reproducible.
   static constexpr std::uint64_t kBalanceSteps = 32;
   std::vector<std::size_t> thread_chunk_begin_;
   std::vector<double> chunk_cost_s_;
   std::vector<char> moved_far_;  // per thread, from the drift
+  std::vector<double> thread_kick_s_;
 
   double time_s_ = 0.0;
   std::vector<double> group_angle_rad_;
