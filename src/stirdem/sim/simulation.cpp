@@ -263,7 +263,8 @@ void Simulation::rebuild_neighbors() {
   const std::vector<std::uint32_t> old_wall_offset = std::move(wall_offset_);
   const std::vector<std::uint16_t> old_wall_shape = std::move(wall_shape_);
   const std::vector<std::uint32_t> old_wall_slot = std::move(wall_slot_);
-  const std::vector<StatePool> old_pools = std::move(pools_);
+  std::vector<StatePool> old_pools = std::move(pools_);
+  for (StatePool& pool : old_pools) pool.next = {};  // (empty between steps) memory back first
   // Sort the particles by cell so that neighbours sit close in memory.
   grid_.build(p.position_m, 2.0 * max_radius_m_ + skin);
   std::vector<std::uint32_t> new_index_of_old(n);
@@ -385,7 +386,16 @@ void Simulation::rebuild_neighbors() {
     for (std::size_t c = 0; c < chunk_count; ++c) {
       StatePool& pool = pools_[c];
       const auto chunk = static_cast<std::uint32_t>(c);
-      for (std::size_t i = chunk_begin_[c]; i < chunk_begin_[c + 1]; ++i) {
+      const std::size_t lo = chunk_begin_[c];
+      const std::size_t hi = chunk_begin_[c + 1];
+      pool.states.reserve(
+          static_cast<std::size_t>(std::count_if(pair_slot_.begin() + pair_offset_[lo],
+                                                 pair_slot_.begin() + pair_offset_[hi],
+                                                 [](std::uint32_t s) { return s != kNoContact; }) +
+                                   std::count_if(wall_slot_.begin() + wall_offset_[lo],
+                                                 wall_slot_.begin() + wall_offset_[hi],
+                                                 [](std::uint32_t s) { return s != kNoContact; })));
+      for (std::size_t i = lo; i < hi; ++i) {
         for (std::uint32_t e = pair_offset_[i]; e < pair_offset_[i + 1]; ++e)
           if (pair_slot_[e] != kNoContact)
             pair_slot_[e] = pool.add(chunk, state_in(old_pools, pair_slot_[e]));
@@ -393,7 +403,6 @@ void Simulation::rebuild_neighbors() {
           if (wall_slot_[e] != kNoContact)
             wall_slot_[e] = pool.add(chunk, state_in(old_pools, wall_slot_[e]));
       }
-      pool.next.reserve(pool.states.size() + pool.states.size() / 4 + 16);
     }
   }
   // Which chunks reach into which (the kick of a chunk waits for its sources' forces).
@@ -422,6 +431,10 @@ void Simulation::rebuild_neighbors() {
       step_events_.push_back(ev);
     }
   }
+
+  old_pools = {};
+  // Room for the states that go on, made only now that the old pools are gone (the peak).
+  for (StatePool& pool : pools_) pool.next.reserve(pool.states.size() + pool.states.size() / 8 + 8);
 
   position_at_build_m_ = p.position_m;
   group_angle_at_build_rad_ = group_angle_rad_;
