@@ -207,11 +207,13 @@ inline double partner_work_J(const ContactGeometry& g, const Vec3& prev_force, c
 
 // Evaluates a touching contact (overlap > 0) for the step that ends at time_s, after a drift of
 // dt (0 for the first force evaluation of a run), and updates its history and event totals.
+// `rolling` is the contact's rolling history; it may be null only where m.rolling is none.
 template <NormalLaw Law>
 [[gnu::always_inline]] inline ContactOutcome evaluate_contact(const ContactModel& m,
                                                               const ContactGeometry& g,
                                                               ContactState& st, double dt,
-                                                              double time_s) {
+                                                              double time_s,
+                                                              RollingState* rolling = nullptr) {
   using namespace detail;
   ContactOutcome out;
   const Vec3& n = g.normal;
@@ -221,11 +223,13 @@ template <NormalLaw Law>
 
   if (!st.active) {
     st = ContactState{};
+    if (rolling != nullptr) *rolling = RollingState{};
     st.active = true;
     out.started = true;
   }
   const Vec3 prev_force = previous_total_force(st, n);
-  const Vec3 prev_rolling_torque = st.rolling_elastic_N_m + st.rolling_damping_N_m;
+  const Vec3 prev_rolling_torque =
+      rolling != nullptr ? rolling->elastic_N_m + rolling->damping_N_m : Vec3{};
 
   // Normal: spring and dashpot.
   const NormalSpring spring = normal_spring<Law>(m, r_eff, delta);
@@ -265,21 +269,21 @@ template <NormalLaw Law>
       // M_r = -mu_r F_n,el R* w_r/|w_r| (Ai et al. 2011 model A; LIGGGHTS rolling_model_cdt.h).
       const double w = norm(w_r);
       if (w > 0.0) rolling_elastic = w_r * (-m.rolling_friction * spring.force_N * r_eff / w);
-      out.rolling_J = -0.5 * dt * dot(st.rolling_elastic_N_m + rolling_elastic, w_r);
+      out.rolling_J = -0.5 * dt * dot(rolling->elastic_N_m + rolling_elastic, w_r);
     } else {
       const double k_r = rolling_stiffness(m, spring.secant_stiffness_N_m, r_eff);
       const double k_r_prev = rolling_stiffness(m, prev_spring.secant_stiffness_N_m, r_eff);
       const double c_r = m.rolling_damping_ratio * 2.0 * std::sqrt(g.rolling_inertia_kg_m2 * k_r);
       const double moment_cap = m.rolling_friction * r_eff * spring.force_N;
-      const SpringSliderStep rolling =
-          spring_slider(st.rolling_spring_rad, n, w_r,
+      const SpringSliderStep step =
+          spring_slider(rolling->spring_rad, n, w_r,
                         tangential_part(g.predicted_relative_angular_velocity_rad_s, n), dt, k_r,
-                        k_r_prev, moment_cap, c_r, st.rolling_elastic_N_m, st.rolling_damping_N_m);
-      rolling_elastic = rolling.elastic;
-      rolling_damping = rolling.damping;
-      out.rolling_J = rolling.damping_J + rolling.slip_J;
-      out.stiffness_work_J += rolling.stiffness_work_J;
-      out.stored_rolling_J = rolling.stored_J;
+                        k_r_prev, moment_cap, c_r, rolling->elastic_N_m, rolling->damping_N_m);
+      rolling_elastic = step.elastic;
+      rolling_damping = step.damping;
+      out.rolling_J = step.damping_J + step.slip_J;
+      out.stiffness_work_J += step.stiffness_work_J;
+      out.stored_rolling_J = step.stored_J;
     }
   }
   out.rolling_torque_on_i_N_m = rolling_elastic + rolling_damping;
@@ -306,8 +310,10 @@ template <NormalLaw Law>
   st.normal_damping_N = damping_force;
   st.tangential_elastic_N = tangential.elastic;
   st.tangential_damping_N = tangential.damping;
-  st.rolling_elastic_N_m = rolling_elastic;
-  st.rolling_damping_N_m = rolling_damping;
+  if (rolling != nullptr) {
+    rolling->elastic_N_m = rolling_elastic;
+    rolling->damping_N_m = rolling_damping;
+  }
   st.overlap_m = delta;
   return out;
 }
@@ -319,7 +325,7 @@ template <NormalLaw Law>
 template <NormalLaw Law>
 inline ContactOutcome finish_contact(const ContactModel& m, const ContactGeometry& g,
                                      ContactState& st, double dt, double time_s,
-                                     ContactEvent& event) {
+                                     ContactEvent& event, RollingState* rolling = nullptr) {
   using namespace detail;
   ContactOutcome out;
   const Vec3& n = g.normal;
@@ -335,16 +341,17 @@ inline ContactOutcome finish_contact(const ContactModel& m, const ContactGeometr
   const double tangential_stored_J =
       k_t_prev > 0.0 ? 0.5 * norm2(st.tangential_elastic_N) / k_t_prev : 0.0;
   out.sliding_J = -0.5 * dt * dot(st.tangential_elastic_N, v_t) + tangential_stored_J;
-  out.rolling_J = -0.5 * dt * dot(st.rolling_elastic_N_m + st.rolling_damping_N_m, w_r);
+  const Vec3 prev_rolling_torque =
+      rolling != nullptr ? rolling->elastic_N_m + rolling->damping_N_m : Vec3{};
+  out.rolling_J = -0.5 * dt * dot(prev_rolling_torque, w_r);
   if (m.rolling == RollingModel::epsd) {
     const double k_r_prev =
         rolling_stiffness(m, prev_spring.secant_stiffness_N_m, g.effective_radius_m);
-    if (k_r_prev > 0.0) out.rolling_J += 0.5 * norm2(st.rolling_elastic_N_m) / k_r_prev;
+    if (k_r_prev > 0.0) out.rolling_J += 0.5 * norm2(rolling->elastic_N_m) / k_r_prev;
   }
   if (g.partner_moves)
     out.work_by_partner_J =
-        partner_work_J(g, previous_total_force(st, n), Vec3{},
-                       st.rolling_elastic_N_m + st.rolling_damping_N_m, Vec3{}, dt);
+        partner_work_J(g, previous_total_force(st, n), Vec3{}, prev_rolling_torque, Vec3{}, dt);
 
   fill_open_event(st, time_s, event);
   const double separation_time_s = v_n > 0.0 ? time_s - std::min(-g.overlap_m / v_n, dt) : time_s;
@@ -356,6 +363,7 @@ inline ContactOutcome finish_contact(const ContactModel& m, const ContactGeometr
   event.rolling_J += out.rolling_J;
   event.ended_by_separation = true;
   st = ContactState{};
+  if (rolling != nullptr) *rolling = RollingState{};
   return out;
 }
 

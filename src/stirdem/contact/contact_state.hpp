@@ -9,19 +9,18 @@ namespace stirdem {
 
 enum class ContactKind : std::uint8_t { bead_bead, bead_wall, bead_moving_shape };
 
-// What one contact carries from step to step: the spring histories, the forces of the last step
-// (so that the work of each force over a step is integrated with the trapezoid rule along the
-// particles' actual discrete path), and the totals of the contact event so far.
+// What one contact carries from step to step: the tangential spring history, the forces of the
+// last step (so that the work of each force over a step is integrated with the trapezoid rule
+// along the particles' actual discrete path), and the totals of the contact event so far. The
+// rolling resistance's history is a RollingState of its own, kept only in runs that have a
+// rolling model (three cache lines a contact instead of four: the pair pass streams them).
 struct alignas(64) ContactState {  // whole cache lines (the pair pass prefetches them)
-  Vec3 tangential_spring_m;  // Cundall-Strack displacement xi, F_t,el = -k_t xi
-  Vec3 rolling_spring_rad;   // EPSD rolling angle theta, M_r,el = -k_r theta
+  Vec3 tangential_spring_m;        // Cundall-Strack displacement xi, F_t,el = -k_t xi
 
   double normal_elastic_N = 0.0;  // along the normal, repulsive > 0
   double normal_damping_N = 0.0;
   Vec3 tangential_elastic_N;
   Vec3 tangential_damping_N;
-  Vec3 rolling_elastic_N_m;  // EPSD spring moment, or the constant directional torque
-  Vec3 rolling_damping_N_m;
   double overlap_m = 0.0;
 
   bool active = false;
@@ -35,6 +34,12 @@ struct alignas(64) ContactState {  // whole cache lines (the pair pass prefetche
   double tangential_damping_J = 0.0;
   double sliding_J = 0.0;
   double rolling_J = 0.0;
+};
+
+struct RollingState {
+  Vec3 spring_rad;   // EPSD rolling angle theta, M_r,el = -k_r theta
+  Vec3 elastic_N_m;  // EPSD spring moment, or the constant directional torque
+  Vec3 damping_N_m;
 };
 
 // One finished contact, from first touch to separation, as handed to the analyzers.

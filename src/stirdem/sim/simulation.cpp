@@ -103,6 +103,9 @@ Simulation::Simulation(SceneSetup setup, SimulationSettings settings)
     : setup_(std::move(setup)), settings_(settings) {
   if (settings_.threads < 1) settings_.threads = 1;
   law_ = common_law(setup_.contacts);
+  for (int a = 0; a < setup_.contacts.material_count(); ++a)
+    for (int b = 0; b < setup_.contacts.material_count(); ++b)
+      has_rolling_ = has_rolling_ || setup_.contacts.get(a, b).rolling != RollingModel::none;
   placed_shapes_.reserve(setup_.shapes.size());
   for (const Shape& s : setup_.shapes)
     placed_shapes_.emplace_back(s, s.group >= 0 ? &setup_.groups[s.group] : nullptr);
@@ -264,7 +267,10 @@ void Simulation::rebuild_neighbors() {
   const std::vector<std::uint16_t> old_wall_shape = std::move(wall_shape_);
   const std::vector<std::uint32_t> old_wall_slot = std::move(wall_slot_);
   std::vector<StatePool> old_pools = std::move(pools_);
-  for (StatePool& pool : old_pools) pool.next = {};  // (empty between steps) memory back first
+  for (StatePool& pool : old_pools) {
+    pool.next = {};
+    pool.rolling_next = {};
+  }  // (empty between steps) memory back first
   // Sort the particles by cell so that neighbours sit close in memory.
   grid_.build(p.position_m, 2.0 * max_radius_m_ + skin);
   std::vector<std::uint32_t> new_index_of_old(n);
@@ -382,26 +388,29 @@ void Simulation::rebuild_neighbors() {
     }
 #pragma omp barrier
     // The open contacts move into the pools of their chunks.
+    auto carry = [&](StatePool& pool, std::uint32_t chunk, std::uint32_t old_slot) {
+      return pool.add(chunk, old_pools[old_slot >> kSlotBits], old_slot & ((1u << kSlotBits) - 1),
+                      has_rolling_);
+    };
 #pragma omp for schedule(dynamic, 1)
     for (std::size_t c = 0; c < chunk_count; ++c) {
       StatePool& pool = pools_[c];
       const auto chunk = static_cast<std::uint32_t>(c);
       const std::size_t lo = chunk_begin_[c];
       const std::size_t hi = chunk_begin_[c + 1];
-      pool.states.reserve(
+      const auto open = [](std::uint32_t s) { return s != kNoContact; };
+      const auto count =
           static_cast<std::size_t>(std::count_if(pair_slot_.begin() + pair_offset_[lo],
-                                                 pair_slot_.begin() + pair_offset_[hi],
-                                                 [](std::uint32_t s) { return s != kNoContact; }) +
+                                                 pair_slot_.begin() + pair_offset_[hi], open) +
                                    std::count_if(wall_slot_.begin() + wall_offset_[lo],
-                                                 wall_slot_.begin() + wall_offset_[hi],
-                                                 [](std::uint32_t s) { return s != kNoContact; })));
+                                                 wall_slot_.begin() + wall_offset_[hi], open));
+      pool.states.reserve(count);
+      if (has_rolling_) pool.rolling.reserve(count);
       for (std::size_t i = lo; i < hi; ++i) {
         for (std::uint32_t e = pair_offset_[i]; e < pair_offset_[i + 1]; ++e)
-          if (pair_slot_[e] != kNoContact)
-            pair_slot_[e] = pool.add(chunk, state_in(old_pools, pair_slot_[e]));
+          if (pair_slot_[e] != kNoContact) pair_slot_[e] = carry(pool, chunk, pair_slot_[e]);
         for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e)
-          if (wall_slot_[e] != kNoContact)
-            wall_slot_[e] = pool.add(chunk, state_in(old_pools, wall_slot_[e]));
+          if (wall_slot_[e] != kNoContact) wall_slot_[e] = carry(pool, chunk, wall_slot_[e]);
       }
     }
   }
@@ -434,7 +443,11 @@ void Simulation::rebuild_neighbors() {
 
   old_pools = {};
   // Room for the states that go on, made only now that the old pools are gone (the peak).
-  for (StatePool& pool : pools_) pool.next.reserve(pool.states.size() + pool.states.size() / 8 + 8);
+  for (StatePool& pool : pools_) {
+    const std::size_t room = pool.states.size() + pool.states.size() / 8 + 8;
+    pool.next.reserve(room);
+    if (has_rolling_) pool.rolling_next.reserve(room);
+  }
 
   position_at_build_m_ = p.position_m;
   group_angle_at_build_rad_ = group_angle_rad_;
@@ -555,10 +568,12 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
 
           ContactOutcome out;
           if (g.overlap_m > 0.0) {
-            out = evaluate_contact<Law>(model, g, pool.keep(chunk, slot), dt, t);
+            const std::uint32_t k = pool.keep(chunk, slot, has_rolling_);
+            out = evaluate_contact<Law>(model, g, pool.next[k], dt, t,
+                                        has_rolling_ ? &pool.rolling_next[k] : nullptr);
           } else {
             ContactEvent ev;
-            out = finish_contact<Law>(model, g, state(slot), dt, t, ev);
+            out = finish_contact<Law>(model, g, state(slot), dt, t, ev, rolling_state(slot));
             name_bead_pair(ev, p, i, j);
             buf.events.push_back(ev);
             slot = kNoContact;
@@ -624,10 +639,12 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
 
           ContactOutcome out;
           if (g.overlap_m > 0.0) {
-            out = evaluate_contact<Law>(model, g, pool.keep(chunk, slot), dt, t);
+            const std::uint32_t k = pool.keep(chunk, slot, has_rolling_);
+            out = evaluate_contact<Law>(model, g, pool.next[k], dt, t,
+                                        has_rolling_ ? &pool.rolling_next[k] : nullptr);
           } else {
             ContactEvent ev;
-            out = finish_contact<Law>(model, g, state(slot), dt, t, ev);
+            out = finish_contact<Law>(model, g, state(slot), dt, t, ev, rolling_state(slot));
             ev.kind = g.partner_moves ? ContactKind::bead_moving_shape : ContactKind::bead_wall;
             ev.particle_id = p.id[i];
             ev.partner = s;
@@ -814,7 +831,9 @@ std::size_t Simulation::memory_bytes() const {
   b += bytes_of(pair_offset_) + bytes_of(pair_partner_) + bytes_of(pair_slot_);
   b += bytes_of(wall_offset_) + bytes_of(wall_shape_) + bytes_of(wall_slot_) +
        bytes_of(wall_particle_);
-  for (const StatePool& pool : pools_) b += bytes_of(pool.states) + bytes_of(pool.next);
+  for (const StatePool& pool : pools_)
+    b += bytes_of(pool.states) + bytes_of(pool.next) + bytes_of(pool.rolling) +
+         bytes_of(pool.rolling_next);
   b += bytes_of(position_at_build_m_);
   b += bytes_of(force_next_N_) + bytes_of(torque_next_N_m_);
   b += bytes_of(next_position_m_) + bytes_of(next_velocity_m_s_) +

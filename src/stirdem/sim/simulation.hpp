@@ -151,25 +151,37 @@ class Simulation {
   struct alignas(64) StatePool {  // a cache line of its own
     std::vector<ContactState> states;
     std::vector<ContactState> next;
-    // Appends a state (carried over at a rebuild); returns its slot.
-    std::uint32_t add(std::uint32_t chunk, const ContactState& st) {
-      states.push_back(st);
+    // The rolling histories, beside the states (index for index), in runs with rolling.
+    std::vector<RollingState> rolling;
+    std::vector<RollingState> rolling_next;
+    // Appends the state at `index` of another pool (carried over at a rebuild); returns its slot.
+    std::uint32_t add(std::uint32_t chunk, const StatePool& from, std::uint32_t index,
+                      bool with_rolling) {
+      states.push_back(from.states[index]);
+      if (with_rolling) rolling.push_back(from.rolling[index]);
       return (chunk << kSlotBits) | static_cast<std::uint32_t>(states.size() - 1);
     }
     // The state of a contact that goes on this step (a fresh one where `slot` is kNoContact),
-    // moved to the end of `next`; `slot` becomes its place there.
-    ContactState& keep(std::uint32_t chunk, std::uint32_t& slot) {
-      if (slot == kNoContact)
+    // moved to the end of `next`; `slot` becomes its place there. Returns its index in `next`.
+    std::uint32_t keep(std::uint32_t chunk, std::uint32_t& slot, bool with_rolling) {
+      const std::uint32_t index = slot & ((1u << kSlotBits) - 1);
+      if (slot == kNoContact) {
         next.emplace_back();
-      else
-        next.push_back(states[slot & ((1u << kSlotBits) - 1)]);
-      slot = (chunk << kSlotBits) | static_cast<std::uint32_t>(next.size() - 1);
-      return next.back();
+        if (with_rolling) rolling_next.emplace_back();
+      } else {
+        next.push_back(states[index]);
+        if (with_rolling) rolling_next.push_back(rolling[index]);
+      }
+      const auto kept = static_cast<std::uint32_t>(next.size() - 1);
+      slot = (chunk << kSlotBits) | kept;
+      return kept;
     }
     // After the chunk's contacts: the kept states are the pool.
     void turn_over() {
       states.swap(next);
       next.clear();
+      rolling.swap(rolling_next);
+      rolling_next.clear();
     }
   };
   template <class Pools>  // std::vector<StatePool>, const or not
@@ -179,6 +191,12 @@ class Simulation {
   std::vector<StatePool> pools_;
   ContactState& state(std::uint32_t slot) { return state_in(pools_, slot); }
   const ContactState& state(std::uint32_t slot) const { return state_in(pools_, slot); }
+  // The rolling history of a contact, or null in a run without rolling.
+  RollingState* rolling_state(std::uint32_t slot) {
+    return has_rolling_ ? &pools_[slot >> kSlotBits].rolling[slot & ((1u << kSlotBits) - 1)]
+                        : nullptr;
+  }
+  bool has_rolling_ = false;  // a contact model of the run has rolling resistance
   std::vector<Vec3> position_at_build_m_;
   // The next step's drift, made by the last pass of this one: positions after the drift and the
   // half-step velocities. Valid while `next_ready_`; step() swaps them in.

@@ -132,9 +132,11 @@ TEST(ContactKernel, ConstantRollingTorqueOpposesRolling) {
   ContactGeometry g = at_rest(1e-5, 0.002);
   g.relative_angular_velocity_rad_s = {0, 3, 0.7};  // the twist about n is not resisted
   ContactState st;
-  const ContactOutcome out = evaluate_contact<NormalLaw::linear>(m, g, st, 0.0, 0.0);
+  RollingState rolling;
+  const ContactOutcome out = evaluate_contact<NormalLaw::linear>(m, g, st, 0.0, 0.0, &rolling);
   EXPECT_NEAR(out.rolling_torque_on_i_N_m.y, -0.1 * 10.0 * 0.002, 1e-15);
   EXPECT_DOUBLE_EQ(out.rolling_torque_on_i_N_m.z, 0.0);
+  EXPECT_EQ(rolling.elastic_N_m, out.rolling_torque_on_i_N_m);  // kept for the next step's work
 }
 
 }  // namespace
