@@ -86,6 +86,77 @@ inline Drifted kick_and_drift(const Vec3& x, const Vec3& v, const Vec3& w, const
   return d;
 }
 
+// The fused pass over particles [lo, hi) once their forces are final: the closing half kick
+// with the new forces and the energies; then the next step's half kick and drift (kick_and_drift,
+// as drift_and_kick does it) into the next_* arrays, the displacement test, and the body forces
+// set into the arrays of the last forces (read no more: the contacts that read them are done).
+// (Restrict pointers: nothing is reloaded for fear of the stores.)
+struct KickArrays {
+  Vec3* __restrict velocity;
+  Vec3* __restrict angular_velocity;
+  const Vec3* __restrict position;
+  const Vec3* __restrict force;
+  const Vec3* __restrict torque;
+  const double* __restrict mass;
+  const double* __restrict inertia;
+  const double* __restrict inv_mass;
+  const double* __restrict inv_inertia;
+  const Vec3* __restrict position_at_build;
+  Vec3* __restrict next_position;
+  Vec3* __restrict next_velocity;
+  Vec3* __restrict next_angular_velocity;
+  Vec3* __restrict last_force;
+  Vec3* __restrict last_torque;
+};
+struct KickSums {
+  double translational_J = 0.0, rotational_J = 0.0, gravitational_J = 0.0;
+  bool moved_far = false;
+};
+[[gnu::noinline]]  // (inlined, the restrict qualifiers were lost)
+KickSums
+kick_particles(std::size_t lo, std::size_t hi, double dt, bool drift_next, const Vec3& gravity_m_s2,
+               double half_skin2, KickArrays a) {
+  Vec3* __restrict velocity = a.velocity;
+  Vec3* __restrict angular_velocity = a.angular_velocity;
+  const Vec3* __restrict position = a.position;
+  const Vec3* __restrict force = a.force;
+  const Vec3* __restrict torque = a.torque;
+  const double* __restrict mass = a.mass;
+  const double* __restrict inertia = a.inertia;
+  const double* __restrict inv_mass = a.inv_mass;
+  const double* __restrict inv_inertia = a.inv_inertia;
+  const Vec3* __restrict position_at_build = a.position_at_build;
+  Vec3* __restrict next_position = a.next_position;
+  Vec3* __restrict next_velocity = a.next_velocity;
+  Vec3* __restrict next_angular_velocity = a.next_angular_velocity;
+  Vec3* __restrict last_force = a.last_force;
+  Vec3* __restrict last_torque = a.last_torque;
+  const Vec3 gravity = gravity_m_s2;
+  const double half_dt = 0.5 * dt;
+  double translational = 0.0, rotational = 0.0, gravitational = 0.0;
+  bool far = false;
+  for (std::size_t i = lo; i < hi; ++i) {
+    const Vec3 v = velocity[i] + force[i] * (half_dt * inv_mass[i]);
+    const Vec3 w = angular_velocity[i] + torque[i] * (half_dt * inv_inertia[i]);
+    velocity[i] = v;
+    angular_velocity[i] = w;
+    translational += 0.5 * mass[i] * norm2(v);
+    rotational += 0.5 * inertia[i] * norm2(w);
+    gravitational -= mass[i] * dot(gravity, position[i]);
+    if (drift_next) {
+      const Drifted d =
+          kick_and_drift(position[i], v, w, force[i], torque[i], inv_mass[i], inv_inertia[i], dt);
+      next_velocity[i] = d.velocity_m_s;
+      next_angular_velocity[i] = d.angular_velocity_rad_s;
+      next_position[i] = d.position_m;
+      far = far || norm2(d.position_m - position_at_build[i]) > half_skin2;
+      last_force[i] = gravity * mass[i];
+      last_torque[i] = Vec3{};
+    }
+  }
+  return {translational, rotational, gravitational, far};
+}
+
 void add_step_energies(EnergyLedger& sums, const ContactOutcome& out) {
   sums.normal_damping_J += out.normal_damping_J;
   sums.tangential_damping_J += out.tangential_damping_J;
@@ -680,9 +751,8 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
 
     // The kick of each chunk, once the chunks that reach into it are done: first the spills onto
     // its particles (only touching pairs across a chunk boundary), in the order of their chunks;
-    // then the second half kick with the new forces and the chunk's energies; then the next
-    // step's half kick and drift (kick_and_drift, as drift_and_kick, into the next_* arrays).
-    // The chunks that wait on the thread below (its last chunks, done last) go last.
+    // then kick_particles. The chunks that wait on the thread below (its last chunks, done last)
+    // go last.
     const auto kick_t0 = Clock::now();
     const double half_skin2 = 0.25 * settings_.neighbor_skin_m * settings_.neighbor_skin_m;
     bool far = false;
@@ -701,32 +771,17 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
             force[sp.particle] += sp.force_N;
             torque[sp.particle] += sp.torque_N_m;
           }
-      double translational = 0.0, rotational = 0.0, gravitational = 0.0;
-      for (std::size_t i = lo; i < hi; ++i) {
-        const Vec3 v = p.velocity_m_s[i] + force[i] * (half_dt * p.inv_mass_1_kg[i]);
-        const Vec3 w =
-            p.angular_velocity_rad_s[i] + torque[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
-        p.velocity_m_s[i] = v;
-        p.angular_velocity_rad_s[i] = w;
-        translational += 0.5 * p.mass_kg[i] * norm2(v);
-        rotational += 0.5 * p.inertia_kg_m2[i] * norm2(w);
-        gravitational -= p.mass_kg[i] * dot(gravity, p.position_m[i]);
-        if (drift_next) {
-          const Drifted d = kick_and_drift(p.position_m[i], v, w, force[i], torque[i],
-                                           p.inv_mass_1_kg[i], p.inv_inertia_1_kg_m2[i], dt);
-          next_velocity_m_s_[i] = d.velocity_m_s;
-          next_angular_velocity_rad_s_[i] = d.angular_velocity_rad_s;
-          next_position_m_[i] = d.position_m;
-          far = far || norm2(d.position_m - position_at_build_m_[i]) > half_skin2;
-          // The last forces are read no more (the contacts that read them are done): their
-          // arrays become the next step's, set here to the body forces.
-          p.force_N[i] = gravity * p.mass_kg[i];
-          p.torque_N_m[i] = Vec3{};
-        }
-      }
-      buf.step.kinetic_translational_J = translational;
-      buf.step.kinetic_rotational_J = rotational;
-      buf.step.gravitational_J = gravitational;
+      const KickSums sums = kick_particles(
+          lo, hi, dt, drift_next, gravity, half_skin2,
+          {p.velocity_m_s.data(), p.angular_velocity_rad_s.data(), p.position_m.data(), force,
+           torque, p.mass_kg.data(), p.inertia_kg_m2.data(), p.inv_mass_1_kg.data(),
+           p.inv_inertia_1_kg_m2.data(), position_at_build_m_.data(), next_position_m_.data(),
+           next_velocity_m_s_.data(), next_angular_velocity_rad_s_.data(), p.force_N.data(),
+           p.torque_N_m.data()});
+      far = far || sums.moved_far;
+      buf.step.kinetic_translational_J = sums.translational_J;
+      buf.step.kinetic_rotational_J = sums.rotational_J;
+      buf.step.gravitational_J = sums.gravitational_J;
       buf.cost_s += seconds_since(t0);
     };
     for (std::size_t c = own_begin; c < own_end; ++c)
