@@ -112,7 +112,7 @@ struct KickSums {
   double translational_J = 0.0, rotational_J = 0.0, gravitational_J = 0.0;
   bool moved_far = false;
 };
-[[gnu::noinline]]  // (inlined, the restrict qualifiers were lost)
+[[gnu::noinline]]  // (a call of its own, as measured)
 KickSums
 kick_particles(std::size_t lo, std::size_t hi, double dt, bool drift_next, const Vec3& gravity_m_s2,
                double half_skin2, KickArrays a) {
@@ -338,10 +338,10 @@ void Simulation::rebuild_neighbors() {
   const std::vector<std::uint16_t> old_wall_shape = std::move(wall_shape_);
   const std::vector<std::uint32_t> old_wall_slot = std::move(wall_slot_);
   std::vector<StatePool> old_pools = std::move(pools_);
-  for (StatePool& pool : old_pools) {
+  for (StatePool& pool : old_pools) {  // (their spare buffers are empty between steps)
     pool.next = {};
     pool.rolling_next = {};
-  }  // (empty between steps) memory back first
+  }
   // Sort the particles by cell so that neighbours sit close in memory.
   grid_.build(p.position_m, 2.0 * max_radius_m_ + skin);
   std::vector<std::uint32_t> new_index_of_old(n);
@@ -460,7 +460,7 @@ void Simulation::rebuild_neighbors() {
 #pragma omp barrier
     // The open contacts move into the pools of their chunks.
     auto carry = [&](StatePool& pool, std::uint32_t chunk, std::uint32_t old_slot) {
-      return pool.add(chunk, old_pools[old_slot >> kSlotBits], old_slot & ((1u << kSlotBits) - 1),
+      return pool.add(chunk, old_pools[chunk_of_slot(old_slot)], index_of_slot(old_slot),
                       has_rolling_);
     };
 #pragma omp for schedule(dynamic, 1)

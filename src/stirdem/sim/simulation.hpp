@@ -148,6 +148,10 @@ class Simulation {
   // later sat anywhere in the pool and its first read was a tenth of the step).
   static constexpr std::uint32_t kNoContact = UINT32_MAX;
   static constexpr int kSlotBits = 20;
+  static constexpr std::uint32_t chunk_of_slot(std::uint32_t slot) { return slot >> kSlotBits; }
+  static constexpr std::uint32_t index_of_slot(std::uint32_t slot) {
+    return slot & ((1u << kSlotBits) - 1);
+  }
   struct alignas(64) StatePool {  // a cache line of its own
     std::vector<ContactState> states;
     std::vector<ContactState> next;
@@ -164,7 +168,7 @@ class Simulation {
     // The state of a contact that goes on this step (a fresh one where `slot` is kNoContact),
     // moved to the end of `next`; `slot` becomes its place there. Returns its index in `next`.
     std::uint32_t keep(std::uint32_t chunk, std::uint32_t& slot, bool with_rolling) {
-      const std::uint32_t index = slot & ((1u << kSlotBits) - 1);
+      const std::uint32_t index = index_of_slot(slot);
       if (slot == kNoContact) {
         next.emplace_back();
         if (with_rolling) rolling_next.emplace_back();
@@ -186,15 +190,14 @@ class Simulation {
   };
   template <class Pools>  // std::vector<StatePool>, const or not
   static auto& state_in(Pools& pools, std::uint32_t slot) {
-    return pools[slot >> kSlotBits].states[slot & ((1u << kSlotBits) - 1)];
+    return pools[chunk_of_slot(slot)].states[index_of_slot(slot)];
   }
   std::vector<StatePool> pools_;
   ContactState& state(std::uint32_t slot) { return state_in(pools_, slot); }
   const ContactState& state(std::uint32_t slot) const { return state_in(pools_, slot); }
   // The rolling history of a contact, or null in a run without rolling.
   RollingState* rolling_state(std::uint32_t slot) {
-    return has_rolling_ ? &pools_[slot >> kSlotBits].rolling[slot & ((1u << kSlotBits) - 1)]
-                        : nullptr;
+    return has_rolling_ ? &pools_[chunk_of_slot(slot)].rolling[index_of_slot(slot)] : nullptr;
   }
   bool has_rolling_ = false;  // a contact model of the run has rolling resistance
   std::vector<Vec3> position_at_build_m_;
