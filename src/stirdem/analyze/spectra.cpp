@@ -12,7 +12,7 @@ namespace stirdem {
 namespace {
 // Energies at or below this are "no loss" (an elastic touch): log class of its own.
 constexpr double zero_energy_J = 1e-300;
-constexpr int zero_class = -100000;
+constexpr int zero_class = EnergyClasses::zero_class;
 }  // namespace
 
 int EnergyClasses::index_of(double energy_J) const {
@@ -66,8 +66,26 @@ SpectrumAnalyzer::Row& SpectrumAnalyzer::row(const Key& key) {
   return *r;
 }
 
-void SpectrumAnalyzer::add_to(Row& row, double energy_J) {
-  Bin& b = row[classes_.index_of(energy_J)];
+SpectrumAnalyzer::Bin& SpectrumAnalyzer::Row::operator[](int k) {
+  if (k == EnergyClasses::zero_class) return zero_;
+  if (run_.empty() && far_.empty()) first_ = k;
+  const long offset = static_cast<long>(k) - first_;
+  if (offset >= 0 && offset < static_cast<long>(run_.size()))
+    return run_[static_cast<std::size_t>(offset)];
+  const long low = std::min<long>(offset, 0);
+  const long high = std::max<long>(offset + 1, static_cast<long>(run_.size()));
+  if (!far_.empty() || static_cast<std::size_t>(high - low) > kMaxRun) return far_[k];
+  if (low < 0) {
+    run_.insert(run_.begin(), static_cast<std::size_t>(-low), Bin{});
+    first_ = k;
+  } else {
+    run_.resize(static_cast<std::size_t>(high));
+  }
+  return run_[static_cast<std::size_t>(offset - low)];
+}
+
+void SpectrumAnalyzer::add_to(Row& row, int energy_class, double energy_J) {
+  Bin& b = row[energy_class];
   ++b.events;
   b.energy_J += energy_J;
 }
@@ -85,19 +103,21 @@ void SpectrumAnalyzer::add(const ContactEvent& e) {
   const bool pair = e.kind == ContactKind::bead_bead;
   for (int m = 0; m < 3; ++m) {
     const auto measure = static_cast<SpectrumMeasure>(m);
-    add_to(row({measure, e.kind, -1, -1}), energies[m]);
+    const int whole_class = classes_.index_of(energies[m]);
+    add_to(row({measure, e.kind, -1, -1}), whole_class, energies[m]);
     // Each bead's view: half of a bead-bead event's energy is its own.
-    const double share = pair ? 0.5 : 1.0;
+    const double share_J = pair ? 0.5 * energies[m] : energies[m];
+    const int share_class = pair ? classes_.index_of(share_J) : whole_class;
     const int si = species_of(e.material_i);
     if (si >= 0) {
       const auto size = static_cast<int>(species_[si].sizes.class_of(2.0 * e.radius_i_m));
-      add_to(row({measure, e.kind, si, size}), share * energies[m]);
+      add_to(row({measure, e.kind, si, size}), share_class, share_J);
     }
     if (pair) {
       const int sj = species_of(e.material_j);
       if (sj >= 0) {
         const auto size = static_cast<int>(species_[sj].sizes.class_of(2.0 * e.radius_j_m));
-        add_to(row({measure, e.kind, sj, size}), share * energies[m]);
+        add_to(row({measure, e.kind, sj, size}), share_class, share_J);
       }
     }
   }
@@ -113,14 +133,14 @@ void SpectrumAnalyzer::write_csv(const std::filesystem::path& path, double windo
                                  ? "all"
                                  : species_[static_cast<std::size_t>(key.species)].sizes.class_name(
                                        static_cast<std::size_t>(key.size_class));
-    for (const auto& [k, bin] : classes) {
+    classes.for_each([&](int k, const Bin& bin) {
       csv.add(measure_name(key.measure)).add(contact_kind_name(key.kind)).add(species).add(size);
       csv.add(classes_.lower_J(k)).add(classes_.upper_J(k));
       csv.add(static_cast<long long>(bin.events)).add(bin.energy_J);
       csv.add(window_s > 0.0 ? static_cast<double>(bin.events) / window_s : 0.0);
       csv.add(window_s > 0.0 ? bin.energy_J / window_s : 0.0);
       csv.end_row();
-    }
+    });
   }
 }
 

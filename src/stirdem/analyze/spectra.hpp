@@ -19,6 +19,8 @@ struct EnergyClasses {
   double classes_per_decade = 5.0;
   double width_J = 0.05;
 
+  static constexpr int zero_class = -100000;  // the log class of a zero energy
+
   int index_of(double energy_J) const;
   double lower_J(int k) const;
   double upper_J(int k) const;
@@ -55,10 +57,35 @@ class SpectrumAnalyzer {
     int size_class;  // -1: all
     auto operator<=>(const Key&) const = default;
   };
-  using Row = std::map<int, Bin>;  // energy class -> bin
+  // The bins of one row by energy class: the classes an event has reached lie close together,
+  // so they are kept as one run from the lowest (no tree to search per event), the zero class
+  // (EnergyClasses::index_of of a zero energy) apart. A class that would stretch the run beyond
+  // kMaxRun classes (an energy far off the others, in linear classes) goes to a map instead,
+  // and the run stops growing.
+  class Row {
+   public:
+    Bin& operator[](int k);
+    // f(class, bin) for each class with events, in ascending order of class.
+    template <class F>
+    void for_each(F&& f) const {
+      if (zero_.events > 0) f(EnergyClasses::zero_class, zero_);
+      auto above = far_.lower_bound(first_);
+      for (auto it = far_.begin(); it != above; ++it) f(it->first, it->second);
+      for (std::size_t i = 0; i < run_.size(); ++i)
+        if (run_[i].events > 0) f(first_ + static_cast<int>(i), run_[i]);
+      for (; above != far_.end(); ++above) f(above->first, above->second);
+    }
+    static constexpr std::size_t kMaxRun = 1 << 14;
+
+   private:
+    int first_ = 0;
+    std::vector<Bin> run_;
+    Bin zero_;
+    std::map<int, Bin> far_;
+  };
   // The row of a key, found in the map once and then through row_of_ (map nodes stay put).
   Row& row(const Key& key);
-  void add_to(Row& row, double energy_J);
+  static void add_to(Row& row, int energy_class, double energy_J);
 
   EnergyClasses classes_;
   std::vector<Species> species_;
