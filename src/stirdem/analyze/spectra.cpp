@@ -12,7 +12,6 @@ namespace stirdem {
 namespace {
 // Energies at or below this are "no loss" (an elastic touch): log class of its own.
 constexpr double zero_energy_J = 1e-300;
-constexpr int zero_class = EnergyClasses::zero_class;
 }  // namespace
 
 int EnergyClasses::index_of(double energy_J) const {

@@ -578,8 +578,8 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
                           p.position_m.data(), p.radius_m.data(), buf.candidates.data());
       const Vec3* position = p.position_m.data();
       const double* radius = p.radius_m.data();
-      // The open contacts' states are where this loop waits on memory (they sit in their pool
-      // in the order the contacts started): each is asked for a few candidates ahead.
+      // The open contacts' states are where this loop waits on memory (nearly in order, but 192
+      // bytes each): each is asked for a few candidates ahead.
       constexpr std::size_t kAhead = 6;
       auto prefetch_state = [&](std::size_t k) {
         const std::uint32_t ahead_slot = pair_slot_[buf.candidates[k].second];
