@@ -489,16 +489,19 @@ void Simulation::rebuild_neighbors() {
   forces_done_ = std::make_unique<DoneFlag[]>(chunk_count);
   for (std::size_t c = 0; c < chunk_count; ++c)
     chunks_[c].first_source = chunks_[c].last_source = c;
-  for (std::size_t a = 0; a < chunk_count; ++a)
+  for (std::size_t a = 0; a < chunk_count; ++a) {
+    std::size_t first_target = a, last_target = a;
     for (std::uint32_t e = pair_offset_[chunk_begin_[a]]; e < pair_offset_[chunk_begin_[a + 1]];
          ++e) {
-      const std::uint32_t j = pair_partner_[e];
-      std::size_t b = std::min(chunk_count - 1, j * chunk_count / n);  // then exact:
-      while (j < chunk_begin_[b]) --b;
-      while (j >= chunk_begin_[b + 1]) ++b;
+      const std::size_t b = chunk_of_particle(pair_partner_[e]);
       chunks_[b].first_source = std::min(chunks_[b].first_source, a);
       chunks_[b].last_source = std::max(chunks_[b].last_source, a);
+      first_target = std::min(first_target, b);
+      last_target = std::max(last_target, b);
     }
+    chunks_[a].first_target = first_target;
+    chunks_[a].spills.resize(last_target - first_target + 1);
+  }
 
   // An open contact whose pair fell out of the list (a particle jumped more than the skin in
   // one step) ends here.
@@ -560,7 +563,7 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
       buf.loads.assign(group_count, GroupLoad{});
       buf.shape_force_N.assign(placed_shapes_.size(), Vec3{});
       buf.events.clear();
-      buf.spills.clear();
+      for (std::vector<Spill>& to_chunk : buf.spills) to_chunk.clear();
       const std::size_t lo = chunk_begin_[c];
       const std::size_t hi = chunk_begin_[c + 1];
       const auto t_pairs = Clock::now();
@@ -658,7 +661,8 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
             force[j] -= out.force_on_i_N;
             torque[j] -= torque_j;
           } else {
-            buf.spills.push_back({j, -out.force_on_i_N, -torque_j});
+            buf.spills[chunk_of_particle(j) - buf.first_target].push_back(
+                {j, -out.force_on_i_N, -torque_j});
           }
         }
       }
@@ -765,12 +769,14 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
       const auto t0 = Clock::now();
       const std::size_t lo = chunk_begin_[c];
       const std::size_t hi = chunk_begin_[c + 1];
-      for (std::size_t a = buf.first_source; a <= buf.last_source; ++a)
-        for (const Spill& sp : chunks_[a].spills)
-          if (sp.particle >= lo && sp.particle < hi) {
-            force[sp.particle] += sp.force_N;
-            torque[sp.particle] += sp.torque_N_m;
-          }
+      for (std::size_t a = buf.first_source; a <= buf.last_source; ++a) {
+        const ChunkBuffer& source = chunks_[a];
+        if (c < source.first_target || c - source.first_target >= source.spills.size()) continue;
+        for (const Spill& sp : source.spills[c - source.first_target]) {
+          force[sp.particle] += sp.force_N;
+          torque[sp.particle] += sp.torque_N_m;
+        }
+      }
       const KickSums sums = kick_particles(
           lo, hi, dt, drift_next, gravity, half_skin2,
           {p.velocity_m_s.data(), p.angular_velocity_rad_s.data(), p.position_m.data(), force,
@@ -893,8 +899,10 @@ std::size_t Simulation::memory_bytes() const {
   b += bytes_of(force_next_N_) + bytes_of(torque_next_N_m_);
   b += bytes_of(next_position_m_) + bytes_of(next_velocity_m_s_) +
        bytes_of(next_angular_velocity_rad_s_);
-  for (const ChunkBuffer& c : chunks_)
+  for (const ChunkBuffer& c : chunks_) {
     b += bytes_of(c.spills) + bytes_of(c.events) + bytes_of(c.candidates);
+    for (const auto& to_chunk : c.spills) b += bytes_of(to_chunk);
+  }
   return b;
 }
 

@@ -229,7 +229,11 @@ class Simulation {
     Vec3 torque_N_m;
   };
   struct alignas(64) ChunkBuffer {  // a cache line of its own: chunks run side by side
-    std::vector<Spill> spills;
+    // Its forces on other chunks' particles (touching pairs across a chunk boundary), a list for
+    // each chunk it reaches: spills[b - first_target] for chunk b (set at each rebuild). So a
+    // kick reads only the spills onto its own particles, however many chunks reach into it.
+    std::vector<std::vector<Spill>> spills;
+    std::size_t first_target = 0;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> candidates;  // (particle, pair entry)
     EnergyLedger step;  // this step's increments and stored energies
     std::vector<GroupLoad> loads;
@@ -245,6 +249,9 @@ class Simulation {
     std::size_t last_source = 0;
   };
   std::vector<ChunkBuffer> chunks_;
+  std::size_t chunk_of_particle(std::size_t i) const {  // (chunk_begin_[c] = n c / chunks)
+    return ((i + 1) * chunks_.size() - 1) / particles_.size();
+  }
   // Per chunk, the pass (forces_and_kick calls so far) whose forces it has finished.
   struct alignas(64) DoneFlag {
     std::atomic<std::uint64_t> pass{0};
