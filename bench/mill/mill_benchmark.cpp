@@ -9,11 +9,14 @@
 //
 // A mill of N beads is the lab mill with every length scaled by s = (N / N_lab)^(1/3), the
 // speed by 1/s (the same tip speed) and the charge mass by s^3: the same beads, the same
-// packing, the same kind of flow. Its settled, stirred state is prepared once and cached
-// (--cache): filled, settled for 0.15 s and stirred for one revolution with the contact
-// stiffness divided by 256 (a 16 times longer step, the same restitution), then brought to
-// the real stiffness in steps of 4. The timed windows start after --warmup steps at the real
-// stiffness, so that the contacts are the real ones.
+// packing, the same kind of flow (--grow similar, the default). With --grow wide only the
+// chamber, the shaft and the pins are widened, by s = (N / N_lab)^(1/2), at the same height,
+// pin levels and bed depth, the speed by 1/s and the mass by s^2: a larger bed that is no
+// deeper (a deeper bed is denser, and its contacts cost more per bead). Its settled, stirred
+// state is prepared once and cached (--cache): filled, settled for 0.15 s and stirred for one
+// revolution with the contact stiffness divided by 256 (a 16 times longer step, the same
+// restitution), then brought to the real stiffness in steps of 4. The timed windows start after
+// --warmup steps at the real stiffness, so that the contacts are the real ones.
 //
 // Each measurement runs in its own child process, so that its peak memory is its own.
 
@@ -55,14 +58,19 @@ struct Options {
   double particle_steps = 2e8;  // per measurement: steps = particle_steps / beads
   long warmup_steps = 500;
   int repeat = 3;
+  std::string grow = "similar";  // or "wide"
   std::string cache_dir = "bench-cache";
   std::string lab_case =
       std::string(STIRDEM_SOURCE_DIR) + "/examples/06_lab_mill_real_beads/case.toml";
   bool json = false;
 };
 
-// The lab case text scaled to about `beads` beads.
-std::string scaled_case(const std::string& lab_text, double scale) {
+// The lab case text grown (or shrunk) to about `beads` beads: every length scaled, or, wide,
+// only the lengths across the axis.
+std::string scaled_case(const std::string& lab_text, long beads, const std::string& grow) {
+  const bool wide = grow == "wide";
+  const double volume = static_cast<double>(beads) / 31500.0;
+  const double scale = wide ? std::sqrt(volume) : std::cbrt(volume);
   toml::table t = toml::parse(lab_text);
   auto times = [](toml::table& s, const std::string& key, double factor) {
     s.insert_or_assign(key, s[key].value<double>().value() * factor);
@@ -71,13 +79,15 @@ std::string scaled_case(const std::string& lab_text, double scale) {
     toml::table& s = *t[section].as_table();
     std::vector<std::string> lengths;
     for (auto&& [key, value] : s)
-      if (key.str().ends_with("_m") && value.is_number()) lengths.emplace_back(key.str());
+      if (key.str().ends_with("_m") && value.is_number() &&
+          (!wide || key.str() == "diameter_m" || key.str() == "shaft_diameter_m" ||
+           key.str() == "pin_length_m"))
+        lengths.emplace_back(key.str());
     for (const std::string& key : lengths) times(s, key, scale);
   }
   times(*t["stirrer"].as_table(), "speed_rpm", 1.0 / scale);
-  for (auto&& sp : *t["species"].as_array()) {
-    times(*sp.as_table(), "mass_kg", scale * scale * scale);
-  }
+  const double mass_factor = wide ? scale * scale : scale * scale * scale;
+  for (auto&& sp : *t["species"].as_array()) times(*sp.as_table(), "mass_kg", mass_factor);
   std::ostringstream out;
   out << t;
   return out.str();
@@ -202,6 +212,7 @@ void prepare(const MillCase& c, const fs::path& path, int threads) {
 
 struct Result {
   long beads = 0;
+  std::string grow;
   long steps = 0;
   int threads = 0;
   double wall_s = 0.0;
@@ -220,6 +231,7 @@ nlohmann::json to_json(const Result& r) {
   const double wall = r.wall_s;
   const double rest = std::max(0.0, wall - r.phases.total() - r.recorders_s);  // step bookkeeping
   return {{"beads", r.beads},
+          {"grow", r.grow},
           {"steps", r.steps},
           {"threads", r.threads},
           {"wall_s", wall},
@@ -241,7 +253,8 @@ nlohmann::json to_json(const Result& r) {
 }
 
 fs::path cache_path(const Options& o, long beads) {
-  return fs::path(o.cache_dir) / fmt::format("mill_{}.state", beads);
+  return fs::path(o.cache_dir) /
+         fmt::format("mill_{}{}.state", o.grow == "wide" ? "wide_" : "", beads);
 }
 
 // One measurement (in the child process); with prepare_only, only the cached state.
@@ -251,14 +264,14 @@ Result measure(const Options& o, long beads, int threads, bool prepare_only) {
     if (!f) throw std::runtime_error("cannot read " + o.lab_case);
     return std::string(std::istreambuf_iterator<char>(f), {});
   }();
-  const double scale = std::cbrt(static_cast<double>(beads) / 31500.0);
-  MillCase c =
-      parse_mill_case(scaled_case(lab_text, scale), fmt::format("lab mill x{:.3f}", scale));
+  MillCase c = parse_mill_case(scaled_case(lab_text, beads, o.grow),
+                               fmt::format("lab mill grown {} to {} beads", o.grow, beads));
   const fs::path path = cache_path(o, beads);
   if (prepare_only) {
     prepare(c, path, threads);
     Result r;
     r.beads = static_cast<long>(c.particle_count());
+    r.grow = o.grow;
     r.threads = threads;
     r.wall_s = 1.0;
     return r;
@@ -278,6 +291,7 @@ Result measure(const Options& o, long beads, int threads, bool prepare_only) {
   }
   Result r;
   r.beads = static_cast<long>(sim.particles().size());
+  r.grow = o.grow;
   r.threads = threads;
   r.steps = std::max(100L, static_cast<long>(o.particle_steps / r.beads));
   // The machine is shared (a virtual machine): the best of --repeat windows is the one least
@@ -341,6 +355,7 @@ Result measure_in_child(const Options& o, long beads, int threads, bool prepare_
     throw std::runtime_error(j.value("error", std::string("the measurement process failed")));
   Result r;
   r.beads = j["beads"];
+  r.grow = j["grow"];
   r.steps = j["steps"];
   r.threads = j["threads"];
   r.wall_s = j["wall_s"];
@@ -363,6 +378,10 @@ int run(int argc, char** argv) {
   Options o;
   CLI::App app{"stirdem-bench: the lab pin mill's sampling stage, particle-steps per second"};
   app.add_option("--sizes", o.sizes, "bead counts (the lab mill scaled to each)")->delimiter(',');
+  app.add_option("--grow", o.grow,
+                 "how the mill grows: similar (every length) or wide (across the axis only, "
+                 "the same bed depth)")
+      ->check(CLI::IsMember({"similar", "wide"}));
   app.add_option("--threads", o.threads, "thread counts")->delimiter(',');
   app.add_option("--particle-steps", o.particle_steps,
                  "work per measurement: steps = this / beads");
@@ -398,8 +417,9 @@ int run(int argc, char** argv) {
           100 * s["recorders"].get<double>(), 100 * s["other"].get<double>(), r.contacts_per_bead,
           r.peak_rss_bytes / 1048576.0, j["simulation_bytes_per_bead"].get<double>());
       std::printf(
-          "%8s per bead: %.2f pair and %.2f shape list entries; a rebuild every %.0f steps\n", "",
-          r.pair_entries_per_bead, r.wall_entries_per_bead, r.steps_per_build);
+          "%8s per bead: %.2f pair and %.2f shape list entries; a rebuild every %.0f steps (grown "
+          "%s)\n",
+          "", r.pair_entries_per_bead, r.wall_entries_per_bead, r.steps_per_build, r.grow.c_str());
       std::fflush(stdout);
     }
   }
