@@ -68,14 +68,14 @@ TEST(Momentum, CollapsingCloudKeepsLinearAndAngularMomentum) {
       most_open = std::max(most_open, sim.active_contacts());
     }
     const Momenta after = momenta(sim.particles());
-    EXPECT_GT(events, 3000u);  // every bead collided
+    EXPECT_GT(events, 3000u);  // more ended contacts than beads
     EXPECT_GT(most_open, 1000u);
     EXPECT_GT(sim.neighbor_builds(), 3u);
     EXPECT_LT(norm(after.linear_kg_m_s - before.linear_kg_m_s), 1e-12 * before.linear_scale);
     EXPECT_LT(norm(after.angular_kg_m2_s - before.angular_kg_m2_s), 1e-12 * before.angular_scale);
-    // (The collapse turns most of the kinetic energy into heat: the momenta did not stay put
-    // because nothing moved.)
-    EXPECT_LT(momenta(sim.particles()).linear_scale, 0.8 * before.linear_scale);
+    // (The collapse turns much of the kinetic energy into heat: the momenta were kept while the
+    // motion changed, not because it did not.)
+    EXPECT_LT(after.linear_scale, 0.8 * before.linear_scale);
   }
 }
 
