@@ -257,18 +257,105 @@ fs::path cache_path(const Options& o, long beads) {
          fmt::format("mill_{}{}.state", o.grow == "wide" ? "wide_" : "", beads);
 }
 
-// One measurement (in the child process); with prepare_only, only the cached state.
-Result measure(const Options& o, long beads, int threads, bool prepare_only) {
+MillCase grown_case(const Options& o, long beads) {
   const std::string lab_text = [&] {
     std::ifstream f(o.lab_case);
     if (!f) throw std::runtime_error("cannot read " + o.lab_case);
     return std::string(std::istreambuf_iterator<char>(f), {});
   }();
-  MillCase c = parse_mill_case(scaled_case(lab_text, beads, o.grow),
-                               fmt::format("lab mill grown {} to {} beads", o.grow, beads));
-  const fs::path path = cache_path(o, beads);
+  return parse_mill_case(scaled_case(lab_text, beads, o.grow),
+                         fmt::format("lab mill grown {} to {} beads", o.grow, beads));
+}
+
+// A grown mill loaded from its cached state and warmed up, ready for timed windows.
+class TimedMill {
+ public:
+  TimedMill(const Options& o, long beads, int threads)
+      : case_(grown_case(o, beads)), sim_(case_.setup, [&] {
+          SimulationSettings settings = case_.settings;
+          settings.threads = threads;
+          return settings;
+        }()) {
+    const SavedState state = load(cache_path(o, beads));
+    for (const ParticleInit& p : state.particles) sim_.add_particle(p);
+    sim_.resume_at(state.time_s, state.group_angles_rad);
+    sim_.initialize();
+    recorders_ = std::make_unique<SamplingRecorders>(sim_, case_);
+    for (long k = 0; k < o.warmup_steps; ++k) {
+      sim_.step();
+      recorders_->on_step(sim_);
+    }
+    result_.beads = static_cast<long>(sim_.particles().size());
+    result_.grow = o.grow;
+    result_.threads = threads;
+  }
+
+  long beads() const { return result_.beads; }
+
+  // Times `steps` steps as `stirdem run` takes them (step, then the recorders). With `add`, the
+  // window adds to the result; otherwise it replaces it where it is faster.
+  void window(long steps, bool add) {
+    const PhaseTimes before = sim_.phase_times();
+    double recorders_s = 0.0;
+    const auto t0 = Clock::now();
+    for (long k = 0; k < steps; ++k) {
+      sim_.step();
+      const auto t_rec = Clock::now();
+      recorders_->on_step(sim_);
+      recorders_s += std::chrono::duration<double>(Clock::now() - t_rec).count();
+    }
+    const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    const PhaseTimes& after = sim_.phase_times();
+    const PhaseTimes phases{
+        after.neighbor_s - before.neighbor_s, after.pair_contacts_s - before.pair_contacts_s,
+        after.wall_contacts_s - before.wall_contacts_s, after.integration_s - before.integration_s};
+    Result& r = result_;
+    if (add) {
+      r.steps += steps;
+      r.wall_s += wall_s;
+      r.recorders_s += recorders_s;
+      r.phases.neighbor_s += phases.neighbor_s;
+      r.phases.pair_contacts_s += phases.pair_contacts_s;
+      r.phases.wall_contacts_s += phases.wall_contacts_s;
+      r.phases.integration_s += phases.integration_s;
+    } else if (r.steps == 0 || wall_s < r.wall_s) {
+      r = Result{.beads = r.beads,
+                 .grow = r.grow,
+                 .steps = steps,
+                 .threads = r.threads,
+                 .wall_s = wall_s,
+                 .phases = phases,
+                 .recorders_s = recorders_s};
+    }
+  }
+
+  // The result with the counts at the end of the windows.
+  Result result() const {
+    Result r = result_;
+    r.simulation_bytes = sim_.memory_bytes();
+    r.contacts_per_bead = static_cast<double>(sim_.active_contacts()) / r.beads;
+    r.pair_entries_per_bead = static_cast<double>(sim_.list_entries().first) / r.beads;
+    r.wall_entries_per_bead = static_cast<double>(sim_.list_entries().second) / r.beads;
+    r.steps_per_build = static_cast<double>(sim_.step_count()) / sim_.neighbor_builds();
+    return r;
+  }
+
+ private:
+  MillCase case_;
+  Simulation sim_;
+  std::unique_ptr<SamplingRecorders> recorders_;
+  Result result_;
+};
+
+long window_steps(const Options& o, long beads) {
+  return std::max(100L, static_cast<long>(o.particle_steps / static_cast<double>(beads)));
+}
+
+// One measurement (in the child process); with prepare_only, only the cached state.
+Result measure(const Options& o, long beads, int threads, bool prepare_only) {
   if (prepare_only) {
-    prepare(c, path, threads);
+    const MillCase c = grown_case(o, beads);
+    prepare(c, cache_path(o, beads), threads);
     Result r;
     r.beads = static_cast<long>(c.particle_count());
     r.grow = o.grow;
@@ -276,83 +363,31 @@ Result measure(const Options& o, long beads, int threads, bool prepare_only) {
     r.wall_s = 1.0;
     return r;
   }
-  const SavedState state = load(path);
-
-  SimulationSettings settings = c.settings;
-  settings.threads = threads;
-  Simulation sim(c.setup, settings);
-  for (const ParticleInit& p : state.particles) sim.add_particle(p);
-  sim.resume_at(state.time_s, state.group_angles_rad);
-  sim.initialize();
-  SamplingRecorders recorders(sim, c);
-  for (long k = 0; k < o.warmup_steps; ++k) {
-    sim.step();
-    recorders.on_step(sim);
-  }
-  Result r;
-  r.beads = static_cast<long>(sim.particles().size());
-  r.grow = o.grow;
-  r.threads = threads;
-  r.steps = std::max(100L, static_cast<long>(o.particle_steps / r.beads));
+  TimedMill mill(o, beads, threads);
   // The machine is shared (a virtual machine): the best of --repeat windows is the one least
   // disturbed.
-  for (int window = 0; window < o.repeat; ++window) {
-    const PhaseTimes before = sim.phase_times();
-    double recorders_s = 0.0;
-    const auto t0 = Clock::now();
-    for (long k = 0; k < r.steps; ++k) {
-      sim.step();
-      const auto t_rec = Clock::now();
-      recorders.on_step(sim);
-      recorders_s += std::chrono::duration<double>(Clock::now() - t_rec).count();
-    }
-    const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (window > 0 && wall_s >= r.wall_s) continue;
-    r.wall_s = wall_s;
-    r.recorders_s = recorders_s;
-    const PhaseTimes& after = sim.phase_times();
-    r.phases = {
-        after.neighbor_s - before.neighbor_s, after.pair_contacts_s - before.pair_contacts_s,
-        after.wall_contacts_s - before.wall_contacts_s, after.integration_s - before.integration_s};
-  }
-  r.simulation_bytes = sim.memory_bytes();
-  r.contacts_per_bead = static_cast<double>(sim.active_contacts()) / r.beads;
-  r.pair_entries_per_bead = static_cast<double>(sim.list_entries().first) / r.beads;
-  r.wall_entries_per_bead = static_cast<double>(sim.list_entries().second) / r.beads;
-  r.steps_per_build = static_cast<double>(sim.step_count()) / sim.neighbor_builds();
-  return r;
+  for (int k = 0; k < o.repeat; ++k) mill.window(window_steps(o, mill.beads()), false);
+  return mill.result();
 }
 
-// Runs `measure` in a child process; its peak resident memory comes from wait4.
-Result measure_in_child(const Options& o, long beads, int threads, bool prepare_only = false) {
-  int fds[2];
-  if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
-  const pid_t pid = fork();
-  if (pid == 0) {
-    close(fds[0]);
-    int status = 0;
-    std::string text;
-    try {
-      text = to_json(measure(o, beads, threads, prepare_only)).dump();
-    } catch (const std::exception& e) {
-      text = nlohmann::json{{"error", e.what()}}.dump();
-      status = 1;
+// The sizes side by side in one process: each loaded and warmed up, then windows of each in
+// turn, the order reversed every round, added up. The machine's speed changes (a shared virtual
+// machine's cores run faster and slower for minutes at a time) then fall on every size alike,
+// so the costs per particle-step compare where separate runs minutes apart do not.
+std::vector<Result> measure_side_by_side(const Options& o, int threads) {
+  std::vector<std::unique_ptr<TimedMill>> mills;
+  for (long beads : o.sizes) mills.push_back(std::make_unique<TimedMill>(o, beads, threads));
+  for (int round = 0; round < o.repeat; ++round)
+    for (std::size_t k = 0; k < mills.size(); ++k) {
+      TimedMill& m = *mills[round % 2 == 0 ? k : mills.size() - 1 - k];
+      m.window(window_steps(o, m.beads()), true);
     }
-    const ssize_t written = write(fds[1], text.data(), text.size());
-    _exit(written == static_cast<ssize_t>(text.size()) ? status : 1);
-  }
-  close(fds[1]);
-  std::string text;
-  char buf[4096];
-  for (ssize_t k; (k = read(fds[0], buf, sizeof buf)) > 0;)
-    text.append(buf, static_cast<std::size_t>(k));
-  close(fds[0]);
-  int status = 0;
-  rusage usage{};
-  wait4(pid, &status, 0, &usage);
-  const nlohmann::json j = nlohmann::json::parse(text.empty() ? "{}" : text);
-  if (j.contains("error") || !j.contains("beads"))
-    throw std::runtime_error(j.value("error", std::string("the measurement process failed")));
+  std::vector<Result> results;
+  for (const auto& m : mills) results.push_back(m->result());
+  return results;
+}
+
+Result from_json(const nlohmann::json& j) {
   Result r;
   r.beads = j["beads"];
   r.grow = j["grow"];
@@ -370,8 +405,48 @@ Result measure_in_child(const Options& o, long beads, int threads, bool prepare_
   r.pair_entries_per_bead = j["pair_entries_per_bead"];
   r.wall_entries_per_bead = j["wall_entries_per_bead"];
   r.steps_per_build = j["steps_per_neighbor_build"];
-  r.peak_rss_bytes = usage.ru_maxrss * 1024L;  // KiB on Linux
   return r;
+}
+
+// Runs `work` in a child process; the results' peak resident memory is the child's (wait4).
+template <class Work>
+std::vector<Result> in_child(Work&& work) {
+  int fds[2];
+  if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fds[0]);
+    int status = 0;
+    std::string text;
+    try {
+      nlohmann::json all = nlohmann::json::array();
+      for (const Result& r : work()) all.push_back(to_json(r));
+      text = all.dump();
+    } catch (const std::exception& e) {
+      text = nlohmann::json{{"error", e.what()}}.dump();
+      status = 1;
+    }
+    const ssize_t written = write(fds[1], text.data(), text.size());
+    _exit(written == static_cast<ssize_t>(text.size()) ? status : 1);
+  }
+  close(fds[1]);
+  std::string text;
+  char buf[4096];
+  for (ssize_t k; (k = read(fds[0], buf, sizeof buf)) > 0;)
+    text.append(buf, static_cast<std::size_t>(k));
+  close(fds[0]);
+  int status = 0;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  const nlohmann::json j = nlohmann::json::parse(text.empty() ? "{}" : text);
+  if (!j.is_array())
+    throw std::runtime_error(j.value("error", std::string("the measurement process failed")));
+  std::vector<Result> results;
+  for (const nlohmann::json& one : j) {
+    results.push_back(from_json(one));
+    results.back().peak_rss_bytes = usage.ru_maxrss * 1024L;  // KiB on Linux
+  }
+  return results;
 }
 
 int run(int argc, char** argv) {
@@ -390,6 +465,10 @@ int run(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--cache", o.cache_dir, "directory of the prepared states");
   app.add_option("--case", o.lab_case, "the lab mill case the sizes are scaled from");
+  bool side_by_side = false;
+  app.add_flag("--side-by-side", side_by_side,
+               "all sizes in one process, timed in alternating windows (--repeat of each, "
+               "added up), so that they compare on the same machine speed");
   app.add_flag("--json", o.json, "print JSON (one object per measurement, in an array)");
   CLI11_PARSE(app, argc, argv);
 
@@ -400,28 +479,49 @@ int run(int argc, char** argv) {
                 "other", "contacts", "peak_MiB", "sim_B/bead");
   for (long beads : o.sizes) {
     // Prepared in a process of its own, so that the measurements' peak memory is theirs.
-    if (!fs::exists(cache_path(o, beads)))
-      measure_in_child(o, beads, *std::max_element(o.threads.begin(), o.threads.end()), true);
-    for (int threads : o.threads) {
-      const Result r = measure_in_child(o, beads, threads);
-      const nlohmann::json j = to_json(r);
-      all.push_back(j);
-      if (o.json) continue;
-      const auto& s = j["phase_share"];
-      std::printf(
-          "%8ld %7ld %3d %8.2f %12.4g %6.1f%% %6.1f%% %6.1f%% %6.1f%% %6.1f%% %6.1f%% %9.2f %10.1f "
-          "%9.0f\n",
-          r.beads, r.steps, r.threads, r.wall_s, r.particle_steps_per_second(),
-          100 * s["neighbor_build"].get<double>(), 100 * s["bead_bead_contacts"].get<double>(),
-          100 * s["bead_wall_contacts"].get<double>(), 100 * s["integration"].get<double>(),
-          100 * s["recorders"].get<double>(), 100 * s["other"].get<double>(), r.contacts_per_bead,
-          r.peak_rss_bytes / 1048576.0, j["simulation_bytes_per_bead"].get<double>());
-      std::printf(
-          "%8s per bead: %.2f pair and %.2f shape list entries; a rebuild every %.0f steps (grown "
-          "%s)\n",
-          "", r.pair_entries_per_bead, r.wall_entries_per_bead, r.steps_per_build, r.grow.c_str());
-      std::fflush(stdout);
+    if (!fs::exists(cache_path(o, beads))) {
+      const int threads = *std::max_element(o.threads.begin(), o.threads.end());
+      in_child([&] { return std::vector{measure(o, beads, threads, true)}; });
     }
+  }
+  auto report = [&](const Result& r) {
+    nlohmann::json j = to_json(r);
+    j["side_by_side"] = side_by_side;
+    all.push_back(j);
+    if (o.json) return;
+    const auto& s = j["phase_share"];
+    std::printf(
+        "%8ld %7ld %3d %8.2f %12.4g %6.1f%% %6.1f%% %6.1f%% %6.1f%% %6.1f%% %6.1f%% %9.2f %10.1f "
+        "%9.0f\n",
+        r.beads, r.steps, r.threads, r.wall_s, r.particle_steps_per_second(),
+        100 * s["neighbor_build"].get<double>(), 100 * s["bead_bead_contacts"].get<double>(),
+        100 * s["bead_wall_contacts"].get<double>(), 100 * s["integration"].get<double>(),
+        100 * s["recorders"].get<double>(), 100 * s["other"].get<double>(), r.contacts_per_bead,
+        r.peak_rss_bytes / 1048576.0, j["simulation_bytes_per_bead"].get<double>());
+    std::printf(
+        "%8s per bead: %.2f pair and %.2f shape list entries; a rebuild every %.0f steps (grown "
+        "%s)\n",
+        "", r.pair_entries_per_bead, r.wall_entries_per_bead, r.steps_per_build, r.grow.c_str());
+    std::fflush(stdout);
+  };
+  for (int threads : o.threads) {
+    if (!side_by_side) {
+      for (long beads : o.sizes)
+        report(in_child([&] { return std::vector{measure(o, beads, threads, false)}; })[0]);
+      continue;
+    }
+    const std::vector<Result> results = in_child([&] { return measure_side_by_side(o, threads); });
+    for (const Result& r : results) report(r);
+    if (o.json) continue;
+    std::printf(
+        "%8s side by side, %d windows each (peak_MiB: all sizes in one process); time a "
+        "particle-step:",
+        "", o.repeat);
+    for (const Result& r : results)
+      std::printf(" %.1f ns (%.2fx)", 1e9 / r.particle_steps_per_second(),
+                  results[0].particle_steps_per_second() / r.particle_steps_per_second());
+    std::printf("\n");
+    std::fflush(stdout);
   }
   if (o.json) std::printf("%s\n", all.dump(2).c_str());
   return 0;
