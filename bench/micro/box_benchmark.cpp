@@ -72,15 +72,15 @@ void BM_DenseBox(benchmark::State& state) {
     sim.step();
     ++steps;
   }
-  const PhaseTimes& after = sim.phase_times();
-  const double total = after.total() - before.total();
+  const PhaseTimes spent = sim.phase_times() - before;
+  const double total = spent.total();
   state.counters["particle_steps_per_second"] =
       benchmark::Counter(static_cast<double>(steps) * beads, benchmark::Counter::kIsRate);
   state.counters["contacts_per_bead"] = static_cast<double>(sim.active_contacts()) / beads;
-  state.counters["neighbor_share"] = (after.neighbor_s - before.neighbor_s) / total;
-  state.counters["pairs_share"] = (after.pair_contacts_s - before.pair_contacts_s) / total;
-  state.counters["walls_share"] = (after.wall_contacts_s - before.wall_contacts_s) / total;
-  state.counters["integration_share"] = (after.integration_s - before.integration_s) / total;
+  state.counters["neighbor_share"] = spent.neighbor_s / total;
+  state.counters["pairs_share"] = spent.pair_contacts_s / total;
+  state.counters["walls_share"] = spent.wall_contacts_s / total;
+  state.counters["integration_share"] = spent.integration_s / total;
 }
 
 BENCHMARK(BM_DenseBox)

@@ -305,19 +305,13 @@ class TimedMill {
       recorders_s += std::chrono::duration<double>(Clock::now() - t_rec).count();
     }
     const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-    const PhaseTimes& after = sim_.phase_times();
-    const PhaseTimes phases{
-        after.neighbor_s - before.neighbor_s, after.pair_contacts_s - before.pair_contacts_s,
-        after.wall_contacts_s - before.wall_contacts_s, after.integration_s - before.integration_s};
+    const PhaseTimes phases = sim_.phase_times() - before;
     Result& r = result_;
     if (add) {
       r.steps += steps;
       r.wall_s += wall_s;
       r.recorders_s += recorders_s;
-      r.phases.neighbor_s += phases.neighbor_s;
-      r.phases.pair_contacts_s += phases.pair_contacts_s;
-      r.phases.wall_contacts_s += phases.wall_contacts_s;
-      r.phases.integration_s += phases.integration_s;
+      r.phases += phases;
     } else if (r.steps == 0 || wall_s < r.wall_s) {
       r = Result{.beads = r.beads,
                  .grow = r.grow,

@@ -48,6 +48,19 @@ struct PhaseTimes {
   double wall_contacts_s = 0.0;
   double integration_s = 0.0;
   double total() const { return neighbor_s + pair_contacts_s + wall_contacts_s + integration_s; }
+  PhaseTimes& operator+=(const PhaseTimes& o) {
+    neighbor_s += o.neighbor_s;
+    pair_contacts_s += o.pair_contacts_s;
+    wall_contacts_s += o.wall_contacts_s;
+    integration_s += o.integration_s;
+    return *this;
+  }
+  // The time spent between two readings of phase_times().
+  friend PhaseTimes operator-(const PhaseTimes& later, const PhaseTimes& earlier) {
+    return {later.neighbor_s - earlier.neighbor_s, later.pair_contacts_s - earlier.pair_contacts_s,
+            later.wall_contacts_s - earlier.wall_contacts_s,
+            later.integration_s - earlier.integration_s};
+  }
 };
 
 // The particle system and its contacts, advanced one velocity-Verlet step at a time.
