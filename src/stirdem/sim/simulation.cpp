@@ -517,11 +517,7 @@ void Simulation::rebuild_neighbors() {
 
   old_pools = {};
   // Room for the states that go on, made only now that the old pools are gone (the peak).
-  for (StatePool& pool : pools_) {
-    const std::size_t room = pool.states.size() + pool.states.size() / 8 + 8;
-    pool.next.reserve(room);
-    if (has_rolling_) pool.rolling_next.reserve(room);
-  }
+  for (StatePool& pool : pools_) pool.make_room(pool.states.size() / 4 + 8, has_rolling_);
 
   position_at_build_m_ = p.position_m;
   group_angle_at_build_rad_ = group_angle_rad_;
@@ -547,6 +543,7 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
   const std::uint64_t pass = ++pass_;
   const Vec3 gravity = settings_.gravity_m_s2;
   const std::size_t chunk_count = chunks_.size();
+  const bool compacting = pass % kCompactSteps == 0;
   Vec3* force = force_next_N_.data();
   Vec3* torque = torque_next_N_m_.data();
 
@@ -642,9 +639,8 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
 
           ContactOutcome out;
           if (g.overlap_m > 0.0) {
-            const std::uint32_t k = pool.keep(chunk, slot, has_rolling_);
-            out = evaluate_contact<Law>(model, g, pool.next[k], dt, t,
-                                        has_rolling_ ? &pool.rolling_next[k] : nullptr);
+            const auto [st, rolling] = pool.keep(chunk, slot, has_rolling_, compacting);
+            out = evaluate_contact<Law>(model, g, *st, dt, t, rolling);
           } else {
             ContactEvent ev;
             out = finish_contact<Law>(model, g, state(slot), dt, t, ev, rolling_state(slot));
@@ -714,9 +710,8 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
 
           ContactOutcome out;
           if (g.overlap_m > 0.0) {
-            const std::uint32_t k = pool.keep(chunk, slot, has_rolling_);
-            out = evaluate_contact<Law>(model, g, pool.next[k], dt, t,
-                                        has_rolling_ ? &pool.rolling_next[k] : nullptr);
+            const auto [st, rolling] = pool.keep(chunk, slot, has_rolling_, compacting);
+            out = evaluate_contact<Law>(model, g, *st, dt, t, rolling);
           } else {
             ContactEvent ev;
             out = finish_contact<Law>(model, g, state(slot), dt, t, ev, rolling_state(slot));
@@ -746,7 +741,7 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
           }
         }
       }
-      pool.turn_over();
+      if (compacting) pool.turn_over();
       const auto t_end = Clock::now();
       buf.wall_s = std::chrono::duration<double>(t_end - t_walls).count();
       buf.cost_s = std::chrono::duration<double>(t_end - t_chunk).count();
@@ -907,9 +902,9 @@ std::size_t Simulation::memory_bytes() const {
 }
 
 std::size_t Simulation::active_contacts() const {
-  std::size_t count = 0;
-  for (const StatePool& pool : pools_) count += pool.states.size();
-  return count;
+  const auto open = [](std::uint32_t slot) { return slot != kNoContact; };
+  return static_cast<std::size_t>(std::count_if(pair_slot_.begin(), pair_slot_.end(), open) +
+                                  std::count_if(wall_slot_.begin(), wall_slot_.end(), open));
 }
 
 std::vector<std::pair<std::uint32_t, std::uint32_t>> Simulation::touching_pairs() const {

@@ -155,12 +155,16 @@ class Simulation {
   // The states of the open contacts, one pool per chunk (below): between rebuilds only the chunk
   // that owns a particle starts, updates and ends its contacts, so a pool needs no lock. A slot
   // is (chunk << kSlotBits) | index in that chunk's pool. Only touching pairs hold a state, so a
-  // list entry costs 8 bytes, not a whole contact history. Each step a chunk moves the states of
-  // the contacts that go on into `next`, in the order it visits them, and the two swap: the next
-  // step reads them nearly in order (in place, with freed slots reused, a contact that started
-  // later sat anywhere in the pool and its first read was a tenth of the step).
+  // list entry costs 8 bytes, not a whole contact history. A contact's state is updated where it
+  // is, and one that starts goes at the end of the pool; an ended one leaves a hole. Every
+  // kCompactSteps steps a chunk instead moves the states of the contacts that go on into `next`,
+  // in the order it visits them, and the two swap: so the pair pass reads them nearly in order
+  // (with freed slots reused, a contact that started later sat anywhere in the pool and its
+  // first read was a tenth of the step), and only one step in kCompactSteps copies them
+  // (in-process A/B against copying every step: 3-4 % less time a step at 250k, 6 % at 31.5k).
   static constexpr std::uint32_t kNoContact = UINT32_MAX;
   static constexpr int kSlotBits = 20;
+  static constexpr std::uint64_t kCompactSteps = 8;
   static constexpr std::uint32_t chunk_of_slot(std::uint32_t slot) { return slot >> kSlotBits; }
   static constexpr std::uint32_t index_of_slot(std::uint32_t slot) {
     return slot & ((1u << kSlotBits) - 1);
@@ -178,22 +182,35 @@ class Simulation {
       if (with_rolling) rolling.push_back(from.rolling[index]);
       return (chunk << kSlotBits) | static_cast<std::uint32_t>(states.size() - 1);
     }
-    // The state of a contact that goes on this step (a fresh one where `slot` is kNoContact),
-    // moved to the end of `next`; `slot` becomes its place there. Returns its index in `next`.
-    std::uint32_t keep(std::uint32_t chunk, std::uint32_t& slot, bool with_rolling) {
+    // Room for `extra` more states than the pool holds, in both buffers.
+    void make_room(std::size_t extra, bool with_rolling) {
+      states.reserve(states.size() + extra);
+      next.reserve(states.size() + extra);
+      if (!with_rolling) return;
+      rolling.reserve(states.size() + extra);
+      rolling_next.reserve(states.size() + extra);
+    }
+    // The state of a contact that goes on this step (a fresh one where `slot` is kNoContact):
+    // where it is, or, in a compacting step, moved to the end of `next`; `slot` becomes its
+    // place. Returns its state and rolling history (null without rolling).
+    std::pair<ContactState*, RollingState*> keep(std::uint32_t chunk, std::uint32_t& slot,
+                                                 bool with_rolling, bool compacting) {
       const std::uint32_t index = index_of_slot(slot);
+      std::vector<ContactState>& to = compacting ? next : states;
+      std::vector<RollingState>& rolling_to = compacting ? rolling_next : rolling;
       if (slot == kNoContact) {
-        next.emplace_back();
-        if (with_rolling) rolling_next.emplace_back();
-      } else {
+        to.emplace_back();
+        if (with_rolling) rolling_to.emplace_back();
+      } else if (compacting) {
         next.push_back(states[index]);
         if (with_rolling) rolling_next.push_back(rolling[index]);
+      } else {
+        return {&states[index], with_rolling ? &rolling[index] : nullptr};
       }
-      const auto kept = static_cast<std::uint32_t>(next.size() - 1);
-      slot = (chunk << kSlotBits) | kept;
-      return kept;
+      slot = (chunk << kSlotBits) | static_cast<std::uint32_t>(to.size() - 1);
+      return {&to.back(), with_rolling ? &rolling_to.back() : nullptr};
     }
-    // After the chunk's contacts: the kept states are the pool.
+    // After the chunk's contacts in a compacting step: the kept states are the pool.
     void turn_over() {
       states.swap(next);
       next.clear();
