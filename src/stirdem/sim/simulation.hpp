@@ -161,7 +161,7 @@ class Simulation {
   // in the order it visits them, and the two swap: so the pair pass reads them nearly in order
   // (with freed slots reused, a contact that started later sat anywhere in the pool and its
   // first read was a tenth of the step), and only one step in kCompactSteps copies them
-  // (in-process A/B against copying every step: 3-4 % less time a step at 250k, 6 % at 31.5k).
+  // (in-process A/B against copying every step: 2-3 % less time a step at 8k, 31.5k and 250k).
   static constexpr std::uint32_t kNoContact = UINT32_MAX;
   static constexpr int kSlotBits = 20;
   static constexpr std::uint64_t kCompactSteps = 8;
