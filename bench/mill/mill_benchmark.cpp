@@ -345,18 +345,8 @@ long window_steps(const Options& o, long beads) {
   return std::max(100L, static_cast<long>(o.particle_steps / static_cast<double>(beads)));
 }
 
-// One measurement (in the child process); with prepare_only, only the cached state.
-Result measure(const Options& o, long beads, int threads, bool prepare_only) {
-  if (prepare_only) {
-    const MillCase c = grown_case(o, beads);
-    prepare(c, cache_path(o, beads), threads);
-    Result r;
-    r.beads = static_cast<long>(c.particle_count());
-    r.grow = o.grow;
-    r.threads = threads;
-    r.wall_s = 1.0;
-    return r;
-  }
+// One measurement (in the child process).
+Result measure(const Options& o, long beads, int threads) {
   TimedMill mill(o, beads, threads);
   // The machine is shared (a virtual machine): the best of --repeat windows is the one least
   // disturbed.
@@ -475,7 +465,10 @@ int run(int argc, char** argv) {
     // Prepared in a process of its own, so that the measurements' peak memory is theirs.
     if (!fs::exists(cache_path(o, beads))) {
       const int threads = *std::max_element(o.threads.begin(), o.threads.end());
-      in_child([&] { return std::vector{measure(o, beads, threads, true)}; });
+      in_child([&] {
+        prepare(grown_case(o, beads), cache_path(o, beads), threads);
+        return std::vector<Result>{};
+      });
     }
   }
   auto report = [&](const Result& r) {
@@ -501,7 +494,7 @@ int run(int argc, char** argv) {
   for (int threads : o.threads) {
     if (!side_by_side) {
       for (long beads : o.sizes)
-        report(in_child([&] { return std::vector{measure(o, beads, threads, false)}; })[0]);
+        report(in_child([&] { return std::vector{measure(o, beads, threads)}; })[0]);
       continue;
     }
     const std::vector<Result> results = in_child([&] { return measure_side_by_side(o, threads); });
