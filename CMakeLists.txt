@@ -19,8 +19,12 @@ find_package(fmt REQUIRED)
 find_path(CSV_INCLUDE_DIR csv.h REQUIRED)
 find_library(CSV_LIBRARY csv REQUIRED)
 
+option(STIRDEM_WERROR "Treat warnings in stirdem's own code as errors (CI)" OFF)
 add_library(stirdem_warnings INTERFACE)
-target_compile_options(stirdem_warnings INTERFACE -Wall -Wextra -Wpedantic)
+target_compile_options(stirdem_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+if(STIRDEM_WERROR)
+  target_compile_options(stirdem_warnings INTERFACE -Werror)
+endif()
 # GCC 12 at -O3 reports std::string assignments from literals as overlapping memcpy
 # (false positive, GCC bug 105329); the check stays on for other compilers.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

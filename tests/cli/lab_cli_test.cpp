@@ -11,7 +11,7 @@
 namespace stirdem {
 namespace {
 
-const std::string seed = std::string(STIRDEM_SHARED_DIR) + "/data/seed/";
+const std::string seed = std::string(STIRDEM_SOURCE_DIR) + "/examples/09_lab_data/";
 
 TEST(LabCli, LogOfTheSeedMillLog) {
   const auto out = test::scratch_dir("lab_log") / "out";

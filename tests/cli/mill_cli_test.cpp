@@ -89,8 +89,8 @@ TEST(MillCli, CheckPrintsTheResolvedCase) {
 }
 
 TEST(MillCli, ConvertWritesACaseThatRuns) {
-  const auto r = test::run_stirdem("convert " + std::string(STIRDEM_SHARED_DIR) +
-                                   "/data/seed/legacy_input_StirrExp1.dat");
+  const auto r = test::run_stirdem("convert " + std::string(STIRDEM_SOURCE_DIR) +
+                                   "/examples/07_legacy_input/StirrExp1.dat");
   ASSERT_EQ(r.exit_status, 0) << r.output;
   EXPECT_NE(r.output.find("[mill]\ndiameter_m = 0.18\n"), std::string::npos);
   const auto dir = test::scratch_dir("convert");
@@ -130,7 +130,7 @@ TEST(MillCli, BadMillCases) {
 TEST(MillCli, BadLegacyInput) {
   const auto dir = test::scratch_dir("bad_legacy");
   std::string text =
-      test::read_text(std::string(STIRDEM_SHARED_DIR) + "/data/seed/legacy_input_StirrExp1.dat");
+      test::read_text(std::string(STIRDEM_SOURCE_DIR) + "/examples/07_legacy_input/StirrExp1.dat");
   text.replace(text.find("0.0245;"), 6, "0,0245");
   std::ofstream(dir / "bad.dat") << text;
   const auto r = test::run_stirdem("convert " + (dir / "bad.dat").string());

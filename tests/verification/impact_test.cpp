@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Chung & Ooi (2011) benchmarks 1-3 and the linear-law contact duration
-// (physics-reference.md section 6.1): one collision, measured by its contact event.
+// (Chung & Ooi 2011, Granular Matter 13:643, doi 10.1007/s10035-011-0277-0): one collision,
+// measured by its contact event.
 
 #include <gtest/gtest.h>
 
@@ -81,7 +82,7 @@ void expect_hertz(const Impact& got, const Material& m, const Material& wall, do
   const double r_eff = on_wall ? radius : radius / 2;
   const double v = on_wall ? speed : 2 * speed;
   const double e_star = effective_youngs_modulus_Pa(m, on_wall ? wall : m);
-  // Hertz theory (Johnson 1985 section 11.4; physics-reference 1.6).
+  // Hertz theory (Johnson 1985 section 11.4).
   const double overlap = std::pow(15.0 * m_eff * v * v / (16.0 * e_star * std::sqrt(r_eff)), 0.4);
   const double force = 4.0 / 3.0 * e_star * std::sqrt(r_eff) * std::pow(overlap, 1.5);
   const double duration = hertz_time_constant() * overlap / v;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Tangential physics: oblique impacts in gross sliding against the impulse-momentum result,
-// and the sliding-to-rolling transition of a sphere on a plane (physics-reference 6.1, 6.2).
+// and the sliding-to-rolling transition of a sphere on a plane (Chung & Ooi 2011, Granular
+// Matter 13:643, test 4; the rigid-body impulse solution v_t' = v_t - mu (1 + e) v_n).
 
 #include <gtest/gtest.h>
 

@@ -42,11 +42,20 @@ void TrajectoryRecorder::on_step(const Simulation& sim, bool force) {
 
 namespace {
 std::vector<std::string> energy_header(const Simulation& sim) {
-  std::vector<std::string> h{"time_s",           "kinetic_translational_J", "kinetic_rotational_J",
-                             "gravitational_J",  "elastic_normal_J",        "elastic_tangential_J",
-                             "elastic_rolling_J", "work_in_J",              "normal_damping_J",
-                             "tangential_damping_J", "sliding_J",           "rolling_J",
-                             "stiffness_work_J", "balance_residual_J"};
+  std::vector<std::string> h{"time_s",
+                             "kinetic_translational_J",
+                             "kinetic_rotational_J",
+                             "gravitational_J",
+                             "elastic_normal_J",
+                             "elastic_tangential_J",
+                             "elastic_rolling_J",
+                             "work_in_J",
+                             "normal_damping_J",
+                             "tangential_damping_J",
+                             "sliding_J",
+                             "rolling_J",
+                             "stiffness_work_J",
+                             "balance_residual_J"};
   for (const ShapeGroup& g : sim.setup().groups) {
     h.push_back(g.name + "_torque_N_m");
     h.push_back(g.name + "_power_W");
@@ -72,11 +81,11 @@ void EnergyRecorder::on_step(const Simulation& sim, bool force) {
 }
 
 EventRecorder::EventRecorder(const std::filesystem::path& path)
-    : csv_(path, {"kind", "particle_id", "partner", "material_i", "material_j", "radius_i_m",
-                  "radius_j_m", "start_time_s", "duration_s", "impact_speed_m_s",
-                  "rebound_speed_m_s", "max_overlap_m", "max_normal_force_N",
-                  "max_strain_energy_J", "normal_damping_J", "tangential_damping_J", "sliding_J",
-                  "rolling_J", "ended_by_separation"}) {}
+    : csv_(path,
+           {"kind", "particle_id", "partner", "material_i", "material_j", "radius_i_m",
+            "radius_j_m", "start_time_s", "duration_s", "impact_speed_m_s", "rebound_speed_m_s",
+            "max_overlap_m", "max_normal_force_N", "max_strain_energy_J", "normal_damping_J",
+            "tangential_damping_J", "sliding_J", "rolling_J", "ended_by_separation"}) {}
 
 void EventRecorder::on_step(const Simulation& sim) {
   for (const ContactEvent& e : sim.step_events()) {

@@ -4,10 +4,10 @@
 // What reading a scene and a mill case share: the top-level tables, [[material]], [contact]
 // and [[contact.pair]], and the resolved-case writer. Internal to case/.
 
+#include <toml++/toml.h>
 #include <map>
 #include <string>
 #include <string_view>
-#include <toml++/toml.h>
 #include <vector>
 
 #include "stirdem/case/case_schema.hpp"

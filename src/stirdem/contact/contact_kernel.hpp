@@ -3,9 +3,9 @@
 
 // The contact force of one contact for one step, and its energy increments.
 //
-// Slot order (design.md): geometry -> normal -> damping -> friction limit -> tangential ->
-// rolling -> energy. The same kernel serves bead-bead and bead-wall contacts (a wall has
-// infinite mass: m* = m_i, R* = R_i, and its surface velocity enters the relative velocity).
+// Slot order (docs/theory/contact-laws.md): geometry -> normal -> damping -> friction limit ->
+// tangential -> rolling -> energy. The same kernel serves bead-bead and bead-wall contacts (a wall
+// has infinite mass: m* = m_i, R* = R_i, and its surface velocity enters the relative velocity).
 //
 // Conventions (docs/theory/contact-laws.md):
 //  * Tangential history: the spring xi is rotated onto the current tangent plane and rescaled
@@ -147,7 +147,7 @@ inline NormalSpring normal_spring(const ContactModel& m, double effective_radius
     return {k * overlap_m, k, k, 0.5 * k * overlap_m * overlap_m};
   } else {
     // Hertz: F = (4/3) E* sqrt(R*) delta^(3/2), S_n = 2 E* a, a = sqrt(R* delta),
-    // U = (8/15) E* sqrt(R*) delta^(5/2) (physics-reference 1.2, 2.1).
+    // U = (8/15) E* sqrt(R*) delta^(5/2) (Johnson 1985, section 4.2).
     const double a = std::sqrt(effective_radius_m * std::max(overlap_m, 0.0));
     const double secant = 4.0 / 3.0 * m.youngs_star_Pa * a;
     const double force = secant * overlap_m;

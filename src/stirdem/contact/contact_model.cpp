@@ -62,7 +62,8 @@ double linear_contact_duration_s(double stiffness_N_m, double effective_mass_kg,
 
 double hertz_max_overlap_m(double youngs_star_Pa, double effective_radius_m,
                            double effective_mass_kg, double impact_speed_m_s) {
-  // delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5) (physics-reference 1.6)
+  // delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5) (Johnson 1985, Contact Mechanics,
+  // section 11.4)
   return std::pow(15.0 * effective_mass_kg * impact_speed_m_s * impact_speed_m_s /
                       (16.0 * youngs_star_Pa * std::sqrt(effective_radius_m)),
                   0.4);

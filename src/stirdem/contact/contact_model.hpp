@@ -61,7 +61,8 @@ struct ContactModel {
 };
 
 // Damping ratio zeta of a linear spring-dashpot that rebounds with restitution e:
-// zeta = -ln e / sqrt(pi^2 + ln^2 e) (exact for F_n allowed to go negative; physics-reference 1.3).
+// zeta = -ln e / sqrt(pi^2 + ln^2 e) (exact for F_n allowed to go negative;
+// docs/theory/contact-laws.md).
 double damping_ratio_for_restitution(double restitution);
 
 ContactModel resolve_contact(const ContactSpec& spec, const Material& a, const Material& b);
@@ -71,7 +72,7 @@ double effective_youngs_modulus_Pa(const Material& a, const Material& b);
 double effective_shear_modulus_Pa(const Material& a, const Material& b);
 
 // Contact durations, used by the time-step rule and the verification tests.
-// Linear: t_c = sqrt(m*/k_n) sqrt(pi^2 + ln^2 e) (damped oscillator, physics-reference 1.3).
+// Linear: t_c = sqrt(m*/k_n) sqrt(pi^2 + ln^2 e) (damped oscillator, docs/theory/contact-laws.md).
 double linear_contact_duration_s(double stiffness_N_m, double effective_mass_kg,
                                  double restitution);
 // Hertz, elastic: t_c = 2.9432 delta_max / v (Johnson 1985, Contact Mechanics, section 11.4).

@@ -8,7 +8,7 @@
 
 namespace stirdem {
 
-// A batch, vertical, pin-stirred mill (the lab mill of docs/mission.md): a flat-floored
+// A batch, vertical, pin-stirred mill (the lab mill of docs/lab-mill.md): a flat-floored
 // cylinder on the z axis, floor at z = 0, an optional flat lid at the top, a shaft hanging
 // from the top on the axis, and pins through the shaft, each turned by the phase angle from
 // the one above. SI units.

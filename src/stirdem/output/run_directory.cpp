@@ -14,7 +14,8 @@ namespace fs = std::filesystem;
 RunDirectory::RunDirectory(fs::path final_path, bool overwrite)
     : final_(std::move(final_path)), overwrite_(overwrite) {
   if (fs::exists(final_) && !overwrite_)
-    throw InputError(final_.string() + ": the run directory exists (use --overwrite to replace it)");
+    throw InputError(final_.string() +
+                     ": the run directory exists (use --overwrite to replace it)");
   const fs::path parent = final_.has_parent_path() ? final_.parent_path() : fs::path(".");
   fs::create_directories(parent);
   staging_ = parent / ("." + final_.filename().string() + ".partial-" + std::to_string(getpid()));

@@ -467,17 +467,17 @@ void Simulation::rebuild_neighbors() {
     for (std::size_t c = 0; c < chunk_count; ++c) {
       StatePool& pool = pools_[c];
       const auto chunk = static_cast<std::uint32_t>(c);
-      const std::size_t lo = chunk_begin_[c];
-      const std::size_t hi = chunk_begin_[c + 1];
+      const std::size_t first = chunk_begin_[c];
+      const std::size_t last = chunk_begin_[c + 1];
       const auto open = [](std::uint32_t s) { return s != kNoContact; };
       const auto count =
-          static_cast<std::size_t>(std::count_if(pair_slot_.begin() + pair_offset_[lo],
-                                                 pair_slot_.begin() + pair_offset_[hi], open) +
-                                   std::count_if(wall_slot_.begin() + wall_offset_[lo],
-                                                 wall_slot_.begin() + wall_offset_[hi], open));
+          static_cast<std::size_t>(std::count_if(pair_slot_.begin() + pair_offset_[first],
+                                                 pair_slot_.begin() + pair_offset_[last], open) +
+                                   std::count_if(wall_slot_.begin() + wall_offset_[first],
+                                                 wall_slot_.begin() + wall_offset_[last], open));
       pool.states.reserve(count);
       if (has_rolling_) pool.rolling.reserve(count);
-      for (std::size_t i = lo; i < hi; ++i) {
+      for (std::size_t i = first; i < last; ++i) {
         for (std::uint32_t e = pair_offset_[i]; e < pair_offset_[i + 1]; ++e)
           if (pair_slot_[e] != kNoContact) pair_slot_[e] = carry(pool, chunk, pair_slot_[e]);
         for (std::uint32_t e = wall_offset_[i]; e < wall_offset_[i + 1]; ++e)
@@ -832,7 +832,7 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
       ledger_.group_work_J[g] += s.group_work_J[g];
       group_loads_[g].torque_N_m += b.loads[g].torque_N_m;
     }
-    for (std::size_t s = 0; s < shape_force_N_.size(); ++s) shape_force_N_[s] += b.shape_force_N[s];
+    for (std::size_t k = 0; k < shape_force_N_.size(); ++k) shape_force_N_[k] += b.shape_force_N[k];
     step_events_.insert(step_events_.end(), b.events.begin(), b.events.end());
   }
   for (std::size_t g = 0; g < group_count; ++g)

@@ -13,7 +13,7 @@ namespace stirdem {
 namespace {
 
 const std::string seed_file =
-    std::string(STIRDEM_SHARED_DIR) + "/data/seed/legacy_input_StirrExp1.dat";
+    std::string(STIRDEM_SOURCE_DIR) + "/examples/07_legacy_input/StirrExp1.dat";
 
 // The resolved case without its first lines (which name the source file).
 std::string body(const MillCase& c) {

@@ -19,7 +19,7 @@
 namespace stirdem::lab {
 namespace {
 
-const std::string seed = std::string(STIRDEM_SHARED_DIR) + "/data/seed/";
+const std::string seed = std::string(STIRDEM_SOURCE_DIR) + "/examples/09_lab_data/";
 
 std::string error_of(const std::function<void()>& f) {
   try {

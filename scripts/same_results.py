@@ -1,0 +1,100 @@
+#!/usr/bin/env python3
+"""Runs the scene examples and the small pin mill (1 and 2 threads) with two stirdem builds and
+compares what they wrote, value for value as text (so bitwise for the numbers written):
+  * CSV files column by column, for every column the old run wrote (new columns are allowed);
+  * summary.json key by key, for every key the old run wrote, leaving out the timings (wall
+    times, rates, phase shares);
+  * any other file byte for byte.
+A key or column the new build renamed or dropped is listed; a value that differs fails.
+
+  python3 scripts/same_results.py OLD_STIRDEM NEW_STIRDEM [--work DIR]
+"""
+import argparse
+import csv
+import json
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+CASES = [("01_hertz_sphere_pair", [1]), ("02_restitution_on_plane", [1]),
+         ("03_oblique_sliding", [1]), ("04_stirred_box", [1]), ("08_small_pin_mill", [1, 2])]
+TIMING = ("wall_time_s", "sampling_wall_time_s", "particle_steps_per_second", "phase_share")
+
+
+def flatten(value, prefix=""):
+    if isinstance(value, dict):
+        out = {}
+        for k, v in value.items():
+            out.update(flatten(v, f"{prefix}{k}."))
+        return out
+    return {prefix[:-1]: value}
+
+
+def columns(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    return {name: [r[k] for r in rows[1:]] for k, name in enumerate(rows[0])} if rows else {}
+
+
+def compare(old, new, label):
+    differ, missing = [], []
+    for a in sorted(p for p in old.rglob("*") if p.is_file()):
+        rel = a.relative_to(old)
+        b = new / rel
+        if not b.exists():
+            missing.append(f"{label}: {rel}")
+            continue
+        if a.name == "summary.json":
+            fa, fb = flatten(json.loads(a.read_text())), flatten(json.loads(b.read_text()))
+            for k, v in fa.items():
+                if k.split(".")[0] in TIMING:
+                    continue
+                if k not in fb:
+                    missing.append(f"{label}: {rel} {k}")
+                elif fb[k] != v:
+                    differ.append(f"{label}: {rel} {k}: {v} -> {fb[k]}")
+        elif a.suffix == ".csv":
+            ca, cb = columns(a), columns(b)
+            for k, v in ca.items():
+                if k not in cb:
+                    missing.append(f"{label}: {rel} column {k}")
+                elif cb[k] != v:
+                    differ.append(f"{label}: {rel} column {k} differs")
+        elif a.read_bytes() != b.read_bytes():
+            differ.append(f"{label}: {rel} differs")
+    return differ, missing
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("old")
+    ap.add_argument("new")
+    ap.add_argument("--work", default=None)
+    args = ap.parse_args()
+    work = Path(args.work or tempfile.mkdtemp())
+    differ, missing = [], []
+    for case, threads in CASES:
+        for t in threads:
+            dirs = {}
+            for side, exe in (("old", args.old), ("new", args.new)):
+                dirs[side] = work / side / f"{case}-{t}"
+                subprocess.run([exe, "run", str(ROOT / "examples" / case / "case.toml"), "--threads",
+                                str(t), "--out", str(dirs[side]), "--overwrite"],
+                               check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            d, m = compare(dirs["old"], dirs["new"], f"{case} ({t} thread{'s' if t > 1 else ''})")
+            differ += d
+            missing += m
+    for line in missing:
+        print("not in the new run:", line)
+    for line in differ:
+        print("DIFFERS:", line)
+    if not differ:
+        print(f"same results: every value the old build wrote, {len(CASES)} cases "
+              "(the small pin mill on 1 and 2 threads)")
+    return 1 if differ else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
