@@ -5,7 +5,8 @@ compares what they wrote, value for value as text (so bitwise for the numbers wr
   * summary.json key by key, for every key the old run wrote, leaving out the timings (wall
     times, rates, phase shares);
   * any other file byte for byte.
-A key or column the new build renamed or dropped is listed; a value that differs fails.
+A key or column the new build dropped is listed; a value that differs fails. Names renamed on
+purpose are in RENAMED.
 
   python3 scripts/same_results.py OLD_STIRDEM NEW_STIRDEM [--work DIR]
 """
@@ -20,22 +21,31 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 CASES = [("01_hertz_sphere_pair", [1]), ("02_restitution_on_plane", [1]),
          ("03_oblique_sliding", [1]), ("04_stirred_box", [1]), ("08_small_pin_mill", [1, 2])]
+# Names changed on purpose (old -> new), in keys, columns and text values.
+RENAMED = {"bead_moving_shape": "bead_stirrer"}
 TIMING = ("wall_time_s", "sampling_wall_time_s", "particle_steps_per_second", "phase_share")
+
+
+def renamed(text):
+    for old, new in RENAMED.items():
+        text = text.replace(old, new)
+    return text
 
 
 def flatten(value, prefix=""):
     if isinstance(value, dict):
         out = {}
         for k, v in value.items():
-            out.update(flatten(v, f"{prefix}{k}."))
+            out.update(flatten(v, f"{prefix}{renamed(k)}."))
         return out
-    return {prefix[:-1]: value}
+    return {prefix[:-1]: renamed(value) if isinstance(value, str) else value}
 
 
 def columns(path):
     with open(path, newline="") as f:
         rows = list(csv.reader(f))
-    return {name: [r[k] for r in rows[1:]] for k, name in enumerate(rows[0])} if rows else {}
+    return {renamed(name): [renamed(r[k]) for r in rows[1:]] for k, name in enumerate(rows[0])} \
+        if rows else {}
 
 
 def compare(old, new, label):

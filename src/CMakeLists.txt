@@ -1,42 +1,90 @@
-add_library(stirdem_core
-  stirdem/core/error.cpp
-  stirdem/case/option_table.cpp
-  stirdem/case/case_schema.cpp
-  stirdem/case/case_reader.cpp
-  stirdem/case/scene_case.cpp
-  stirdem/case/mill_case.cpp
-  stirdem/case/legacy_input.cpp
-  stirdem/geometry/pin_mill.cpp
-  stirdem/particles/charge.cpp
-  stirdem/particles/particle_store.cpp
-  stirdem/geometry/shape.cpp
-  stirdem/contact/contact_model.cpp
-  stirdem/neighbor/cell_grid.cpp
-  stirdem/dynamics/time_step.cpp
-  stirdem/sim/simulation.cpp
-  stirdem/sim/scene_run.cpp
-  stirdem/sim/mill_run.cpp
-  stirdem/analyze/statistics.cpp
-  stirdem/analyze/power_sampler.cpp
-  stirdem/analyze/spectra.cpp
-  stirdem/output/vtk_frames.cpp
-  stirdem/output/figures.cpp
-  stirdem/lab/table.cpp
-  stirdem/lab/fit.cpp
-  stirdem/lab/mill_log.cpp
-  stirdem/lab/sieve.cpp
-  stirdem/lab/wear.cpp
-  stirdem/analyze/recorders.cpp
-  stirdem/output/run_directory.cpp
-  stirdem/output/csv_writer.cpp
-)
-add_library(stirdem::core ALIAS stirdem_core)
-target_include_directories(stirdem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CSV_INCLUDE_DIR})
-target_compile_definitions(stirdem_core
+# The layers, each one library that links only the layers below it (ARCHITECTURE.md). Every
+# layer's folders are listed once, in `stirdem_layers`; scripts/check_layers.py reads them from
+# here and fails the build on an include of a layer above (or beside) the includer's own.
+#
+#   core -> model -> case  -> engine -> analyze -> output -> app -> (cli)
+#                 -> lab ---------------------------------------^
+set(stirdem_layers
+  "core:core"
+  "model:particles,geometry,contact,neighbor,dynamics,scene"
+  "case:case"
+  "lab:lab"
+  "engine:engine"
+  "analyze:analyze"
+  "output:output"
+  "app:app")
+# What each layer may include besides itself (the layers it links).
+set(stirdem_layer_links
+  "model:core"
+  "case:core,model"
+  "lab:core,model"
+  "engine:core,model"
+  "analyze:core,model,case,engine"
+  "output:core,model,case,engine,analyze"
+  "app:core,model,case,lab,engine,analyze,output")
+
+function(stirdem_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;LINKS;PUBLIC_DEPS" ${ARGN})
+  add_library(stirdem_${name} ${L_SOURCES})
+  add_library(stirdem::${name} ALIAS stirdem_${name})
+  target_include_directories(stirdem_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(stirdem_${name} PUBLIC ${L_LINKS} ${L_PUBLIC_DEPS} PRIVATE stirdem_warnings)
+endfunction()
+
+stirdem_layer(core SOURCES stirdem/core/error.cpp stirdem/core/text_file.cpp
+              PUBLIC_DEPS fmt::fmt)
+stirdem_layer(model
+  SOURCES stirdem/particles/charge.cpp stirdem/particles/particle_store.cpp
+          stirdem/geometry/shape.cpp stirdem/geometry/pin_mill.cpp
+          stirdem/contact/contact_model.cpp stirdem/contact/contact_law_registry.cpp
+          stirdem/neighbor/cell_grid.cpp stirdem/dynamics/time_step.cpp
+  LINKS stirdem::core)
+stirdem_layer(case
+  SOURCES stirdem/case/option_table.cpp stirdem/case/case_schema.cpp stirdem/case/case_reader.cpp
+          stirdem/case/scene_case.cpp stirdem/case/mill_case.cpp stirdem/case/legacy_input.cpp
+  LINKS stirdem::model PUBLIC_DEPS tomlplusplus::tomlplusplus)
+stirdem_layer(lab
+  SOURCES stirdem/lab/table.cpp stirdem/lab/fit.cpp stirdem/lab/mill_log.cpp stirdem/lab/sieve.cpp
+          stirdem/lab/wear.cpp
+  LINKS stirdem::model)
+target_include_directories(stirdem_lab PRIVATE ${CSV_INCLUDE_DIR})
+target_link_libraries(stirdem_lab PRIVATE ${CSV_LIBRARY})
+stirdem_layer(engine SOURCES stirdem/engine/simulation.cpp
+              LINKS stirdem::model PUBLIC_DEPS OpenMP::OpenMP_CXX)
+stirdem_layer(analyze
+  SOURCES stirdem/analyze/statistics.cpp stirdem/analyze/power_sampler.cpp
+          stirdem/analyze/spectra.cpp stirdem/analyze/energy_split.cpp
+          stirdem/analyze/mill_summary.cpp
+  LINKS stirdem::engine stirdem::case)
+stirdem_layer(output
+  SOURCES stirdem/output/run_directory.cpp stirdem/output/csv_writer.cpp
+          stirdem/output/vtk_frames.cpp stirdem/output/figures.cpp stirdem/output/summary_json.cpp
+          stirdem/output/scene_files.cpp stirdem/output/mill_files.cpp
+  LINKS stirdem::analyze PUBLIC_DEPS nlohmann_json::nlohmann_json)
+target_compile_definitions(stirdem_output
   PRIVATE STIRDEM_FIGURES_SCRIPT="${PROJECT_SOURCE_DIR}/python/stirdem_figures.py")
-target_link_libraries(stirdem_core
-  PUBLIC OpenMP::OpenMP_CXX fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${CSV_LIBRARY}
-  PRIVATE stirdem_warnings)
+stirdem_layer(app SOURCES stirdem/app/scene_job.cpp stirdem/app/mill_job.cpp
+              LINKS stirdem::output stirdem::lab)
+
+# The build fails on an include that goes up (or across) the layers.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+string(REPLACE ";" "|" layers_arg "${stirdem_layers}")
+string(REPLACE ";" "|" links_arg "${stirdem_layer_links}")
+file(GLOB_RECURSE stirdem_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stirdem/*.[ch]pp
+     ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.[ch]pp)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/layers.ok
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_layers.py
+          --src ${CMAKE_CURRENT_SOURCE_DIR} --layers "${layers_arg}"
+          --links "${links_arg}"
+  COMMAND ${CMAKE_COMMAND} -E touch ${CMAKE_CURRENT_BINARY_DIR}/layers.ok
+  DEPENDS ${stirdem_sources} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py
+  COMMENT "Checking that every include goes down the layers"
+  VERBATIM)
+add_custom_target(stirdem_layer_check ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/layers.ok)
+foreach(layer core model case lab engine analyze output app)
+  add_dependencies(stirdem_${layer} stirdem_layer_check)
+endforeach()
 
 file(READ ${PROJECT_SOURCE_DIR}/examples/05_lab_mill_demo/case.toml DEFAULT_CASE_TOML)
 configure_file(cli/default_case.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_case.cpp @ONLY)
@@ -47,4 +95,4 @@ add_executable(stirdem cli/main.cpp cli/run_command.cpp cli/check_command.cpp
                cli/convert_command.cpp cli/lab_command.cpp cli/compare_command.cpp
                ${CMAKE_CURRENT_BINARY_DIR}/default_case.cpp)
 target_include_directories(stirdem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stirdem PRIVATE stirdem::core CLI11::CLI11 stirdem_warnings)
+target_link_libraries(stirdem PRIVATE stirdem::app CLI11::CLI11 stirdem_warnings)

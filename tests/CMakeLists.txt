@@ -4,7 +4,7 @@ include(GoogleTest)
 function(stirdem_add_test source)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE stirdem::core GTest::gtest_main stirdem_warnings)
+  target_link_libraries(${name} PRIVATE stirdem::app GTest::gtest_main stirdem_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     STIRDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -12,7 +12,7 @@
 #include <random>
 
 #include "stirdem/core/constants.hpp"
-#include "stirdem/sim/simulation.hpp"
+#include "stirdem/engine/simulation.hpp"
 
 namespace stirdem {
 namespace {

@@ -34,9 +34,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "stirdem/analyze/sampling_recorders.hpp"
+#include "stirdem/app/mill_job.hpp"
 #include "stirdem/core/constants.hpp"
 #include "stirdem/core/error.hpp"
-#include "stirdem/sim/mill_run.hpp"
 
 namespace stirdem {
 namespace {

@@ -4,10 +4,10 @@
 #include <cmath>
 
 #include "cli/commands.hpp"
+#include "stirdem/app/scene_job.hpp"
 #include "stirdem/case/case_reader.hpp"
 #include "stirdem/case/mill_case.hpp"
 #include "stirdem/case/scene_case.hpp"
-#include "stirdem/sim/scene_run.hpp"
 
 namespace stirdem::cli {
 
@@ -29,10 +29,7 @@ void add_check_command(CLI::App& app, int& exit_status) {
       return;
     }
     const SceneCase c = parse_scene_case(text, *path);
-    Simulation sim(c.setup, c.settings);
-    for (const ParticleInit& p : c.particles) sim.add_particle(p);
-    sim.initialize();
-    check_initial_overlaps(c, sim, max_initial_overlap_fraction);
+    build_scene(c);
     fmt::print("{}", resolved_case_toml(c));
     fmt::print("\n# {} particles, {} shapes, {} groups\n", c.particles.size(),
                c.setup.shapes.size(), c.setup.groups.size());

@@ -13,11 +13,11 @@
 #include "stirdem/core/error.hpp"
 #include "stirdem/lab/mill_log.hpp"
 #include "stirdem/lab/sieve.hpp"
-#include "stirdem/lab/stress_energy.hpp"
 #include "stirdem/lab/wear.hpp"
 #include "stirdem/output/csv_writer.hpp"
 #include "stirdem/output/figures.hpp"
 #include "stirdem/output/run_directory.hpp"
+#include "stirdem/particles/stress_energy.hpp"
 
 namespace stirdem::cli {
 
@@ -307,7 +307,7 @@ void stress_energy_command(CLI::App& lab, int& exit_status) {
         fmt::format("tip speed {:.4g} m/s; SE = d^3 rho v_t^2 (exponent 2, kinetic energy)\n", v_t);
     for (double rho : lab::parse_decimal_list(*densities, "--densities-kg-m3"))
       for (double d_mm : lab::parse_decimal_list(*diameters, "--diameters-mm")) {
-        const double se = lab::media_stress_energy_J(d_mm / 1000.0, rho, v_t);
+        const double se = media_stress_energy_J(d_mm / 1000.0, rho, v_t);
         rows.push_back({{"diameter_mm", d_mm}, {"density_kg_m3", rho}, {"stress_energy_J", se}});
         table += fmt::format("{:>6g} mm {:>7g} kg/m3: {:.4g} J\n", d_mm, rho, se);
       }

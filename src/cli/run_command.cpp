@@ -7,11 +7,11 @@
 #include <filesystem>
 
 #include "cli/commands.hpp"
+#include "stirdem/app/mill_job.hpp"
+#include "stirdem/app/scene_job.hpp"
 #include "stirdem/case/case_reader.hpp"
 #include "stirdem/case/mill_case.hpp"
 #include "stirdem/case/scene_case.hpp"
-#include "stirdem/sim/mill_run.hpp"
-#include "stirdem/sim/scene_run.hpp"
 
 namespace stirdem::cli {
 
@@ -31,6 +31,17 @@ struct RunOptions {
   int threads = 0;
   bool overwrite = false;
 };
+
+// "normal_damping 1.2, tangential_damping 0.3, ..." for the loss channels.
+std::string channel_list(const ChannelEnergies& values, double per, const char* format) {
+  std::string text;
+  for (const ChannelInfo& c : kChannels) {
+    if (c.role != ChannelRole::loss) continue;
+    text += fmt::format("{}{} ", text.empty() ? "" : ", ", c.name);
+    text += fmt::format(fmt::runtime(format), values[c.channel] / per);
+  }
+  return text;
+}
 
 void print_progress(const RunProgress& p) {
   const std::string line =
@@ -63,13 +74,14 @@ void run_scene_case(SceneCase c, const RunOptions& opt, int& exit_status) {
       "{:.3g} particle-steps/s\n",
       s.complete ? "done" : "stopped early", s.particles, s.steps, s.time_step_s,
       s.steps_per_contact, s.wall_time_s, s.particle_steps_per_second());
+  const BalanceTerms b = balance_terms(s.start, s.end);
+  const ChannelEnergies lost = s.end.channel_J - s.start.channel_J;
   fmt::print(
-      "energy: work in {:.6g} J, dissipated {:.6g} J (normal damping {:.4g}, tangential "
-      "damping {:.4g}, sliding {:.4g}, rolling {:.4g}), balance error {:.2e}\n",
-      s.end.work_in_J() - s.start.work_in_J(), s.end.dissipated_J() - s.start.dissipated_J(),
-      s.end.normal_damping_J - s.start.normal_damping_J,
-      s.end.tangential_damping_J - s.start.tangential_damping_J,
-      s.end.sliding_J - s.start.sliding_J, s.end.rolling_J - s.start.rolling_J,
+      "energy: work in {:.6g} J = dissipated {:.6g} J ({}) + change of stored {:.6g} J "
+      "(kinetic {:.4g}, potential {:.4g}, elastic {:.4g}) - model work {:.4g} J + "
+      "residual {:.3g} J ({:.2e} of the largest flow)\n",
+      b.work_in_J, b.dissipated_J, channel_list(lost, 1.0, "{:.4g}"), b.stored_change_J,
+      b.kinetic_change_J, b.potential_change_J, b.elastic_change_J, b.model_work_J, b.residual_J,
       s.energy_balance_error_rel());
   fmt::print("results in {}\n", dir.final_path().string());
   exit_status = s.complete ? 0 : 130;
@@ -97,13 +109,23 @@ void run_mill_case(MillCase c, const RunOptions& opt, int& exit_status) {
       "media\n",
       s.power.mean, s.power.standard_error, s.torque_mean_N_m,
       s.media_mass_kg > 0 ? s.power.mean / s.media_mass_kg : 0.0);
+  fmt::print("dissipation: {:.4g} W = normal {:.1f} % + shear {:.1f} % + rolling {:.1f} % ({})\n",
+             d, pct(s.channel_W.sum(LossMode::normal)), pct(s.channel_W.sum(LossMode::shear)),
+             pct(s.channel_W.sum(LossMode::rolling)), channel_list(s.channel_W, 1.0, "{:.4g} W"));
+  const BalanceTerms& b = s.balance_J;
   fmt::print(
-      "dissipation: {:.4g} W = normal {:.1f} % + shear {:.1f} % (tangential damping {:.1f} %, "
-      "sliding {:.1f} %) + rolling {:.1f} %\n",
-      d, pct(s.normal_damping_W), pct(s.tangential_damping_W + s.sliding_W),
-      pct(s.tangential_damping_W), pct(s.sliding_W), pct(s.rolling_W));
-  fmt::print("energy balance error over the sampling window: {:.2e} of the stirrer's work\n",
-             s.energy_balance_error_rel);
+      "balance over the sampling window: stirrer {:.4g} W = dissipation {:.4g} W + change of "
+      "stored {:.3g} W (kinetic {:.3g}, potential {:.3g}, elastic {:.3g}) - stiffness work "
+      "{:.3g} W + residual {:.3g} W ({:.2e} of the stirrer's work)\n",
+      s.rate_W(b.work_in_J), s.rate_W(b.dissipated_J), s.rate_W(b.stored_change_J),
+      s.rate_W(b.kinetic_change_J), s.rate_W(b.potential_change_J), s.rate_W(b.elastic_change_J),
+      s.rate_W(b.model_work_J), s.rate_W(b.residual_J), s.energy_balance_error_rel);
+  std::string by_surface;
+  for (const SurfaceFlow& f : s.surfaces)
+    if (f.kind == ContactKind::bead_stirrer)
+      by_surface +=
+          fmt::format("{}{} {:.4g}", by_surface.empty() ? "" : ", ", f.name, s.rate_W(f.work_J));
+  if (!by_surface.empty()) fmt::print("stirrer power by surface (W): {}\n", by_surface);
   fmt::print("results in {}\n", dir.final_path().string());
   exit_status = s.complete ? 0 : 130;
 }

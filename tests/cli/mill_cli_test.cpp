@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <set>
+
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -27,7 +30,8 @@ TEST(MillCli, RunWritesTheRunDirectory) {
   EXPECT_NE(r.output.find("power: "), std::string::npos);
   EXPECT_NE(r.output.find("(mean +- standard error)"), std::string::npos);
   EXPECT_NE(r.output.find("normal"), std::string::npos);
-  EXPECT_NE(r.output.find("energy balance error"), std::string::npos);
+  EXPECT_NE(r.output.find("balance over the sampling window: stirrer "), std::string::npos);
+  EXPECT_NE(r.output.find("stirrer power by surface (W): shaft "), std::string::npos);
   EXPECT_NE(r.output.find("results in " + out.string()), std::string::npos);
 
   const auto summary = nlohmann::json::parse(test::read_text(out / "summary.json"));
@@ -77,6 +81,68 @@ TEST(MillCli, RunWritesTheRunDirectory) {
                 .rfind("joules ,Events\n0.00000000000e+00,", 0),
             0u);
   EXPECT_TRUE(std::filesystem::exists(out / "case.resolved.toml"));
+}
+
+// The ledger a user reads: every term of the balance shown, adding up; the stirrer's power split
+// by surface, adding up to it; the dissipation split by contact kind and by surface.
+TEST(MillCli, PowerAddsUpByTermAndBySurface) {
+  const auto out = test::scratch_dir("mill_ledger") / "run";
+  const auto r = test::run_stirdem("run " + test::example("08_small_pin_mill") +
+                                   " --threads 1 --out " + out.string());
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  const auto summary = nlohmann::json::parse(test::read_text(out / "summary.json"));
+  const auto& b = summary["energy_balance_W"];
+  const double power = b["power"].get<double>();
+  ASSERT_GT(power, 0.0);
+  // power = dissipation + change of stored - model work + residual (the residual is what is
+  // left, so this checks that each term is the one shown).
+  EXPECT_NEAR(b["dissipation"].get<double>() + b["kinetic_change"].get<double>() +
+                  b["potential_change"].get<double>() + b["elastic_change"].get<double>() -
+                  b["model_work"].get<double>() + b["residual"].get<double>(),
+              power, 1e-9 * power);
+  EXPECT_LT(std::abs(b["residual"].get<double>()), 1e-2 * power);
+  EXPECT_NEAR(b["dissipation"].get<double>(), summary["dissipation_W"]["total"].get<double>(),
+              1e-9 * power);
+
+  // By surface: the stirrer's surfaces (shaft and pins) do all of its work, the chamber none.
+  double stirrer_W = 0.0, surface_loss_W = 0.0;
+  std::set<std::string> names;
+  for (const auto& s : summary["surfaces"]) {
+    names.insert(s["name"].get<std::string>());
+    const double work = s["work_W"].get<double>();
+    if (s["kind"] == "bead_stirrer")
+      stirrer_W += work;
+    else
+      EXPECT_EQ(work, 0.0) << s["name"];
+    surface_loss_W += s["dissipation_W"]["total"].get<double>();
+  }
+  EXPECT_EQ(names,
+            (std::set<std::string>{"chamber_wall", "floor", "lid", "shaft", "pin1", "pin2"}));
+  EXPECT_NEAR(stirrer_W, power, 1e-9 * power);
+  // By kind: bead-bead + the surfaces' kinds = all of the dissipation, channel by channel.
+  const auto& kinds = summary["dissipation_by_kind_W"];
+  EXPECT_NEAR(kinds["bead_bead"]["total"].get<double>() + surface_loss_W,
+              summary["dissipation_W"]["total"].get<double>(), 1e-9 * power);
+  for (const char* channel : {"normal_damping", "tangential_damping", "sliding", "rolling"}) {
+    double sum = 0.0;
+    for (const char* kind : {"bead_bead", "bead_wall", "bead_stirrer"})
+      sum += kinds[kind][channel].get<double>();
+    EXPECT_NEAR(sum, summary["dissipation_W"][channel].get<double>(), 1e-9 * power) << channel;
+  }
+  EXPECT_GT(kinds["bead_stirrer"]["total"].get<double>(), 0.0);
+  EXPECT_GT(kinds["bead_wall"]["total"].get<double>(), 0.0);
+
+  // power.csv, interval by interval: the same balance, and the surfaces' power adds up.
+  for (const auto& row : test::read_csv(out / "power.csv")) {
+    const double p = num(row, "power_W");
+    EXPECT_NEAR(num(row, "dissipation_W") + num(row, "kinetic_change_W") +
+                    num(row, "potential_change_W") + num(row, "elastic_change_W") -
+                    num(row, "stiffness_work_W") + num(row, "balance_error_W"),
+                p, 1e-9 * std::abs(p) + 1e-12);
+    EXPECT_NEAR(num(row, "shaft_power_W") + num(row, "pin1_power_W") + num(row, "pin2_power_W"), p,
+                1e-9 * std::abs(p) + 1e-12);
+    EXPECT_EQ(num(row, "chamber_wall_power_W"), 0.0);
+  }
 }
 
 TEST(MillCli, CheckPrintsTheResolvedCase) {

@@ -91,7 +91,20 @@ TEST(CliExamples, StirredBoxEnergyBalances) {
   EXPECT_TRUE(summary["complete"].get<bool>());
   EXPECT_GT(summary["energy"]["work_in_J"].get<double>(), 0.0);
   EXPECT_LT(std::abs(summary["energy"]["energy_balance_error_rel"].get<double>()), 5e-3);
-  EXPECT_GT(summary["events"]["bead_moving_shape"].get<int>(), 0);
+  EXPECT_GT(summary["events"]["bead_stirrer"].get<int>(), 0);
+  // Every surface is counted: the blade does all of the paddle's work, each wall none; the
+  // losses by surface and bead-bead make up the whole dissipation.
+  const double work = summary["energy"]["work_in_J"].get<double>();
+  double losses = summary["dissipation_by_kind_J"]["bead_bead"]["total"].get<double>();
+  ASSERT_EQ(summary["surfaces"].size(), 7u);
+  for (const auto& surface : summary["surfaces"]) {
+    if (surface["name"] == "blade")
+      EXPECT_NEAR(surface["work_J"].get<double>(), work, 1e-9 * work);
+    else
+      EXPECT_EQ(surface["work_J"].get<double>(), 0.0) << surface["name"];
+    losses += surface["dissipation_J"]["total"].get<double>();
+  }
+  EXPECT_NEAR(losses, summary["energy"]["dissipated_J"].get<double>(), 1e-9 * work);
   // energy.csv: the last row's residual is the whole run's balance error.
   const auto rows = test::read_csv(out / "energy.csv");
   EXPECT_NEAR(num(rows.back(), "balance_residual_J"),

@@ -8,7 +8,7 @@
 
 #include "stirdem/contact/contact_model.hpp"
 #include "stirdem/dynamics/time_step.hpp"
-#include "stirdem/sim/simulation.hpp"
+#include "stirdem/engine/simulation.hpp"
 
 namespace stirdem::test {
 

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "stirdem/app/mill_job.hpp"
 #include "stirdem/case/mill_case.hpp"
-#include "stirdem/sim/mill_run.hpp"
 #include "support/cli.hpp"
 
 namespace stirdem {

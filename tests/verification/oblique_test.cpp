@@ -131,8 +131,10 @@ TEST(SlidingToRolling, SphereRollsOffAtFiveSeventhsOfItsSpeed) {
     // The energy lost, 1/2 m v0^2 (1 - 5/7) = m v0^2 / 7, is lost in the tangential contact:
     // by sliding, and by the dashpot that damps the spring once the sphere sticks.
     const EnergyLedger& l = sim.ledger();
-    EXPECT_NEAR((l.sliding_J + l.tangential_damping_J) / (mass * v0 * v0 / 7), 1.0, 0.01);
-    EXPECT_GT(l.sliding_J / (mass * v0 * v0 / 7), 0.8);
+    EXPECT_NEAR((l.channel_J[Channel::sliding] + l.channel_J[Channel::tangential_damping]) /
+                    (mass * v0 * v0 / 7),
+                1.0, 0.01);
+    EXPECT_GT(l.channel_J[Channel::sliding] / (mass * v0 * v0 / 7), 0.8);
   }
 }
 

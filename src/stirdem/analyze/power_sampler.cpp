@@ -18,16 +18,23 @@ bool PowerSampler::on_step(const Simulation& sim) {
   const EnergyLedger& a = interval_start_;
   const EnergyLedger& b = sim.ledger();
   const auto g = static_cast<std::size_t>(group_);
+  const BalanceTerms t = balance_terms(a, b);
   PowerSample s;
   s.time_s = sim.time_s();
   s.torque_N_m = torque_sum_ / static_cast<double>(torque_steps_);
   s.power_W = (b.group_work_J[g] - a.group_work_J[g]) / elapsed;
-  s.normal_damping_W = (b.normal_damping_J - a.normal_damping_J) / elapsed;
-  s.tangential_damping_W = (b.tangential_damping_J - a.tangential_damping_J) / elapsed;
-  s.sliding_W = (b.sliding_J - a.sliding_J) / elapsed;
-  s.rolling_W = (b.rolling_J - a.rolling_J) / elapsed;
+  const ChannelEnergies change = b.channel_J - a.channel_J;
+  for (std::size_t k = 0; k < kChannelCount; ++k) s.channel_W.J[k] = change.J[k] / elapsed;
+  s.kinetic_change_W = t.kinetic_change_J / elapsed;
+  s.potential_change_W = t.potential_change_J / elapsed;
+  s.elastic_change_W = t.elastic_change_J / elapsed;
   s.kinetic_J = b.kinetic_J();
-  s.balance_error_W = balance_residual_J(a, b) / elapsed;
+  s.balance_error_W = t.residual_J / elapsed;
+  for (std::size_t k = 0; k < b.surface_work_J.size(); ++k) {
+    s.surface_power_W.push_back((b.surface_work_J[k] - a.surface_work_J[k]) / elapsed);
+    s.surface_dissipation_W.push_back(
+        (b.surface_channel_J[k].losses() - a.surface_channel_J[k].losses()) / elapsed);
+  }
   samples_.push_back(s);
   interval_start_ = b;
   interval_start_s_ = sim.time_s();

@@ -3,26 +3,27 @@
 
 #include <vector>
 
-#include "stirdem/analyze/energy_ledger.hpp"
-#include "stirdem/sim/simulation.hpp"
+#include "stirdem/dynamics/energy_ledger.hpp"
+#include "stirdem/engine/simulation.hpp"
 
 namespace stirdem {
 
 // One sampling interval of a mill run: the stirrer's mean torque and power and where the
-// energy went, as rates in W.
+// energy went, as rates in W: power = losses + change of stored - model work + balance error.
 struct PowerSample {
   double time_s = 0.0;  // end of the interval
   double torque_N_m = 0.0;
-  double power_W = 0.0;  // work of the stirrer over the interval / its length
-  double normal_damping_W = 0.0;
-  double tangential_damping_W = 0.0;
-  double sliding_W = 0.0;
-  double rolling_W = 0.0;
-  double kinetic_J = 0.0;
-  double balance_error_W = 0.0;  // (work - change of stored - losses) / interval
-  double dissipation_W() const {
-    return normal_damping_W + tangential_damping_W + sliding_W + rolling_W;
-  }
+  double power_W = 0.0;       // work of the stirrer over the interval / its length
+  ChannelEnergies channel_W;  // every channel's rate
+  double kinetic_change_W = 0.0;
+  double potential_change_W = 0.0;
+  double elastic_change_W = 0.0;
+  double kinetic_J = 0.0;        // at the end of the interval
+  double balance_error_W = 0.0;  // (work + model work - change of stored - losses) / interval
+  std::vector<double> surface_power_W;        // the work of each shape / interval
+  std::vector<double> surface_dissipation_W;  // the losses in each shape's contacts / interval
+
+  double dissipation_W() const { return channel_W.losses(); }
 };
 
 // Cuts the run into intervals of `interval_s` and records a PowerSample for each. The power

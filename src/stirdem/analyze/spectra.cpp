@@ -2,10 +2,6 @@
 #include "stirdem/analyze/spectra.hpp"
 
 #include <cmath>
-#include <fstream>
-
-#include "stirdem/analyze/recorders.hpp"
-#include "stirdem/output/csv_writer.hpp"
 
 namespace stirdem {
 
@@ -90,9 +86,9 @@ void SpectrumAnalyzer::add_to(Row& row, int energy_class, double energy_J) {
 }
 
 void SpectrumAnalyzer::add(const ContactEvent& e) {
-  ++events_[static_cast<int>(e.kind)];
-  ++legacy_counts_[legacy_classes_.index_of(e.normal_damping_J)];
-  const double energies[3] = {e.normal_damping_J, e.tangential_dissipation_J(),
+  ++events_[index_of(e.kind)];
+  ++legacy_counts_[legacy_classes_.index_of(e.energy_J[Channel::normal_damping])];
+  const double energies[3] = {e.normal_dissipation_J(), e.tangential_dissipation_J(),
                               e.total_dissipation_J()};
   auto species_of = [&](int material) {
     for (std::size_t s = 0; s < species_.size(); ++s)
@@ -120,39 +116,6 @@ void SpectrumAnalyzer::add(const ContactEvent& e) {
       }
     }
   }
-}
-
-void SpectrumAnalyzer::write_csv(const std::filesystem::path& path, double window_s) const {
-  CsvWriter csv(path, {"measure", "contact_kind", "species", "size_class", "class_lower_J",
-                       "class_upper_J", "events", "dissipated_J", "events_per_s", "dissipation_W"});
-  for (const auto& [key, classes] : bins_) {
-    const std::string species =
-        key.species < 0 ? "all" : species_[static_cast<std::size_t>(key.species)].name;
-    const std::string size = key.species < 0
-                                 ? "all"
-                                 : species_[static_cast<std::size_t>(key.species)].sizes.class_name(
-                                       static_cast<std::size_t>(key.size_class));
-    classes.for_each([&](int k, const Bin& bin) {
-      csv.add(measure_name(key.measure)).add(contact_kind_name(key.kind)).add(species).add(size);
-      csv.add(classes_.lower_J(k)).add(classes_.upper_J(k));
-      csv.add(static_cast<long long>(bin.events)).add(bin.energy_J);
-      csv.add(window_s > 0.0 ? static_cast<double>(bin.events) / window_s : 0.0);
-      csv.add(window_s > 0.0 ? bin.energy_J / window_s : 0.0);
-      csv.end_row();
-    });
-  }
-}
-
-void SpectrumAnalyzer::write_legacy_csv(const std::filesystem::path& path) const {
-  const int last = legacy_counts_.empty() ? 0 : std::max(0, legacy_counts_.rbegin()->first);
-  std::ofstream out(path, std::ios::binary);
-  out << "joules ,Events\n";
-  for (int k = 0; k <= last; ++k) {
-    const auto it = legacy_counts_.find(k);
-    out << fmt::format("{:.11e},{}\n", legacy_classes_.upper_J(k),
-                       it != legacy_counts_.end() ? it->second : 0);
-  }
-  if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
 }  // namespace stirdem

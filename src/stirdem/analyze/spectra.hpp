@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <filesystem>
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
@@ -38,14 +38,8 @@ class SpectrumAnalyzer {
   // `legacy_width_J`: the class width of the legacy spectrum (below).
   SpectrumAnalyzer(EnergyClasses classes, std::vector<Species> species, double legacy_width_J);
   void add(const ContactEvent& e);
-  // spectra.csv: one row per (measure, kind, species, size class, energy class).
-  void write_csv(const std::filesystem::path& path, double window_s) const;
-  // The legacy layout "joules ,Events" of the normal (damping) energy of all events in linear
-  // classes of the legacy width, as the seed's mill program wrote it.
-  void write_legacy_csv(const std::filesystem::path& path) const;
-  std::uint64_t events(ContactKind kind) const { return events_[static_cast<int>(kind)]; }
+  std::uint64_t events(ContactKind kind) const { return events_[index_of(kind)]; }
 
- private:
   struct Bin {
     std::uint64_t events = 0;
     double energy_J = 0.0;
@@ -83,6 +77,19 @@ class SpectrumAnalyzer {
     Bin zero_;
     std::map<int, Bin> far_;
   };
+  // f(key, row) for each row, in key order (measure, kind, species, size class).
+  template <class F>
+  void for_each_row(F&& f) const {
+    for (const auto& [key, r] : bins_) f(key, r);
+  }
+  const EnergyClasses& classes() const { return classes_; }
+  const std::vector<Species>& species() const { return species_; }
+  // The events by class of their normal (damping) energy in linear classes of the legacy width,
+  // as the seed's mill program counted them.
+  const EnergyClasses& legacy_classes() const { return legacy_classes_; }
+  const std::map<int, std::uint64_t>& legacy_counts() const { return legacy_counts_; }
+
+ private:
   // The row of a key, found in the map once and then through row_of_ (map nodes stay put).
   Row& row(const Key& key);
   static void add_to(Row& row, int energy_class, double energy_J);
@@ -94,7 +101,7 @@ class SpectrumAnalyzer {
   std::vector<Row*> row_of_;    // (measure, kind, species + 1, size class + 1) -> row
   EnergyClasses legacy_classes_;
   std::map<int, std::uint64_t> legacy_counts_;  // counted as they come: a run's events are many
-  std::uint64_t events_[3] = {0, 0, 0};
+  std::array<std::uint64_t, kContactKindCount> events_{};
 };
 
 const char* measure_name(SpectrumMeasure m);

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "stirdem/contact/contact_law_registry.hpp"
+
 namespace stirdem {
 
 SourceLocation location_of(const toml::node& node, const std::string& file) {
@@ -24,14 +26,6 @@ toml::table parse_toml(std::string_view text, const std::string& source) {
   }
 }
 
-std::string read_file_text(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the " + what);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 Vec3 unit_vector(const OptionValues& v, const std::string& key) {
   const Vec3 a = v.vector3(key);
   if (norm(a) == 0.0) throw InputError(v.where(key) + "expected a non-zero direction");
@@ -42,7 +36,10 @@ namespace {
 
 // Reads the contact options of one table into a spec, starting from `base`.
 ContactSpec contact_spec(const OptionValues& v, ContactSpec base) {
-  if (v.has("law")) base.law = v.text("law") == "linear" ? NormalLaw::linear : NormalLaw::hertz;
+  const auto slot_value = [&](const char* option) {
+    return law_entry(option, v.text(option)).value;
+  };
+  if (v.has("law")) base.law = static_cast<NormalLaw>(slot_value("law"));
   if (v.has("normal_stiffness_N_m")) base.normal_stiffness_N_m = v.real("normal_stiffness_N_m");
   if (v.has("tangential_stiffness_N_m"))
     base.tangential_stiffness_N_m = v.real("tangential_stiffness_N_m");
@@ -50,20 +47,11 @@ ContactSpec contact_spec(const OptionValues& v, ContactSpec base) {
     base.tangential_stiffness_ratio = v.real("tangential_stiffness_ratio");
   if (v.has("restitution")) base.restitution = v.real("restitution");
   if (v.has("sliding_friction")) base.sliding_friction = v.real("sliding_friction");
-  if (v.has("tangential_damping")) {
-    const std::string& t = v.text("tangential_damping");
-    base.tangential_damping = t == "from_stiffness" ? TangentialDamping::from_stiffness
-                              : t == "equal_normal" ? TangentialDamping::equal_normal
-                                                    : TangentialDamping::ratio;
-  }
+  if (v.has("tangential_damping"))
+    base.tangential_damping = static_cast<TangentialDamping>(slot_value("tangential_damping"));
   if (v.has("tangential_damping_ratio"))
     base.tangential_damping_ratio = v.real("tangential_damping_ratio");
-  if (v.has("rolling")) {
-    const std::string& r = v.text("rolling");
-    base.rolling = r == "none"              ? RollingModel::none
-                   : r == "constant_torque" ? RollingModel::constant_torque
-                                            : RollingModel::epsd;
-  }
+  if (v.has("rolling")) base.rolling = static_cast<RollingModel>(slot_value("rolling"));
   if (v.has("rolling_friction")) base.rolling_friction = v.real("rolling_friction");
   if (v.has("rolling_damping_ratio")) base.rolling_damping_ratio = v.real("rolling_damping_ratio");
   if (v.has("limit_normal_force")) base.limit_normal_force = v.boolean("limit_normal_force");

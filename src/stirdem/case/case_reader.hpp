@@ -13,13 +13,13 @@
 #include "stirdem/case/case_schema.hpp"
 #include "stirdem/case/option_table.hpp"
 #include "stirdem/contact/contact_model.hpp"
+#include "stirdem/core/text_file.hpp"
 #include "stirdem/particles/material.hpp"
 
 namespace stirdem {
 
 SourceLocation location_of(const toml::node& node, const std::string& file);
 toml::table parse_toml(std::string_view text, const std::string& source);
-std::string read_file_text(const std::string& path, const std::string& what);
 Vec3 unit_vector(const OptionValues& v, const std::string& key);
 
 class CaseReader {

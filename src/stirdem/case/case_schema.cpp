@@ -3,6 +3,8 @@
 
 #include <stdexcept>
 
+#include "stirdem/contact/contact_law_registry.hpp"
+
 namespace stirdem {
 
 namespace {
@@ -60,7 +62,7 @@ std::vector<OptionSpec> contact_options(bool with_defaults) {
   return {
       other("law", OptionType::choice, d(std::string("linear")), "",
             "normal contact law: linear spring-dashpot or Hertz-Mindlin no-slip",
-            {"linear", "hertz_mindlin"}),
+            law_keywords("law")),
       positive("normal_stiffness_N_m", dr(1e7), "N/m", "linear law: normal spring stiffness k_n"),
       positive("tangential_stiffness_N_m", std::nullopt, "N/m",
                "linear law: tangential stiffness k_t (default: tangential_stiffness_ratio * k_n)"),
@@ -72,13 +74,13 @@ std::vector<OptionSpec> contact_options(bool with_defaults) {
       other("tangential_damping", OptionType::choice, std::nullopt, "",
             "tangential dashpot: from_stiffness (EDEM; default for Hertz), equal_normal "
             "(LIGGGHTS hooke; default for linear) or ratio (tangential_damping_ratio * gamma_n)",
-            {"from_stiffness", "equal_normal", "ratio"}),
+            law_keywords("tangential_damping")),
       real("tangential_damping_ratio", dr(1.0), "", 0.0, inf,
            "gamma_t / gamma_n when tangential_damping = \"ratio\" (0: no tangential dashpot)"),
       other("rolling", OptionType::choice, d(std::string("none")), "",
             "rolling resistance: none, constant_torque (Ai et al. 2011 model A, EDEM's default) or "
             "epsd (elastic-plastic spring-dashpot, model C)",
-            {"none", "constant_torque", "epsd"}),
+            law_keywords("rolling")),
       real("rolling_friction", dr(0.0), "", 0.0, inf, "rolling friction coefficient mu_r"),
       real("rolling_damping_ratio", dr(0.3), "", 0.0, inf,
            "EPSD: rolling dashpot as a fraction of critical"),

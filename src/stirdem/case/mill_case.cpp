@@ -10,7 +10,7 @@
 #include "stirdem/case/case_reader.hpp"
 #include "stirdem/case/scene_case.hpp"
 #include "stirdem/core/constants.hpp"
-#include "stirdem/lab/stress_energy.hpp"
+#include "stirdem/particles/stress_energy.hpp"
 
 namespace stirdem {
 
@@ -310,7 +310,7 @@ std::string describe_mill_case(const MillCase& c) {
       const double d = s.sizes.listed ? s.sizes.diameters_m[k]
                                       : 0.5 * (s.sizes.min_diameter_m + s.sizes.max_diameter_m);
       out += fmt::format("  {} {}: {:.4g} J\n", s.name, s.sizes.class_name(k),
-                         lab::media_stress_energy_J(d, s.density_kg_m3, v_t));
+                         media_stress_energy_J(d, s.density_kg_m3, v_t));
     }
   out += fmt::format(
       "stages: settle (at most {:g} s), spin-up {:.4g} s, sampling {:.4g} s; {:.0f} steps "

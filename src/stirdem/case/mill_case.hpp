@@ -9,7 +9,7 @@
 #include "stirdem/dynamics/time_step.hpp"
 #include "stirdem/geometry/pin_mill.hpp"
 #include "stirdem/particles/charge.hpp"
-#include "stirdem/sim/simulation.hpp"
+#include "stirdem/scene/scene.hpp"
 
 namespace stirdem {
 

@@ -176,17 +176,6 @@ SceneCase read_scene_case(const std::string& path) {
   return parse_scene_case(read_file_text(path, "case file"), path);
 }
 
-void check_initial_overlaps(const SceneCase& c, const Simulation& sim, double max_fraction) {
-  const Simulation::Overlap o = sim.deepest_overlap();
-  if (o.fraction <= max_fraction) return;
-  const std::string partner = o.with_shape
-                                  ? fmt::format("shape \"{}\"", c.setup.shapes[o.partner].name)
-                                  : fmt::format("particle[{}]", o.partner);
-  throw InputError(fmt::format(
-      "{}: particle[{}] starts {:.0f} % of its radius inside {} (at most {:.0f} % is accepted)",
-      c.source, o.particle_id, 100 * o.fraction, partner, 100 * max_fraction));
-}
-
 std::string resolved_case_toml(const SceneCase& c) {
   const std::string header = fmt::format(
       "# stirdem resolved case, from {}\n# time step {:.6g} s = shortest contact ({}) / {:.2f}\n",

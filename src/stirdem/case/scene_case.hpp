@@ -7,7 +7,8 @@
 
 #include "stirdem/case/option_table.hpp"
 #include "stirdem/dynamics/time_step.hpp"
-#include "stirdem/sim/simulation.hpp"
+#include "stirdem/particles/particle_store.hpp"
+#include "stirdem/scene/scene.hpp"
 
 namespace stirdem {
 
@@ -34,10 +35,6 @@ double resolve_time_step(const TimeStepLimit& limit, const OptionValues& run, do
 
 SceneCase parse_scene_case(std::string_view toml_text, const std::string& source);
 SceneCase read_scene_case(const std::string& path);
-
-// Throws InputError when a particle starts more than `max_fraction` of its radius inside
-// another particle or a shape (a particle placed outside a wall, a typo in a position).
-void check_initial_overlaps(const SceneCase& c, const Simulation& initialized, double max_fraction);
 
 // The case as TOML with every option as used (what `case.resolved.toml` holds).
 std::string resolved_case_toml(const SceneCase& c);

@@ -58,11 +58,7 @@ struct ContactOutcome {
   Vec3 force_on_i_N;  // j gets the opposite
   Vec3 tangential_force_N;
   Vec3 rolling_torque_on_i_N_m;  // j gets the opposite
-  double normal_damping_J = 0.0;
-  double tangential_damping_J = 0.0;
-  double sliding_J = 0.0;
-  double rolling_J = 0.0;
-  double stiffness_work_J = 0.0;
+  ChannelEnergies energy_J;      // the step's increments, by channel
   double stored_normal_J = 0.0;
   double stored_tangential_J = 0.0;
   double stored_rolling_J = 0.0;
@@ -191,9 +187,9 @@ inline Vec3 tangential_part(const Vec3& v, const Vec3& n) {
   return v - n * dot(v, n);
 }
 
-inline Vec3 previous_total_force(const ContactState& st, const Vec3& n) {
-  return n * (st.normal_elastic_N + st.normal_damping_N) + st.tangential_elastic_N +
-         st.tangential_damping_N;
+inline Vec3 previous_total_force(const ContactHistory& h, const Vec3& n) {
+  return n * (h.normal_elastic_N + h.normal_damping_N) + h.tangential_elastic_N +
+         h.tangential_damping_N;
 }
 
 inline double partner_work_J(const ContactGeometry& g, const Vec3& prev_force, const Vec3& force,
@@ -202,6 +198,90 @@ inline double partner_work_J(const ContactGeometry& g, const Vec3& prev_force, c
          (dot(prev_force + force, g.partner_velocity_m_s) +
           dot(prev_torque + torque, g.partner_angular_velocity_rad_s));
 }
+
+// The slots, each a stateless function of the model's parameters, the geometry and the last
+// step's history; evaluate_contact composes them in the fixed order
+// normal -> damping -> friction limit -> tangential -> rolling.
+namespace slot {
+
+// Normal damping: the dashpot gamma_n = (damping factor) sqrt(m* S_n) on the predicted normal
+// velocity (Tsuji et al. 1992 with S_n the tangent stiffness), optionally clamped so that the
+// total normal force does not pull.
+struct NormalDashpot {
+  double gamma;
+  double force_N;
+};
+inline NormalDashpot normal_dashpot(const ContactModel& m, const ContactGeometry& g,
+                                    const NormalSpring& spring) {
+  const double gamma =
+      m.normal_damping_factor * std::sqrt(g.effective_mass_kg * spring.tangent_stiffness_N_m);
+  double force = -gamma * dot(g.predicted_relative_velocity_m_s, g.normal);
+  if (m.limit_normal_force && spring.force_N + force < 0.0) force = -spring.force_N;
+  return {gamma, force};
+}
+
+// Friction limit: Coulomb, mu max(F_n, 0), on the whole tangential force (Luding 2008 eq. 20).
+inline double friction_limit_N(const ContactModel& m, double normal_force_N) {
+  return m.sliding_friction * std::max(normal_force_N, 0.0);
+}
+
+// Tangential: the Cundall-Strack spring and its dashpot behind the friction limit.
+template <NormalLaw Law>
+inline SpringSliderStep tangential(const ContactModel& m, const ContactGeometry& g,
+                                   ContactHistory& h, const NormalSpring& spring,
+                                   const NormalSpring& prev_spring, bool started, double gamma_n,
+                                   double cap_N, double dt) {
+  const Vec3& n = g.normal;
+  const double r_eff = g.effective_radius_m;
+  const Vec3 v_t = tangential_part(g.relative_velocity_m_s, n);
+  const Vec3 v_t_damping = tangential_part(g.predicted_relative_velocity_m_s, n);
+  const double k_t = tangential_stiffness<Law>(m, spring, r_eff, g.overlap_m);
+  const double k_t_prev =
+      started ? k_t : tangential_stiffness<Law>(m, prev_spring, r_eff, h.overlap_m);
+  const double gamma_t = tangential_damping_coefficient(m, gamma_n, g.effective_mass_kg, k_t);
+  return spring_slider(h.tangential_spring_m, n, v_t, v_t_damping, dt, k_t, k_t_prev, cap_N,
+                       gamma_t, h.tangential_elastic_N, h.tangential_damping_N);
+}
+
+// Rolling resistance: its torque on i split into the elastic (or constant) and the dashpot
+// part, the step's loss, stiffness work and stored energy.
+struct RollingStep {
+  Vec3 elastic;
+  Vec3 damping;
+  double loss_J = 0.0;
+  double stiffness_work_J = 0.0;
+  double stored_J = 0.0;
+};
+inline RollingStep rolling(const ContactModel& m, const ContactGeometry& g, RollingState* r,
+                           const NormalSpring& spring, const NormalSpring& prev_spring, double dt) {
+  RollingStep out;
+  if (m.rolling == RollingModel::none) return out;
+  const Vec3& n = g.normal;
+  const double r_eff = g.effective_radius_m;
+  const Vec3 w_r = tangential_part(g.relative_angular_velocity_rad_s, n);
+  if (m.rolling == RollingModel::constant_torque) {
+    // M_r = -mu_r F_n,el R* w_r/|w_r| (Ai et al. 2011 model A; LIGGGHTS rolling_model_cdt.h).
+    const double w = norm(w_r);
+    if (w > 0.0) out.elastic = w_r * (-m.rolling_friction * spring.force_N * r_eff / w);
+    out.loss_J = -0.5 * dt * dot(r->elastic_N_m + out.elastic, w_r);
+    return out;
+  }
+  const double k_r = rolling_stiffness(m, spring.secant_stiffness_N_m, r_eff);
+  const double k_r_prev = rolling_stiffness(m, prev_spring.secant_stiffness_N_m, r_eff);
+  const double c_r = m.rolling_damping_ratio * 2.0 * std::sqrt(g.rolling_inertia_kg_m2 * k_r);
+  const double moment_cap = m.rolling_friction * r_eff * spring.force_N;
+  const SpringSliderStep step = spring_slider(
+      r->spring_rad, n, w_r, tangential_part(g.predicted_relative_angular_velocity_rad_s, n), dt,
+      k_r, k_r_prev, moment_cap, c_r, r->elastic_N_m, r->damping_N_m);
+  out.elastic = step.elastic;
+  out.damping = step.damping;
+  out.loss_J = step.damping_J + step.slip_J;
+  out.stiffness_work_J = step.stiffness_work_J;
+  out.stored_J = step.stored_J;
+  return out;
+}
+
+}  // namespace slot
 
 }  // namespace detail
 
@@ -216,77 +296,49 @@ template <NormalLaw Law>
                                                               RollingState* rolling = nullptr) {
   using namespace detail;
   ContactOutcome out;
+  ContactHistory& h = st.history;
+  EventTotals& ev = st.event;
   const Vec3& n = g.normal;
   const double delta = g.overlap_m;
-  const double m_eff = g.effective_mass_kg;
-  const double r_eff = g.effective_radius_m;
 
-  if (!st.active) {
+  if (!h.active) {
     st = ContactState{};
     if (rolling != nullptr) *rolling = RollingState{};
-    st.active = true;
+    h.active = true;
     out.started = true;
   }
-  const Vec3 prev_force = previous_total_force(st, n);
+  const Vec3 prev_force = previous_total_force(h, n);
   const Vec3 prev_rolling_torque =
       rolling != nullptr ? rolling->elastic_N_m + rolling->damping_N_m : Vec3{};
-
-  // Normal: spring and dashpot.
-  const NormalSpring spring = normal_spring<Law>(m, r_eff, delta);
   const double v_n = dot(g.relative_velocity_m_s, n);  // < 0 while approaching
-  const double gamma_n = m.normal_damping_factor * std::sqrt(m_eff * spring.tangent_stiffness_N_m);
-  double damping_force = -gamma_n * dot(g.predicted_relative_velocity_m_s, n);
-  if (m.limit_normal_force && spring.force_N + damping_force < 0.0) damping_force = -spring.force_N;
-  const double normal_force = spring.force_N + damping_force;
-  out.normal_damping_J = -0.5 * dt * (st.normal_damping_N + damping_force) * v_n;
+
+  // normal -> damping
+  const NormalSpring spring = normal_spring<Law>(m, g.effective_radius_m, delta);
+  const slot::NormalDashpot dashpot = slot::normal_dashpot(m, g, spring);
+  const double normal_force = spring.force_N + dashpot.force_N;
+  out.energy_J[Channel::normal_damping] = -0.5 * dt * (h.normal_damping_N + dashpot.force_N) * v_n;
   out.stored_normal_J = spring.energy_J;
 
-  // Friction limit and tangential spring-slider.
-  const double cap = m.sliding_friction * std::max(normal_force, 0.0);
-  const Vec3 v_t = tangential_part(g.relative_velocity_m_s, n);
-  const Vec3 v_t_damping = tangential_part(g.predicted_relative_velocity_m_s, n);
-  const double k_t = tangential_stiffness<Law>(m, spring, r_eff, delta);
+  // -> friction limit -> tangential
+  const double cap = slot::friction_limit_N(m, normal_force);
   const NormalSpring prev_spring =
-      out.started ? spring : normal_spring<Law>(m, r_eff, st.overlap_m);
-  const double k_t_prev =
-      out.started ? k_t : tangential_stiffness<Law>(m, prev_spring, r_eff, st.overlap_m);
-  const double gamma_t = tangential_damping_coefficient(m, gamma_n, m_eff, k_t);
+      out.started ? spring : normal_spring<Law>(m, g.effective_radius_m, h.overlap_m);
   const SpringSliderStep tangential =
-      spring_slider(st.tangential_spring_m, n, v_t, v_t_damping, dt, k_t, k_t_prev, cap, gamma_t,
-                    st.tangential_elastic_N, st.tangential_damping_N);
+      slot::tangential<Law>(m, g, h, spring, prev_spring, out.started, dashpot.gamma, cap, dt);
   out.tangential_force_N = tangential.elastic + tangential.damping;
-  out.tangential_damping_J = tangential.damping_J;
-  out.sliding_J = tangential.slip_J;
-  out.stiffness_work_J = tangential.stiffness_work_J;
+  out.energy_J[Channel::tangential_damping] = tangential.damping_J;
+  out.energy_J[Channel::sliding] = tangential.slip_J;
+  out.energy_J[Channel::stiffness_work] = tangential.stiffness_work_J;
   out.stored_tangential_J = tangential.stored_J;
 
-  // Rolling resistance.
-  Vec3 rolling_elastic;
-  Vec3 rolling_damping;
-  if (m.rolling != RollingModel::none) {
-    const Vec3 w_r = tangential_part(g.relative_angular_velocity_rad_s, n);
-    if (m.rolling == RollingModel::constant_torque) {
-      // M_r = -mu_r F_n,el R* w_r/|w_r| (Ai et al. 2011 model A; LIGGGHTS rolling_model_cdt.h).
-      const double w = norm(w_r);
-      if (w > 0.0) rolling_elastic = w_r * (-m.rolling_friction * spring.force_N * r_eff / w);
-      out.rolling_J = -0.5 * dt * dot(rolling->elastic_N_m + rolling_elastic, w_r);
-    } else {
-      const double k_r = rolling_stiffness(m, spring.secant_stiffness_N_m, r_eff);
-      const double k_r_prev = rolling_stiffness(m, prev_spring.secant_stiffness_N_m, r_eff);
-      const double c_r = m.rolling_damping_ratio * 2.0 * std::sqrt(g.rolling_inertia_kg_m2 * k_r);
-      const double moment_cap = m.rolling_friction * r_eff * spring.force_N;
-      const SpringSliderStep step =
-          spring_slider(rolling->spring_rad, n, w_r,
-                        tangential_part(g.predicted_relative_angular_velocity_rad_s, n), dt, k_r,
-                        k_r_prev, moment_cap, c_r, rolling->elastic_N_m, rolling->damping_N_m);
-      rolling_elastic = step.elastic;
-      rolling_damping = step.damping;
-      out.rolling_J = step.damping_J + step.slip_J;
-      out.stiffness_work_J += step.stiffness_work_J;
-      out.stored_rolling_J = step.stored_J;
-    }
+  // -> rolling
+  const slot::RollingStep roll = slot::rolling(m, g, rolling, spring, prev_spring, dt);
+  out.energy_J[Channel::rolling] = roll.loss_J;
+  if (m.rolling == RollingModel::epsd) {
+    out.energy_J[Channel::stiffness_work] += roll.stiffness_work_J;
+    out.stored_rolling_J = roll.stored_J;
   }
-  out.rolling_torque_on_i_N_m = rolling_elastic + rolling_damping;
+  out.rolling_torque_on_i_N_m = roll.elastic + roll.damping;
   out.force_on_i_N = n * normal_force + out.tangential_force_N;
   if (g.partner_moves)
     out.work_by_partner_J = partner_work_J(g, prev_force, out.force_on_i_N, prev_rolling_torque,
@@ -294,27 +346,24 @@ template <NormalLaw Law>
 
   // Event totals. The first touch is placed inside the last drift by the approach speed.
   if (out.started) {
-    st.impact_speed_m_s = -v_n;
-    st.start_time_s = v_n < 0.0 ? time_s - std::min(delta / -v_n, dt) : time_s;
+    ev.impact_speed_m_s = -v_n;
+    ev.start_time_s = v_n < 0.0 ? time_s - std::min(delta / -v_n, dt) : time_s;
   }
-  st.strain_energy_J += 0.5 * (st.normal_elastic_N + spring.force_N) * (delta - st.overlap_m);
-  st.max_strain_energy_J = std::max(st.max_strain_energy_J, st.strain_energy_J);
-  st.max_overlap_m = std::max(st.max_overlap_m, delta);
-  st.max_normal_force_N = std::max(st.max_normal_force_N, normal_force);
-  st.normal_damping_J += out.normal_damping_J;
-  st.tangential_damping_J += out.tangential_damping_J;
-  st.sliding_J += out.sliding_J;
-  st.rolling_J += out.rolling_J;
+  ev.strain_energy_J += 0.5 * (h.normal_elastic_N + spring.force_N) * (delta - h.overlap_m);
+  ev.max_strain_energy_J = std::max(ev.max_strain_energy_J, ev.strain_energy_J);
+  ev.max_overlap_m = std::max(ev.max_overlap_m, delta);
+  ev.max_normal_force_N = std::max(ev.max_normal_force_N, normal_force);
+  ev.energy_J += out.energy_J;
 
-  st.normal_elastic_N = spring.force_N;
-  st.normal_damping_N = damping_force;
-  st.tangential_elastic_N = tangential.elastic;
-  st.tangential_damping_N = tangential.damping;
+  h.normal_elastic_N = spring.force_N;
+  h.normal_damping_N = dashpot.force_N;
+  h.tangential_elastic_N = tangential.elastic;
+  h.tangential_damping_N = tangential.damping;
   if (rolling != nullptr) {
-    rolling->elastic_N_m = rolling_elastic;
-    rolling->damping_N_m = rolling_damping;
+    rolling->elastic_N_m = roll.elastic;
+    rolling->damping_N_m = roll.damping;
   }
-  st.overlap_m = delta;
+  h.overlap_m = delta;
   return out;
 }
 
@@ -328,39 +377,39 @@ inline ContactOutcome finish_contact(const ContactModel& m, const ContactGeometr
                                      ContactEvent& event, RollingState* rolling = nullptr) {
   using namespace detail;
   ContactOutcome out;
+  const ContactHistory& h = st.history;
   const Vec3& n = g.normal;
   const double v_n = dot(g.relative_velocity_m_s, n);
   const Vec3 v_t = tangential_part(g.relative_velocity_m_s, n);
   const Vec3 w_r = tangential_part(g.relative_angular_velocity_rad_s, n);
 
-  out.normal_damping_J = -0.5 * dt * st.normal_damping_N * v_n;
-  out.tangential_damping_J = -0.5 * dt * dot(st.tangential_damping_N, v_t);
-  const NormalSpring prev_spring = normal_spring<Law>(m, g.effective_radius_m, st.overlap_m);
+  out.energy_J[Channel::normal_damping] = -0.5 * dt * h.normal_damping_N * v_n;
+  out.energy_J[Channel::tangential_damping] = -0.5 * dt * dot(h.tangential_damping_N, v_t);
+  const NormalSpring prev_spring = normal_spring<Law>(m, g.effective_radius_m, h.overlap_m);
   const double k_t_prev =
-      tangential_stiffness<Law>(m, prev_spring, g.effective_radius_m, st.overlap_m);
+      tangential_stiffness<Law>(m, prev_spring, g.effective_radius_m, h.overlap_m);
   const double tangential_stored_J =
-      k_t_prev > 0.0 ? 0.5 * norm2(st.tangential_elastic_N) / k_t_prev : 0.0;
-  out.sliding_J = -0.5 * dt * dot(st.tangential_elastic_N, v_t) + tangential_stored_J;
+      k_t_prev > 0.0 ? 0.5 * norm2(h.tangential_elastic_N) / k_t_prev : 0.0;
+  out.energy_J[Channel::sliding] =
+      -0.5 * dt * dot(h.tangential_elastic_N, v_t) + tangential_stored_J;
   const Vec3 prev_rolling_torque =
       rolling != nullptr ? rolling->elastic_N_m + rolling->damping_N_m : Vec3{};
-  out.rolling_J = -0.5 * dt * dot(prev_rolling_torque, w_r);
+  out.energy_J[Channel::rolling] = -0.5 * dt * dot(prev_rolling_torque, w_r);
   if (m.rolling == RollingModel::epsd) {
     const double k_r_prev =
         rolling_stiffness(m, prev_spring.secant_stiffness_N_m, g.effective_radius_m);
-    if (k_r_prev > 0.0) out.rolling_J += 0.5 * norm2(rolling->elastic_N_m) / k_r_prev;
+    if (k_r_prev > 0.0)
+      out.energy_J[Channel::rolling] += 0.5 * norm2(rolling->elastic_N_m) / k_r_prev;
   }
   if (g.partner_moves)
     out.work_by_partner_J =
-        partner_work_J(g, previous_total_force(st, n), Vec3{}, prev_rolling_torque, Vec3{}, dt);
+        partner_work_J(g, previous_total_force(h, n), Vec3{}, prev_rolling_torque, Vec3{}, dt);
 
   fill_open_event(st, time_s, event);
   const double separation_time_s = v_n > 0.0 ? time_s - std::min(-g.overlap_m / v_n, dt) : time_s;
-  event.duration_s = separation_time_s - st.start_time_s;
+  event.duration_s = separation_time_s - st.event.start_time_s;
   event.rebound_speed_m_s = v_n;
-  event.normal_damping_J += out.normal_damping_J;
-  event.tangential_damping_J += out.tangential_damping_J;
-  event.sliding_J += out.sliding_J;
-  event.rolling_J += out.rolling_J;
+  event.energy_J += out.energy_J;
   event.ended_by_separation = true;
   st = ContactState{};
   if (rolling != nullptr) *rolling = RollingState{};

@@ -3,43 +3,74 @@
 
 #include <cstdint>
 
+#include "stirdem/contact/contact_kind.hpp"
+#include "stirdem/contact/energy_channels.hpp"
 #include "stirdem/core/vec3.hpp"
 
 namespace stirdem {
 
-enum class ContactKind : std::uint8_t { bead_bead, bead_wall, bead_moving_shape };
-
-// What one contact carries from step to step: the tangential spring history, the forces of the
-// last step (so that the work of each force over a step is integrated with the trapezoid rule
-// along the particles' actual discrete path), and the totals of the contact event so far. The
-// rolling resistance's history is a RollingState of its own, kept only in runs that have a
-// rolling model (three cache lines a contact instead of four: the pair pass streams them).
-struct alignas(64) ContactState {  // whole cache lines (the pair pass prefetches them)
-  Vec3 tangential_spring_m;        // Cundall-Strack displacement xi, F_t,el = -k_t xi
-
+// What a contact needs to go on from one step to the next: the tangential spring history and
+// the forces of the last step (so that the work of each force over a step is integrated with
+// the trapezoid rule along the particles' actual discrete path). A checkpoint writes it.
+struct ContactHistory {
+  Vec3 tangential_spring_m;       // Cundall-Strack displacement xi, F_t,el = -k_t xi
   double normal_elastic_N = 0.0;  // along the normal, repulsive > 0
   double normal_damping_N = 0.0;
   Vec3 tangential_elastic_N;
   Vec3 tangential_damping_N;
   double overlap_m = 0.0;
-
   bool active = false;
+
+  // f(field) for every field, in a fixed order (the serialisation's one list).
+  template <class F>
+  void for_each_field(F&& f) {
+    f(tangential_spring_m), f(normal_elastic_N), f(normal_damping_N), f(tangential_elastic_N);
+    f(tangential_damping_N), f(overlap_m), f(active);
+  }
+};
+
+// The totals of the contact event so far (first touch to now), handed out when it ends.
+struct EventTotals {
   double start_time_s = 0.0;
   double impact_speed_m_s = 0.0;  // normal approach speed at first touch
   double max_overlap_m = 0.0;
   double max_normal_force_N = 0.0;
   double strain_energy_J = 0.0;  // integral of F_n,el d(delta) along the path
   double max_strain_energy_J = 0.0;
-  double normal_damping_J = 0.0;
-  double tangential_damping_J = 0.0;
-  double sliding_J = 0.0;
-  double rolling_J = 0.0;
+  EventEnergies energy_J;  // the losses of the event, by channel
+
+  template <class F>
+  void for_each_field(F&& f) {
+    f(start_time_s), f(impact_speed_m_s), f(max_overlap_m), f(max_normal_force_N);
+    f(strain_energy_J), f(max_strain_energy_J);
+    for (double& e : energy_J.J) f(e);
+  }
 };
+
+// One contact's state. The rolling resistance's history is a RollingState of its own, kept only
+// in runs that have a rolling model (three cache lines a contact instead of four: the pair pass
+// streams them).
+struct alignas(64) ContactState {  // whole cache lines (the pair pass prefetches them)
+  ContactHistory history;
+  EventTotals event;
+
+  template <class F>
+  void for_each_field(F&& f) {
+    history.for_each_field(f);
+    event.for_each_field(f);
+  }
+};
+static_assert(sizeof(ContactState) == 192, "three cache lines a contact");
 
 struct RollingState {
   Vec3 spring_rad;   // EPSD rolling angle theta, M_r,el = -k_r theta
   Vec3 elastic_N_m;  // EPSD spring moment, or the constant directional torque
   Vec3 damping_N_m;
+
+  template <class F>
+  void for_each_field(F&& f) {
+    f(spring_rad), f(elastic_N_m), f(damping_N_m);
+  }
 };
 
 // One finished contact, from first touch to separation, as handed to the analyzers.
@@ -58,31 +89,25 @@ struct ContactEvent {
   double max_overlap_m = 0.0;
   double max_normal_force_N = 0.0;
   double max_strain_energy_J = 0.0;
-  double normal_damping_J = 0.0;
-  double tangential_damping_J = 0.0;
-  double sliding_J = 0.0;
-  double rolling_J = 0.0;
+  EventEnergies energy_J;
   bool ended_by_separation = true;  // false: the run ended while the contact lasted
 
-  double tangential_dissipation_J() const { return tangential_damping_J + sliding_J; }
-  double total_dissipation_J() const {
-    return normal_damping_J + tangential_damping_J + sliding_J + rolling_J;
-  }
+  double normal_dissipation_J() const { return energy_J.sum(LossMode::normal); }
+  double tangential_dissipation_J() const { return energy_J.sum(LossMode::shear); }
+  double total_dissipation_J() const { return energy_J.losses(); }
 };
 
 // The event of a contact that is still open at time_s (the run ends, or its pair left the
 // neighbour list): its totals so far. Kind, ids, materials and radii are the caller's.
 inline void fill_open_event(const ContactState& st, double time_s, ContactEvent& ev) {
-  ev.start_time_s = st.start_time_s;
-  ev.duration_s = time_s - st.start_time_s;
-  ev.impact_speed_m_s = st.impact_speed_m_s;
-  ev.max_overlap_m = st.max_overlap_m;
-  ev.max_normal_force_N = st.max_normal_force_N;
-  ev.max_strain_energy_J = st.max_strain_energy_J;
-  ev.normal_damping_J = st.normal_damping_J;
-  ev.tangential_damping_J = st.tangential_damping_J;
-  ev.sliding_J = st.sliding_J;
-  ev.rolling_J = st.rolling_J;
+  const EventTotals& t = st.event;
+  ev.start_time_s = t.start_time_s;
+  ev.duration_s = time_s - t.start_time_s;
+  ev.impact_speed_m_s = t.impact_speed_m_s;
+  ev.max_overlap_m = t.max_overlap_m;
+  ev.max_normal_force_N = t.max_normal_force_N;
+  ev.max_strain_energy_J = t.max_strain_energy_J;
+  ev.energy_J = t.energy_J;
   ev.ended_by_separation = false;
 }
 

@@ -9,8 +9,8 @@
 #include <charconv>
 #include <cmath>
 
-#include "stirdem/case/case_reader.hpp"
 #include "stirdem/core/error.hpp"
+#include "stirdem/core/text_file.hpp"
 
 namespace stirdem::lab {
 

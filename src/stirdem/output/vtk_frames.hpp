@@ -3,7 +3,7 @@
 
 #include <filesystem>
 
-#include "stirdem/sim/simulation.hpp"
+#include "stirdem/engine/simulation.hpp"
 
 namespace stirdem {
 

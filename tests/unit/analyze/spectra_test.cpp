@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "stirdem/analyze/spectra.hpp"
+#include "stirdem/output/mill_files.hpp"
 
 namespace stirdem {
 namespace {
@@ -66,7 +67,7 @@ ContactEvent wall_event(double normal_J) {
   e.material_i = 0;
   e.material_j = 1;
   e.radius_i_m = 0.002;
-  e.normal_damping_J = normal_J;
+  e.energy_J[Channel::normal_damping] = normal_J;
   return e;
 }
 
@@ -79,7 +80,7 @@ TEST(Spectra, LogClassesInAscendingOrderWhateverTheArrivalOrder) {
   // Out of order, a zero, and one below all the others after the run has started.
   for (double e : {1e-6, 1e-3, 0.0, 2e-6, 1.1e-6, 1e-9}) spectra.add(wall_event(e));
   const fs::path path = scratch("log");
-  spectra.write_csv(path, 2.0);
+  write_spectra_csv(path, spectra, 2.0);
   const std::vector<Row> all = select(read_spectra(path), "normal", "bead_wall", "all");
   ASSERT_EQ(all.size(), 5u);       // 1e-6 and 1.1e-6 share a class (10^-6 .. 10^-5.8)
   EXPECT_EQ(all[0].lower_J, 0.0);  // the zero class first
@@ -106,10 +107,10 @@ TEST(Spectra, EachBeadOfAPairEventTakesHalfItsEnergy) {
   e.kind = ContactKind::bead_bead;
   e.material_i = e.material_j = 0;
   e.radius_i_m = e.radius_j_m = 0.002;
-  e.normal_damping_J = 3e-6;
+  e.energy_J[Channel::normal_damping] = 3e-6;
   spectra.add(e);
   const fs::path path = scratch("pair");
-  spectra.write_csv(path, 1.0);
+  write_spectra_csv(path, spectra, 1.0);
   const std::vector<Row> rows = read_spectra(path);
   const std::vector<Row> all = select(rows, "normal", "bead_bead", "all");
   ASSERT_EQ(all.size(), 1u);
@@ -130,7 +131,7 @@ TEST(Spectra, FarLinearClassesKeepTheirOrder) {
   SpectrumAnalyzer spectra({false, 0.0, 0.05}, {beads()}, 0.05);
   for (double e : {0.07, 0.01, 1e6, 0.2, 0.03, -1e6}) spectra.add(wall_event(e));
   const fs::path path = scratch("linear");
-  spectra.write_csv(path, 1.0);
+  write_spectra_csv(path, spectra, 1.0);
   const std::vector<Row> all = select(read_spectra(path), "normal", "bead_wall", "all");
   // Classes: 0 (E <= 0: -1e6), 1 (0.01, 0.03), 2 (0.07), 4 (0.2), 2e7 (1e6).
   ASSERT_EQ(all.size(), 5u);

@@ -61,8 +61,8 @@ TEST(ContactKernel, LinearSpringAndDashpot) {
   const double gamma = 2 * damping_ratio_for_restitution(0.5) * std::sqrt(1e-5 * 1e7);
   EXPECT_NEAR(out.force_on_i_N.z, 1e7 * 1e-6 + gamma * 0.5, 1e-12);
   EXPECT_NEAR(out.stored_normal_J, 0.5 * 1e7 * 1e-12, 1e-20);
-  EXPECT_TRUE(st.active);
-  EXPECT_DOUBLE_EQ(st.impact_speed_m_s, 0.5);
+  EXPECT_TRUE(st.history.active);
+  EXPECT_DOUBLE_EQ(st.event.impact_speed_m_s, 0.5);
 }
 
 TEST(ContactKernel, HertzForceAndEnergy) {
@@ -95,11 +95,11 @@ TEST(ContactKernel, TangentialSpringSticksThenSlidesAtTheCoulombLimit) {
   const double dt = 1e-5;
   ContactOutcome out = evaluate_contact<NormalLaw::linear>(m, g, st, dt, dt);
   EXPECT_NEAR(out.tangential_force_N.x, -2e5 * 1e-5, 1e-12);  // stick: -k_t v_t dt
-  EXPECT_DOUBLE_EQ(out.sliding_J, 0.0);
+  EXPECT_DOUBLE_EQ(out.energy_J[Channel::sliding], 0.0);
   for (int k = 0; k < 10; ++k) out = evaluate_contact<NormalLaw::linear>(m, g, st, dt, dt);
   EXPECT_NEAR(out.tangential_force_N.x, -5.0, 1e-12);  // slides at mu F_n
   // Sliding at 5 N over v dt: the step loses F v dt.
-  EXPECT_NEAR(out.sliding_J, 5.0 * 1.0 * dt, 1e-12);
+  EXPECT_NEAR(out.energy_J[Channel::sliding], 5.0 * 1.0 * dt, 1e-12);
   EXPECT_NEAR(out.stored_tangential_J, 25.0 / (2 * 2e5), 1e-15);
 }
 
@@ -112,13 +112,13 @@ TEST(ContactKernel, TangentialSpringIsRotatedOntoTheNewTangentPlaneKeepingItsLen
   const ContactModel m = resolve_contact(spec, mat(1e9, 0.3), mat(1e9, 0.3));
   ContactGeometry g = at_rest(1e-5);
   ContactState st;
-  st.active = true;
-  st.overlap_m = 1e-5;
-  st.tangential_spring_m = {1e-6, 0, 0};
+  st.history.active = true;
+  st.history.overlap_m = 1e-5;
+  st.history.tangential_spring_m = {1e-6, 0, 0};
   g.normal = normalized(Vec3{0.1, 0, 1});
   const ContactOutcome out = evaluate_contact<NormalLaw::linear>(m, g, st, 0.0, 0.0);
-  EXPECT_NEAR(norm(st.tangential_spring_m), 1e-6, 1e-18);
-  EXPECT_NEAR(dot(st.tangential_spring_m, g.normal), 0.0, 1e-20);
+  EXPECT_NEAR(norm(st.history.tangential_spring_m), 1e-6, 1e-18);
+  EXPECT_NEAR(dot(st.history.tangential_spring_m, g.normal), 0.0, 1e-20);
   EXPECT_NEAR(norm(out.tangential_force_N), 0.1, 1e-12);
 }
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "stirdem/sim/simulation.hpp"
+#include "stirdem/engine/simulation.hpp"
 
 #include <omp.h>
 
@@ -158,14 +158,20 @@ kick_particles(std::size_t lo, std::size_t hi, double dt, bool drift_next, const
 }
 
 void add_step_energies(EnergyLedger& sums, const ContactOutcome& out) {
-  sums.normal_damping_J += out.normal_damping_J;
-  sums.tangential_damping_J += out.tangential_damping_J;
-  sums.sliding_J += out.sliding_J;
-  sums.rolling_J += out.rolling_J;
-  sums.stiffness_work_J += out.stiffness_work_J;
-  sums.normal_elastic_J += out.stored_normal_J;
-  sums.tangential_elastic_J += out.stored_tangential_J;
-  sums.rolling_elastic_J += out.stored_rolling_J;
+  sums.channel_J += out.energy_J;
+  sums[Store::elastic_normal] += out.stored_normal_J;
+  sums[Store::elastic_tangential] += out.stored_tangential_J;
+  sums[Store::elastic_rolling] += out.stored_rolling_J;
+}
+
+// Zero sums of each kind, keeping the vectors' storage.
+void clear_sums(EnergyLedger& l, std::size_t groups, std::size_t shapes) {
+  l.stored = {};
+  l.channel_J = {};
+  l.bead_bead_channel_J = {};
+  l.group_work_J.assign(groups, 0.0);
+  l.surface_work_J.assign(shapes, 0.0);
+  l.surface_channel_J.assign(shapes, ChannelEnergies{});
 }
 
 }  // namespace
@@ -188,7 +194,7 @@ Simulation::Simulation(SceneSetup setup, SimulationSettings settings)
       double& r = group_sweep_radius_m_[static_cast<std::size_t>(setup_.shapes[k].group)];
       r = std::max(r, placed_shapes_[k].sweep_radius_m());
     }
-  ledger_.group_work_J.assign(setup_.groups.size(), 0.0);
+  clear_sums(ledger_, setup_.groups.size(), setup_.shapes.size());
   group_loads_.assign(setup_.groups.size(), {});
   shape_force_N_.assign(setup_.shapes.size(), {});
   moved_far_.assign(static_cast<std::size_t>(settings_.threads), 0);
@@ -555,8 +561,7 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
       StatePool& pool = pools_[c];
       const auto chunk = static_cast<std::uint32_t>(c);
       const auto t_chunk = Clock::now();
-      buf.step.group_work_J.assign(group_count, 0.0);  // keeps its storage
-      buf.step = EnergyLedger{.group_work_J = std::move(buf.step.group_work_J)};
+      clear_sums(buf.step, group_count, placed_shapes_.size());
       buf.loads.assign(group_count, GroupLoad{});
       buf.shape_force_N.assign(placed_shapes_.size(), Vec3{});
       buf.events.clear();
@@ -662,6 +667,7 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
           }
         }
       }
+      buf.step.bead_bead_channel_J = buf.step.channel_J;  // (only pairs so far)
       const auto t_walls = Clock::now();
       buf.pair_s = std::chrono::duration<double>(t_walls - t_pairs).count();
 
@@ -715,7 +721,7 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
           } else {
             ContactEvent ev;
             out = finish_contact<Law>(model, g, state(slot), dt, t, ev, rolling_state(slot));
-            ev.kind = g.partner_moves ? ContactKind::bead_moving_shape : ContactKind::bead_wall;
+            ev.kind = g.partner_moves ? ContactKind::bead_stirrer : ContactKind::bead_wall;
             ev.particle_id = p.id[i];
             ev.partner = s;
             ev.material_i = p.material[i];
@@ -725,6 +731,8 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
             slot = kNoContact;
           }
           add_step_energies(buf.step, out);
+          buf.step.surface_channel_J[s] += out.energy_J;
+          buf.step.surface_work_J[s] += out.work_by_partner_J;
           const Vec3 torque_i =
               out.rolling_torque_on_i_N_m - cross(g.normal, out.tangential_force_N) * g.lever_i_m;
           force[i] += out.force_on_i_N;
@@ -780,9 +788,9 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
            next_velocity_m_s_.data(), next_angular_velocity_rad_s_.data(), p.force_N.data(),
            p.torque_N_m.data()});
       far = far || sums.moved_far;
-      buf.step.kinetic_translational_J = sums.translational_J;
-      buf.step.kinetic_rotational_J = sums.rotational_J;
-      buf.step.gravitational_J = sums.gravitational_J;
+      buf.step[Store::kinetic_translational] = sums.translational_J;
+      buf.step[Store::kinetic_rotational] = sums.rotational_J;
+      buf.step[Store::gravitational] = sums.gravitational_J;
       buf.cost_s += seconds_since(t0);
     };
     for (std::size_t c = own_begin; c < own_end; ++c)
@@ -807,27 +815,18 @@ void Simulation::forces_and_kick(double dt, bool drift_next) {
   phase_times_.wall_contacts_s += wall_s / threads;
   for (double k : thread_kick_s_) phase_times_.integration_s += k / threads;
 
-  ledger_.normal_elastic_J = 0.0;
-  ledger_.tangential_elastic_J = 0.0;
-  ledger_.rolling_elastic_J = 0.0;
-  ledger_.kinetic_translational_J = 0.0;
-  ledger_.kinetic_rotational_J = 0.0;
-  ledger_.gravitational_J = 0.0;
+  ledger_.stored = {};
   for (GroupLoad& l : group_loads_) l = GroupLoad{};
   std::fill(shape_force_N_.begin(), shape_force_N_.end(), Vec3{});
   for (const ChunkBuffer& b : chunks_) {
     const EnergyLedger& s = b.step;
-    ledger_.normal_damping_J += s.normal_damping_J;
-    ledger_.tangential_damping_J += s.tangential_damping_J;
-    ledger_.sliding_J += s.sliding_J;
-    ledger_.rolling_J += s.rolling_J;
-    ledger_.stiffness_work_J += s.stiffness_work_J;
-    ledger_.normal_elastic_J += s.normal_elastic_J;
-    ledger_.tangential_elastic_J += s.tangential_elastic_J;
-    ledger_.rolling_elastic_J += s.rolling_elastic_J;
-    ledger_.kinetic_translational_J += s.kinetic_translational_J;
-    ledger_.kinetic_rotational_J += s.kinetic_rotational_J;
-    ledger_.gravitational_J += s.gravitational_J;
+    ledger_.channel_J += s.channel_J;
+    ledger_.bead_bead_channel_J += s.bead_bead_channel_J;
+    for (std::size_t k = 0; k < kStoreCount; ++k) ledger_.stored[k] += s.stored[k];
+    for (std::size_t k = 0; k < s.surface_work_J.size(); ++k) {
+      ledger_.surface_work_J[k] += s.surface_work_J[k];
+      ledger_.surface_channel_J[k] += s.surface_channel_J[k];
+    }
     for (std::size_t g = 0; g < group_count; ++g) {
       ledger_.group_work_J[g] += s.group_work_J[g];
       group_loads_[g].torque_N_m += b.loads[g].torque_N_m;
@@ -857,7 +856,7 @@ void Simulation::close_open_contacts() {
       if (wall_slot_[e] == kNoContact) continue;
       const Shape& shape = setup_.shapes[wall_shape_[e]];
       ContactEvent ev;
-      ev.kind = placed_shapes_[wall_shape_[e]].moves() ? ContactKind::bead_moving_shape
+      ev.kind = placed_shapes_[wall_shape_[e]].moves() ? ContactKind::bead_stirrer
                                                        : ContactKind::bead_wall;
       ev.particle_id = p.id[i];
       ev.partner = wall_shape_[e];

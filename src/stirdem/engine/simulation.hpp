@@ -9,30 +9,16 @@
 #include <string>
 #include <vector>
 
-#include "stirdem/analyze/energy_ledger.hpp"
 #include "stirdem/contact/contact_model.hpp"
 #include "stirdem/contact/contact_state.hpp"
+#include "stirdem/dynamics/energy_ledger.hpp"
 #include "stirdem/geometry/shape.hpp"
 #include "stirdem/neighbor/cell_grid.hpp"
 #include "stirdem/particles/material.hpp"
 #include "stirdem/particles/particle_store.hpp"
+#include "stirdem/scene/scene.hpp"
 
 namespace stirdem {
-
-struct SimulationSettings {
-  double time_step_s = 0.0;
-  Vec3 gravity_m_s2{0.0, 0.0, -9.81};
-  double neighbor_skin_m = 0.0;  // Verlet skin; rebuild when a particle moved half of it
-  int threads = 1;
-};
-
-// Everything the contacts and walls are made of; fixed for a run.
-struct SceneSetup {
-  std::vector<Material> materials;
-  ContactTable contacts;
-  std::vector<ShapeGroup> groups;
-  std::vector<Shape> shapes;
-};
 
 // The load on a shape group at the current step: the torque about its axis that drives it
 // against the particles (N m), and the power it puts in (W).

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+#include "stirdem/analyze/mill_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace stirdem {
+
+double MillRunSummary::particle_steps_per_second() const {
+  const double sampling_steps = sampling_s / time_step_s;
+  return sampling_wall_time_s > 0.0
+             ? static_cast<double>(particles) * sampling_steps / sampling_wall_time_s
+             : 0.0;
+}
+
+void summarize_sampling(MillRunSummary& s, const EnergyLedger& window_start,
+                        const EnergyLedger& end, const SceneSetup& setup, int stirrer_group,
+                        const std::vector<PowerSample>& samples, const SpectrumAnalyzer& spectra) {
+  const double window_s = s.sampling_s;
+  const auto g = static_cast<std::size_t>(stirrer_group);
+  if (window_s > 0.0) {
+    s.stirrer_work_J = end.group_work_J[g] - window_start.group_work_J[g];
+    const ChannelEnergies change = end.channel_J - window_start.channel_J;
+    for (std::size_t k = 0; k < kChannelCount; ++k) s.channel_W.J[k] = change.J[k] / window_s;
+    const auto by_kind = channels_by_kind(window_start, end, setup);
+    for (std::size_t kind = 0; kind < kContactKindCount; ++kind)
+      for (std::size_t k = 0; k < kChannelCount; ++k)
+        s.kind_channel_W[kind].J[k] = by_kind[kind].J[k] / window_s;
+    s.surfaces = surface_flows(window_start, end, setup);
+    s.balance_J = balance_terms(window_start, end);
+    const double scale =
+        std::max(std::abs(s.stirrer_work_J), end.dissipated_J() - window_start.dissipated_J());
+    s.energy_balance_error_rel = scale > 0.0 ? s.balance_J.residual_J / scale : 0.0;
+    for (const ContactKindInfo& k : kContactKinds)
+      s.events_per_s[index_of(k.kind)] = static_cast<double>(spectra.events(k.kind)) / window_s;
+  }
+  std::vector<double> power;
+  double torque = 0.0;
+  for (const PowerSample& p : samples) {
+    power.push_back(p.power_W);
+    torque += p.torque_N_m;
+  }
+  s.power = series_statistics(power);
+  s.torque_mean_N_m = samples.empty() ? 0.0 : torque / static_cast<double>(samples.size());
+}
+
+}  // namespace stirdem

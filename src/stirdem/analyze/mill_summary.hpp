@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "stirdem/analyze/energy_split.hpp"
+#include "stirdem/analyze/power_sampler.hpp"
+#include "stirdem/analyze/spectra.hpp"
+#include "stirdem/analyze/statistics.hpp"
+#include "stirdem/engine/simulation.hpp"
+
+namespace stirdem {
+
+// What a mill run reports (summary.json and the headline numbers).
+struct MillRunSummary {
+  std::string case_source;
+  bool complete = true;
+  std::string stopped_by;
+  std::string last_stage;
+  std::size_t particles = 0;
+  int threads = 1;
+  double media_mass_kg = 0.0;
+  double time_step_s = 0.0;
+  double steps_per_contact = 0.0;
+  std::uint64_t steps = 0;
+  bool settled = false;
+  double settle_s = 0.0;
+  double spin_up_s = 0.0;   // as run
+  double sampling_s = 0.0;  // as run
+  double speed_rpm = 0.0;
+  double tip_speed_m_s = 0.0;
+  double wall_time_s = 0.0;
+  double sampling_wall_time_s = 0.0;
+  PhaseTimes phases;
+
+  // Over the sampling window:
+  SeriesStatistics power;  // of the intervals' power
+  double torque_mean_N_m = 0.0;
+  ChannelEnergies channel_W;  // every channel's mean rate
+  std::array<ChannelEnergies, kContactKindCount> kind_channel_W{};
+  std::vector<SurfaceFlow> surfaces;  // work and channels of each surface, J
+  BalanceTerms balance_J;
+  double stirrer_work_J = 0.0;
+  double energy_balance_error_rel = 0.0;
+  std::array<double, kContactKindCount> events_per_s{};
+
+  double dissipation_W() const { return channel_W.losses(); }
+  // The balance as rates: stirrer power = dissipation + change of stored - model work +
+  // residual.
+  double rate_W(double energy_J) const { return sampling_s > 0.0 ? energy_J / sampling_s : 0.0; }
+  double particle_steps_per_second() const;
+};
+
+// The sampling window's numbers from the ledgers at its ends, the power intervals and the
+// spectra.
+void summarize_sampling(MillRunSummary& s, const EnergyLedger& window_start,
+                        const EnergyLedger& end, const SceneSetup& setup, int stirrer_group,
+                        const std::vector<PowerSample>& samples, const SpectrumAnalyzer& spectra);
+
+}  // namespace stirdem

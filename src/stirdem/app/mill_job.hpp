@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <atomic>
+
+#include "stirdem/analyze/mill_summary.hpp"
+#include "stirdem/app/progress.hpp"
+#include "stirdem/case/mill_case.hpp"
+#include "stirdem/engine/simulation.hpp"
+#include "stirdem/output/run_directory.hpp"
+
+namespace stirdem {
+
+// The stages of a mill run, each a plain function of the simulation.
+// Fill: the charge on a hexagonal close packing of the largest diameter, lowest sites first,
+// clear of the stirrer, in a random order of particles (from the case's seed).
+void fill_mill(Simulation& sim, const MillCase& c);
+
+// Runs a mill case into the run directory: fill -> settle -> spin-up -> sampling. Writes
+// case.resolved.toml, power.csv, spectra.csv, summary.json, legacy/ and frames/.
+MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const std::atomic<bool>& stop,
+                        const ProgressCallback& progress);
+
+}  // namespace stirdem

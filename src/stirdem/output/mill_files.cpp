@@ -1,0 +1,160 @@
+// SPDX-License-Identifier: MIT
+#include "stirdem/output/mill_files.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "stirdem/output/csv_writer.hpp"
+#include "stirdem/output/summary_json.hpp"
+
+namespace stirdem {
+
+void write_power_csv(const std::filesystem::path& path, const std::vector<PowerSample>& samples,
+                     const SceneSetup& setup) {
+  std::vector<std::string> header{"time_s", "torque_N_m", "power_W", "dissipation_W"};
+  for (const ChannelInfo& c : kChannels) header.push_back(std::string(c.name) + "_W");
+  for (const char* h : {"kinetic_J", "kinetic_change_W", "potential_change_W", "elastic_change_W",
+                        "balance_error_W"})
+    header.emplace_back(h);
+  for (const Shape& s : setup.shapes) {
+    header.push_back(s.name + "_power_W");
+    header.push_back(s.name + "_dissipation_W");
+  }
+  CsvWriter csv(path, header);
+  for (const PowerSample& p : samples) {
+    csv.add(p.time_s).add(p.torque_N_m).add(p.power_W).add(p.dissipation_W());
+    for (double w : p.channel_W.J) csv.add(w);
+    csv.add(p.kinetic_J).add(p.kinetic_change_W).add(p.potential_change_W);
+    csv.add(p.elastic_change_W).add(p.balance_error_W);
+    for (std::size_t k = 0; k < p.surface_power_W.size(); ++k)
+      csv.add(p.surface_power_W[k]).add(p.surface_dissipation_W[k]);
+    csv.end_row();
+  }
+}
+
+void write_spectra_csv(const std::filesystem::path& path, const SpectrumAnalyzer& spectra,
+                       double window_s) {
+  CsvWriter csv(path, {"measure", "contact_kind", "species", "size_class", "class_lower_J",
+                       "class_upper_J", "events", "dissipated_J", "events_per_s", "dissipation_W"});
+  const std::vector<Species>& species = spectra.species();
+  const EnergyClasses& classes = spectra.classes();
+  spectra.for_each_row([&](const SpectrumAnalyzer::Key& key, const SpectrumAnalyzer::Row& row) {
+    const std::string species_name =
+        key.species < 0 ? "all" : species[static_cast<std::size_t>(key.species)].name;
+    const std::string size = key.species < 0
+                                 ? "all"
+                                 : species[static_cast<std::size_t>(key.species)].sizes.class_name(
+                                       static_cast<std::size_t>(key.size_class));
+    row.for_each([&](int k, const SpectrumAnalyzer::Bin& bin) {
+      csv.add(measure_name(key.measure)).add(std::string(name_of(key.kind)));
+      csv.add(species_name).add(size);
+      csv.add(classes.lower_J(k)).add(classes.upper_J(k));
+      csv.add(static_cast<long long>(bin.events)).add(bin.energy_J);
+      csv.add(window_s > 0.0 ? static_cast<double>(bin.events) / window_s : 0.0);
+      csv.add(window_s > 0.0 ? bin.energy_J / window_s : 0.0);
+      csv.end_row();
+    });
+  });
+}
+
+void write_legacy_spectrum(const std::filesystem::path& path, const SpectrumAnalyzer& spectra) {
+  const std::map<int, std::uint64_t>& counts = spectra.legacy_counts();
+  const int last = counts.empty() ? 0 : std::max(0, counts.rbegin()->first);
+  std::ofstream out(path, std::ios::binary);
+  out << "joules ,Events\n";
+  for (int k = 0; k <= last; ++k) {
+    const auto it = counts.find(k);
+    out << fmt::format("{:.11e},{}\n", spectra.legacy_classes().upper_J(k),
+                       it != counts.end() ? it->second : 0);
+  }
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+std::string legacy_detailed_text(const LegacyReportHeader& h,
+                                 const std::vector<PowerSample>& samples) {
+  const auto w = [](const PowerSample& p, Channel c) { return p.channel_W[c]; };
+  std::string text = fmt::format("Report for size,{:.5f},{:.5f},Speed,{:.11e},Speed,0\n",
+                                 h.largest_bead_m, h.smallest_bead_m, h.speed_rpm);
+  text += fmt::format("Delta Energy =,{:.11e}\n", h.class_width_J);
+  text += "Time (s) ,Power (W) ,Totlss (W) ,Damplss (W) ,Frclss (W) ,Normlss (W) ,Tanglss (W)\n";
+  const double first = samples.empty() ? 0.0 : samples.front().time_s - h.power_interval_s;
+  for (const PowerSample& p : samples)
+    text += fmt::format(
+        "{:.11e},{:.11e},{:.11e},{:.11e},{:.11e},{:.11e},{:.11e}\n", p.time_s - first, p.power_W,
+        p.dissipation_W(), w(p, Channel::normal_damping) + w(p, Channel::tangential_damping),
+        w(p, Channel::sliding) + w(p, Channel::rolling), w(p, Channel::normal_damping),
+        w(p, Channel::tangential_damping) + w(p, Channel::sliding));
+  return text;
+}
+
+std::string mill_summary_json(const MillRunSummary& s) {
+  using nlohmann::json;
+  const double power = s.power.mean;
+  const double d = s.dissipation_W();
+  const double window_s = s.sampling_s > 0.0 ? s.sampling_s : 1.0;
+  json pct = {{"total", power != 0.0 ? 100.0 * d / power : 0.0}};
+  for (const ChannelInfo& c : kChannels)
+    if (c.role == ChannelRole::loss)
+      pct[std::string(c.name)] = power != 0.0 ? 100.0 * s.channel_W[c.channel] / power : 0.0;
+  const BalanceTerms& b = s.balance_J;
+  const json balance = {
+      {"power", s.rate_W(b.work_in_J)},
+      {"dissipation", s.rate_W(b.dissipated_J)},
+      {"kinetic_change", s.rate_W(b.kinetic_change_J)},
+      {"potential_change", s.rate_W(b.potential_change_J)},
+      {"elastic_change", s.rate_W(b.elastic_change_J)},
+      {"model_work", s.rate_W(b.model_work_J)},
+      {"residual", s.rate_W(b.residual_J)},
+  };
+  json events = json::object();
+  for (const ContactKindInfo& k : kContactKinds)
+    events[std::string(k.name)] = s.events_per_s[index_of(k.kind)];
+  std::array<ChannelEnergies, kContactKindCount> by_kind_J{};
+  for (std::size_t k = 0; k < kContactKindCount; ++k) by_kind_J[k] = s.kind_channel_W[k];
+  const json j = {
+      {"case", s.case_source},
+      {"complete", s.complete},
+      {"stopped_by", s.stopped_by},
+      {"last_stage", s.last_stage},
+      {"particles", s.particles},
+      {"threads", s.threads},
+      {"media_mass_kg", s.media_mass_kg},
+      {"speed_rpm", s.speed_rpm},
+      {"tip_speed_m_s", s.tip_speed_m_s},
+      {"time_step_s", s.time_step_s},
+      {"steps_per_contact", s.steps_per_contact},
+      {"steps", s.steps},
+      {"settled", s.settled},
+      {"settle_s", s.settle_s},
+      {"spin_up_s", s.spin_up_s},
+      {"sampling_s", s.sampling_s},
+      {"power_mean_W", s.power.mean},
+      {"power_std_W", s.power.standard_deviation},
+      {"power_sem_W", s.power.standard_error},
+      {"power_max_W", s.power.max},
+      {"torque_mean_N_m", s.torque_mean_N_m},
+      {"specific_power_W_kg", s.media_mass_kg > 0.0 ? power / s.media_mass_kg : 0.0},
+      {"dissipation_W", losses_json(s.channel_W, 1.0)},
+      {"dissipation_pct_of_power", pct},
+      {"normal_share_of_dissipation", d > 0.0 ? s.channel_W.sum(LossMode::normal) / d : 0.0},
+      {"shear_share_of_dissipation", d > 0.0 ? s.channel_W.sum(LossMode::shear) / d : 0.0},
+      {"stiffness_work_W", s.channel_W[Channel::stiffness_work]},
+      {"energy_balance_W", balance},
+      {"dissipation_by_kind_W", kinds_json(by_kind_J, 1.0)},
+      {"surfaces", surfaces_json(s.surfaces, window_s, "W")},
+      {"events_per_s", events},
+      {"stirrer_work_J", s.stirrer_work_J},
+      {"energy_balance_error_J", b.residual_J},
+      {"energy_balance_error_rel", s.energy_balance_error_rel},
+      {"wall_time_s", s.wall_time_s},
+      {"sampling_wall_time_s", s.sampling_wall_time_s},
+      {"particle_steps_per_second", s.particle_steps_per_second()},
+      {"phase_share", phase_share_json(s.phases)},
+  };
+  return j.dump(2) + "\n";
+}
+
+}  // namespace stirdem

@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Parts of summary.json that scene and mill runs share.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "stirdem/analyze/energy_split.hpp"
+#include "stirdem/engine/simulation.hpp"
+
+namespace stirdem {
+
+// The share of the step's time by phase.
+nlohmann::json phase_share_json(const PhaseTimes& phases);
+// {"<channel>": value / per_s, ...} for the loss channels, with their "total".
+nlohmann::json losses_json(const ChannelEnergies& values, double per_s);
+// {"<kind>": losses_json, ...}.
+nlohmann::json kinds_json(const std::array<ChannelEnergies, kContactKindCount>& by_kind,
+                          double per_s);
+// [{"name", "group", "kind", "work_<unit>", "dissipation_<unit>": losses_json}, ...], one per
+// surface, the energies divided by `per_s` (a window's length, for rates; 1 for J).
+nlohmann::json surfaces_json(const std::vector<SurfaceFlow>& flows, double per_s,
+                             const std::string& unit);
+
+}  // namespace stirdem
