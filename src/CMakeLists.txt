@@ -38,6 +38,7 @@ stirdem_layer(model
           stirdem/geometry/shape.cpp stirdem/geometry/pin_mill.cpp
           stirdem/contact/contact_model.cpp stirdem/contact/contact_law_registry.cpp
           stirdem/neighbor/cell_grid.cpp stirdem/dynamics/time_step.cpp
+          stirdem/dynamics/velocity_verlet.cpp
   LINKS stirdem::core)
 stirdem_layer(case
   SOURCES stirdem/case/option_table.cpp stirdem/case/case_schema.cpp stirdem/case/case_reader.cpp
@@ -49,7 +50,9 @@ stirdem_layer(lab
   LINKS stirdem::model)
 target_include_directories(stirdem_lab PRIVATE ${CSV_INCLUDE_DIR})
 target_link_libraries(stirdem_lab PRIVATE ${CSV_LIBRARY})
-stirdem_layer(engine SOURCES stirdem/engine/simulation.cpp
+stirdem_layer(engine
+  SOURCES stirdem/engine/simulation.cpp stirdem/engine/neighbor_lists.cpp
+          stirdem/engine/chunk_schedule.cpp
               LINKS stirdem::model PUBLIC_DEPS OpenMP::OpenMP_CXX)
 stirdem_layer(analyze
   SOURCES stirdem/analyze/statistics.cpp stirdem/analyze/power_sampler.cpp

@@ -1,0 +1,323 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The contacts of one chunk in one pass: its pairs, then its particles' shape contacts. For each
+// touching entry: the geometry, the contact law (contact_kernel.hpp), then the force and torques
+// into the next force arrays (a spill where the partner is another chunk's particle), the
+// step's energy into the chunk's sums (by channel, store, surface and group), and, when the
+// contact ends, its event. Templated on the normal law: dispatched once per pass.
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "stirdem/contact/contact_kernel.hpp"
+#include "stirdem/dynamics/energy_ledger.hpp"
+#include "stirdem/engine/chunk_schedule.hpp"
+#include "stirdem/engine/contact_pool.hpp"
+#include "stirdem/engine/neighbor_lists.hpp"
+#include "stirdem/geometry/shape.hpp"
+#include "stirdem/particles/particle_store.hpp"
+#include "stirdem/scene/scene.hpp"
+
+namespace stirdem {
+
+// The load on a shape group at the current step: the torque about its axis that drives it
+// against the particles (N m), and the power it puts in (W).
+struct GroupLoad {
+  double torque_N_m = 0.0;
+  double power_W = 0.0;
+};
+
+// One contact's part of a step, for the analyzers that place energy in space (fields, wear
+// maps): where, between which bodies, and the step's energy by channel.
+struct ContactIncrement {
+  Vec3 point_m;
+  std::uint32_t particle_id = 0;
+  std::uint32_t partner = 0;  // particle id, or shape index
+  ContactKind kind = ContactKind::bead_bead;
+  ChannelEnergies energy_J;
+  double work_by_partner_J = 0.0;  // work of a moving shape on the particle
+};
+
+struct Spill {
+  std::uint32_t particle;
+  Vec3 force_N;
+  Vec3 torque_N_m;
+};
+
+// What one chunk's contacts produce in a pass; everything is its own, merged in chunk order.
+struct alignas(64) ChunkResults {  // a cache line of its own: chunks run side by side
+  // Its forces on other chunks' particles, a list for each chunk it reaches: spills[b -
+  // links.first_target] for chunk b. So a kick reads only the spills onto its own particles.
+  std::vector<std::vector<Spill>> spills;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> candidates;  // (particle, pair entry)
+  EnergyLedger step;  // this step's increments and stored energies
+  std::vector<GroupLoad> loads;
+  std::vector<Vec3> shape_force_N;
+  std::vector<ContactEvent> events;
+  std::vector<ContactIncrement> increments;  // only when they are recorded
+  double pair_s = 0.0;                       // time spent on its pairs and shapes this step
+  double wall_s = 0.0;
+  double cost_s = 0.0;  // all of its work this step, forces and kick (for the balance)
+
+  // Empties the results for a new pass, keeping their storage.
+  void clear(std::size_t groups, std::size_t shapes);
+};
+
+// What every chunk's contact pass reads and writes.
+struct ContactPassInputs {
+  const ParticleStore& particles;  // positions after the drift, velocities, last forces
+  NeighborLists& lists;            // (their slots change as contacts start and end)
+  ContactPools& pools;
+  const ChunkSchedule& schedule;
+  std::span<const PlacedShape> shapes;
+  const SceneSetup& setup;
+  Vec3* force;  // the forces being made, by particle
+  Vec3* torque;
+  double dt = 0.0;
+  double time_s = 0.0;
+  bool compacting = false;
+  bool record_increments = false;
+};
+
+// Who an event between particles i and j is about: kind, ids, materials and radii.
+inline void name_bead_pair(ContactEvent& ev, const ParticleStore& p, std::size_t i, std::size_t j) {
+  ev.kind = ContactKind::bead_bead;
+  ev.particle_id = p.id[i];
+  ev.partner = p.id[j];
+  ev.material_i = p.material[i];
+  ev.material_j = p.material[j];
+  ev.radius_i_m = p.radius_m[i];
+  ev.radius_j_m = p.radius_m[j];
+}
+
+inline void add_step_energies(EnergyLedger& sums, const ContactOutcome& out) {
+  sums.channel_J += out.energy_J;
+  sums[Store::elastic_normal] += out.stored_normal_J;
+  sums[Store::elastic_tangential] += out.stored_tangential_J;
+  sums[Store::elastic_rolling] += out.stored_rolling_J;
+}
+
+// The pair pass's first loop: the entries of particles [lo, hi) that touch or have a contact
+// open, as (particle, entry), in a loop without branches (most entries are apart). Returns
+// their count. (Restrict pointers: nothing is reloaded for fear of the stores.)
+std::size_t gather_touching(std::size_t lo, std::size_t hi, const std::uint32_t* __restrict offset,
+                            const std::uint32_t* __restrict partner,
+                            const std::uint32_t* __restrict slot, const Vec3* __restrict position,
+                            const double* __restrict radius,
+                            std::pair<std::uint32_t, std::uint32_t>* __restrict out);
+
+template <NormalLaw Law>
+void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf) {
+  const ParticleStore& p = in.particles;
+  NeighborLists& lists = in.lists;
+  StatePool& pool = in.pools[c];
+  const ContactTable& table = in.setup.contacts;
+  const bool with_rolling = in.pools.with_rolling();
+  const auto chunk = static_cast<std::uint32_t>(c);
+  const std::size_t lo = in.schedule.begin(c);
+  const std::size_t hi = in.schedule.end(c);
+  const std::size_t first_target = in.schedule.links(c).first_target;
+  const double dt = in.dt;
+  const double half_dt = 0.5 * dt;  // p.force_N still holds the previous step's forces here
+  Vec3* force = in.force;
+  Vec3* torque = in.torque;
+
+  // First the entries that touch or have a contact open, in a tight loop without branches
+  // (most entries are apart); then their contacts.
+  buf.candidates.resize(lists.pair_offset[hi] - lists.pair_offset[lo]);
+  const std::size_t candidates = gather_touching(
+      lo, hi, lists.pair_offset.data(), lists.pair_partner.data(), lists.pair_slot.data(),
+      p.position_m.data(), p.radius_m.data(), buf.candidates.data());
+  const Vec3* position = p.position_m.data();
+  const double* radius = p.radius_m.data();
+  // The open contacts' states are where this loop waits on memory (nearly in order, but 192
+  // bytes each): each is asked for a few candidates ahead.
+  constexpr std::size_t kAhead = 6;
+  auto prefetch_state = [&](std::size_t k) {
+    const std::uint32_t ahead_slot = lists.pair_slot[buf.candidates[k].second];
+    if (ahead_slot == kNoContact) return;
+    const char* line = reinterpret_cast<const char*>(&in.pools.state(ahead_slot));
+    for (std::size_t b = 0; b < sizeof(ContactState); b += 64) __builtin_prefetch(line + b, 1);
+  };
+  for (std::size_t k = 0; k < std::min(kAhead, candidates); ++k) prefetch_state(k);
+  for (std::size_t k = 0; k < candidates; ++k) {
+    if (k + kAhead < candidates) prefetch_state(k + kAhead);
+    const auto [i32, e] = buf.candidates[k];
+    const std::size_t i = i32;
+    const Vec3 xi = position[i];
+    const double ri = radius[i];
+    const std::uint32_t j = lists.pair_partner[e];
+    std::uint32_t& slot = lists.pair_slot[e];
+    const Vec3 r = xi - p.position_m[j];
+    const double dist2 = norm2(r);
+    const double contact_dist = ri + p.radius_m[j];
+
+    const double dist = std::sqrt(dist2);
+    ContactGeometry g;
+    g.normal = r / dist;
+    g.overlap_m = contact_dist - dist;
+    if (slot == kNoContact && g.overlap_m <= 0.0) continue;
+    g.lever_i_m = ri - 0.5 * g.overlap_m;
+    g.lever_j_m = p.radius_m[j] - 0.5 * g.overlap_m;
+    const ContactModel& model = table.get(p.material[i], p.material[j]);
+    // (Divisions only where the model uses them: the linear law without rolling needs no
+    // effective radius, and only EPSD rolling an inertia.)
+    if (Law == NormalLaw::hertz || model.rolling != RollingModel::none)
+      g.effective_radius_m = ri * p.radius_m[j] / contact_dist;
+    g.effective_mass_kg = p.mass_kg[i] * p.mass_kg[j] / (p.mass_kg[i] + p.mass_kg[j]);
+    if (model.rolling == RollingModel::epsd) {
+      const double inertia_i = p.inertia_kg_m2[i] + p.mass_kg[i] * g.lever_i_m * g.lever_i_m;
+      const double inertia_j = p.inertia_kg_m2[j] + p.mass_kg[j] * g.lever_j_m * g.lever_j_m;
+      g.rolling_inertia_kg_m2 = inertia_i * inertia_j / (inertia_i + inertia_j);
+    }
+    g.relative_velocity_m_s =
+        p.velocity_m_s[i] - p.velocity_m_s[j] -
+        cross(p.angular_velocity_rad_s[i] * g.lever_i_m + p.angular_velocity_rad_s[j] * g.lever_j_m,
+              g.normal);
+    g.relative_angular_velocity_rad_s = p.angular_velocity_rad_s[i] - p.angular_velocity_rad_s[j];
+    {
+      const Vec3 wi =
+          p.angular_velocity_rad_s[i] + p.torque_N_m[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
+      const Vec3 wj =
+          p.angular_velocity_rad_s[j] + p.torque_N_m[j] * (half_dt * p.inv_inertia_1_kg_m2[j]);
+      g.predicted_relative_velocity_m_s =
+          p.velocity_m_s[i] + p.force_N[i] * (half_dt * p.inv_mass_1_kg[i]) - p.velocity_m_s[j] -
+          p.force_N[j] * (half_dt * p.inv_mass_1_kg[j]) -
+          cross(wi * g.lever_i_m + wj * g.lever_j_m, g.normal);
+      g.predicted_relative_angular_velocity_rad_s = wi - wj;
+    }
+
+    ContactOutcome out;
+    if (g.overlap_m > 0.0) {
+      const auto [st, rolling] = pool.keep(chunk, slot, with_rolling, in.compacting);
+      out = evaluate_contact<Law>(model, g, *st, dt, in.time_s, rolling);
+    } else {
+      ContactEvent ev;
+      out = finish_contact<Law>(model, g, in.pools.state(slot), dt, in.time_s, ev,
+                                in.pools.rolling(slot));
+      name_bead_pair(ev, p, i, j);
+      buf.events.push_back(ev);
+      slot = kNoContact;
+    }
+    add_step_energies(buf.step, out);
+    if (in.record_increments)
+      buf.increments.push_back({xi - g.normal * g.lever_i_m, p.id[i], p.id[j],
+                                ContactKind::bead_bead, out.energy_J, 0.0});
+    const Vec3 tangential_torque = cross(g.normal, out.tangential_force_N);
+    force[i] += out.force_on_i_N;
+    torque[i] += out.rolling_torque_on_i_N_m - tangential_torque * g.lever_i_m;
+    const Vec3 torque_j = out.rolling_torque_on_i_N_m + tangential_torque * g.lever_j_m;
+    if (j >= lo && j < hi) {
+      force[j] -= out.force_on_i_N;
+      torque[j] -= torque_j;
+    } else {
+      buf.spills[in.schedule.chunk_of_particle(j) - first_target].push_back(
+          {j, -out.force_on_i_N, -torque_j});
+    }
+  }
+}
+
+template <NormalLaw Law>
+void wall_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf) {
+  const ParticleStore& p = in.particles;
+  NeighborLists& lists = in.lists;
+  StatePool& pool = in.pools[c];
+  const ContactTable& table = in.setup.contacts;
+  const bool with_rolling = in.pools.with_rolling();
+  const auto chunk = static_cast<std::uint32_t>(c);
+  const std::size_t lo = in.schedule.begin(c);
+  const std::size_t hi = in.schedule.end(c);
+  const double dt = in.dt;
+  const double half_dt = 0.5 * dt;
+  Vec3* force = in.force;
+  Vec3* torque = in.torque;
+  // (The entries of the chunk's particles, which are few: no loop over every particle.)
+  for (std::uint32_t e = lists.wall_offset[lo]; e < lists.wall_offset[hi]; ++e) {
+    const std::size_t i = lists.wall_particle[e];
+    const Vec3 xi = p.position_m[i];
+    const double ri = p.radius_m[i];
+    const std::uint16_t s = lists.wall_shape[e];
+    std::uint32_t& slot = lists.wall_slot[e];
+    if (slot == kNoContact && in.shapes[s].is_beyond(xi, ri)) continue;
+    const SurfaceQuery q = in.shapes[s].query(xi);
+    if (slot == kNoContact && q.distance_m >= ri) continue;
+
+    const Shape& shape = in.setup.shapes[s];
+    const ShapeGroup* group = in.shapes[s].group();
+    ContactGeometry g;
+    g.normal = q.normal;
+    g.overlap_m = ri - q.distance_m;
+    g.lever_i_m = ri - 0.5 * g.overlap_m;
+    g.effective_radius_m = ri;
+    g.effective_mass_kg = p.mass_kg[i];
+    g.rolling_inertia_kg_m2 = p.inertia_kg_m2[i] + p.mass_kg[i] * g.lever_i_m * g.lever_i_m;
+    const Vec3 contact_point = xi - g.normal * g.lever_i_m;
+    g.relative_velocity_m_s =
+        p.velocity_m_s[i] - cross(p.angular_velocity_rad_s[i] * g.lever_i_m, g.normal);
+    g.relative_angular_velocity_rad_s = p.angular_velocity_rad_s[i];
+    {
+      const Vec3 wi =
+          p.angular_velocity_rad_s[i] + p.torque_N_m[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
+      g.predicted_relative_velocity_m_s = p.velocity_m_s[i] +
+                                          p.force_N[i] * (half_dt * p.inv_mass_1_kg[i]) -
+                                          cross(wi * g.lever_i_m, g.normal);
+      g.predicted_relative_angular_velocity_rad_s = wi;
+    }
+    if (group != nullptr && group->is_moving()) {
+      g.partner_moves = true;
+      g.partner_velocity_m_s = group->surface_velocity_m_s(contact_point);
+      g.partner_angular_velocity_rad_s = group->angular_velocity_rad_s();
+      g.relative_velocity_m_s -= g.partner_velocity_m_s;
+      g.relative_angular_velocity_rad_s -= g.partner_angular_velocity_rad_s;
+      g.predicted_relative_velocity_m_s -= g.partner_velocity_m_s;
+      g.predicted_relative_angular_velocity_rad_s -= g.partner_angular_velocity_rad_s;
+    }
+    const ContactModel& model = table.get(p.material[i], shape.material);
+    const ContactKind kind = g.partner_moves ? ContactKind::bead_stirrer : ContactKind::bead_wall;
+
+    ContactOutcome out;
+    if (g.overlap_m > 0.0) {
+      const auto [st, rolling] = pool.keep(chunk, slot, with_rolling, in.compacting);
+      out = evaluate_contact<Law>(model, g, *st, dt, in.time_s, rolling);
+    } else {
+      ContactEvent ev;
+      out = finish_contact<Law>(model, g, in.pools.state(slot), dt, in.time_s, ev,
+                                in.pools.rolling(slot));
+      ev.kind = kind;
+      ev.particle_id = p.id[i];
+      ev.partner = s;
+      ev.material_i = p.material[i];
+      ev.material_j = shape.material;
+      ev.radius_i_m = ri;
+      buf.events.push_back(ev);
+      slot = kNoContact;
+    }
+    add_step_energies(buf.step, out);
+    buf.step.surface_channel_J[s] += out.energy_J;
+    buf.step.surface_work_J[s] += out.work_by_partner_J;
+    if (in.record_increments)
+      buf.increments.push_back(
+          {contact_point, p.id[i], s, kind, out.energy_J, out.work_by_partner_J});
+    const Vec3 torque_i =
+        out.rolling_torque_on_i_N_m - cross(g.normal, out.tangential_force_N) * g.lever_i_m;
+    force[i] += out.force_on_i_N;
+    torque[i] += torque_i;
+    buf.shape_force_N[s] += out.force_on_i_N;
+    if (group != nullptr) {
+      // The torque about the axis that drives the group against this contact.
+      const std::size_t gi = static_cast<std::size_t>(shape.group);
+      const double axis_torque =
+          dot(group->axis, cross(contact_point - group->axis_point_m, out.force_on_i_N) +
+                               out.rolling_torque_on_i_N_m);
+      buf.loads[gi].torque_N_m += axis_torque;
+      buf.step.group_work_J[gi] += out.work_by_partner_J;
+    }
+  }
+}
+
+}  // namespace stirdem

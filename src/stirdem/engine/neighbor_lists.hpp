@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The Verlet lists of a run: pairs within R_i + R_j + skin and, for each particle, the shapes
+// within R_i + skin, each entry with the slot of its contact state (kNoContact while apart).
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "stirdem/geometry/shape.hpp"
+#include "stirdem/neighbor/cell_grid.hpp"
+#include "stirdem/particles/particle_store.hpp"
+
+namespace stirdem {
+
+struct NeighborLists {
+  // Half pair list: entries [pair_offset[i], pair_offset[i+1]) of particle i hold partners j
+  // with id[j] > id[i], and the slot of their contact state.
+  std::vector<std::uint32_t> pair_offset;
+  std::vector<std::uint32_t> pair_partner;
+  std::vector<std::uint32_t> pair_slot;
+  // Wall candidates: the shapes near each particle, its index per entry, and the slots.
+  std::vector<std::uint32_t> wall_offset;
+  std::vector<std::uint16_t> wall_shape;
+  std::vector<std::uint32_t> wall_particle;
+  std::vector<std::uint32_t> wall_slot;
+
+  bool empty() const { return pair_offset.empty(); }
+  std::size_t open_contacts() const;
+  std::size_t memory_bytes() const;
+};
+
+// Lists the pairs and shape candidates of the particles (sorted by cell: `grid` built on their
+// positions), every slot kNoContact. In parallel: each thread lists a contiguous range of
+// particles into buffers of its own, joined in order, so that the lists are entry for entry
+// those of one thread.
+void list_neighbors(NeighborLists& lists, const ParticleStore& p, const CellGrid& grid,
+                    std::span<const PlacedShape> shapes, double skin_m, int threads);
+
+// Gives each entry of `lists` the slot its contact had in `old` (same owner id, same partner id
+// or shape); `carried[oe]` marks the old pair entries that were carried. `old_index_of_id` maps
+// a stable id to its index in the old order.
+void carry_slots(NeighborLists& lists, const NeighborLists& old, const ParticleStore& p,
+                 std::span<const std::uint32_t> old_id,
+                 std::span<const std::uint32_t> old_index_of_id, std::vector<char>& carried,
+                 int threads);
+
+}  // namespace stirdem
