@@ -37,6 +37,7 @@ stirdem_layer(model
   SOURCES stirdem/particles/charge.cpp stirdem/particles/particle_store.cpp
           stirdem/geometry/shape.cpp stirdem/geometry/pin_mill.cpp
           stirdem/contact/contact_model.cpp stirdem/contact/contact_law_registry.cpp
+          stirdem/contact/state_io.cpp
           stirdem/neighbor/cell_grid.cpp stirdem/dynamics/time_step.cpp
           stirdem/dynamics/velocity_verlet.cpp
   LINKS stirdem::core)

@@ -21,11 +21,12 @@ struct ContactHistory {
   double overlap_m = 0.0;
   bool active = false;
 
-  // f(field) for every field, in a fixed order (the serialisation's one list).
-  template <class F>
-  void for_each_field(F&& f) {
-    f(tangential_spring_m), f(normal_elastic_N), f(normal_damping_N), f(tangential_elastic_N);
-    f(tangential_damping_N), f(overlap_m), f(active);
+  // f(field) for every field of `h` (const or not), in a fixed order: the one list that the
+  // serialisation (contact/state_io.hpp) walks.
+  template <class Self, class F>
+  static void fields(Self& h, F&& f) {
+    f(h.tangential_spring_m), f(h.normal_elastic_N), f(h.normal_damping_N);
+    f(h.tangential_elastic_N), f(h.tangential_damping_N), f(h.overlap_m), f(h.active);
   }
 };
 
@@ -39,11 +40,11 @@ struct EventTotals {
   double max_strain_energy_J = 0.0;
   EventEnergies energy_J;  // the losses of the event, by channel
 
-  template <class F>
-  void for_each_field(F&& f) {
-    f(start_time_s), f(impact_speed_m_s), f(max_overlap_m), f(max_normal_force_N);
-    f(strain_energy_J), f(max_strain_energy_J);
-    for (double& e : energy_J.J) f(e);
+  template <class Self, class F>
+  static void fields(Self& t, F&& f) {
+    f(t.start_time_s), f(t.impact_speed_m_s), f(t.max_overlap_m), f(t.max_normal_force_N);
+    f(t.strain_energy_J), f(t.max_strain_energy_J);
+    for (auto& e : t.energy_J.J) f(e);
   }
 };
 
@@ -54,10 +55,10 @@ struct alignas(64) ContactState {  // whole cache lines (the pair pass prefetche
   ContactHistory history;
   EventTotals event;
 
-  template <class F>
-  void for_each_field(F&& f) {
-    history.for_each_field(f);
-    event.for_each_field(f);
+  template <class Self, class F>
+  static void fields(Self& st, F&& f) {
+    ContactHistory::fields(st.history, f);
+    EventTotals::fields(st.event, f);
   }
 };
 static_assert(sizeof(ContactState) == 192, "three cache lines a contact");
@@ -67,9 +68,9 @@ struct RollingState {
   Vec3 elastic_N_m;  // EPSD spring moment, or the constant directional torque
   Vec3 damping_N_m;
 
-  template <class F>
-  void for_each_field(F&& f) {
-    f(spring_rad), f(elastic_N_m), f(damping_N_m);
+  template <class Self, class F>
+  static void fields(Self& r, F&& f) {
+    f(r.spring_rad), f(r.elastic_N_m), f(r.damping_N_m);
   }
 };
 
