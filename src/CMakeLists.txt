@@ -96,7 +96,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${PROJECT_SOURCE_DIR}/examples/05_lab_mill_demo/case.toml)
 
 add_executable(stirdem cli/main.cpp cli/run_command.cpp cli/check_command.cpp
-               cli/convert_command.cpp cli/lab_command.cpp cli/compare_command.cpp
+               cli/convert_command.cpp cli/lab_command.cpp cli/compare_command.cpp cli/keys_command.cpp
                ${CMAKE_CURRENT_BINARY_DIR}/default_case.cpp)
 target_include_directories(stirdem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stirdem PRIVATE stirdem::app CLI11::CLI11 stirdem_warnings)

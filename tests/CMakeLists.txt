@@ -19,7 +19,7 @@ function(stirdem_add_test source)
 endfunction()
 
 # The executables whose tests run simulations on two threads; every other test runs one.
-set(two_thread_tests threads_test run_examples_test increments_test)
+set(two_thread_tests threads_test run_examples_test increments_test regression_test)
 
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(source ${test_sources})

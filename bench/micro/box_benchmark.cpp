@@ -22,8 +22,8 @@ namespace {
 // its six neighbours, under gravity with small random velocities; linear law with the lab
 // mill's k_n, e and mu. About 3 contacts per bead, as in a packed mill charge.
 Simulation make_box(int beads, int threads) {
-  Material bead{"bead", 4000.0, 1e9, 0.25, {}, {}};
-  Material steel{"steel", 7800.0, 2e11, 0.3, {}, {}};
+  Material bead{"bead", 4000.0, 1e9, 0.25};
+  Material steel{"steel", 7800.0, 2e11, 0.3};
   ContactSpec spec;
   spec.normal_stiffness_N_m = 1e7;
   spec.restitution = 0.2;

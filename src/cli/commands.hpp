@@ -11,5 +11,6 @@ void add_check_command(CLI::App& app, int& exit_status);
 void add_convert_command(CLI::App& app, int& exit_status);
 void add_lab_command(CLI::App& app, int& exit_status);
 void add_compare_command(CLI::App& app, int& exit_status);
+void add_keys_command(CLI::App& app, int& exit_status);
 
 }  // namespace stirdem::cli

@@ -159,10 +159,30 @@ TEST(MillCli, ConvertWritesACaseThatRuns) {
                                    "/examples/07_legacy_input/StirrExp1.dat");
   ASSERT_EQ(r.exit_status, 0) << r.output;
   EXPECT_NE(r.output.find("[mill]\ndiameter_m = 0.18\n"), std::string::npos);
+  // The converted case, with a small charge and short stages so that it runs in seconds (all
+  // else as converted), runs to the end and uses the legacy file's settings.
+  std::string text = test::with(r.output, "mass_kg = 7\n", "mass_kg = 0.1\n");
+  text = test::with(text, "mass_kg = 1.7\n", "mass_kg = 0.1\n");
+  text = test::with(text, "[run]\n",
+                    "[run]\nsettle_max_s = 0.02\nspin_up_s = 0.01\nsampling_s = 0.02\n");
+  text = test::with(text, "power_interval_s = 0.5", "power_interval_s = 0.005");
+  text = test::with(text, "frame_interval_s = 0.5", "frame_interval_s = 0.01");
   const auto dir = test::scratch_dir("convert");
-  std::ofstream(dir / "converted.toml") << r.output;
-  const auto check = test::run_stirdem("check " + (dir / "converted.toml").string());
-  EXPECT_EQ(check.exit_status, 0) << check.output;
+  std::ofstream(dir / "converted.toml") << text;
+  const auto run = test::run_stirdem("run " + (dir / "converted.toml").string() + " --out " +
+                                     (dir / "run").string());
+  ASSERT_EQ(run.exit_status, 0) << run.output;
+  const auto summary = nlohmann::json::parse(test::read_text(dir / "run" / "summary.json"));
+  EXPECT_TRUE(summary["complete"].get<bool>());
+  EXPECT_EQ(summary["speed_rpm"].get<double>(), 404.0);
+  EXPECT_GT(summary["particles"].get<int>(), 100);
+  // 0.02 s in intervals of 0.005 s (each ends at the first step past its length, so the last
+  // may fall short of one and is not recorded).
+  EXPECT_GE(test::read_csv(dir / "run" / "power.csv").size(), 3u);
+  EXPECT_TRUE(std::filesystem::exists(dir / "run" / "frames" / "frame_000002.vtk"));
+  const std::string resolved = test::read_text(dir / "run" / "case.resolved.toml");
+  EXPECT_NE(resolved.find("normal_stiffness_N_m = 10000000"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("restitution = 0.2"), std::string::npos);
 }
 
 TEST(MillCli, BadMillCases) {

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+#include <sstream>
+
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -29,8 +32,32 @@ std::filesystem::path run_example(const std::string& name) {
 TEST(CliExamples, HelpListsTheSubcommands) {
   const auto r = test::run_stirdem("--help");
   EXPECT_EQ(r.exit_status, 0);
-  EXPECT_NE(r.output.find("run"), std::string::npos);
-  EXPECT_NE(r.output.find("check"), std::string::npos);
+  // The first word of each line under "Subcommands:", exactly the commands there are.
+  std::istringstream lines(r.output.substr(r.output.find("Subcommands:")));
+  std::string line;
+  std::getline(lines, line);
+  std::set<std::string> listed;
+  while (std::getline(lines, line)) {
+    std::istringstream words(line);
+    std::string first;
+    if (words >> first) listed.insert(first);
+  }
+  EXPECT_EQ(listed, (std::set<std::string>{"run", "check", "convert", "lab", "compare", "keys"}));
+}
+
+TEST(CliExamples, KeysListEveryTableWithItsDefaults) {
+  const auto mill = test::run_stirdem("keys mill");
+  ASSERT_EQ(mill.exit_status, 0) << mill.output;
+  for (const char* line :
+       {"[mill]  # ", "[stirrer]  # ", "[[species]]  # ", "[contact]  # ", "[[contact.pair]]  # ",
+        "[run]  # ", "[output]  # ", "\nlaw = 'linear'  # one of \"linear\" \"hertz_mindlin\": ",
+        "\nrestitution = 0.5  # a number in [0, 1]: "})
+    EXPECT_NE(mill.output.find(line), std::string::npos) << line;
+  const auto scene = test::run_stirdem("keys scene");
+  ASSERT_EQ(scene.exit_status, 0);
+  for (const char* line : {"[[particle]]  # ", "[[shape]]  # ", "[[group]]  # "})
+    EXPECT_NE(scene.output.find(line), std::string::npos) << line;
+  EXPECT_EQ(test::run_stirdem("keys lab").exit_status, 2);
 }
 
 TEST(CliExamples, HertzSpherePairMatchesHertzTheory) {

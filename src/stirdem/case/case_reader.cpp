@@ -138,8 +138,6 @@ void CaseReader::read_materials() {
     m.density_kg_m3 = v.real("density_kg_m3");
     m.youngs_modulus_Pa = v.optional_real("youngs_modulus_Pa").value_or(0.0);
     m.poisson_ratio = v.optional_real("poisson_ratio").value_or(0.0);
-    m.hardness_Pa = v.optional_real("hardness_Pa");
-    m.fracture_toughness_Pa_sqrt_m = v.optional_real("fracture_toughness_Pa_sqrt_m");
     add_material(m, v);
     tables_.push_back(v);
   }

@@ -100,9 +100,6 @@ TableSpec material_table() {
                        "Young's modulus E (needed by the Hertz law)"),
               real("poisson_ratio", std::nullopt, "", -1.0, 0.5,
                    "Poisson ratio (needed by the Hertz law)"),
-              positive("hardness_Pa", std::nullopt, "Pa", "Vickers hardness (wear models)"),
-              positive("fracture_toughness_Pa_sqrt_m", std::nullopt, "Pa m^0.5",
-                       "fracture toughness K_Ic (wear models)"),
           },
           "what particles and walls are made of"};
 }
@@ -274,9 +271,6 @@ std::vector<TableSpec> mill_schema() {
            required(positive("density_kg_m3", std::nullopt, "kg/m3", "particle density")),
            positive("youngs_modulus_Pa", std::nullopt, "Pa", "Young's modulus (Hertz law)"),
            real("poisson_ratio", std::nullopt, "", -1.0, 0.5, "Poisson ratio (Hertz law)"),
-           positive("hardness_Pa", std::nullopt, "Pa", "Vickers hardness (wear models)"),
-           positive("fracture_toughness_Pa_sqrt_m", std::nullopt, "Pa m^0.5",
-                    "fracture toughness K_Ic (wear models)"),
            list("diameter_range_m", "m", "diameters uniformly distributed in [smallest, largest]"),
            list("diameters_m", "m", "listed diameters, e.g. [0.004, 0.005, 0.006]"),
            list("mass_fractions", "",

@@ -115,8 +115,6 @@ class MillReader {
       m.density_kg_m3 = s.density_kg_m3;
       m.youngs_modulus_Pa = v.optional_real("youngs_modulus_Pa").value_or(0.0);
       m.poisson_ratio = v.optional_real("poisson_ratio").value_or(0.0);
-      m.hardness_Pa = v.optional_real("hardness_Pa");
-      m.fracture_toughness_Pa_sqrt_m = v.optional_real("fracture_toughness_Pa_sqrt_m");
       s.material = base_.add_material(m, v);
       s.sizes = sizes(v);
       if (v.has("mass_kg") == v.has("count"))

@@ -251,6 +251,21 @@ OptionValues read_options(const toml::table& table, const TableSpec& spec, const
   return values;
 }
 
+std::string table_reference(const TableSpec& table) {
+  std::string text = fmt::format("{}{}{}  # {}\n", table.is_array ? "[[" : "[", table.name,
+                                 table.is_array ? "]]" : "]", table.help);
+  for (const OptionSpec& o : table.options) {
+    const std::string value = o.default_value ? format_option_value(*o.default_value)
+                              : o.optional    ? "(optional)"
+                                              : "(required)";
+    std::string what = type_words(o);
+    if (o.type == OptionType::real || o.type == OptionType::integer) what += range_words(o);
+    if (!o.unit.empty()) what += ", " + o.unit;
+    text += fmt::format("{} = {}  # {}: {}\n", o.key, value, what, o.help);
+  }
+  return text;
+}
+
 std::string format_option_value(const OptionValue& v) {
   struct Visitor {
     std::string operator()(double d) const { return fmt::format("{}", d); }

@@ -93,6 +93,10 @@ OptionValues read_options(const toml::table& table, const TableSpec& spec, const
 // The known key nearest to `key` (for "did you mean ...?"), or empty when none is close.
 std::string nearest_key(const std::string& key, const std::vector<std::string>& known);
 
+// The reference of a table's keys, as TOML comments and defaults: the table's help, then for
+// each key its default (or "required"/"optional"), type, range, unit and help.
+std::string table_reference(const TableSpec& table);
+
 // TOML text of one value, as the resolved case writes it.
 std::string format_option_value(const OptionValue& v);
 

@@ -1,21 +1,17 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <optional>
 #include <string>
 
 namespace stirdem {
 
 // A material that particles (a species) or shapes (walls, stirrer) are made of.
-// Elastic constants enter the Hertz-Mindlin law and the Rayleigh time step; the wear
-// properties are carried for the wear models and are optional.
+// Elastic constants enter the Hertz-Mindlin law and the Rayleigh time step.
 struct Material {
   std::string name;
   double density_kg_m3 = 0.0;
   double youngs_modulus_Pa = 0.0;
   double poisson_ratio = 0.0;
-  std::optional<double> hardness_Pa;
-  std::optional<double> fracture_toughness_Pa_sqrt_m;
 
   double shear_modulus_Pa() const { return youngs_modulus_Pa / (2.0 * (1.0 + poisson_ratio)); }
 };
