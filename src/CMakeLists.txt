@@ -67,7 +67,7 @@ stirdem_layer(output
   LINKS stirdem::analyze PUBLIC_DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(stirdem_output
   PRIVATE STIRDEM_FIGURES_SCRIPT="${PROJECT_SOURCE_DIR}/python/stirdem_figures.py")
-stirdem_layer(app SOURCES stirdem/app/scene_job.cpp stirdem/app/mill_job.cpp
+stirdem_layer(app SOURCES stirdem/app/scene_job.cpp stirdem/app/mill_job.cpp stirdem/app/lab_jobs.cpp
               LINKS stirdem::output stirdem::lab)
 
 # The build fails on an include that goes up (or across) the layers.
