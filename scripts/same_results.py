@@ -4,6 +4,7 @@ compares what they wrote, value for value as text (so bitwise for the numbers wr
   * CSV files column by column, for every column the old run wrote (new columns are allowed);
   * summary.json key by key, for every key the old run wrote, leaving out the timings (wall
     times, rates, phase shares);
+  * the legacy layouts (legacy/) number for number;
   * any other file byte for byte.
 A key or column the new build dropped is listed; a value that differs fails. Names renamed on
 purpose are in RENAMED.
@@ -48,6 +49,16 @@ def columns(path):
         if rows else {}
 
 
+def numbers(path):
+    out = []
+    for field in path.read_text().replace("\n", ",").split(","):
+        try:
+            out.append(float(field))
+        except ValueError:
+            pass
+    return out
+
+
 def compare(old, new, label):
     differ, missing = [], []
     for a in sorted(p for p in old.rglob("*") if p.is_file()):
@@ -72,6 +83,11 @@ def compare(old, new, label):
                     missing.append(f"{label}: {rel} column {k}")
                 elif cb[k] != v:
                     differ.append(f"{label}: {rel} column {k} differs")
+        elif a.parent.name == "legacy":
+            # The legacy layouts' numbers, as numbers (their exponent width and the seed's
+            # header spelling changed on purpose).
+            if numbers(a) != numbers(b):
+                differ.append(f"{label}: {rel} numbers differ")
         elif a.read_bytes() != b.read_bytes():
             differ.append(f"{label}: {rel} differs")
     return differ, missing

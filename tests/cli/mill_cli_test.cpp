@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <regex>
 #include <set>
+#include <sstream>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -69,17 +71,46 @@ TEST(MillCli, RunWritesTheRunDirectory) {
                   summary["events_per_s"]["bead_bead"].get<double>(),
               1.0, 1e-9);
 
-  // The legacy layouts.
-  const std::string detailed = test::read_text(out / "legacy" / "detailed.txt");
-  EXPECT_EQ(detailed.rfind("Report for size,0.00600,0.00600,Speed,3.00000000000e+02,Speed,0\n", 0),
-            0u);
-  EXPECT_NE(
-      detailed.find(
-          "Time (s) ,Power (W) ,Totlss (W) ,Damplss (W) ,Frclss (W) ,Normlss (W) ,Tanglss (W)\n"),
-      std::string::npos);
-  EXPECT_EQ(test::read_text(out / "legacy" / "spectrum.csv")
-                .rfind("joules ,Events\n0.00000000000e+00,", 0),
-            0u);
+  // The legacy layouts, against the seed program's own files (tests/data/legacy_output/): the
+  // same header lines, and every number written as it wrote them.
+  const std::string seed_dir = std::string(STIRDEM_SOURCE_DIR) + "/tests/data/legacy_output/";
+  const auto lines = [](const std::string& text) {
+    std::vector<std::string> v;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) v.push_back(line);
+    return v;
+  };
+  const auto fields = [](const std::string& line) {
+    std::vector<std::string> v;
+    std::istringstream in(line);
+    for (std::string f; std::getline(in, f, ',');) v.push_back(f);
+    return v;
+  };
+  const std::regex number(R"(-?\d\.\d{11}e[+-]\d{3})");
+  const auto seed_report = lines(test::read_text(seed_dir + "legacy_output_detailed_excerpt.txt"));
+  const auto report = lines(test::read_text(out / "legacy" / "detailed.txt"));
+  ASSERT_GT(report.size(), 3u);
+  EXPECT_EQ(report[2], seed_report[2]);  // the column header
+  EXPECT_EQ(report[0], "Report for size,0.00600,0.00600,Speed,3.00000000000e+002,Speed,0");
+  EXPECT_TRUE(std::regex_match(fields(seed_report[1])[1], number)) << seed_report[1];
+  EXPECT_EQ(fields(report[1])[0], fields(seed_report[1])[0]);  // "Delta Energy ="
+  EXPECT_TRUE(std::regex_match(fields(report[1])[1], number)) << report[1];
+  for (std::size_t k = 3; k < report.size(); ++k) {
+    const auto f = fields(report[k]);
+    ASSERT_EQ(f.size(), fields(seed_report[3]).size()) << report[k];
+    for (const std::string& x : f) EXPECT_TRUE(std::regex_match(x, number)) << report[k];
+  }
+  EXPECT_TRUE(std::regex_match(fields(seed_report[3])[0], number));
+  const auto seed_spectrum =
+      lines(test::read_text(seed_dir + "legacy_output_spectrum_excerpt.csv"));
+  const auto spectrum = lines(test::read_text(out / "legacy" / "spectrum.csv"));
+  ASSERT_GE(spectrum.size(), 3u);
+  EXPECT_EQ(spectrum[0], seed_spectrum[0]);                        // "joules ,Events"
+  EXPECT_EQ(fields(spectrum[1])[0], fields(seed_spectrum[1])[0]);  // "0", the zero class
+  for (std::size_t k = 2; k < spectrum.size(); ++k) {
+    EXPECT_TRUE(std::regex_match(fields(spectrum[k])[0], number)) << spectrum[k];
+    EXPECT_TRUE(std::regex_match(fields(spectrum[k])[1], std::regex(R"(\d+)"))) << spectrum[k];
+  }
   EXPECT_TRUE(std::filesystem::exists(out / "case.resolved.toml"));
 }
 

@@ -12,6 +12,18 @@
 
 namespace stirdem {
 
+namespace {
+// A number as the seed's mill program printed it: 11 decimals and a three-digit exponent
+// ("4.04000000000e+002", C's %.11e on the platform it ran on).
+std::string legacy_number(double v) {
+  std::string text = fmt::format("{:.11e}", v);
+  const std::size_t e = text.find('e');
+  const std::size_t digits = text.size() - (e + 2);
+  if (digits < 3) text.insert(e + 2, 3 - digits, '0');
+  return text;
+}
+}  // namespace
+
 void write_power_csv(const std::filesystem::path& path, const std::vector<PowerSample>& samples,
                      const SceneSetup& setup) {
   std::vector<std::string> header{"time_s", "torque_N_m", "power_W", "dissipation_W"};
@@ -67,8 +79,9 @@ void write_legacy_spectrum(const std::filesystem::path& path, const SpectrumAnal
   out << "joules ,Events\n";
   for (int k = 0; k <= last; ++k) {
     const auto it = counts.find(k);
-    out << fmt::format("{:.11e},{}\n", spectra.legacy_classes().upper_J(k),
-                       it != counts.end() ? it->second : 0);
+    const double upper_J = spectra.legacy_classes().upper_J(k);
+    out << (upper_J == 0.0 ? "0" : legacy_number(upper_J)) << ','
+        << (it != counts.end() ? it->second : 0) << '\n';
   }
   if (!out) throw std::runtime_error("cannot write " + path.string());
 }
@@ -76,17 +89,23 @@ void write_legacy_spectrum(const std::filesystem::path& path, const SpectrumAnal
 std::string legacy_detailed_text(const LegacyReportHeader& h,
                                  const std::vector<PowerSample>& samples) {
   const auto w = [](const PowerSample& p, Channel c) { return p.channel_W[c]; };
-  std::string text = fmt::format("Report for size,{:.5f},{:.5f},Speed,{:.11e},Speed,0\n",
-                                 h.largest_bead_m, h.smallest_bead_m, h.speed_rpm);
-  text += fmt::format("Delta Energy =,{:.11e}\n", h.class_width_J);
-  text += "Time (s) ,Power (W) ,Totlss (W) ,Damplss (W) ,Frclss (W) ,Normlss (W) ,Tanglss (W)\n";
+  std::string text = fmt::format("Report for size,{:.5f},{:.5f},Speed,{},Speed,0\n",
+                                 h.largest_bead_m, h.smallest_bead_m, legacy_number(h.speed_rpm));
+  text += fmt::format("Delta Energy =,{}\n", legacy_number(h.class_width_J));
+  // (The seed's header, digit 1 in "Damp1ss" and "Frc1ss" included: spreadsheets look it up.)
+  text += "Time (s) ,Power (W) ,Totlss (W) ,Damp1ss (W) ,Frc1ss (W) ,Normlss (W) ,Tanglss (W)\n";
   const double first = samples.empty() ? 0.0 : samples.front().time_s - h.power_interval_s;
-  for (const PowerSample& p : samples)
-    text += fmt::format(
-        "{:.11e},{:.11e},{:.11e},{:.11e},{:.11e},{:.11e},{:.11e}\n", p.time_s - first, p.power_W,
-        p.dissipation_W(), w(p, Channel::normal_damping) + w(p, Channel::tangential_damping),
-        w(p, Channel::sliding) + w(p, Channel::rolling), w(p, Channel::normal_damping),
-        w(p, Channel::tangential_damping) + w(p, Channel::sliding));
+  for (const PowerSample& p : samples) {
+    const double row[] = {p.time_s - first,
+                          p.power_W,
+                          p.dissipation_W(),
+                          w(p, Channel::normal_damping) + w(p, Channel::tangential_damping),
+                          w(p, Channel::sliding) + w(p, Channel::rolling),
+                          w(p, Channel::normal_damping),
+                          w(p, Channel::tangential_damping) + w(p, Channel::sliding)};
+    for (std::size_t k = 0; k < std::size(row); ++k)
+      text += legacy_number(row[k]) + (k + 1 < std::size(row) ? "," : "\n");
+  }
   return text;
 }
 

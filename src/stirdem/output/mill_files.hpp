@@ -21,7 +21,8 @@ void write_power_csv(const std::filesystem::path& path, const std::vector<PowerS
 // spectra.csv: one row per (measure, kind, species, size class, energy class).
 void write_spectra_csv(const std::filesystem::path& path, const SpectrumAnalyzer& spectra,
                        double window_s);
-// legacy/spectrum.csv: "joules ,Events", as the seed's mill program wrote it.
+// legacy/spectrum.csv: "joules ,Events", as the seed's mill program wrote it
+// (tests/data/legacy_output/).
 void write_legacy_spectrum(const std::filesystem::path& path, const SpectrumAnalyzer& spectra);
 // legacy/detailed.txt: the seed program's detailed report (tests/data/legacy_output/).
 struct LegacyReportHeader {
