@@ -76,6 +76,11 @@ def compare(old, new, label):
                     missing.append(f"{label}: {rel} {k}")
                 elif fb[k] != v:
                     differ.append(f"{label}: {rel} {k}: {v} -> {fb[k]}")
+        elif a.parent.name == "legacy":
+            # The legacy layouts' numbers, as numbers (their exponent width and the seed's
+            # header spelling changed on purpose).
+            if numbers(a) != numbers(b):
+                differ.append(f"{label}: {rel} numbers differ")
         elif a.suffix == ".csv":
             ca, cb = columns(a), columns(b)
             for k, v in ca.items():
@@ -83,11 +88,6 @@ def compare(old, new, label):
                     missing.append(f"{label}: {rel} column {k}")
                 elif cb[k] != v:
                     differ.append(f"{label}: {rel} column {k} differs")
-        elif a.parent.name == "legacy":
-            # The legacy layouts' numbers, as numbers (their exponent width and the seed's
-            # header spelling changed on purpose).
-            if numbers(a) != numbers(b):
-                differ.append(f"{label}: {rel} numbers differ")
         elif a.read_bytes() != b.read_bytes():
             differ.append(f"{label}: {rel} differs")
     return differ, missing
