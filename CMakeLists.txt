@@ -15,6 +15,8 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
+# Python 3 runs the layer check (scripts/check_layers.py) and draws the figures.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # libcsv (Debian libcsv-dev) ships no CMake package.
 find_path(CSV_INCLUDE_DIR csv.h REQUIRED)
 find_library(CSV_LIBRARY csv REQUIRED)

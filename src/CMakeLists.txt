@@ -71,9 +71,10 @@ stirdem_layer(app SOURCES stirdem/app/scene_job.cpp stirdem/app/mill_job.cpp sti
               LINKS stirdem::output stirdem::lab)
 
 # The build fails on an include that goes up (or across) the layers.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 string(REPLACE ";" "|" layers_arg "${stirdem_layers}")
 string(REPLACE ";" "|" links_arg "${stirdem_layer_links}")
+set(stirdem_layers_arg "${layers_arg}" PARENT_SCOPE)  # (for the layer check's own test)
+set(stirdem_links_arg "${links_arg}" PARENT_SCOPE)
 file(GLOB_RECURSE stirdem_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stirdem/*.[ch]pp
      ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.[ch]pp)
 add_custom_command(

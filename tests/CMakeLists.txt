@@ -25,3 +25,20 @@ file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_t
 foreach(source ${test_sources})
   stirdem_add_test(${source})
 endforeach()
+
+# The layer check refuses an include that goes up the layers: a tree where the engine includes
+# the application layer.
+set(layers_fixture ${CMAKE_CURRENT_BINARY_DIR}/layers_fixture)
+file(WRITE ${layers_fixture}/stirdem/engine/upward.hpp "#include \"stirdem/app/mill_job.hpp\"\n")
+file(WRITE ${layers_fixture}/stirdem/app/mill_job.hpp "#include \"stirdem/engine/upward.hpp\"\n")
+add_test(NAME layers.upward_include_is_refused
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_layers.py
+                 --src ${layers_fixture} --layers "${stirdem_layers_arg}"
+                 --links "${stirdem_links_arg}")
+set_tests_properties(layers.upward_include_is_refused PROPERTIES WILL_FAIL TRUE)
+add_test(NAME layers.upward_include_is_named
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_layers.py
+                 --src ${layers_fixture} --layers "${stirdem_layers_arg}"
+                 --links "${stirdem_links_arg}")
+set_tests_properties(layers.upward_include_is_named PROPERTIES
+  PASS_REGULAR_EXPRESSION "upward.hpp:1: layer 'engine' includes stirdem/app/ of layer 'app'")
