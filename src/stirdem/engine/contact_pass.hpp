@@ -111,6 +111,45 @@ std::size_t gather_touching(std::size_t lo, std::size_t hi, const std::uint32_t*
                             const double* __restrict radius,
                             std::pair<std::uint32_t, std::uint32_t>* __restrict out);
 
+// The rest of a touching pair's geometry, once its normal and overlap are known: the levers, the
+// effective radius, mass and rolling inertia, and the relative velocities (at the drift and
+// predicted at the force's time: `half_dt` with the last forces).
+template <NormalLaw Law>
+[[gnu::always_inline]] inline void pair_geometry(const ParticleStore& p, std::size_t i,
+                                                 std::size_t j, const ContactModel& model,
+                                                 double half_dt, ContactGeometry& g) {
+  const double ri = p.radius_m[i];
+  const double contact_dist = ri + p.radius_m[j];
+  g.lever_i_m = ri - 0.5 * g.overlap_m;
+  g.lever_j_m = p.radius_m[j] - 0.5 * g.overlap_m;
+  // (Divisions only where the model uses them: the linear law without rolling needs no
+  // effective radius, and only EPSD rolling an inertia.)
+  if (Law == NormalLaw::hertz || model.rolling != RollingModel::none)
+    g.effective_radius_m = ri * p.radius_m[j] / contact_dist;
+  g.effective_mass_kg = p.mass_kg[i] * p.mass_kg[j] / (p.mass_kg[i] + p.mass_kg[j]);
+  if (model.rolling == RollingModel::epsd) {
+    const double inertia_i = p.inertia_kg_m2[i] + p.mass_kg[i] * g.lever_i_m * g.lever_i_m;
+    const double inertia_j = p.inertia_kg_m2[j] + p.mass_kg[j] * g.lever_j_m * g.lever_j_m;
+    g.rolling_inertia_kg_m2 = inertia_i * inertia_j / (inertia_i + inertia_j);
+  }
+  g.relative_velocity_m_s =
+      p.velocity_m_s[i] - p.velocity_m_s[j] -
+      cross(p.angular_velocity_rad_s[i] * g.lever_i_m + p.angular_velocity_rad_s[j] * g.lever_j_m,
+            g.normal);
+  g.relative_angular_velocity_rad_s = p.angular_velocity_rad_s[i] - p.angular_velocity_rad_s[j];
+  {
+    const Vec3 wi =
+        p.angular_velocity_rad_s[i] + p.torque_N_m[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
+    const Vec3 wj =
+        p.angular_velocity_rad_s[j] + p.torque_N_m[j] * (half_dt * p.inv_inertia_1_kg_m2[j]);
+    g.predicted_relative_velocity_m_s =
+        p.velocity_m_s[i] + p.force_N[i] * (half_dt * p.inv_mass_1_kg[i]) - p.velocity_m_s[j] -
+        p.force_N[j] * (half_dt * p.inv_mass_1_kg[j]) -
+        cross(wi * g.lever_i_m + wj * g.lever_j_m, g.normal);
+    g.predicted_relative_angular_velocity_rad_s = wi - wj;
+  }
+}
+
 template <NormalLaw Law>
 void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf) {
   const ParticleStore& p = in.particles;
@@ -162,35 +201,8 @@ void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
     g.normal = r / dist;
     g.overlap_m = contact_dist - dist;
     if (slot == kNoContact && g.overlap_m <= 0.0) continue;
-    g.lever_i_m = ri - 0.5 * g.overlap_m;
-    g.lever_j_m = p.radius_m[j] - 0.5 * g.overlap_m;
     const ContactModel& model = table.get(p.material[i], p.material[j]);
-    // (Divisions only where the model uses them: the linear law without rolling needs no
-    // effective radius, and only EPSD rolling an inertia.)
-    if (Law == NormalLaw::hertz || model.rolling != RollingModel::none)
-      g.effective_radius_m = ri * p.radius_m[j] / contact_dist;
-    g.effective_mass_kg = p.mass_kg[i] * p.mass_kg[j] / (p.mass_kg[i] + p.mass_kg[j]);
-    if (model.rolling == RollingModel::epsd) {
-      const double inertia_i = p.inertia_kg_m2[i] + p.mass_kg[i] * g.lever_i_m * g.lever_i_m;
-      const double inertia_j = p.inertia_kg_m2[j] + p.mass_kg[j] * g.lever_j_m * g.lever_j_m;
-      g.rolling_inertia_kg_m2 = inertia_i * inertia_j / (inertia_i + inertia_j);
-    }
-    g.relative_velocity_m_s =
-        p.velocity_m_s[i] - p.velocity_m_s[j] -
-        cross(p.angular_velocity_rad_s[i] * g.lever_i_m + p.angular_velocity_rad_s[j] * g.lever_j_m,
-              g.normal);
-    g.relative_angular_velocity_rad_s = p.angular_velocity_rad_s[i] - p.angular_velocity_rad_s[j];
-    {
-      const Vec3 wi =
-          p.angular_velocity_rad_s[i] + p.torque_N_m[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
-      const Vec3 wj =
-          p.angular_velocity_rad_s[j] + p.torque_N_m[j] * (half_dt * p.inv_inertia_1_kg_m2[j]);
-      g.predicted_relative_velocity_m_s =
-          p.velocity_m_s[i] + p.force_N[i] * (half_dt * p.inv_mass_1_kg[i]) - p.velocity_m_s[j] -
-          p.force_N[j] * (half_dt * p.inv_mass_1_kg[j]) -
-          cross(wi * g.lever_i_m + wj * g.lever_j_m, g.normal);
-      g.predicted_relative_angular_velocity_rad_s = wi - wj;
-    }
+    pair_geometry<Law>(p, i, j, model, half_dt, g);
 
     ContactOutcome out;
     if (g.overlap_m > 0.0) {
@@ -222,6 +234,42 @@ void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
   }
 }
 
+// A particle's geometry against a shape at the surface point `q`: the lever, its mass and
+// rolling inertia, the relative velocities (the shape's surface velocity taken off where its
+// group turns). Returns the contact point.
+[[gnu::always_inline]] inline Vec3 wall_geometry(const ParticleStore& p, std::size_t i,
+                                                 const SurfaceQuery& q, const ShapeGroup* group,
+                                                 double half_dt, ContactGeometry& g) {
+  g.normal = q.normal;
+  g.overlap_m = p.radius_m[i] - q.distance_m;
+  g.lever_i_m = p.radius_m[i] - 0.5 * g.overlap_m;
+  g.effective_radius_m = p.radius_m[i];
+  g.effective_mass_kg = p.mass_kg[i];
+  g.rolling_inertia_kg_m2 = p.inertia_kg_m2[i] + p.mass_kg[i] * g.lever_i_m * g.lever_i_m;
+  const Vec3 contact_point = p.position_m[i] - g.normal * g.lever_i_m;
+  g.relative_velocity_m_s =
+      p.velocity_m_s[i] - cross(p.angular_velocity_rad_s[i] * g.lever_i_m, g.normal);
+  g.relative_angular_velocity_rad_s = p.angular_velocity_rad_s[i];
+  {
+    const Vec3 wi =
+        p.angular_velocity_rad_s[i] + p.torque_N_m[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
+    g.predicted_relative_velocity_m_s = p.velocity_m_s[i] +
+                                        p.force_N[i] * (half_dt * p.inv_mass_1_kg[i]) -
+                                        cross(wi * g.lever_i_m, g.normal);
+    g.predicted_relative_angular_velocity_rad_s = wi;
+  }
+  if (group != nullptr && group->is_moving()) {
+    g.partner_moves = true;
+    g.partner_velocity_m_s = group->surface_velocity_m_s(contact_point);
+    g.partner_angular_velocity_rad_s = group->angular_velocity_rad_s();
+    g.relative_velocity_m_s -= g.partner_velocity_m_s;
+    g.relative_angular_velocity_rad_s -= g.partner_angular_velocity_rad_s;
+    g.predicted_relative_velocity_m_s -= g.partner_velocity_m_s;
+    g.predicted_relative_angular_velocity_rad_s -= g.partner_angular_velocity_rad_s;
+  }
+  return contact_point;
+}
+
 template <NormalLaw Law>
 void wall_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf) {
   const ParticleStore& p = in.particles;
@@ -250,33 +298,7 @@ void wall_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
     const Shape& shape = in.setup.shapes[s];
     const ShapeGroup* group = in.shapes[s].group();
     ContactGeometry g;
-    g.normal = q.normal;
-    g.overlap_m = ri - q.distance_m;
-    g.lever_i_m = ri - 0.5 * g.overlap_m;
-    g.effective_radius_m = ri;
-    g.effective_mass_kg = p.mass_kg[i];
-    g.rolling_inertia_kg_m2 = p.inertia_kg_m2[i] + p.mass_kg[i] * g.lever_i_m * g.lever_i_m;
-    const Vec3 contact_point = xi - g.normal * g.lever_i_m;
-    g.relative_velocity_m_s =
-        p.velocity_m_s[i] - cross(p.angular_velocity_rad_s[i] * g.lever_i_m, g.normal);
-    g.relative_angular_velocity_rad_s = p.angular_velocity_rad_s[i];
-    {
-      const Vec3 wi =
-          p.angular_velocity_rad_s[i] + p.torque_N_m[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
-      g.predicted_relative_velocity_m_s = p.velocity_m_s[i] +
-                                          p.force_N[i] * (half_dt * p.inv_mass_1_kg[i]) -
-                                          cross(wi * g.lever_i_m, g.normal);
-      g.predicted_relative_angular_velocity_rad_s = wi;
-    }
-    if (group != nullptr && group->is_moving()) {
-      g.partner_moves = true;
-      g.partner_velocity_m_s = group->surface_velocity_m_s(contact_point);
-      g.partner_angular_velocity_rad_s = group->angular_velocity_rad_s();
-      g.relative_velocity_m_s -= g.partner_velocity_m_s;
-      g.relative_angular_velocity_rad_s -= g.partner_angular_velocity_rad_s;
-      g.predicted_relative_velocity_m_s -= g.partner_velocity_m_s;
-      g.predicted_relative_angular_velocity_rad_s -= g.partner_angular_velocity_rad_s;
-    }
+    const Vec3 contact_point = wall_geometry(p, i, q, group, half_dt, g);
     const ContactModel& model = table.get(p.material[i], shape.material);
     const ContactKind kind = g.partner_moves ? ContactKind::bead_stirrer : ContactKind::bead_wall;
 

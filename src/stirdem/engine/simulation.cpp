@@ -258,8 +258,36 @@ void Simulation::rebuild_neighbors() {
   std::vector<char> carried;
   if (!old.empty())
     carry_slots(lists_, old, p, old_id, old_index_of_id, carried, settings_.threads);
-  // The open contacts move into the pools of their chunks.
+  move_states_into_pools(old_pools);
+  // Which chunks reach into which (the kick of a chunk waits for its sources' forces).
+  schedule_.link(lists_);
+  for (std::size_t c = 0; c < chunk_count; ++c)
+    chunks_[c].spills.resize(schedule_.links(c).targets);
+
+  if (!old.empty()) end_lost_contacts(old, carried, old_pools, new_index_of_old);
+  old_pools = {};
+  // Room for the states that go on, made only now that the old pools are gone (the peak).
+  for (StatePool& pool : pools_.pools())
+    pool.make_room(pool.states.size() / 4 + 8, pools_.with_rolling());
+
+  position_at_build_m_ = p.position_m;
+  group_angle_at_build_rad_ = group_angle_rad_;
+  force_next_N_.resize(n);
+  torque_next_N_m_.resize(n);
+  forces_preset_ = false;  // (set in the old order)
+  next_position_m_.resize(n);
+  next_velocity_m_s_.resize(n);
+  next_angular_velocity_rad_s_.resize(n);
+  needs_rebuild_ = false;
+  ++neighbor_builds_;
+  phase_times_.neighbor_s += seconds_since(t0);
+}
+
+// The open contacts' states, from the old pools into the pools of their new chunks (each
+// chunk's in the order of its particles' entries); the slots point to them.
+void Simulation::move_states_into_pools(const std::vector<StatePool>& old_pools) {
   const bool with_rolling = pools_.with_rolling();
+  const std::size_t chunk_count = schedule_.count();
 #pragma omp parallel for num_threads(settings_.threads) schedule(dynamic, 1)
   for (std::size_t c = 0; c < chunk_count; ++c) {
     StatePool& pool = pools_[c];
@@ -285,14 +313,14 @@ void Simulation::rebuild_neighbors() {
         if (lists_.wall_slot[e] != kNoContact) lists_.wall_slot[e] = carry(lists_.wall_slot[e]);
     }
   }
-  // Which chunks reach into which (the kick of a chunk waits for its sources' forces).
-  schedule_.link(lists_);
-  for (std::size_t c = 0; c < chunk_count; ++c)
-    chunks_[c].spills.resize(schedule_.links(c).targets);
+}
 
-  // An open contact whose pair fell out of the list (a particle jumped more than the skin in
-  // one step) ends here.
-  for (std::size_t oi = 0; !old.empty() && oi + 1 < old.pair_offset.size(); ++oi) {
+// An open contact whose pair fell out of the list (a particle jumped more than the skin in one
+// step) ends at the rebuild, as an event.
+void Simulation::end_lost_contacts(const NeighborLists& old, const std::vector<char>& carried,
+                                   const std::vector<StatePool>& old_pools,
+                                   const std::vector<std::uint32_t>& new_index_of_old) {
+  for (std::size_t oi = 0; oi + 1 < old.pair_offset.size(); ++oi) {
     for (std::uint32_t oe = old.pair_offset[oi]; oe < old.pair_offset[oi + 1]; ++oe) {
       const std::uint32_t slot = old.pair_slot[oe];
       if (slot == kNoContact || carried[oe]) continue;
@@ -301,22 +329,6 @@ void Simulation::rebuild_neighbors() {
                           new_index_of_old[oi], new_index_of_old[old.pair_partner[oe]]));
     }
   }
-
-  old_pools = {};
-  // Room for the states that go on, made only now that the old pools are gone (the peak).
-  for (StatePool& pool : pools_.pools()) pool.make_room(pool.states.size() / 4 + 8, with_rolling);
-
-  position_at_build_m_ = p.position_m;
-  group_angle_at_build_rad_ = group_angle_rad_;
-  force_next_N_.resize(n);
-  torque_next_N_m_.resize(n);
-  forces_preset_ = false;  // (set in the old order)
-  next_position_m_.resize(n);
-  next_velocity_m_s_.resize(n);
-  next_angular_velocity_rad_s_.resize(n);
-  needs_rebuild_ = false;
-  ++neighbor_builds_;
-  phase_times_.neighbor_s += seconds_since(t0);
 }
 
 ContactEvent Simulation::open_pair_event(const ContactState& st, std::size_t i,

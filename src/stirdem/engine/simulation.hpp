@@ -112,6 +112,10 @@ class Simulation {
   void turn_groups(double dt);  // the clock, the groups' angles, the shapes at them
   bool needs_rebuild() const;
   void rebuild_neighbors();
+  void move_states_into_pools(const std::vector<StatePool>& old_pools);
+  void end_lost_contacts(const NeighborLists& old, const std::vector<char>& carried,
+                         const std::vector<StatePool>& old_pools,
+                         const std::vector<std::uint32_t>& new_index_of_old);
   // The contact forces at the drifted positions, then the second half kick and the energies,
   // in one parallel pass; with `drift_next`, the next step's half kick and drift too.
   void forces_and_kick(double dt, bool drift_next);
