@@ -211,8 +211,9 @@ struct NormalDashpot {
   double gamma;
   double force_N;
 };
-inline NormalDashpot normal_dashpot(const ContactModel& m, const ContactGeometry& g,
-                                    const NormalSpring& spring) {
+[[gnu::always_inline]] inline NormalDashpot normal_dashpot(const ContactModel& m,
+                                                           const ContactGeometry& g,
+                                                           const NormalSpring& spring) {
   const double gamma =
       m.normal_damping_factor * std::sqrt(g.effective_mass_kg * spring.tangent_stiffness_N_m);
   double force = -gamma * dot(g.predicted_relative_velocity_m_s, g.normal);
@@ -221,16 +222,16 @@ inline NormalDashpot normal_dashpot(const ContactModel& m, const ContactGeometry
 }
 
 // Friction limit: Coulomb, mu max(F_n, 0), on the whole tangential force (Luding 2008 eq. 20).
-inline double friction_limit_N(const ContactModel& m, double normal_force_N) {
+[[gnu::always_inline]] inline double friction_limit_N(const ContactModel& m,
+                                                      double normal_force_N) {
   return m.sliding_friction * std::max(normal_force_N, 0.0);
 }
 
 // Tangential: the Cundall-Strack spring and its dashpot behind the friction limit.
 template <NormalLaw Law>
-inline SpringSliderStep tangential(const ContactModel& m, const ContactGeometry& g,
-                                   ContactHistory& h, const NormalSpring& spring,
-                                   const NormalSpring& prev_spring, bool started, double gamma_n,
-                                   double cap_N, double dt) {
+[[gnu::always_inline]] inline SpringSliderStep tangential(
+    const ContactModel& m, const ContactGeometry& g, ContactHistory& h, const NormalSpring& spring,
+    const NormalSpring& prev_spring, bool started, double gamma_n, double cap_N, double dt) {
   const Vec3& n = g.normal;
   const double r_eff = g.effective_radius_m;
   const Vec3 v_t = tangential_part(g.relative_velocity_m_s, n);
@@ -255,7 +256,6 @@ struct RollingStep {
 inline RollingStep rolling(const ContactModel& m, const ContactGeometry& g, RollingState* r,
                            const NormalSpring& spring, const NormalSpring& prev_spring, double dt) {
   RollingStep out;
-  if (m.rolling == RollingModel::none) return out;
   const Vec3& n = g.normal;
   const double r_eff = g.effective_radius_m;
   const Vec3 w_r = tangential_part(g.relative_angular_velocity_rad_s, n);
@@ -332,7 +332,9 @@ template <NormalLaw Law>
   out.stored_tangential_J = tangential.stored_J;
 
   // -> rolling
-  const slot::RollingStep roll = slot::rolling(m, g, rolling, spring, prev_spring, dt);
+  const slot::RollingStep roll = m.rolling == RollingModel::none
+                                     ? slot::RollingStep{}
+                                     : slot::rolling(m, g, rolling, spring, prev_spring, dt);
   out.energy_J[Channel::rolling] = roll.loss_J;
   if (m.rolling == RollingModel::epsd) {
     out.energy_J[Channel::stiffness_work] += roll.stiffness_work_J;
