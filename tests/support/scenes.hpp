@@ -101,4 +101,22 @@ inline std::vector<ParticleInit> random_gas(int count, double r_min, double r_ma
   return out;
 }
 
+// A 45 mm box of `count` beads (1-1.5 mm) stirred by a paddle turning at 30 rad/s about the
+// vertical axis, under gravity: the engine's many-contact test scene.
+inline Simulation stirred_box(int count, const ContactSpec& spec, int threads) {
+  const Material bead = material("bead", 4000, 5e8, 0.25);
+  const double size = 0.045;
+  std::vector<Shape> shapes = box_walls(size, 1);
+  shapes.push_back(
+      Shape{"blade", Capsule{{0.0075, size / 2, 0.005}, {0.0375, size / 2, 0.005}, 0.002}, 1, 0});
+  Simulation sim(
+      setup_with({bead, bead}, spec,
+                 {ShapeGroup{"paddle", {size / 2, size / 2, 0}, {0, 0, 1}, 30.0}}, shapes),
+      settings(1e-5, {0, 0, -9.81}, 5e-4, threads));
+  for (const ParticleInit& p :
+       random_gas(count, 0.001, 0.0015, {0, 0, 0}, {size, size, size}, 0.5, 5))
+    sim.add_particle(p);
+  return sim;
+}
+
 }  // namespace stirdem::test

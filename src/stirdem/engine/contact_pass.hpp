@@ -150,19 +150,35 @@ template <NormalLaw Law>
   }
 }
 
+// The law for one touching entry: a contact that goes on (or starts) is evaluated in its state;
+// one whose overlap has ended is finished, its event handed to `on_end` and its slot freed.
+template <NormalLaw Law, class OnEnd>
+[[gnu::always_inline]] inline ContactOutcome step_contact(
+    const ContactPassInputs& in, StatePool& pool, std::uint32_t chunk, std::uint32_t& slot,
+    const ContactModel& model, const ContactGeometry& g, OnEnd&& on_end) {
+  if (g.overlap_m > 0.0) {
+    const auto [st, rolling] = pool.keep(chunk, slot, in.pools.with_rolling(), in.compacting);
+    return evaluate_contact<Law>(model, g, *st, in.dt, in.time_s, rolling);
+  }
+  ContactEvent ev;
+  const ContactOutcome out = finish_contact<Law>(model, g, in.pools.state(slot), in.dt, in.time_s,
+                                                 ev, in.pools.rolling(slot));
+  on_end(ev);
+  slot = kNoContact;
+  return out;
+}
+
 template <NormalLaw Law>
 void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf) {
   const ParticleStore& p = in.particles;
   NeighborLists& lists = in.lists;
   StatePool& pool = in.pools[c];
   const ContactTable& table = in.setup.contacts;
-  const bool with_rolling = in.pools.with_rolling();
   const auto chunk = static_cast<std::uint32_t>(c);
   const std::size_t lo = in.schedule.begin(c);
   const std::size_t hi = in.schedule.end(c);
   const std::size_t first_target = in.schedule.links(c).first_target;
-  const double dt = in.dt;
-  const double half_dt = 0.5 * dt;  // p.force_N still holds the previous step's forces here
+  const double half_dt = 0.5 * in.dt;  // p.force_N still holds the previous step's forces here
   Vec3* force = in.force;
   Vec3* torque = in.torque;
 
@@ -204,18 +220,11 @@ void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
     const ContactModel& model = table.get(p.material[i], p.material[j]);
     pair_geometry<Law>(p, i, j, model, half_dt, g);
 
-    ContactOutcome out;
-    if (g.overlap_m > 0.0) {
-      const auto [st, rolling] = pool.keep(chunk, slot, with_rolling, in.compacting);
-      out = evaluate_contact<Law>(model, g, *st, dt, in.time_s, rolling);
-    } else {
-      ContactEvent ev;
-      out = finish_contact<Law>(model, g, in.pools.state(slot), dt, in.time_s, ev,
-                                in.pools.rolling(slot));
-      name_bead_pair(ev, p, i, j);
-      buf.events.push_back(ev);
-      slot = kNoContact;
-    }
+    const ContactOutcome out =
+        step_contact<Law>(in, pool, chunk, slot, model, g, [&](ContactEvent& ev) {
+          name_bead_pair(ev, p, i, j);
+          buf.events.push_back(ev);
+        });
     add_step_energies(buf.step, out);
     if (in.record_increments)
       buf.increments.push_back({xi - g.normal * g.lever_i_m, p.id[i], p.id[j],
@@ -275,13 +284,10 @@ void wall_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
   const ParticleStore& p = in.particles;
   NeighborLists& lists = in.lists;
   StatePool& pool = in.pools[c];
-  const ContactTable& table = in.setup.contacts;
-  const bool with_rolling = in.pools.with_rolling();
   const auto chunk = static_cast<std::uint32_t>(c);
   const std::size_t lo = in.schedule.begin(c);
   const std::size_t hi = in.schedule.end(c);
-  const double dt = in.dt;
-  const double half_dt = 0.5 * dt;
+  const double half_dt = 0.5 * in.dt;
   Vec3* force = in.force;
   Vec3* torque = in.torque;
   // (The entries of the chunk's particles, which are few: no loop over every particle.)
@@ -299,26 +305,19 @@ void wall_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
     const ShapeGroup* group = in.shapes[s].group();
     ContactGeometry g;
     const Vec3 contact_point = wall_geometry(p, i, q, group, half_dt, g);
-    const ContactModel& model = table.get(p.material[i], shape.material);
+    const ContactModel& model = in.setup.contacts.get(p.material[i], shape.material);
     const ContactKind kind = g.partner_moves ? ContactKind::bead_stirrer : ContactKind::bead_wall;
 
-    ContactOutcome out;
-    if (g.overlap_m > 0.0) {
-      const auto [st, rolling] = pool.keep(chunk, slot, with_rolling, in.compacting);
-      out = evaluate_contact<Law>(model, g, *st, dt, in.time_s, rolling);
-    } else {
-      ContactEvent ev;
-      out = finish_contact<Law>(model, g, in.pools.state(slot), dt, in.time_s, ev,
-                                in.pools.rolling(slot));
-      ev.kind = kind;
-      ev.particle_id = p.id[i];
-      ev.partner = s;
-      ev.material_i = p.material[i];
-      ev.material_j = shape.material;
-      ev.radius_i_m = ri;
-      buf.events.push_back(ev);
-      slot = kNoContact;
-    }
+    const ContactOutcome out =
+        step_contact<Law>(in, pool, chunk, slot, model, g, [&](ContactEvent& ev) {
+          ev.kind = kind;
+          ev.particle_id = p.id[i];
+          ev.partner = s;
+          ev.material_i = p.material[i];
+          ev.material_j = shape.material;
+          ev.radius_i_m = ri;
+          buf.events.push_back(ev);
+        });
     add_step_energies(buf.step, out);
     buf.step.surface_channel_J[s] += out.energy_J;
     buf.step.surface_work_J[s] += out.work_by_partner_J;

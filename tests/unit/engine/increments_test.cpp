@@ -23,30 +23,20 @@ struct Recorded {
 };
 
 Recorded stirred_box(int threads, bool record = true) {
-  const Material bead = test::material("bead", 4000, 5e8, 0.25);
   ContactSpec spec;
   spec.restitution = 0.3;
   spec.sliding_friction = 0.4;
   spec.normal_stiffness_N_m = 1e5;
   spec.rolling = RollingModel::epsd;
   spec.rolling_friction = 0.05;
-  const double size = 0.045;
-  std::vector<Shape> shapes = test::box_walls(size, 1);
-  shapes.push_back(
-      Shape{"blade", Capsule{{0.0075, size / 2, 0.005}, {0.0375, size / 2, 0.005}, 0.002}, 1, 0});
-  Simulation sim(
-      test::setup_with({bead, bead}, spec,
-                       {ShapeGroup{"paddle", {size / 2, size / 2, 0}, {0, 0, 1}, 30.0}}, shapes),
-      test::settings(1e-5, {0, 0, -9.81}, 5e-4, threads));
-  for (const ParticleInit& p :
-       test::random_gas(1200, 0.001, 0.0015, {0, 0, 0}, {size, size, size}, 0.5, 5))
-    sim.add_particle(p);
+  Simulation sim = test::stirred_box(1200, spec, threads);
+  const std::size_t shapes = sim.setup().shapes.size();
   sim.record_contact_increments(record);
   Recorded r;
   sim.initialize();
   r.start = sim.ledger();
-  r.surface_J.assign(shapes.size(), {});
-  r.surface_work_J.assign(shapes.size(), 0.0);
+  r.surface_J.assign(shapes, {});
+  r.surface_work_J.assign(shapes, 0.0);
   for (int k = 0; k < 1500; ++k) {
     sim.step();
     for (const ContactIncrement& c : sim.step_increments()) {

@@ -19,22 +19,11 @@ struct Outcome {
 };
 
 Outcome stirred_box(int threads) {
-  const Material bead = test::material("bead", 4000, 5e8, 0.25);
   ContactSpec spec;
   spec.restitution = 0.3;
   spec.sliding_friction = 0.4;
   spec.normal_stiffness_N_m = 1e5;
-  const double size = 0.045;
-  std::vector<Shape> shapes = test::box_walls(size, 1);
-  shapes.push_back(
-      Shape{"blade", Capsule{{0.0075, size / 2, 0.005}, {0.0375, size / 2, 0.005}, 0.002}, 1, 0});
-  Simulation sim(
-      test::setup_with({bead, bead}, spec,
-                       {ShapeGroup{"paddle", {size / 2, size / 2, 0}, {0, 0, 1}, 30.0}}, shapes),
-      test::settings(1e-5, {0, 0, -9.81}, 5e-4, threads));
-  for (const ParticleInit& p :
-       test::random_gas(1600, 0.001, 0.0015, {0, 0, 0}, {size, size, size}, 0.5, 5))
-    sim.add_particle(p);
+  Simulation sim = test::stirred_box(1600, spec, threads);
   Outcome o;
   for (int k = 0; k < 3000; ++k) {
     sim.step();
