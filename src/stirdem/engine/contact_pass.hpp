@@ -7,7 +7,6 @@
 // step's energy into the chunk's sums (by channel, store, surface and group), and, when the
 // contact ends, its event. Templated on the normal law: dispatched once per pass.
 
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <span>
