@@ -65,7 +65,7 @@ std::filesystem::path out_dir(const RunOptions& opt, const std::string& case_dir
 
 void run_scene_case(SceneCase c, const RunOptions& opt, int& exit_status) {
   if (opt.threads > 0) c.settings.threads = opt.threads;
-  RunDirectory dir(out_dir(opt, c.output_directory), opt.overwrite);
+  RunDirectory dir(out_dir(opt, c.output_directory), opt.overwrite, {opt.case_path});
   const RunSummary s = run_scene(c, dir, stop_requested, print_progress);
   dir.commit();
   if (isatty(STDERR_FILENO)) fmt::print(stderr, "\n");
@@ -89,7 +89,7 @@ void run_scene_case(SceneCase c, const RunOptions& opt, int& exit_status) {
 
 void run_mill_case(MillCase c, const RunOptions& opt, int& exit_status) {
   if (opt.threads > 0) c.settings.threads = opt.threads;
-  RunDirectory dir(out_dir(opt, c.output_directory), opt.overwrite);
+  RunDirectory dir(out_dir(opt, c.output_directory), opt.overwrite, {opt.case_path});
   fmt::print(
       "{}: {} particles, time step {:.4g} s ({:.1f} steps per contact), tip speed {:.3g} m/s\n",
       c.source, c.particle_count(), c.settings.time_step_s, c.steps_per_contact,

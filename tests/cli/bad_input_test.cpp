@@ -4,9 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "stirdem/output/run_directory.hpp"
 #include "support/cli.hpp"
 
 namespace stirdem {
@@ -110,6 +115,73 @@ TEST(BadInput, AnInterruptedRunKeepsWhatItHad) {
   EXPECT_FALSE(summary["complete"].get<bool>());
   EXPECT_GT(summary["steps"].get<long>(), 0);
   EXPECT_GT(test::read_csv(out / "energy.csv").size(), 1u);
+}
+
+}  // namespace
+}  // namespace stirdem
+
+namespace stirdem {
+namespace {
+
+// One line, exit status 2, and every file where it was.
+void expect_refused(const test::CommandResult& r, const std::string& message) {
+  EXPECT_EQ(r.exit_status, 2) << r.output;
+  EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+}
+
+TEST(RunDirectorySafety, OverwriteReplacesOnlyARunDirectory) {
+  const auto dir = test::scratch_dir("overwrite");
+  std::filesystem::copy_file(test::example("02_restitution_on_plane"), dir / "case.toml");
+  // Not the current directory (which holds the case), nor one above it.
+  expect_refused(test::run_stirdem("run case.toml --out . --overwrite", dir), "current directory");
+  expect_refused(test::run_stirdem("run case.toml --out .. --overwrite", dir / "."),
+                 "current directory");
+  EXPECT_TRUE(std::filesystem::exists(dir / "case.toml"));
+  // Not a directory of other files, nor a file.
+  std::filesystem::create_directories(dir / "mine");
+  std::ofstream(dir / "mine" / "notes.txt") << "keep me";
+  expect_refused(test::run_stirdem("run case.toml --out mine --overwrite", dir),
+                 "mine: not a stirdem run directory");
+  std::ofstream(dir / "a_file") << "keep me too";
+  expect_refused(test::run_stirdem("run case.toml --out a_file --overwrite", dir),
+                 "a_file: not a stirdem run directory");
+  EXPECT_EQ(test::read_text(dir / "mine" / "notes.txt"), "keep me");
+  EXPECT_EQ(test::read_text(dir / "a_file"), "keep me too");
+  // Not a run directory that holds the case file.
+  ASSERT_EQ(test::run_stirdem("run case.toml --out held", dir).exit_status, 0);
+  std::filesystem::copy_file(dir / "case.toml", dir / "held" / "case.toml");
+  expect_refused(test::run_stirdem("run held/case.toml --out held --overwrite", dir),
+                 "held: holds held/case.toml");
+  // An earlier run directory is replaced, whole, and nothing else is left beside it.
+  ASSERT_EQ(test::run_stirdem("run case.toml --out run", dir).exit_status, 0);
+  std::ofstream(dir / "run" / "stale.txt") << "from before";
+  ASSERT_EQ(test::run_stirdem("run case.toml --out run/ --overwrite", dir).exit_status, 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "run" / "summary.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "run" / RunDirectory::kMarker));
+  EXPECT_FALSE(std::filesystem::exists(dir / "run" / "stale.txt"));
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    EXPECT_NE(entry.path().filename().string()[0], '.') << entry.path();
+}
+
+TEST(RunDirectorySafety, ALockRefusesASecondRunAndStaleStagingGoes) {
+  const auto dir = test::scratch_dir("lock");
+  std::filesystem::copy_file(test::example("02_restitution_on_plane"), dir / "case.toml");
+  // A lock held by a live process (this test's): refused, naming it.
+  std::ofstream(dir / ".run.lock") << getpid() << "\n";
+  expect_refused(test::run_stirdem("run case.toml --out run", dir),
+                 "run: another run (process " + std::to_string(getpid()) + ")");
+  EXPECT_FALSE(std::filesystem::exists(dir / "run"));
+  // A lock of a dead process and its staging folder (a run killed with SIGKILL) are cleared.
+  const pid_t dead = fork();
+  if (dead == 0) _exit(0);
+  waitpid(dead, nullptr, 0);
+  std::ofstream(dir / ".run.lock") << dead << "\n";
+  std::filesystem::create_directories(dir / (".run.partial-" + std::to_string(dead)));
+  ASSERT_EQ(test::run_stirdem("run case.toml --out run", dir).exit_status, 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "run" / "summary.json"));
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    EXPECT_NE(entry.path().filename().string()[0], '.') << entry.path();
 }
 
 }  // namespace

@@ -23,8 +23,11 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-inline CommandResult run_stirdem(const std::string& arguments) {
-  const std::string command = std::string(STIRDEM_EXECUTABLE) + " " + arguments + " 2>&1";
+// Runs stirdem with `arguments` in `directory` (default: where the test runs).
+inline CommandResult run_stirdem(const std::string& arguments,
+                                 const std::filesystem::path& directory = {}) {
+  const std::string command = (directory.empty() ? "" : "cd '" + directory.string() + "' && ") +
+                              std::string(STIRDEM_EXECUTABLE) + " " + arguments + " 2>&1";
   CommandResult r;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return r;

@@ -36,7 +36,7 @@ JobReport finish(RunDirectory& dir, std::string json, std::string table) {
 
 JobReport lab_log_job(const LabJobOptions& o, const lab::MillLogOptions& opt) {
   const lab::MillLogAnalysis a = lab::analyse_mill_log(lab::read_table(o.file), opt);
-  RunDirectory dir(out_path(o, "log"), o.overwrite);
+  RunDirectory dir(out_path(o, "log"), o.overwrite, {o.file});
   {
     CsvWriter csv(dir.staged("log.csv"), {"time_s", "torque_Nm", "speed_rpm", "power_W",
                                           "logged_power_W", "energy_Wh", "specific_energy_kWh_t"});
@@ -95,7 +95,7 @@ JobReport lab_sieve_job(const LabJobOptions& o, lab::Interpolation mode) {
   std::vector<lab::SieveResult> results;
   for (const lab::SieveTest& t : lab::read_sieve_tests(lab::read_table(o.file)))
     results.push_back(lab::analyse_sieve_test(t, mode));
-  RunDirectory dir(out_path(o, "sieve"), o.overwrite);
+  RunDirectory dir(out_path(o, "sieve"), o.overwrite, {o.file});
   {
     CsvWriter csv(dir.staged("sieve.csv"), {"test", "feed", "energy_kWh_t", "size_um", "retained_g",
                                             "retained_pct", "passing_pct"});
@@ -166,7 +166,7 @@ JobReport lab_sieve_job(const LabJobOptions& o, lab::Interpolation mode) {
 JobReport lab_wear_job(const LabJobOptions& o, std::optional<double> solids_kg) {
   const lab::WearAnalysis a =
       lab::analyse_wear(lab::read_wear_runs(lab::read_table(o.file)), solids_kg);
-  RunDirectory dir(out_path(o, "wear"), o.overwrite);
+  RunDirectory dir(out_path(o, "wear"), o.overwrite, {o.file});
   {
     CsvWriter csv(dir.staged("wear.csv"), {"run", "duration_h", "specific_energy_kWh_t",
                                            "size_class", "before_g", "after_g", "change_g"});

@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "stirdem/output/run_directory.hpp"
 
+#include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <fstream>
+#include <string>
 
 #include "stirdem/core/error.hpp"
 
@@ -11,23 +15,104 @@ namespace stirdem {
 
 namespace fs = std::filesystem;
 
-RunDirectory::RunDirectory(fs::path final_path, bool overwrite)
-    : final_(std::move(final_path)), overwrite_(overwrite) {
-  if (fs::exists(final_) && !overwrite_)
-    throw InputError(final_.string() +
-                     ": the run directory exists (use --overwrite to replace it)");
+namespace {
+
+bool process_alive(long pid) {
+  return pid > 0 && (kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
+}
+
+// True when `inner` is `outer` or lies inside it (both made absolute, without symlinks).
+bool is_within(const fs::path& inner, const fs::path& outer) {
+  const fs::path a = fs::weakly_canonical(fs::absolute(inner));
+  const fs::path b = fs::weakly_canonical(fs::absolute(outer));
+  auto ia = a.begin();
+  for (auto ib = b.begin(); ib != b.end(); ++ib, ++ia)
+    if (ia == a.end() || *ia != *ib) return false;
+  return true;
+}
+
+// Takes the lock file, or says who holds it. A lock of a dead process is taken over.
+void take_lock(const fs::path& lock, const fs::path& final) {
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const int fd = open(lock.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+    if (fd >= 0) {
+      const std::string pid = std::to_string(getpid()) + "\n";
+      const bool written = write(fd, pid.data(), pid.size()) == static_cast<ssize_t>(pid.size());
+      close(fd);
+      if (!written) throw std::runtime_error("cannot write " + lock.string());
+      return;
+    }
+    if (errno != EEXIST)
+      throw InputError(final.string() + ": cannot create its lock file " + lock.string() +
+                       " (is the directory writable?)");
+    long holder = 0;
+    std::ifstream(lock) >> holder;
+    if (process_alive(holder))
+      throw InputError(final.string() + ": another run (process " + std::to_string(holder) +
+                       ") is writing this run directory (lock " + lock.string() + ")");
+    std::error_code ignored;
+    fs::remove(lock, ignored);
+  }
+  throw InputError(final.string() + ": cannot take the lock " + lock.string());
+}
+
+// Staging folders `.<name>.partial-<pid>` left by processes that died (killed, power cut).
+void remove_stale_staging(const fs::path& parent, const std::string& name) {
+  const std::string prefix = "." + name + ".partial-";
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(parent, ec)) {
+    const std::string file = entry.path().filename().string();
+    if (file.rfind(prefix, 0) != 0) continue;
+    const std::string pid = file.substr(prefix.size());
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (!process_alive(std::stol(pid))) fs::remove_all(entry.path(), ec);
+  }
+}
+
+}  // namespace
+
+RunDirectory::RunDirectory(fs::path final_path, bool overwrite, std::vector<fs::path> keep)
+    : final_(std::move(final_path)) {
+  if (!final_.empty() && final_.filename().empty()) final_ = final_.parent_path();  // "runs/x/"
+  const std::string name = final_.filename().string();
+  if (final_.empty() || name == "." || name == "..")
+    throw InputError("'" + final_.string() +
+                     "': the current directory or one above it; give the name of a run directory "
+                     "to make");
+  if (fs::exists(final_)) {
+    if (!overwrite)
+      throw InputError(final_.string() +
+                       ": the run directory exists (use --overwrite to replace it)");
+    if (is_within(fs::current_path(), final_))
+      throw InputError(final_.string() +
+                       ": is the current directory or holds it; --overwrite replaces only a run "
+                       "directory");
+    for (const fs::path& k : keep)
+      if (!k.empty() && is_within(k, final_))
+        throw InputError(final_.string() + ": holds " + k.string() +
+                         "; --overwrite would remove it");
+    if (!fs::is_directory(final_) || !fs::exists(final_ / kMarker))
+      throw InputError(final_.string() + ": not a stirdem run directory (it has no " + kMarker +
+                       "); --overwrite replaces only those");
+  }
   const fs::path parent = final_.has_parent_path() ? final_.parent_path() : fs::path(".");
-  fs::create_directories(parent);
-  staging_ = parent / ("." + final_.filename().string() + ".partial-" + std::to_string(getpid()));
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec || !fs::is_directory(parent))
+    throw InputError(final_.string() + ": cannot make its parent directory " + parent.string());
+  lock_ = parent / ("." + name + ".lock");
+  take_lock(lock_, final_);
+  remove_stale_staging(parent, name);
+  staging_ = parent / ("." + name + ".partial-" + std::to_string(getpid()));
   fs::remove_all(staging_);
   fs::create_directory(staging_);
+  write_text(kMarker, "a stirdem run directory: `stirdem run --overwrite` may replace it\n");
 }
 
 RunDirectory::~RunDirectory() {
-  if (!committed_) {
-    std::error_code ignored;
-    fs::remove_all(staging_, ignored);
-  }
+  std::error_code ignored;
+  if (!committed_) fs::remove_all(staging_, ignored);
+  fs::remove(lock_, ignored);
 }
 
 void RunDirectory::write_text(const std::string& name, const std::string& text) const {
@@ -41,9 +126,14 @@ void RunDirectory::write_text(const std::string& name, const std::string& text) 
 }
 
 void RunDirectory::commit() {
-  if (fs::exists(final_)) fs::remove_all(final_);
+  // The old directory steps aside, the new one takes its name, then the old one goes.
+  const fs::path old = final_.parent_path() /
+                       ("." + final_.filename().string() + ".old-" + std::to_string(getpid()));
+  const bool replacing = fs::exists(final_);
+  if (replacing) fs::rename(final_, old);
   fs::rename(staging_, final_);
   committed_ = true;
+  if (replacing) fs::remove_all(old);
 }
 
 }  // namespace stirdem
