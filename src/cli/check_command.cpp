@@ -33,7 +33,7 @@ void add_check_command(CLI::App& app, int& exit_status) {
     fmt::print("{}", resolved_case_toml(c));
     fmt::print("\n# {} particles, {} shapes, {} groups\n", c.particles.size(),
                c.setup.shapes.size(), c.setup.groups.size());
-    fmt::print("# time step {:.6g} s, {:.1f} steps per contact (shortest contact {:.6g} s: {})\n",
+    fmt::print("# time step {:.6g} s, {:.4g} steps per contact (shortest contact {:.6g} s: {})\n",
                c.settings.time_step_s, c.steps_per_contact, c.time_step_limit.shortest_contact_s,
                c.time_step_limit.limiting_pair);
     fmt::print("# {:.0f} steps for {:g} s\n", std::ceil(c.duration_s / c.settings.time_step_s),

@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "stirdem/app/mill_job.hpp"
 #include "stirdem/app/scene_job.hpp"
+#include "stirdem/app/watchdog.hpp"
 #include "stirdem/case/case_reader.hpp"
 #include "stirdem/case/mill_case.hpp"
 #include "stirdem/case/scene_case.hpp"
@@ -70,7 +71,7 @@ void run_scene_case(SceneCase c, const RunOptions& opt, int& exit_status) {
   dir.commit();
   if (isatty(STDERR_FILENO)) fmt::print(stderr, "\n");
   fmt::print(
-      "{}: {} particles, {} steps of {:.4g} s ({:.1f} steps per contact) in {:.2f} s wall, "
+      "{}: {} particles, {} steps of {:.4g} s ({:.4g} steps per contact) in {:.2f} s wall, "
       "{:.3g} particle-steps/s\n",
       s.complete ? "done" : "stopped early", s.particles, s.steps, s.time_step_s,
       s.steps_per_contact, s.wall_time_s, s.particle_steps_per_second());
@@ -84,14 +85,19 @@ void run_scene_case(SceneCase c, const RunOptions& opt, int& exit_status) {
       b.kinetic_change_J, b.potential_change_J, b.elastic_change_J, b.model_work_J, b.residual_J,
       s.energy_balance_error_rel());
   fmt::print("results in {}\n", dir.final_path().string());
-  exit_status = s.complete ? 0 : 130;
+  if (s.stopped_by.rfind("watchdog", 0) == 0) {
+    fmt::print(stderr, "stirdem: {}\n", s.stopped_by);
+    exit_status = kBlowUpExitStatus;
+  } else {
+    exit_status = s.complete ? 0 : 130;
+  }
 }
 
 void run_mill_case(MillCase c, const RunOptions& opt, int& exit_status) {
   if (opt.threads > 0) c.settings.threads = opt.threads;
   RunDirectory dir(out_dir(opt, c.output_directory), opt.overwrite, {opt.case_path});
   fmt::print(
-      "{}: {} particles, time step {:.4g} s ({:.1f} steps per contact), tip speed {:.3g} m/s\n",
+      "{}: {} particles, time step {:.4g} s ({:.4g} steps per contact), tip speed {:.3g} m/s\n",
       c.source, c.particle_count(), c.settings.time_step_s, c.steps_per_contact,
       c.mill.tip_speed_m_s());
   const MillRunSummary s = run_mill(c, dir, stop_requested, print_progress);
@@ -127,7 +133,12 @@ void run_mill_case(MillCase c, const RunOptions& opt, int& exit_status) {
           fmt::format("{}{} {:.4g}", by_surface.empty() ? "" : ", ", f.name, s.rate_W(f.work_J));
   if (!by_surface.empty()) fmt::print("stirrer power by surface (W): {}\n", by_surface);
   fmt::print("results in {}\n", dir.final_path().string());
-  exit_status = s.complete ? 0 : 130;
+  if (s.stopped_by.rfind("watchdog", 0) == 0) {
+    fmt::print(stderr, "stirdem: {}\n", s.stopped_by);
+    exit_status = kBlowUpExitStatus;
+  } else {
+    exit_status = s.complete ? 0 : 130;
+  }
 }
 
 }  // namespace

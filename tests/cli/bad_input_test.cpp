@@ -77,6 +77,34 @@ TEST(BadInput, EachMistakeGetsOneLineAndStatusTwo) {
   test::expect_run_refused("not_toml", test::with(good_case, "[run]", "[run"), "not valid TOML");
   test::expect_run_refused("shape_keys", test::with(good_case, "normal = [0, 0, 1]\n", ""),
                            "a plane needs normal");
+  // Physics that gives no time step, or a run no machine finishes.
+  const std::string hertz = test::with(
+      test::with(good_case, "normal_stiffness_N_m = 1e7", "law = \"hertz_mindlin\""),
+      "density_kg_m3 = 4000", "density_kg_m3 = 4000\nyoungs_modulus_Pa = 1e9\npoisson_ratio = 0.2");
+  test::expect_run_refused("poisson_limit",
+                           test::with(hertz, "poisson_ratio = 0.2", "poisson_ratio = -1"),
+                           "material[0].poisson_ratio: expected a number in (-1, 0.5], got -1");
+  test::expect_run_refused(
+      "no_stiffness", test::with(hertz, "youngs_modulus_Pa = 1e9", "youngs_modulus_Pa = 1e-300"),
+      "run.duration_s: 0.0001 s is shorter than one time step");
+  test::expect_run_refused(
+      "endless", test::with(good_case, "duration_s = 1e-4", "duration_s = 1e20"), "steps of");
+}
+
+TEST(BadInput, ABlownUpRunStopsWithItsParticleNamed) {
+  // Gravity of 1e300 m/s2 sends the bead's velocity past the largest double in one step.
+  const auto dir = test::scratch_dir("blow_up");
+  std::ofstream(dir / "case.toml") << test::with(
+      good_case, "duration_s = 1e-4", "duration_s = 1e-4\ngravity_m_s2 = [0, 0, -1e300]");
+  const auto r =
+      test::run_stirdem("run " + (dir / "case.toml").string() + " --out " + (dir / "run").string());
+  EXPECT_EQ(r.exit_status, 3) << r.output;
+  EXPECT_NE(r.output.find("stirdem: watchdog: blew up at step 1, t = "), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("particle 0 (bead) has a non-finite "), std::string::npos);
+  const auto summary = nlohmann::json::parse(test::read_text(dir / "run" / "summary.json"));
+  EXPECT_FALSE(summary["complete"].get<bool>());
+  EXPECT_EQ(summary["stopped_by"].get<std::string>().rfind("watchdog: blew up at step 1", 0), 0u);
 }
 
 TEST(BadInput, TheCaseNamesItsRunDirectory) {

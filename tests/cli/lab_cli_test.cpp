@@ -83,6 +83,18 @@ TEST(LabCli, BadLabInputIsOneLineAndStatusTwo) {
   r = test::run_stirdem("lab sieve /nonexistent.tsv");
   EXPECT_EQ(r.exit_status, 2);
   EXPECT_NE(r.output.find("/nonexistent.tsv: cannot open the table"), std::string::npos);
+  // A header and nothing under it, in either sieve layout (a read past the table's end before).
+  std::ofstream(dir / "two_columns.tsv") << "size_um\tmass_g\n";
+  const std::string sieves = test::read_text(seed + "sieve_analysis_tests1-6.tsv");
+  std::ofstream(dir / "many.tsv") << sieves.substr(0, sieves.find('\n', sieves.find('\n') + 1) + 1);
+  for (const char* file : {"two_columns.tsv", "many.tsv"}) {
+    r = test::run_stirdem("lab sieve " + (dir / file).string() + " --out " + (dir / "sv").string());
+    EXPECT_EQ(r.exit_status, 2) << r.output;
+    EXPECT_NE(r.output.find(std::string(file) + ":"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("a header and no sieve rows"), std::string::npos) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "sv"));
+  }
 }
 
 }  // namespace

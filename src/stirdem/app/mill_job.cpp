@@ -12,6 +12,7 @@
 
 #include "stirdem/analyze/sampling_recorders.hpp"
 #include "stirdem/analyze/schedule.hpp"
+#include "stirdem/app/watchdog.hpp"
 #include "stirdem/core/error.hpp"
 #include "stirdem/output/mill_files.hpp"
 #include "stirdem/output/vtk_frames.hpp"
@@ -27,10 +28,11 @@ double seconds_since(Clock::time_point t0) {
 }
 
 // Steps the simulation for `duration_s`, calling on_step after each step; returns false when
-// stopped early.
+// stopped early (by a signal, or by the watchdog: then `blew_up` says why).
 template <class OnStep>
 bool run_stage(Simulation& sim, const std::string& stage, double duration_s,
-               const std::atomic<bool>& stop, const ProgressCallback& progress, OnStep&& on_step) {
+               const std::atomic<bool>& stop, const ProgressCallback& progress,
+               std::string& blew_up, OnStep&& on_step) {
   const double dt = sim.settings().time_step_s;
   const auto steps = static_cast<std::uint64_t>(std::ceil(duration_s / dt - 1e-9));
   const auto t0 = Clock::now();
@@ -38,6 +40,10 @@ bool run_stage(Simulation& sim, const std::string& stage, double duration_s,
   for (std::uint64_t k = 0; k < steps; ++k) {
     if (stop.load(std::memory_order_relaxed)) return false;
     sim.step();
+    if (const auto why = blow_up(sim)) {
+      blew_up = *why;
+      return false;
+    }
     if (!on_step()) return true;
     const auto now = Clock::now();
     if (progress && now - last > std::chrono::milliseconds(1000)) {
@@ -97,6 +103,7 @@ MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const std::atomic<
   s.tip_speed_m_s = c.mill.tip_speed_m_s();
 
   Simulation sim(c.setup, c.settings);
+  std::string blew_up;
   const double omega =
       c.setup.groups[static_cast<std::size_t>(c.stirrer_group)].angular_speed_rad_s;
   sim.set_group_speed(c.stirrer_group, 0.0);
@@ -111,7 +118,7 @@ MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const std::atomic<
   const double min_settle_s = 0.05;
   const auto n = static_cast<double>(s.particles);
   const double t0 = sim.time_s();
-  bool running = run_stage(sim, "settle", c.settle_max_s, stop, progress, [&] {
+  bool running = run_stage(sim, "settle", c.settle_max_s, stop, progress, blew_up, [&] {
     if (sim.step_count() % 50 != 0 || sim.time_s() - t0 < min_settle_s) return true;
     s.settled = sim.ledger().kinetic_J() / n < c.settle_kinetic_J;
     return !s.settled;
@@ -123,7 +130,7 @@ MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const std::atomic<
     s.last_stage = "spin-up";
     sim.set_group_speed(c.stirrer_group, omega);
     const double start = sim.time_s();
-    running = run_stage(sim, "spin-up", c.spin_up_s, stop, progress, [] { return true; });
+    running = run_stage(sim, "spin-up", c.spin_up_s, stop, progress, blew_up, [] { return true; });
     s.spin_up_s = sim.time_s() - start;
   }
   SamplingRecorders recorders(sim, c);
@@ -138,7 +145,7 @@ MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const std::atomic<
     if (c.frame_interval_s > 0.0)
       write_vtk_frame(frames / fmt::format("frame_{:06d}.vtk", frame++), sim);
     const auto t_sampling = Clock::now();
-    running = run_stage(sim, "sampling", c.sampling_s, stop, progress, [&] {
+    running = run_stage(sim, "sampling", c.sampling_s, stop, progress, blew_up, [&] {
       recorders.on_step(sim);
       if (c.frame_interval_s > 0.0 && frame_schedule.due(sim.time_s()))
         write_vtk_frame(frames / fmt::format("frame_{:06d}.vtk", frame++), sim);
@@ -149,7 +156,7 @@ MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const std::atomic<
     recorders.close(sim);
   }
   s.complete = running;
-  if (!running) s.stopped_by = "signal";
+  if (!running) s.stopped_by = blew_up.empty() ? "signal" : "watchdog: " + blew_up;
   s.sampling_s = sampled_s;
   s.steps = sim.step_count();
   s.phases = sim.phase_times();

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "stirdem/app/watchdog.hpp"
 #include "stirdem/output/scene_files.hpp"
 
 namespace stirdem {
@@ -62,6 +63,11 @@ RunSummary run_scene(const SceneCase& c, RunDirectory& out, const std::atomic<bo
       break;
     }
     sim.step();
+    if (const auto why = blow_up(sim)) {
+      s.complete = false;
+      s.stopped_by = "watchdog: " + *why;
+      break;
+    }
     trajectory.on_step(sim);
     energy.on_step(sim);
     events.on_step(sim);

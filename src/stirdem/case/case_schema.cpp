@@ -99,7 +99,7 @@ TableSpec material_table() {
               positive("youngs_modulus_Pa", std::nullopt, "Pa",
                        "Young's modulus E (needed by the Hertz law)"),
               real("poisson_ratio", std::nullopt, "", -1.0, 0.5,
-                   "Poisson ratio (needed by the Hertz law)"),
+                   "Poisson ratio (needed by the Hertz law)", true),
           },
           "what particles and walls are made of"};
 }
@@ -270,7 +270,7 @@ std::vector<TableSpec> mill_schema() {
                  "grinding media, or feed (the material being ground)", {"media", "feed"}),
            required(positive("density_kg_m3", std::nullopt, "kg/m3", "particle density")),
            positive("youngs_modulus_Pa", std::nullopt, "Pa", "Young's modulus (Hertz law)"),
-           real("poisson_ratio", std::nullopt, "", -1.0, 0.5, "Poisson ratio (Hertz law)"),
+           real("poisson_ratio", std::nullopt, "", -1.0, 0.5, "Poisson ratio (Hertz law)", true),
            list("diameter_range_m", "m", "diameters uniformly distributed in [smallest, largest]"),
            list("diameters_m", "m", "listed diameters, e.g. [0.004, 0.005, 0.006]"),
            list("mass_fractions", "",

@@ -82,6 +82,9 @@ class MillReader {
     c.settle_max_s = run.real("settle_max_s");
     c.spin_up_s = duration(run, "spin_up", revolution_s, demo ? 2.0 : 10.0);
     c.sampling_s = duration(run, "sampling", revolution_s, demo ? 8.0 : 40.0);
+    check_step_count(c.settle_max_s, c.settings.time_step_s, run, "settle_max_s");
+    check_step_count(c.spin_up_s, c.settings.time_step_s, run, "spin_up_s");
+    check_step_count(c.sampling_s, c.settings.time_step_s, run, "sampling_s");
     c.power_interval_s = output.optional_real("power_interval_s")
                              .value_or(revolution_s > 0.0 ? revolution_s / 8.0 : 0.01);
     c.spectrum_classes =
@@ -296,7 +299,7 @@ std::string describe_mill_case(const MillCase& c) {
                     s.role == SpeciesRole::media ? "media" : "feed", c.diameters_m[k].size(), mass);
   }
   out +=
-      fmt::format("time step: {:.4g} s, {:.1f} steps per contact (shortest contact {:.4g} s, {})\n",
+      fmt::format("time step: {:.4g} s, {:.4g} steps per contact (shortest contact {:.4g} s, {})\n",
                   c.settings.time_step_s, c.steps_per_contact, c.time_step_limit.shortest_contact_s,
                   c.time_step_limit.limiting_pair);
   const double v_t = c.mill.tip_speed_m_s();

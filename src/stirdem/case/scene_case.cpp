@@ -145,6 +145,7 @@ class SceneReader {
     c.steps_per_contact = c.time_step_limit.shortest_contact_s > 0.0
                               ? c.time_step_limit.shortest_contact_s / c.settings.time_step_s
                               : 0.0;
+    check_step_count(c.duration_s, c.settings.time_step_s, run, "duration_s", true);
   }
 
   CaseReader base_;
@@ -154,17 +155,41 @@ class SceneReader {
 }  // namespace
 
 double resolve_time_step(const TimeStepLimit& lim, const OptionValues& run, double fallback_s) {
+  // A contact that lasts no finite, positive time (a modulus of 1e-300, a Poisson ratio at its
+  // limit) gives no usable step.
+  if (!std::isfinite(lim.shortest_contact_s) || lim.shortest_contact_s < 0.0 ||
+      !std::isfinite(lim.recommended_s))
+    throw InputError(fmt::format(
+        "{}the {} contact lasts {:g} s: no time step follows from it (check the materials' "
+        "Young's modulus and Poisson ratio, the stiffness and the restitution)",
+        run.where(""), lim.limiting_pair, lim.shortest_contact_s));
   if (run.has("time_step_s")) {
     const double dt = run.real("time_step_s");
     if (lim.max_time_step_s > 0.0 && dt > lim.max_time_step_s * (1.0 + 1e-12))
       throw InputError(fmt::format(
-          "{}{:g} s gives {:.1f} steps per contact (shortest contact {:.4g} s, {}); at most "
+          "{}{:g} s gives {:.4g} steps per contact (shortest contact {:.4g} s, {}); at most "
           "{:.4g} s keeps {:g} steps per contact",
           run.where("time_step_s"), dt, lim.shortest_contact_s / dt, lim.shortest_contact_s,
           lim.limiting_pair, lim.max_time_step_s, min_steps_per_contact));
     return dt;
   }
   return lim.recommended_s > 0.0 ? lim.recommended_s : fallback_s;
+}
+
+void check_step_count(double duration_s, double time_step_s, const OptionValues& run,
+                      const std::string& key, bool at_least_one) {
+  const double steps = duration_s / time_step_s;
+  if (!(time_step_s > 0.0) || !std::isfinite(time_step_s))
+    throw InputError(fmt::format("{}the time step {:g} s is not a finite positive number",
+                                 run.where("time_step_s"), time_step_s));
+  if (at_least_one && !(steps >= 1.0))
+    throw InputError(fmt::format("{}{:g} s is shorter than one time step of {:.3g} s",
+                                 run.where(key), duration_s, time_step_s));
+  if (!(steps <= kMaxSteps))
+    throw InputError(
+        fmt::format("{}{:g} s is {:.3g} steps of {:.3g} s: more than the {:g} a run "
+                    "can take",
+                    run.where(key), duration_s, steps, time_step_s, kMaxSteps));
 }
 
 SceneCase parse_scene_case(std::string_view toml_text, const std::string& source) {

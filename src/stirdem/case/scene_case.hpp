@@ -33,6 +33,12 @@ struct SceneCase {
 // recommended one (fallback when the limit is unknown: no particles, no contacts).
 double resolve_time_step(const TimeStepLimit& limit, const OptionValues& run, double fallback_s);
 
+// Refuses a stage of `duration_s` (the option `key` of `run`) that is not a finite number of
+// steps of `time_step_s`, more than kMaxSteps of them, or (with `at_least_one`) none.
+inline constexpr double kMaxSteps = 1e12;
+void check_step_count(double duration_s, double time_step_s, const OptionValues& run,
+                      const std::string& key, bool at_least_one = false);
+
 SceneCase parse_scene_case(std::string_view toml_text, const std::string& source);
 SceneCase read_scene_case(const std::string& path);
 

@@ -215,7 +215,7 @@ void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
     ContactGeometry g;
     g.normal = r / dist;
     g.overlap_m = contact_dist - dist;
-    if (slot == kNoContact && g.overlap_m <= 0.0) continue;
+    if (slot == kNoContact && !(g.overlap_m > 0.0)) continue;  // (a NaN distance too)
     const ContactModel& model = table.get(p.material[i], p.material[j]);
     pair_geometry<Law>(p, i, j, model, half_dt, g);
 
@@ -298,7 +298,7 @@ void wall_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
     std::uint32_t& slot = lists.wall_slot[e];
     if (slot == kNoContact && in.shapes[s].is_beyond(xi, ri)) continue;
     const SurfaceQuery q = in.shapes[s].query(xi);
-    if (slot == kNoContact && q.distance_m >= ri) continue;
+    if (slot == kNoContact && !(q.distance_m < ri)) continue;
 
     const Shape& shape = in.setup.shapes[s];
     const ShapeGroup* group = in.shapes[s].group();

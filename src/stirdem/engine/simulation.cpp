@@ -542,6 +542,25 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> Simulation::touching_shapes
   return touching;
 }
 
+std::optional<Simulation::BlowUp> Simulation::find_non_finite() const {
+  const ParticleStore& p = particles_;
+  const auto finite = [](const Vec3& v) {  // (its square too: the energies take it)
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) &&
+           std::isfinite(norm2(v));
+  };
+  std::optional<BlowUp> first;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const char* what = !finite(p.position_m[i])               ? "position"
+                       : !finite(p.velocity_m_s[i])           ? "velocity"
+                       : !finite(p.angular_velocity_rad_s[i]) ? "angular velocity"
+                       : !finite(p.force_N[i])                ? "force"
+                                                              : nullptr;
+    if (what != nullptr && (!first || p.id[i] < first->particle_id))
+      first = BlowUp{p.id[i], p.material[i], what};
+  }
+  return first;
+}
+
 Simulation::Overlap Simulation::deepest_overlap() const {
   Overlap worst;
   const ParticleStore& p = particles_;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <utility>
 #include <vector>
@@ -95,6 +96,14 @@ class Simulation {
     std::uint32_t partner = 0;  // particle id or shape index
   };
   Overlap deepest_overlap() const;
+  // The first particle (in stable-id order) whose position, velocity, angular velocity or force
+  // (or its square) is not finite: what blew up, for the watchdog; empty while all are finite.
+  struct BlowUp {
+    std::uint32_t particle_id = 0;
+    int material = 0;
+    const char* what = "";
+  };
+  std::optional<BlowUp> find_non_finite() const;
   // Changes the angular speed of a group from now on (spin-up, stops).
   void set_group_speed(int group, double angular_speed_rad_s);
   // Sets the clock and the angle each group has turned through, for a run that continues from

@@ -144,12 +144,19 @@ std::vector<SieveTest> read_sieve_tests(const Table& t) {
     }
     tests.push_back(test);
   }
+  if (tests.empty() || tests.front().sizes_um.empty())
+    throw InputError(
+        fmt::format("{}:{}: a header and no sieve rows (expected a row per test, or "
+                    "a row per sieve and the pan)",
+                    t.file, t.lines.back()));
   for (std::size_t k = 0; k < tests.size(); ++k) {
     double total = tests[k].pan_g;
     for (double m : tests[k].retained_g) total += m;
+    // (a test's own row in the many-test layout; the last row in the two-column one)
+    const int line = h < t.rows.size() ? t.lines[h + 1 + k] : t.lines.back();
     if (!(total > 0.0))
-      throw InputError(fmt::format("{}:{}: test {}: the masses sum to zero", t.file,
-                                   t.lines[h < t.rows.size() ? h + 1 + k : 1], tests[k].label));
+      throw InputError(
+          fmt::format("{}:{}: test {}: the masses sum to zero", t.file, line, tests[k].label));
   }
   return tests;
 }
