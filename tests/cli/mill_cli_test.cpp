@@ -228,7 +228,15 @@ TEST(MillCli, BadMillCases) {
                            test::with(m, "shaft_length_m = 0.055", "shaft_length_m = 0.07"),
                            "longer than the chamber");
   test::expect_run_refused("charge_too_big", test::with(m, "count = 400", "count = 4000"),
-                           "the charge cannot fit");
+                           "species[0].count: the charge cannot fit");
+  // Refused before anything is drawn (these asked for terabytes, or grew until memory ran out).
+  test::expect_run_refused("count_1e12", test::with(m, "count = 400", "count = 1e12"),
+                           "species[0].count: 1e+12 particles: at most 1e9");
+  test::expect_run_refused(
+      "mass_1e9",
+      test::with(test::with(m, "count = 400", "mass_kg = 1e9"), "diameters_m = [0.006]",
+                 "diameter_range_m = [0.004, 0.006]"),
+      "species[0].mass_kg: the charge cannot fit: its solid volume is at least 2.5e+11 cm3");
   test::expect_run_refused(
       "zero_size", test::with(m, "diameters_m = [0.006]", "diameters_m = [0.0]"),
       "species[0].diameters_m: expected an array of numbers > 0, got 0.0 at position 1");

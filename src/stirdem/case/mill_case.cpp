@@ -54,6 +54,7 @@ class MillReader {
 
     c.mode = run.text("mode");
     c.seed = static_cast<unsigned long long>(run.integer("seed"));
+    check_charge_can_fit(c, species_tables);
     std::mt19937_64 rng(c.seed);
     for (std::size_t k = 0; k < c.species.size(); ++k) {
       c.diameters_m.push_back(draw_diameters(c.species[k], rng));
@@ -126,6 +127,8 @@ class MillReader {
       if (v.has("count")) {
         const double n = v.real("count");
         if (n != std::floor(n)) throw InputError(v.where("count") + "expected a whole number");
+        if (n > 1e9)
+          throw InputError(v.where("count") + fmt::format("{:g} particles: at most 1e9", n));
         s.count = static_cast<long long>(n);
       }
       c.species.push_back(s);
@@ -192,6 +195,27 @@ class MillReader {
     const std::string problem = pin_mill_problem(m);
     if (!problem.empty()) throw InputError(stirrer.where("") + problem);
     return m;
+  }
+
+  // Before anything is drawn: the charge's solid volume, at the least (a count of the smallest
+  // size, or the mass over the density), against the chamber's free volume in bulk. A charge of
+  // 1e12 beads or 1e9 kg is refused here instead of by running out of memory.
+  static void check_charge_can_fit(const MillCase& c, const std::vector<OptionValues>& tables) {
+    const double free_m3 = c.mill.chamber_volume_m3() - c.mill.stirrer_volume_m3();
+    double solid_m3 = 0.0;
+    for (std::size_t k = 0; k < c.species.size(); ++k) {
+      const Species& s = c.species[k];
+      const double d = s.sizes.smallest_m();
+      const double species_m3 = s.count > 0 ? static_cast<double>(s.count) * pi / 6.0 * d * d * d
+                                            : s.mass_kg / s.density_kg_m3;
+      solid_m3 += species_m3;
+      if (solid_m3 / densest_bulk_fraction > free_m3)
+        throw InputError(fmt::format(
+            "{}the charge cannot fit: its solid volume is at least {:.4g} cm3, {:.4g} cm3 in bulk "
+            "(at a packing of {:g}); the chamber has {:.4g} cm3 free of the stirrer",
+            tables[k].where(s.count > 0 ? "count" : "mass_kg"), 1e6 * solid_m3,
+            1e6 * solid_m3 / densest_bulk_fraction, densest_bulk_fraction, 1e6 * free_m3));
+    }
   }
 
   static void check_charge_fits(const MillCase& c, const OptionValues& mill) {
