@@ -176,6 +176,23 @@ TEST(MillCli, PowerAddsUpByTermAndBySurface) {
   }
 }
 
+TEST(MillCli, ContactsTooSoftStopTheRun) {
+  // k_n = 1 N/m: the beads sink through the floor; the watchdog stops the run, names a bead,
+  // keeps the files, and the summary says it is not complete.
+  const auto dir = test::scratch_dir("too_soft");
+  std::ofstream(dir / "case.toml")
+      << test::with(small_mill(), "normal_stiffness_N_m = 1e5", "normal_stiffness_N_m = 1");
+  const auto r = test::run_stirdem("run " + (dir / "case.toml").string() + " --threads 1 --out " +
+                                   (dir / "run").string());
+  EXPECT_EQ(r.exit_status, 3) << r.output;
+  const std::regex message(
+      R"(stirdem: watchdog: blew up at step \d+, t = [0-9.e+-]+ s: particle \d+ \(beads\) is \d+ % of its radius inside (shape "floor"|particle \d+) \(more than 50 %)");
+  EXPECT_TRUE(std::regex_search(r.output, message)) << r.output;
+  const auto summary = nlohmann::json::parse(test::read_text(dir / "run" / "summary.json"));
+  EXPECT_FALSE(summary["complete"].get<bool>());
+  EXPECT_EQ(summary["stopped_by"].get<std::string>().rfind("watchdog: blew up", 0), 0u);
+}
+
 TEST(MillCli, CheckPrintsTheResolvedCase) {
   const auto r = test::run_stirdem("check " + test::example("06_lab_mill_real_beads"));
   ASSERT_EQ(r.exit_status, 0) << r.output;

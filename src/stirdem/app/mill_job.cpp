@@ -40,7 +40,7 @@ bool run_stage(Simulation& sim, const std::string& stage, double duration_s,
   for (std::uint64_t k = 0; k < steps; ++k) {
     if (stop.load(std::memory_order_relaxed)) return false;
     sim.step();
-    if (const auto why = blow_up(sim)) {
+    if (const auto why = watchdog(sim)) {
       blew_up = *why;
       return false;
     }

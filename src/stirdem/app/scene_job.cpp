@@ -63,7 +63,7 @@ RunSummary run_scene(const SceneCase& c, RunDirectory& out, const std::atomic<bo
       break;
     }
     sim.step();
-    if (const auto why = blow_up(sim)) {
+    if (const auto why = watchdog(sim)) {
       s.complete = false;
       s.stopped_by = "watchdog: " + *why;
       break;

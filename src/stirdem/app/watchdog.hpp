@@ -11,20 +11,50 @@
 
 namespace stirdem {
 
+inline const std::string& material_of(const Simulation& sim, std::uint32_t particle_id) {
+  const ParticleStore& p = sim.particles();
+  std::size_t i = 0;
+  while (i + 1 < p.size() && p.id[i] != particle_id) ++i;
+  return sim.setup().materials[static_cast<std::size_t>(p.material[i])].name;
+}
+
 // A run that blew up stops: the kinetic energy, summed every step anyway, turns non-finite with
 // the first particle that does, so the check costs nothing until then. The message names the
 // particle, its material, the step and the time.
 inline std::optional<std::string> blow_up(const Simulation& sim) {
   if (std::isfinite(sim.ledger().kinetic_J())) return std::nullopt;
   const auto b = sim.find_non_finite();
-  const std::string who =
-      b ? fmt::format("particle {} ({}) has a non-finite {}", b->particle_id,
-                      sim.setup().materials[static_cast<std::size_t>(b->material)].name, b->what)
-        : std::string("the kinetic energy is not finite");
+  const std::string who = b ? fmt::format("particle {} ({}) has a non-finite {}", b->particle_id,
+                                          material_of(sim, b->particle_id), b->what)
+                            : std::string("the kinetic energy is not finite");
   return fmt::format(
       "blew up at step {}, t = {:.6g} s: {} (a time step too long for the contacts, or a force "
       "without bound)",
       sim.step_count(), sim.time_s(), who);
+}
+
+// Every kDeepCheckSteps steps, a look at the contacts: an overlap deeper than
+// kMaxOverlapFraction of the smaller radius means contacts far too soft for their load (beads
+// sink through each other and through walls).
+inline constexpr std::uint64_t kDeepCheckSteps = 200;
+inline constexpr double kMaxOverlapFraction = 0.5;
+inline std::optional<std::string> too_deep(const Simulation& sim) {
+  if (sim.step_count() % kDeepCheckSteps != 0) return std::nullopt;
+  const Simulation::Overlap o = sim.deepest_overlap();
+  if (!(o.fraction > kMaxOverlapFraction)) return std::nullopt;
+  const std::string partner = o.with_shape ? "shape \"" + sim.setup().shapes[o.partner].name + "\""
+                                           : fmt::format("particle {}", o.partner);
+  return fmt::format(
+      "blew up at step {}, t = {:.6g} s: particle {} ({}) is {:.0f} % of its radius inside {} "
+      "(more than {:.0f} %: the contacts are far too soft for their load)",
+      sim.step_count(), sim.time_s(), o.particle_id, material_of(sim, o.particle_id),
+      100 * o.fraction, partner, 100 * kMaxOverlapFraction);
+}
+
+// What the watchdog checks after a step, the first problem it finds.
+inline std::optional<std::string> watchdog(const Simulation& sim) {
+  if (auto why = blow_up(sim)) return why;
+  return too_deep(sim);
 }
 
 // Exit status of a run stopped by the watchdog (a signal gives 130).
