@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cli/commands.hpp"
+#include "stirdem/app/mill_job.hpp"
 #include "stirdem/app/scene_job.hpp"
 #include "stirdem/case/case_reader.hpp"
 #include "stirdem/case/mill_case.hpp"
@@ -19,6 +20,7 @@ void add_check_command(CLI::App& app, int& exit_status) {
     const std::string text = read_file_text(*path, "case file");
     if (is_mill_case(text, *path)) {
       const MillCase c = parse_mill_case(text, *path);
+      check_mill_fill(c);
       fmt::print("{}\n", resolved_case_toml(c));
       std::string report = describe_mill_case(c);
       for (std::size_t at = 0;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <regex>
 #include <set>
@@ -191,6 +192,19 @@ TEST(MillCli, ContactsTooSoftStopTheRun) {
   const auto summary = nlohmann::json::parse(test::read_text(dir / "run" / "summary.json"));
   EXPECT_FALSE(summary["complete"].get<bool>());
   EXPECT_EQ(summary["stopped_by"].get<std::string>().rfind("watchdog: blew up", 0), 0u);
+}
+
+TEST(MillCli, CheckRefusesWhatTheRunWouldRefuse) {
+  // One bead of 50 mm: small enough in volume, too big to sit clear of the stirrer.
+  const auto dir = test::scratch_dir("check_fill");
+  std::ofstream(dir / "case.toml")
+      << test::with(test::with(small_mill(), "diameters_m = [0.006]", "diameters_m = [0.05]"),
+                    "count = 400", "count = 1");
+  const auto r = test::run_stirdem("check " + (dir / "case.toml").string());
+  EXPECT_EQ(r.exit_status, 2) << r.output;
+  EXPECT_NE(r.output.find("cannot place the charge: 0 of its 1 particles fit"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
 }
 
 TEST(MillCli, CheckPrintsTheResolvedCase) {

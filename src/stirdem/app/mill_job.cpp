@@ -89,6 +89,12 @@ void fill_mill(Simulation& sim, const MillCase& c) {
     sim.add_particle({sites[k], {}, {}, 0.5 * items[k].diameter_m, items[k].material});
 }
 
+std::size_t check_mill_fill(const MillCase& c) {
+  Simulation sim(c.setup, c.settings);
+  fill_mill(sim, c);
+  return sim.particles().size();
+}
+
 MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const std::atomic<bool>& stop,
                         const ProgressCallback& progress) {
   const auto t_start = Clock::now();
