@@ -2,8 +2,32 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cmath>
+#include <string>
 
 namespace stirdem::cli {
+
+// A number option's check: a finite number (NaN and inf refused), and a finite one > 0.
+inline CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0.0;
+        return CLI::detail::lexical_cast(text, v) && std::isfinite(v)
+                   ? std::string()
+                   : "expected a finite number, got " + text;
+      },
+      "NUMBER");
+}
+inline CLI::Validator finite_positive() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0.0;
+        return CLI::detail::lexical_cast(text, v) && std::isfinite(v) && v > 0.0
+                   ? std::string()
+                   : "expected a finite number > 0, got " + text;
+      },
+      "NUMBER > 0");
+}
 
 // Each subcommand registers its options on the app and returns the exit status when run.
 void add_run_command(CLI::App& app, int& exit_status);

@@ -43,11 +43,13 @@ void log_command(CLI::App& lab, int& exit_status) {
   auto steady = std::make_shared<double>(-1.0);
   add_common(cmd, *o);
   cmd->add_option("--mass-kg", *mass, "solids mass (default: the log's mass column)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive());
   cmd->add_option("--no-load-torque-Nm", opt->no_load_torque_Nm,
-                  "no-load torque T0, subtracted in the energy");
+                  "no-load torque T0, subtracted in the energy")
+      ->check(finite_number());
   cmd->add_option("--targets-kWh-t", *targets, "specific energies whose times to find");
-  cmd->add_option("--steady-from-s", *steady, "start of the steady part (default: detected)");
+  cmd->add_option("--steady-from-s", *steady, "start of the steady part (default: detected)")
+      ->check(finite_number());
   cmd->add_flag("--raw-torque", opt->raw_torque, "use the raw torque instead of the filtered one");
   cmd->callback([=, &exit_status] {
     o->figures = !o->no_figures;
@@ -82,7 +84,7 @@ void wear_command(CLI::App& lab, int& exit_status) {
   auto solids = std::make_shared<double>(0.0);
   add_common(cmd, *o);
   cmd->add_option("--solids-kg", *solids, "solids mass, to give the wear per kWh")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive());
   cmd->callback([=, &exit_status] {
     o->figures = !o->no_figures;
     print(lab_wear_job(*o, *solids > 0.0 ? std::optional(*solids) : std::nullopt), *o);
@@ -102,10 +104,10 @@ void stress_energy_command(CLI::App& lab, int& exit_status) {
   cmd->add_option("--diameters-mm", *diameters, "bead diameters, e.g. 4,5,6")->required();
   cmd->add_option("--densities-kg-m3", *densities, "bead densities, e.g. 4000 or 3700,6000")
       ->required();
-  cmd->add_option("--rpm", *rpm, "stirrer speed")->check(CLI::PositiveNumber);
-  cmd->add_option("--tip-radius-m", *tip_radius, "stirrer tip radius")->check(CLI::PositiveNumber);
+  cmd->add_option("--rpm", *rpm, "stirrer speed")->check(finite_positive());
+  cmd->add_option("--tip-radius-m", *tip_radius, "stirrer tip radius")->check(finite_positive());
   cmd->add_option("--tip-speed-m-s", *tip_speed, "tip speed (instead of --rpm and --tip-radius-m)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive());
   cmd->add_flag("--json", *json_out, "print JSON");
   cmd->callback([=, &exit_status] {
     double v_t = *tip_speed;

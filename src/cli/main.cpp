@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "cli/commands.hpp"
 #include "stirdem/core/error.hpp"
@@ -14,6 +15,10 @@ int main(int argc, char** argv) {
   CLI::App app{"stirdem: discrete element simulation of stirred media mills"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "stirdem 0.1.0");
+  // A command-line mistake is one line, as every other mistake is.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "stirdem: error: " + std::string(e.what()) + " (stirdem --help)\n";
+  });
   int exit_status = 0;
   stirdem::cli::add_run_command(app, exit_status);
   stirdem::cli::add_check_command(app, exit_status);

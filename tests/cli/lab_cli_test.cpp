@@ -97,5 +97,46 @@ TEST(LabCli, BadLabInputIsOneLineAndStatusTwo) {
   }
 }
 
+// Numbers that are not numbers, and values that mean nothing: one line, exit status 2.
+TEST(LabCli, NonsenseNumbersAreRefused) {
+  const auto dir = test::scratch_dir("lab_nonsense");
+  std::ofstream(dir / "summary.json") << R"({"power_mean_W": "x"})";
+  std::filesystem::create_directories(dir / "null_run");
+  std::ofstream(dir / "null_run" / "summary.json") << R"({"power_mean_W": null})";
+  const std::string out = " --out " + (dir / "out").string();
+  const std::string wear = seed + "bead_wear_example.tsv" + out;
+  const std::string log = seed + "mill_log_coarse_5kWht_excerpt.tsv" + out;
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"lab wear " + wear + " --solids-kg nan",
+       "--solids-kg: expected a finite number > 0, got nan"},
+      {"lab wear " + wear + " --solids-kg -1", "--solids-kg: expected a finite number > 0, got -1"},
+      {"lab log " + log + " --mass-kg inf", "--mass-kg: expected a finite number > 0, got inf"},
+      {"lab log " + log + " --no-load-torque-Nm nan",
+       "--no-load-torque-Nm: expected a finite number"},
+      {"lab log " + log + " --steady-from-s inf", "--steady-from-s: expected a finite number"},
+      {"lab stress-energy --diameters-mm -4 --densities-kg-m3 4000 --tip-speed-m-s 2",
+       "--diameters-mm: -4; expected finite values > 0"},
+      {"lab stress-energy --diameters-mm 4 --densities-kg-m3 0 --tip-speed-m-s 2",
+       "--densities-kg-m3: 0; expected finite values > 0"},
+      {"lab stress-energy --diameters-mm 4 --densities-kg-m3 4000 --rpm nan --tip-radius-m 0.06",
+       "--rpm: expected a finite number > 0, got nan"},
+      {"compare --sim " + dir.string() + " --measured-W 100",
+       "power_mean_W is not a finite number (\"x\")"},
+      {"compare --sim " + (dir / "null_run").string() + " --measured-W 100",
+       "power_mean_W is not a finite number (null)"},
+      {"compare --sim " + std::string(STIRDEM_SOURCE_DIR) + "/tests/regression --measured-W 0",
+       "--measured-W: a measured power of 0 W"},
+      {"run --threads 0" + out, "--threads: Value 0 not in range 1 to 256"},
+  };
+  for (const auto& [arguments, message] : cases) {
+    const auto r = test::run_stirdem(arguments);
+    EXPECT_EQ(r.exit_status, 2) << arguments << "\n" << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << arguments << "\n" << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << arguments << "\n"
+                                                                     << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out")) << arguments;
+  }
+}
+
 }  // namespace
 }  // namespace stirdem

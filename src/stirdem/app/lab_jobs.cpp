@@ -218,6 +218,11 @@ JobReport lab_wear_job(const LabJobOptions& o, std::optional<double> solids_kg) 
 
 JobReport stress_energy_job(const std::vector<double>& diameters_mm,
                             const std::vector<double>& densities_kg_m3, double v_t) {
+  for (const auto& [values, option] : {std::pair{&diameters_mm, "--diameters-mm"},
+                                       std::pair{&densities_kg_m3, "--densities-kg-m3"}})
+    for (double v : *values)
+      if (!(v > 0.0) || !std::isfinite(v))
+        throw InputError(fmt::format("{}: {:g}; expected finite values > 0", option, v));
   nlohmann::json rows = nlohmann::json::array();
   std::string table =
       fmt::format("tip speed {:.4g} m/s; SE = d^3 rho v_t^2 (exponent 2, kinetic energy)\n", v_t);
@@ -245,6 +250,10 @@ JobReport compare_job(const std::vector<std::string>& runs, const std::string& m
   } else {
     throw InputError("compare: give --measured-W or --log");
   }
+  for (double e : exp)
+    if (!(e > 0.0) || !std::isfinite(e))
+      throw InputError(fmt::format("{}: a measured power of {:g} W; expected a finite power > 0",
+                                   exp_source, e));
   if (exp.size() != 1 && exp.size() != runs.size())
     throw InputError(fmt::format("--measured-W: {} values for {} runs; give one, or one per run",
                                  exp.size(), runs.size()));
@@ -262,8 +271,15 @@ JobReport compare_job(const std::vector<std::string>& runs, const std::string& m
     }
     if (!s.contains("power_mean_W"))
       throw InputError(path.string() + ": not a mill run's summary (no power_mean_W)");
-    const double sim = s["power_mean_W"].get<double>();
-    const double sem = s.value("power_sem_W", 0.0);
+    const auto number = [&](const char* key) {
+      if (!s.contains(key)) return 0.0;
+      if (!s[key].is_number() || !std::isfinite(s[key].get<double>()))
+        throw InputError(path.string() + ": " + key + " is not a finite number (" + s[key].dump() +
+                         ")");
+      return s[key].get<double>();
+    };
+    const double sim = number("power_mean_W");
+    const double sem = number("power_sem_W");
     const double e = exp.size() == 1 ? exp[0] : exp[k];
     const double deviation = (e - sim) / e * 100.0;
     const std::string label = path.parent_path().filename().string();
