@@ -192,6 +192,20 @@ TEST(RunDirectorySafety, OverwriteReplacesOnlyARunDirectory) {
     EXPECT_NE(entry.path().filename().string()[0], '.') << entry.path();
 }
 
+TEST(RunDirectorySafety, AFailedRunLeavesNoFoldersItMade) {
+  const auto dir = test::scratch_dir("no_leftovers");
+  std::ofstream(dir / "case.toml") << test::with(good_case, "[0, 0, 0.003]", "[0, 0, 0.001]");
+  expect_refused(test::run_stirdem("run case.toml --out runs/deep/run", dir), "inside shape");
+  EXPECT_FALSE(std::filesystem::exists(dir / "runs"));
+  std::filesystem::create_directories(dir / "mine");  // (a folder of the user's stays)
+  expect_refused(test::run_stirdem("run case.toml --out mine/run", dir), "inside shape");
+  EXPECT_TRUE(std::filesystem::exists(dir / "mine"));
+  // A directory where a file is expected.
+  expect_refused(test::run_stirdem("run " + dir.string()),
+                 dir.string() + ": a directory, expected the case file (a file)");
+  expect_refused(test::run_stirdem("lab wear " + dir.string()), ": a directory, expected the");
+}
+
 TEST(RunDirectorySafety, ALockRefusesASecondRunAndStaleStagingGoes) {
   const auto dir = test::scratch_dir("lock");
   std::filesystem::copy_file(test::example("02_restitution_on_plane"), dir / "case.toml");

@@ -87,6 +87,13 @@ TEST(LabCli, BadLabInputIsOneLineAndStatusTwo) {
   std::ofstream(dir / "two_columns.tsv") << "size_um\tmass_g\n";
   const std::string sieves = test::read_text(seed + "sieve_analysis_tests1-6.tsv");
   std::ofstream(dir / "many.tsv") << sieves.substr(0, sieves.find('\n', sieves.find('\n') + 1) + 1);
+  const std::string wear = test::read_text(seed + "bead_wear_example.tsv");
+  std::ofstream(dir / "wear_header.tsv") << wear.substr(0, wear.find('\n') + 1);
+  r = test::run_stirdem("lab wear " + (dir / "wear_header.tsv").string() + " --out " +
+                        (dir / "sv").string());
+  EXPECT_EQ(r.exit_status, 2) << r.output;
+  EXPECT_NE(r.output.find("wear_header.tsv:1: a header and no rows"), std::string::npos)
+      << r.output;
   for (const char* file : {"two_columns.tsv", "many.tsv"}) {
     r = test::run_stirdem("lab sieve " + (dir / file).string() + " --out " + (dir / "sv").string());
     EXPECT_EQ(r.exit_status, 2) << r.output;

@@ -74,6 +74,11 @@ std::vector<WearRun> read_wear_runs(const Table& t) {
             fmt::format("{}expected a mass >= 0, got {}", cell_where(t, r, header[col]), value));
     runs.back().classes.push_back(c);
   }
+  if (runs.empty())
+    throw InputError(
+        fmt::format("{}:{}: a header and no rows (expected a row per run and size "
+                    "class)",
+                    t.file, t.lines.back()));
   for (const WearRun& w : runs)
     if (!(w.before_g() > 0.0))
       throw InputError(t.file + ": run " + w.run + ": the masses before sum to zero");

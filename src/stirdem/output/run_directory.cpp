@@ -96,12 +96,19 @@ RunDirectory::RunDirectory(fs::path final_path, bool overwrite, std::vector<fs::
                        "); --overwrite replaces only those");
   }
   const fs::path parent = final_.has_parent_path() ? final_.parent_path() : fs::path(".");
+  // The folders this run makes above it go again if it fails (no empty `runs/` left behind).
+  for (fs::path p = parent; !p.empty() && !fs::exists(p); p = p.parent_path()) made_.push_back(p);
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (ec || !fs::is_directory(parent))
     throw InputError(final_.string() + ": cannot make its parent directory " + parent.string());
+  try {
+    take_lock(parent / ("." + name + ".lock"), final_);
+  } catch (...) {
+    for (const fs::path& p : made_) fs::remove(p, ec);
+    throw;
+  }
   lock_ = parent / ("." + name + ".lock");
-  take_lock(lock_, final_);
   remove_stale_staging(parent, name);
   staging_ = parent / ("." + name + ".partial-" + std::to_string(getpid()));
   fs::remove_all(staging_);
@@ -112,7 +119,9 @@ RunDirectory::RunDirectory(fs::path final_path, bool overwrite, std::vector<fs::
 RunDirectory::~RunDirectory() {
   std::error_code ignored;
   if (!committed_) fs::remove_all(staging_, ignored);
-  fs::remove(lock_, ignored);
+  if (!lock_.empty()) fs::remove(lock_, ignored);
+  if (!committed_)
+    for (const fs::path& p : made_) fs::remove(p, ignored);  // (only while empty)
 }
 
 void RunDirectory::write_text(const std::string& name, const std::string& text) const {

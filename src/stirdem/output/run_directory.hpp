@@ -39,6 +39,7 @@ class RunDirectory {
   std::filesystem::path final_;
   std::filesystem::path staging_;
   std::filesystem::path lock_;
+  std::vector<std::filesystem::path> made_;  // the folders above it that it made, deepest first
   bool committed_ = false;
 };
 
