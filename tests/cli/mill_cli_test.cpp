@@ -292,10 +292,20 @@ TEST(MillCli, BadLegacyInput) {
   const auto r = test::run_stirdem("convert " + (dir / "bad.dat").string());
   EXPECT_EQ(r.exit_status, 2);
   EXPECT_NE(
-      r.output.find(
-          "bad.dat:9: expected the distance between pin centres (m) (a number), got \"0,0245\""),
+      r.output.find("bad.dat:9: expected the distance between pin centres (m) (a number), got "
+                    "\"0,0245\""),
       std::string::npos)
       << r.output;
+  // A count too large for any stirrer is named at its own line, not in the converted TOML.
+  std::string pins =
+      test::read_text(std::string(STIRDEM_SOURCE_DIR) + "/examples/07_legacy_input/StirrExp1.dat");
+  pins.replace(pins.find("4 ;Number of Pins"), 1, "1e20");
+  std::ofstream(dir / "pins.dat") << pins;
+  const auto p = test::run_stirdem("convert " + (dir / "pins.dat").string());
+  EXPECT_EQ(p.exit_status, 2);
+  EXPECT_NE(p.output.find("pins.dat:7: expected the number of pins (a whole number), got \"1e20\""),
+            std::string::npos)
+      << p.output;
 }
 
 }  // namespace

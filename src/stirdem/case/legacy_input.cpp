@@ -94,7 +94,9 @@ std::string convert_legacy_input(std::string_view text, const std::string& sourc
       file_name = value;
     } else {
       double v = 0.0;
-      if (!parse_number(value, v) || (f.kind == Kind::integer && v != std::floor(v)))
+      // (A whole number fits a 32-bit count: 1e20 pins is a typo, not a stirrer.)
+      if (!parse_number(value, v) || !std::isfinite(v) ||
+          (f.kind == Kind::integer && (v != std::floor(v) || std::abs(v) > 2147483647.0)))
         throw InputError(
             fmt::format("{}:{}: expected the {} ({}), got \"{}\"", source, line_number, f.what,
                         f.kind == Kind::integer ? "a whole number" : "a number", value));
