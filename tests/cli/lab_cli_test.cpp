@@ -80,6 +80,16 @@ TEST(LabCli, BadLabInputIsOneLineAndStatusTwo) {
       << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  // A cell with control bytes and 60 characters more is quoted escaped and cut: one line.
+  std::string ctl = test::read_text(seed + "mill_log_coarse_5kWht_excerpt.tsv");
+  ctl.replace(ctl.find("401,517241"), 10, "4\x1b[31m" + std::string(60, 'z'));
+  std::ofstream(dir / "ctl.tsv") << ctl;
+  r = test::run_stirdem("lab log " + (dir / "ctl.tsv").string() + " --out " +
+                        (dir / "out").string());
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.output.find("got \"4\\x1b[31m" + std::string(34, 'z') + "...\""), std::string::npos)
+      << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
   r = test::run_stirdem("lab sieve /nonexistent.tsv");
   EXPECT_EQ(r.exit_status, 2);
   EXPECT_NE(r.output.find("/nonexistent.tsv: cannot open the table"), std::string::npos);

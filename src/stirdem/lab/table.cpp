@@ -120,7 +120,7 @@ std::vector<double> parse_decimal_list(const std::string& text, const std::strin
     const auto v = parse_decimal(item);
     if (!v)
       throw InputError(
-          fmt::format("{}: expected numbers separated by commas, got \"{}\"", option, item));
+          fmt::format("{}: expected numbers separated by commas, got \"{}\"", option, shown(item)));
     out.push_back(*v);
     start = end + 1;
   }
@@ -128,7 +128,21 @@ std::vector<double> parse_decimal_list(const std::string& text, const std::strin
 }
 
 std::string cell_where(const Table& t, std::size_t row, const std::string& column) {
-  return fmt::format("{}:{}: column \"{}\": ", t.file, t.lines[row], column);
+  return fmt::format("{}:{}: column \"{}\": ", t.file, t.lines[row], shown(column));
+}
+
+std::string shown(std::string_view cell) {
+  constexpr std::size_t kLongest = 40;
+  std::string out;
+  for (std::size_t k = 0; k < cell.size() && k < kLongest; ++k) {
+    const auto c = static_cast<unsigned char>(cell[k]);
+    if (c < 0x20 || c > 0x7e)
+      out += fmt::format("\\x{:02x}", c);
+    else
+      out += static_cast<char>(c);
+  }
+  if (cell.size() > kLongest) out += "...";
+  return out;
 }
 
 double number_at(const Table& t, std::size_t row, std::size_t col, const std::string& column_name) {
@@ -138,7 +152,7 @@ double number_at(const Table& t, std::size_t row, std::size_t col, const std::st
   const auto v = parse_decimal(cells[col]);
   if (!v)
     throw InputError(fmt::format("{}expected a number, got \"{}\"", cell_where(t, row, column_name),
-                                 cells[col]));
+                                 shown(cells[col])));
   return *v;
 }
 

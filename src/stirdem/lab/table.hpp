@@ -36,6 +36,9 @@ std::vector<double> parse_decimal_list(const std::string& text, const std::strin
 
 // Where a cell is, for messages: "file:line: column "name": ".
 std::string cell_where(const Table& t, std::size_t row, const std::string& column);
+// A cell's text as a message quotes it: control bytes and bytes above 0x7e as \xNN, cut after
+// 40 characters, so that the message stays one readable line.
+std::string shown(std::string_view cell);
 
 // The number in a cell, or InputError naming file, line and column and what was expected.
 double number_at(const Table& t, std::size_t row, std::size_t col, const std::string& column_name);
