@@ -30,7 +30,7 @@ double seconds_since(Clock::time_point t0) {
 // Steps the simulation for `duration_s`, calling on_step after each step; returns false when
 // stopped early (by a signal, or by the watchdog: then `blew_up` says why).
 template <class OnStep>
-bool run_stage(Simulation& sim, const std::string& stage, double duration_s,
+bool run_stage(Simulation& sim, const PinMill& mill, const std::string& stage, double duration_s,
                const std::atomic<bool>& stop, const ProgressCallback& progress,
                std::string& blew_up, OnStep&& on_step) {
   const double dt = sim.settings().time_step_s;
@@ -40,7 +40,7 @@ bool run_stage(Simulation& sim, const std::string& stage, double duration_s,
   for (std::uint64_t k = 0; k < steps; ++k) {
     if (stop.load(std::memory_order_relaxed)) return false;
     sim.step();
-    if (const auto why = watchdog(sim)) {
+    if (auto why = watchdog(sim); why || (why = outside_chamber(sim, mill))) {
       blew_up = *why;
       return false;
     }
@@ -124,7 +124,7 @@ MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const std::atomic<
   const double min_settle_s = 0.05;
   const auto n = static_cast<double>(s.particles);
   const double t0 = sim.time_s();
-  bool running = run_stage(sim, "settle", c.settle_max_s, stop, progress, blew_up, [&] {
+  bool running = run_stage(sim, c.mill, "settle", c.settle_max_s, stop, progress, blew_up, [&] {
     if (sim.step_count() % 50 != 0 || sim.time_s() - t0 < min_settle_s) return true;
     s.settled = sim.ledger().kinetic_J() / n < c.settle_kinetic_J;
     return !s.settled;
@@ -136,7 +136,8 @@ MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const std::atomic<
     s.last_stage = "spin-up";
     sim.set_group_speed(c.stirrer_group, omega);
     const double start = sim.time_s();
-    running = run_stage(sim, "spin-up", c.spin_up_s, stop, progress, blew_up, [] { return true; });
+    running = run_stage(sim, c.mill, "spin-up", c.spin_up_s, stop, progress, blew_up,
+                        [] { return true; });
     s.spin_up_s = sim.time_s() - start;
   }
   SamplingRecorders recorders(sim, c);
@@ -151,7 +152,7 @@ MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const std::atomic<
     if (c.frame_interval_s > 0.0)
       write_vtk_frame(frames / fmt::format("frame_{:06d}.vtk", frame++), sim);
     const auto t_sampling = Clock::now();
-    running = run_stage(sim, "sampling", c.sampling_s, stop, progress, blew_up, [&] {
+    running = run_stage(sim, c.mill, "sampling", c.sampling_s, stop, progress, blew_up, [&] {
       recorders.on_step(sim);
       if (c.frame_interval_s > 0.0 && frame_schedule.due(sim.time_s()))
         write_vtk_frame(frames / fmt::format("frame_{:06d}.vtk", frame++), sim);

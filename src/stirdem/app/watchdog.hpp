@@ -8,6 +8,7 @@
 #include <string>
 
 #include "stirdem/engine/simulation.hpp"
+#include "stirdem/geometry/pin_mill.hpp"
 
 namespace stirdem {
 
@@ -49,6 +50,29 @@ inline std::optional<std::string> too_deep(const Simulation& sim) {
       "(more than {:.0f} %: the contacts are far too soft for their load)",
       sim.step_count(), sim.time_s(), o.particle_id, material_of(sim, o.particle_id),
       100 * o.fraction, partner, 100 * kMaxOverlapFraction);
+}
+
+// A mill's particles stay in its chamber: within a radius of the wall, the floor and the lid
+// (a chamber without a lid: a chamber diameter above the top). Checked every kDeepCheckSteps
+// steps; a particle that passed through a wall in one step is caught here.
+inline std::optional<std::string> outside_chamber(const Simulation& sim, const PinMill& mill) {
+  if (sim.step_count() % kDeepCheckSteps != 0) return std::nullopt;
+  const ParticleStore& p = sim.particles();
+  const double top_m = mill.chamber_height_m + (mill.lid ? 0.0 : mill.chamber_diameter_m);
+  std::optional<std::size_t> first;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3& x = p.position_m[i];
+    const double r = p.radius_m[i];
+    const bool inside =
+        std::hypot(x.x, x.y) <= 0.5 * mill.chamber_diameter_m + r && x.z >= -r && x.z <= top_m + r;
+    if (!inside && (!first || p.id[i] < p.id[*first])) first = i;
+  }
+  if (!first) return std::nullopt;
+  const Vec3& x = p.position_m[*first];
+  return fmt::format(
+      "blew up at step {}, t = {:.6g} s: particle {} ({}) left the chamber, at ({:.4g}, {:.4g}, "
+      "{:.4g}) m (it passed through a wall: contacts too soft, or too fast for the time step)",
+      sim.step_count(), sim.time_s(), p.id[*first], material_of(sim, p.id[*first]), x.x, x.y, x.z);
 }
 
 // What the watchdog checks after a step, the first problem it finds.
