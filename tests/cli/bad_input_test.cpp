@@ -181,6 +181,13 @@ TEST(RunDirectorySafety, OverwriteReplacesOnlyARunDirectory) {
   std::filesystem::copy_file(dir / "case.toml", dir / "held" / "case.toml");
   expect_refused(test::run_stirdem("run held/case.toml --out held --overwrite", dir),
                  "held: holds held/case.toml");
+  // A run directory of an earlier stirdem (no marker, its case.resolved.toml and summary.json)
+  // is one too.
+  std::filesystem::create_directories(dir / "older");
+  std::ofstream(dir / "older" / "case.resolved.toml") << "# a resolved case\n";
+  std::ofstream(dir / "older" / "summary.json") << "{}\n";
+  ASSERT_EQ(test::run_stirdem("run case.toml --out older --overwrite", dir).exit_status, 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "older" / RunDirectory::kMarker));
   // An earlier run directory is replaced, whole, and nothing else is left beside it.
   ASSERT_EQ(test::run_stirdem("run case.toml --out run", dir).exit_status, 0);
   std::ofstream(dir / "run" / "stale.txt") << "from before";

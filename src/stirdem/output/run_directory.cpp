@@ -91,7 +91,12 @@ RunDirectory::RunDirectory(fs::path final_path, bool overwrite, std::vector<fs::
       if (!k.empty() && is_within(k, final_))
         throw InputError(final_.string() + ": holds " + k.string() +
                          "; --overwrite would remove it");
-    if (!fs::is_directory(final_) || !fs::exists(final_ / kMarker))
+    // (A run directory of a stirdem from before the marker: its case.resolved.toml and
+    // summary.json.)
+    const bool marked =
+        fs::exists(final_ / kMarker) ||
+        (fs::exists(final_ / "case.resolved.toml") && fs::exists(final_ / "summary.json"));
+    if (!fs::is_directory(final_) || !marked)
       throw InputError(final_.string() + ": not a stirdem run directory (it has no " + kMarker +
                        "); --overwrite replaces only those");
   }

@@ -12,7 +12,8 @@ namespace stirdem {
 // removes its staging folder, so a failed run leaves nothing behind.
 //
 // Safe to point anywhere: every run directory holds a marker file (kMarker), and `overwrite`
-// replaces only a directory that has one, never the current directory or one above it, nor one
+// replaces only a directory that has one (or, made before the marker, a case.resolved.toml and
+// a summary.json), never the current directory or one above it, nor one
 // that holds a path in `keep` (the case file). The new directory is complete before the old one
 // goes. A lock file beside it (`.<name>.lock`, with the writer's process id) refuses a second
 // run into the same place while the first lives; the staging folders of dead processes are
