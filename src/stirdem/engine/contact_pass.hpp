@@ -94,6 +94,17 @@ inline void name_bead_pair(ContactEvent& ev, const ParticleStore& p, std::size_t
   ev.radius_j_m = p.radius_m[j];
 }
 
+// Who an event between particle i and shape s is about.
+inline void name_bead_shape(ContactEvent& ev, const ParticleStore& p, std::size_t i,
+                            std::uint16_t s, ContactKind kind, int shape_material) {
+  ev.kind = kind;
+  ev.particle_id = p.id[i];
+  ev.partner = s;
+  ev.material_i = p.material[i];
+  ev.material_j = shape_material;
+  ev.radius_i_m = p.radius_m[i];
+}
+
 inline void add_step_energies(EnergyLedger& sums, const ContactOutcome& out) {
   sums.channel_J += out.energy_J;
   sums[Store::elastic_normal] += out.stored_normal_J;
@@ -309,12 +320,7 @@ void wall_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
 
     const ContactOutcome out =
         step_contact<Law>(in, pool, chunk, slot, model, g, [&](ContactEvent& ev) {
-          ev.kind = kind;
-          ev.particle_id = p.id[i];
-          ev.partner = s;
-          ev.material_i = p.material[i];
-          ev.material_j = shape.material;
-          ev.radius_i_m = ri;
+          name_bead_shape(ev, p, i, s, kind, shape.material);
           buf.events.push_back(ev);
         });
     add_step_energies(buf.step, out);

@@ -487,12 +487,10 @@ void Simulation::close_open_contacts() {
       const std::uint16_t s = lists_.wall_shape[e];
       ContactEvent ev;
       fill_open_event(pools_.state(lists_.wall_slot[e]), time_s_, ev);
-      ev.kind = placed_shapes_[s].moves() ? ContactKind::bead_stirrer : ContactKind::bead_wall;
-      ev.particle_id = p.id[i];
-      ev.partner = s;
-      ev.material_i = p.material[i];
-      ev.material_j = setup_.shapes[s].material;
-      ev.radius_i_m = p.radius_m[i];
+      name_bead_shape(
+          ev, p, i, s,
+          placed_shapes_[s].moves() ? ContactKind::bead_stirrer : ContactKind::bead_wall,
+          setup_.shapes[s].material);
       step_events_.push_back(ev);
     }
   }

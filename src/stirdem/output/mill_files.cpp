@@ -128,11 +128,6 @@ std::string mill_summary_json(const MillRunSummary& s) {
       {"model_work", s.rate_W(b.model_work_J)},
       {"residual", s.rate_W(b.residual_J)},
   };
-  json events = json::object();
-  for (const ContactKindInfo& k : kContactKinds)
-    events[std::string(k.name)] = s.events_per_s[index_of(k.kind)];
-  std::array<ChannelEnergies, kContactKindCount> by_kind_J{};
-  for (std::size_t k = 0; k < kContactKindCount; ++k) by_kind_J[k] = s.kind_channel_W[k];
   const json j = {
       {"case", s.case_source},
       {"complete", s.complete},
@@ -162,9 +157,9 @@ std::string mill_summary_json(const MillRunSummary& s) {
       {"shear_share_of_dissipation", d > 0.0 ? s.channel_W.sum(LossMode::shear) / d : 0.0},
       {"stiffness_work_W", s.channel_W[Channel::stiffness_work]},
       {"energy_balance_W", balance},
-      {"dissipation_by_kind_W", kinds_json(by_kind_J, 1.0)},
+      {"dissipation_by_kind_W", kinds_json(s.kind_channel_W, 1.0)},
       {"surfaces", surfaces_json(s.surfaces, window_s, "W")},
-      {"events_per_s", events},
+      {"events_per_s", by_kind_json(s.events_per_s)},
       {"stirrer_work_J", s.stirrer_work_J},
       {"energy_balance_error_J", b.residual_J},
       {"energy_balance_error_rel", s.energy_balance_error_rel},

@@ -123,9 +123,6 @@ std::string scene_summary_json(const RunSummary& s, const SceneSetup& setup) {
   energy["stored_change_J"] = t.stored_change_J;
   energy["energy_balance_error_J"] = t.residual_J;
   energy["energy_balance_error_rel"] = s.energy_balance_error_rel();
-  json events = json::object();
-  for (const ContactKindInfo& k : kContactKinds)
-    events[std::string(k.name)] = s.events[index_of(k.kind)];
   const json j = {
       {"case", s.case_source},
       {"complete", s.complete},
@@ -145,7 +142,7 @@ std::string scene_summary_json(const RunSummary& s, const SceneSetup& setup) {
       {"energy", energy},
       {"dissipation_by_kind_J", kinds_json(channels_by_kind(a, b, setup), 1.0)},
       {"surfaces", surfaces_json(surface_flows(a, b, setup), 1.0, "J")},
-      {"events", events},
+      {"events", by_kind_json(s.events)},
   };
   return j.dump(2) + "\n";
 }

@@ -3,6 +3,7 @@
 
 // Parts of summary.json that scene and mill runs share.
 
+#include <array>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -15,6 +16,13 @@ namespace stirdem {
 nlohmann::json phase_share_json(const PhaseTimes& phases);
 // {"<channel>": value / per_s, ...} for the loss channels, with their "total".
 nlohmann::json losses_json(const ChannelEnergies& values, double per_s);
+// {"<kind>": value, ...}, one value per contact kind.
+template <class T>
+nlohmann::json by_kind_json(const std::array<T, kContactKindCount>& values) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const ContactKindInfo& k : kContactKinds) j[std::string(k.name)] = values[index_of(k.kind)];
+  return j;
+}
 // {"<kind>": losses_json, ...}.
 nlohmann::json kinds_json(const std::array<ChannelEnergies, kContactKindCount>& by_kind,
                           double per_s);
