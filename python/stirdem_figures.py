@@ -14,10 +14,24 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+def draw_map(fig, ax, m):
+    nx, ny = len(m["x_edges"]) - 1, len(m["y_edges"]) - 1
+    values = [m["values"][j * nx:(j + 1) * nx] for j in range(ny)]
+    mesh = ax.pcolormesh(m["x_edges"], m["y_edges"], values, cmap="inferno", shading="flat")
+    fig.colorbar(mesh, ax=ax, label=m.get("colour_label", ""))
+    if m.get("equal_aspect"):
+        ax.set_aspect("equal")
+
+
 def draw(spec, stem):
     panels = spec["panels"]
-    fig, axes = plt.subplots(len(panels), 1, figsize=(7.0, 2.6 * len(panels) + 0.6), squeeze=False)
+    has_map = any("map" in p for p in panels)
+    height = 4.2 if has_map else 2.6
+    fig, axes = plt.subplots(len(panels), 1, figsize=(7.0, height * len(panels) + 0.6),
+                             squeeze=False)
     for ax, panel in zip(axes[:, 0], panels):
+        if "map" in panel:
+            draw_map(fig, ax, panel["map"])
         for series in panel["series"]:
             style = series.get("style", "line")
             kwargs = {"label": series.get("label") or None}
@@ -31,7 +45,8 @@ def draw(spec, stem):
             ax.set_xscale("log")
         ax.set_xlabel(panel.get("x_label", ""))
         ax.set_ylabel(panel.get("y_label", ""))
-        ax.grid(True, which="both", alpha=0.3)
+        if "map" not in panel:
+            ax.grid(True, which="both", alpha=0.3)
         if any(s.get("label") for s in panel["series"]):
             ax.legend(fontsize=8)
     fig.suptitle(spec.get("title", ""))

@@ -58,12 +58,14 @@ stirdem_layer(engine
 stirdem_layer(analyze
   SOURCES stirdem/analyze/statistics.cpp stirdem/analyze/power_sampler.cpp
           stirdem/analyze/spectra.cpp stirdem/analyze/energy_split.cpp
-          stirdem/analyze/mill_summary.cpp
+          stirdem/analyze/mill_summary.cpp stirdem/analyze/fields.cpp
+          stirdem/analyze/wear_recorder.cpp
   LINKS stirdem::engine stirdem::case)
 stirdem_layer(output
   SOURCES stirdem/output/run_directory.cpp stirdem/output/csv_writer.cpp
           stirdem/output/vtk_frames.cpp stirdem/output/figures.cpp stirdem/output/summary_json.cpp
           stirdem/output/scene_files.cpp stirdem/output/mill_files.cpp
+          stirdem/output/field_files.cpp
   LINKS stirdem::analyze PUBLIC_DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(stirdem_output
   PRIVATE STIRDEM_FIGURES_SCRIPT="${PROJECT_SOURCE_DIR}/python/stirdem_figures.py")

@@ -9,6 +9,7 @@
 #include "stirdem/analyze/power_sampler.hpp"
 #include "stirdem/analyze/spectra.hpp"
 #include "stirdem/analyze/statistics.hpp"
+#include "stirdem/analyze/wear_recorder.hpp"
 #include "stirdem/engine/simulation.hpp"
 
 namespace stirdem {
@@ -45,6 +46,11 @@ struct MillRunSummary {
   double stirrer_work_J = 0.0;
   double energy_balance_error_rel = 0.0;
   std::array<double, kContactKindCount> events_per_s{};
+  // Bead wear and the surfaces' wear-prone zones, where recorded.
+  bool wear_recorded = false;
+  std::vector<BeadClass> bead_classes;
+  std::vector<WearZone> wear_zones;
+  std::string figures_error;  // why the figures of the fields or maps were not drawn
 
   double dissipation_W() const { return channel_W.losses(); }
   // The balance as rates: stirrer power = dissipation + change of stored - model work +

@@ -131,6 +131,11 @@ int CaseReader::ensure_material(const Material& m) {
   return index;
 }
 
+void read_wear_properties(Material& m, const OptionValues& v) {
+  m.hardness_Pa = v.optional_real("hardness_Pa").value_or(0.0);
+  m.archard_coefficient = v.optional_real("archard_coefficient").value_or(0.0);
+}
+
 void CaseReader::read_materials() {
   for (const OptionValues& v : array(root_, "material", "material")) {
     Material m;
@@ -138,6 +143,7 @@ void CaseReader::read_materials() {
     m.density_kg_m3 = v.real("density_kg_m3");
     m.youngs_modulus_Pa = v.optional_real("youngs_modulus_Pa").value_or(0.0);
     m.poisson_ratio = v.optional_real("poisson_ratio").value_or(0.0);
+    read_wear_properties(m, v);
     add_material(m, v);
     tables_.push_back(v);
   }

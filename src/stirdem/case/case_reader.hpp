@@ -21,6 +21,8 @@ namespace stirdem {
 SourceLocation location_of(const toml::node& node, const std::string& file);
 toml::table parse_toml(std::string_view text, const std::string& source);
 Vec3 unit_vector(const OptionValues& v, const std::string& key);
+// A material's Archard constants (hardness_Pa, archard_coefficient), where given.
+void read_wear_properties(Material& m, const OptionValues& v);
 
 class CaseReader {
  public:

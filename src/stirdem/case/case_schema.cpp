@@ -90,6 +90,16 @@ std::vector<OptionSpec> contact_options(bool with_defaults) {
   };
 }
 
+OptionSpec hardness_option() {
+  return positive("hardness_Pa", std::nullopt, "Pa",
+                  "hardness H of Archard's wear law V = K F_n s / H (wear maps and bead wear)");
+}
+
+OptionSpec archard_option() {
+  return positive("archard_coefficient", std::nullopt, "",
+                  "dimensionless wear coefficient K of Archard's law (with hardness_Pa)");
+}
+
 TableSpec material_table() {
   return {"material",
           true,
@@ -100,6 +110,8 @@ TableSpec material_table() {
                        "Young's modulus E (needed by the Hertz law)"),
               real("poisson_ratio", std::nullopt, "", -1.0, 0.5,
                    "Poisson ratio (needed by the Hertz law)", true),
+              hardness_option(),
+              archard_option(),
           },
           "what particles and walls are made of"};
 }
@@ -271,6 +283,8 @@ std::vector<TableSpec> mill_schema() {
            required(positive("density_kg_m3", std::nullopt, "kg/m3", "particle density")),
            positive("youngs_modulus_Pa", std::nullopt, "Pa", "Young's modulus (Hertz law)"),
            real("poisson_ratio", std::nullopt, "", -1.0, 0.5, "Poisson ratio (Hertz law)", true),
+           hardness_option(),
+           archard_option(),
            list("diameter_range_m", "m", "diameters uniformly distributed in [smallest, largest]"),
            list("diameters_m", "m", "listed diameters, e.g. [0.004, 0.005, 0.006]"),
            list("mass_fractions", "",
@@ -329,6 +343,40 @@ std::vector<TableSpec> mill_schema() {
                             "interval of the VTK frames (default: none)"),
                },
                "what the run directory records"});
+  s.push_back(
+      {"fields",
+       false,
+       {
+           other("record", OptionType::boolean, false, "",
+                 "record the fields of the sampling window (fields/*.vtr, *.csv, *.png)"),
+           positive("cell_r_m", std::nullopt, "m",
+                    "radial cell size (default: the chamber radius / 15)"),
+           positive("cell_z_m", std::nullopt, "m", "axial cell size (default: as cell_r_m)"),
+           integer("theta_cells", 1, 1, 3600,
+                   "cells around the axis in the lab frame (1: averaged around the axis)"),
+           integer("stirrer_theta_cells", 36, 1, 3600,
+                   "cells around the axis in the stirrer's frame (theta from pin 1)"),
+           positive("state_interval_s", std::nullopt, "s",
+                    "interval of the particle samples (solid fraction, velocity, granular "
+                    "temperature; default: 50 time steps)"),
+       },
+       "time-averaged fields: dissipation by channel and kind, collisions, solid fraction, "
+       "velocity, granular temperature"});
+  s.push_back(
+      {"wear",
+       false,
+       {
+           other("record", OptionType::boolean, false, "",
+                 "record bead wear (wear/beads.csv, classes.csv) and surface maps "
+                 "(surfaces/*.vtp, *.csv, *.png)"),
+           positive("surface_cell_m", std::nullopt, "m",
+                    "surface map cell size along a surface (default: the pin diameter / 2)"),
+           integer("around_cells", 24, 1, 3600, "surface map cells around an axis"),
+           real("shear_impact_threshold_J", 0.0, "J", 0.0, inf,
+                "shear impact energies at or below this are left out of the shear impact "
+                "model's sum"),
+       },
+       "bead wear sums and wear maps of the surfaces, over the sampling window"});
   return s;
 }
 

@@ -42,6 +42,8 @@ class MillReader {
     const OptionValues stirrer = base_.single("stirrer", true);
     const OptionValues run = base_.single("run", false);
     const OptionValues output = base_.single("output", false);
+    const OptionValues fields = base_.single("fields", false);
+    const OptionValues wear = base_.single("wear", false);
     std::vector<OptionValues> species_tables = read_species(c);
     base_.read_materials();
     c.mill = pin_mill(mill, stirrer);
@@ -94,16 +96,35 @@ class MillReader {
     c.class_width_J = output.real("class_width_J");
     c.frame_interval_s = output.optional_real("frame_interval_s").value_or(0.0);
     if (output.has("directory")) c.output_directory = output.text("directory");
+    read_recorders(c, fields, wear);
 
     c.tables = {mill, stirrer};
     for (OptionValues& t : species_tables) c.tables.push_back(std::move(t));
     for (OptionValues& t : base_.tables()) c.tables.push_back(std::move(t));
     c.tables.push_back(run);
     c.tables.push_back(output);
+    c.tables.push_back(fields);
+    c.tables.push_back(wear);
     return c;
   }
 
  private:
+  static void read_recorders(MillCase& c, const OptionValues& fields, const OptionValues& wear) {
+    FieldOptions& f = c.fields;
+    f.record = fields.boolean("record");
+    f.cell_r_m = fields.optional_real("cell_r_m").value_or(c.mill.chamber_diameter_m / 30.0);
+    f.cell_z_m = fields.optional_real("cell_z_m").value_or(f.cell_r_m);
+    f.theta_cells = static_cast<int>(fields.integer("theta_cells"));
+    f.stirrer_theta_cells = static_cast<int>(fields.integer("stirrer_theta_cells"));
+    f.state_interval_s =
+        fields.optional_real("state_interval_s").value_or(50.0 * c.settings.time_step_s);
+    WearOptions& w = c.wear;
+    w.record = wear.boolean("record");
+    w.surface_cell_m = wear.optional_real("surface_cell_m").value_or(0.5 * c.mill.pin_diameter_m);
+    w.around_cells = static_cast<int>(wear.integer("around_cells"));
+    w.shear_impact_threshold_J = wear.real("shear_impact_threshold_J");
+  }
+
   std::vector<OptionValues> read_species(MillCase& c) {
     std::vector<OptionValues> tables = base_.array(base_.root(), "species", "species");
     if (tables.empty())
@@ -119,6 +140,7 @@ class MillReader {
       m.density_kg_m3 = s.density_kg_m3;
       m.youngs_modulus_Pa = v.optional_real("youngs_modulus_Pa").value_or(0.0);
       m.poisson_ratio = v.optional_real("poisson_ratio").value_or(0.0);
+      read_wear_properties(m, v);
       s.material = base_.add_material(m, v);
       s.sizes = sizes(v);
       if (v.has("mass_kg") == v.has("count"))
@@ -309,7 +331,11 @@ std::string resolved_case_toml(const MillCase& c) {
                         {"run.settle_kinetic_J", fmt::format("{}", c.settle_kinetic_J)},
                         {"run.spin_up_s", fmt::format("{}", c.spin_up_s)},
                         {"run.sampling_s", fmt::format("{}", c.sampling_s)},
-                        {"output.power_interval_s", fmt::format("{}", c.power_interval_s)}});
+                        {"output.power_interval_s", fmt::format("{}", c.power_interval_s)},
+                        {"fields.cell_r_m", fmt::format("{}", c.fields.cell_r_m)},
+                        {"fields.cell_z_m", fmt::format("{}", c.fields.cell_z_m)},
+                        {"fields.state_interval_s", fmt::format("{}", c.fields.state_interval_s)},
+                        {"wear.surface_cell_m", fmt::format("{}", c.wear.surface_cell_m)}});
 }
 
 std::string describe_mill_case(const MillCase& c) {

@@ -15,6 +15,24 @@ namespace stirdem {
 
 enum class SpectrumClasses { log, linear };
 
+// The fields of the sampling window ([fields]).
+struct FieldOptions {
+  bool record = false;
+  double cell_r_m = 0.0;
+  double cell_z_m = 0.0;
+  int theta_cells = 1;
+  int stirrer_theta_cells = 36;
+  double state_interval_s = 0.0;
+};
+
+// Bead wear and the surfaces' wear maps ([wear]).
+struct WearOptions {
+  bool record = false;
+  double surface_cell_m = 0.0;
+  int around_cells = 24;
+  double shear_impact_threshold_J = 0.0;
+};
+
 // A mill case, validated, in SI units, every default resolved; the charge's diameters are
 // drawn (from the seed), so the particle count and the time step are known before a run.
 struct MillCase {
@@ -36,7 +54,9 @@ struct MillCase {
   double classes_per_decade = 5.0;
   double class_width_J = 0.05;
   double frame_interval_s = 0.0;  // 0: no frames
-  std::string output_directory;   // empty: the program chooses
+  FieldOptions fields;
+  WearOptions wear;
+  std::string output_directory;  // empty: the program chooses
   TimeStepLimit time_step_limit;
   double steps_per_contact = 0.0;
   std::vector<OptionValues> tables;

@@ -7,6 +7,7 @@
 // step's energy into the chunk's sums (by channel, store, surface and group), and, when the
 // contact ends, its event. Templated on the normal law: dispatched once per pass.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -40,7 +41,32 @@ struct ContactIncrement {
   ContactKind kind = ContactKind::bead_bead;
   ChannelEnergies energy_J;
   double work_by_partner_J = 0.0;  // work of a moving shape on the particle
+  // For the wear models: the Archard sum's step, max(F_n, 0) |v_slip| dt (N m; the slip is the
+  // tangential velocity of the contact points), and, on the contact's first step only, the
+  // impact energies of its approach, 1/2 m* v_n^2 and 1/2 m* |v_t|^2 (Xie and Zhao: the shear
+  // impact energy is the tangential part).
+  double archard_N_m = 0.0;
+  double impact_normal_J = 0.0;
+  double impact_shear_J = 0.0;
+  bool impact = false;  // the contact's first step
 };
+
+// The increment of one contact's step, at the contact point.
+inline ContactIncrement contact_increment(const Vec3& point_m, std::uint32_t particle_id,
+                                          std::uint32_t partner, ContactKind kind,
+                                          const ContactGeometry& g, const ContactOutcome& out,
+                                          double dt) {
+  ContactIncrement inc{point_m, particle_id, partner, kind, out.energy_J, out.work_by_partner_J};
+  const double vn = dot(g.relative_velocity_m_s, g.normal);
+  const Vec3 vt = g.relative_velocity_m_s - g.normal * vn;
+  inc.archard_N_m = std::max(dot(out.force_on_i_N, g.normal), 0.0) * norm(vt) * dt;
+  if (out.started) {
+    inc.impact = true;
+    inc.impact_normal_J = 0.5 * g.effective_mass_kg * vn * vn;
+    inc.impact_shear_J = 0.5 * g.effective_mass_kg * norm2(vt);
+  }
+  return inc;
+}
 
 struct Spill {
   std::uint32_t particle;
@@ -237,8 +263,8 @@ void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
         });
     add_step_energies(buf.step, out);
     if (in.record_increments)
-      buf.increments.push_back({xi - g.normal * g.lever_i_m, p.id[i], p.id[j],
-                                ContactKind::bead_bead, out.energy_J, 0.0});
+      buf.increments.push_back(contact_increment(xi - g.normal * g.lever_i_m, p.id[i], p.id[j],
+                                                 ContactKind::bead_bead, g, out, in.dt));
     const Vec3 tangential_torque = cross(g.normal, out.tangential_force_N);
     force[i] += out.force_on_i_N;
     torque[i] += out.rolling_torque_on_i_N_m - tangential_torque * g.lever_i_m;
@@ -327,8 +353,7 @@ void wall_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
     buf.step.surface_channel_J[s] += out.energy_J;
     buf.step.surface_work_J[s] += out.work_by_partner_J;
     if (in.record_increments)
-      buf.increments.push_back(
-          {contact_point, p.id[i], s, kind, out.energy_J, out.work_by_partner_J});
+      buf.increments.push_back(contact_increment(contact_point, p.id[i], s, kind, g, out, in.dt));
     const Vec3 torque_i =
         out.rolling_torque_on_i_N_m - cross(g.normal, out.tangential_force_N) * g.lever_i_m;
     force[i] += out.force_on_i_N;

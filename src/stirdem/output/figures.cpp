@@ -25,8 +25,15 @@ void draw_figure(const Figure& figure, const std::filesystem::path& stem) {
     json series = json::array();
     for (const FigureSeries& s : p.series)
       series.push_back({{"label", s.label}, {"x", s.x}, {"y", s.y}, {"style", s.style}});
-    panels.push_back(
-        {{"x_label", p.x_label}, {"y_label", p.y_label}, {"log_x", p.log_x}, {"series", series}});
+    json panel{
+        {"x_label", p.x_label}, {"y_label", p.y_label}, {"log_x", p.log_x}, {"series", series}};
+    if (p.map)
+      panel["map"] = {{"x_edges", p.map->x_edges},
+                      {"y_edges", p.map->y_edges},
+                      {"values", p.map->values},
+                      {"colour_label", p.map->colour_label},
+                      {"equal_aspect", p.map->equal_aspect}};
+    panels.push_back(std::move(panel));
   }
   const std::filesystem::path spec = stem.string() + ".json";
   {

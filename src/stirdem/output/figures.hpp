@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,11 +15,21 @@ struct FigureSeries {
   std::string style = "line";  // line, points, line_points
 };
 
+// A map: values on a grid of cells, x_edges.size() - 1 by y_edges.size() - 1, x fastest.
+struct FigureMap {
+  std::vector<double> x_edges;
+  std::vector<double> y_edges;
+  std::vector<double> values;
+  std::string colour_label;
+  bool equal_aspect = false;  // lengths on both axes
+};
+
 struct FigurePanel {
   std::string x_label;
   std::string y_label;
   bool log_x = false;
   std::vector<FigureSeries> series;
+  std::optional<FigureMap> map = std::nullopt;  // drawn under the series
 };
 
 struct Figure {

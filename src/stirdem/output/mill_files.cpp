@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "stirdem/output/mill_files.hpp"
 
+#include "stirdem/core/constants.hpp"
+
 #include <fmt/format.h>
 
 #include <fstream>
@@ -109,6 +111,39 @@ std::string legacy_detailed_text(const LegacyReportHeader& h,
   return text;
 }
 
+namespace {
+// The bead classes' drivers per bead and the wear-prone zones (the top 5 % of surface cells by
+// shear power density).
+nlohmann::json wear_json(const MillRunSummary& s) {
+  using nlohmann::json;
+  json classes = json::array();
+  for (const BeadClass& c : s.bead_classes) {
+    const WearRates w = c.beads > 0 ? c.total / static_cast<double>(c.beads) : WearRates{};
+    classes.push_back({{"class", c.name},
+                       {"beads", c.beads},
+                       {"mass_kg", c.mass_kg},
+                       {"shear_W_per_bead", w.shear_W},
+                       {"normal_W_per_bead", w.normal_W},
+                       {"archard_W_per_bead", w.archard_W},
+                       {"impact_shear_W_per_bead", w.impact_shear_W},
+                       {"impacts_1_s_per_bead", w.impacts_1_s},
+                       {"shear_W", c.total.shear_W},
+                       {"normal_W", c.total.normal_W}});
+  }
+  json zones = json::array();
+  for (const WearZone& z : s.wear_zones)
+    zones.push_back({{"surface", z.surface},
+                     {"part", z.part},
+                     {"u_lo", z.u_lo},
+                     {"u_hi", z.u_hi},
+                     {"v_lo_deg", z.v_lo_rad * 180.0 / pi},
+                     {"v_hi_deg", z.v_hi_rad * 180.0 / pi},
+                     {"shear_W_m2", z.shear_W_m2},
+                     {"shear_W", z.shear_W}});
+  return {{"classes", classes}, {"wear_prone_zones", zones}};
+}
+}  // namespace
+
 std::string mill_summary_json(const MillRunSummary& s) {
   using nlohmann::json;
   const double power = s.power.mean;
@@ -128,7 +163,7 @@ std::string mill_summary_json(const MillRunSummary& s) {
       {"model_work", s.rate_W(b.model_work_J)},
       {"residual", s.rate_W(b.residual_J)},
   };
-  const json j = {
+  json j = {
       {"case", s.case_source},
       {"complete", s.complete},
       {"stopped_by", s.stopped_by},
@@ -168,6 +203,8 @@ std::string mill_summary_json(const MillRunSummary& s) {
       {"particle_steps_per_second", s.particle_steps_per_second()},
       {"phase_share", phase_share_json(s.phases)},
   };
+  if (s.wear_recorded) j["wear"] = wear_json(s);
+  if (!s.figures_error.empty()) j["figures_error"] = s.figures_error;
   return j.dump(2) + "\n";
 }
 

@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: MIT
+#include "stirdem/analyze/fields.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "stirdem/core/constants.hpp"
+
+namespace stirdem {
+
+namespace {
+
+std::size_t cells_across(double length_m, double cell_m) {
+  return static_cast<std::size_t>(std::max(1.0, std::round(length_m / cell_m)));
+}
+
+// A unit vector normal to `a`.
+Vec3 any_normal(const Vec3& a) {
+  const Vec3 t = std::abs(a.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  return normalized(t - a * dot(t, a));
+}
+
+std::size_t clamp_index(double u, std::size_t n) {
+  if (!(u > 0.0)) return 0;
+  return std::min(static_cast<std::size_t>(u), n - 1);
+}
+
+}  // namespace
+
+CylindricalGrid::CylindricalGrid(Vec3 axis_point_m, Vec3 axis, double r_max_m, double z_min_m,
+                                 double z_max_m, double cell_r_m, double cell_z_m,
+                                 int theta_cells)
+    : origin_(axis_point_m),
+      axis_(normalized(axis)),
+      z_min_(z_min_m),
+      nr_(cells_across(r_max_m, cell_r_m)),
+      nt_(static_cast<std::size_t>(std::max(1, theta_cells))),
+      nz_(cells_across(z_max_m - z_min_m, cell_z_m)) {
+  if (!(r_max_m > 0.0) || !(z_max_m > z_min_m))
+    throw std::invalid_argument("a field grid needs a radius and a height");
+  // The radial reference: the x axis where the axis is z (so theta is the usual angle).
+  e1_ = any_normal(axis_);
+  e2_ = cross(axis_, e1_);
+  dr_ = r_max_m / static_cast<double>(nr_);
+  dz_ = (z_max_m - z_min_m) / static_cast<double>(nz_);
+  dtheta_ = 2.0 * pi / static_cast<double>(nt_);
+}
+
+double CylindricalGrid::volume_m3(std::size_t cell) const {
+  const std::size_t ir = cell % nr_;
+  const double r0 = r_edge_m(ir), r1 = r_edge_m(ir + 1);
+  return 0.5 * (r1 * r1 - r0 * r0) * dtheta_ * dz_;
+}
+
+CylindricalGrid::Local CylindricalGrid::local(const Vec3& x) const {
+  const Vec3 d = x - origin_;
+  Local l;
+  l.z_m = dot(d, axis_);
+  const Vec3 across = d - axis_ * l.z_m;
+  l.r_m = norm(across);
+  l.radial = l.r_m > 0.0 ? across / l.r_m : e1_;
+  l.tangential = cross(axis_, l.radial);
+  l.theta_rad = nt_ > 1 ? std::atan2(dot(across, e2_), dot(across, e1_)) : 0.0;
+  return l;
+}
+
+std::size_t CylindricalGrid::cell_of(const Local& l, double frame_angle_rad) const {
+  const std::size_t ir = clamp_index(l.r_m / dr_, nr_);
+  const std::size_t iz = clamp_index((l.z_m - z_min_) / dz_, nz_);
+  std::size_t it = 0;
+  if (nt_ > 1) {
+    double theta = std::fmod(l.theta_rad - frame_angle_rad, 2.0 * pi);
+    if (theta < 0.0) theta += 2.0 * pi;
+    it = clamp_index(theta / dtheta_, nt_);
+  }
+  return index(ir, it, iz);
+}
+
+FieldRecorder::FieldRecorder(const Simulation& sim, std::vector<FieldFrame> frames,
+                             double state_interval_s)
+    : frames_(std::move(frames)),
+      state_interval_s_(state_interval_s),
+      start_s_(sim.time_s()),
+      end_s_(sim.time_s()),
+      next_sample_s_(sim.time_s() + state_interval_s) {
+  for (FieldFrame& f : frames_) {
+    f.cells.assign(f.grid.size(), FieldCell{});
+    group_speed_rad_s_.push_back(
+        f.group < 0 ? 0.0
+                    : sim.setup().groups[static_cast<std::size_t>(f.group)].angular_speed_rad_s);
+  }
+}
+
+double FieldRecorder::group_speed_rad_s(const FieldFrame& f) const {
+  return group_speed_rad_s_[static_cast<std::size_t>(&f - frames_.data())];
+}
+
+void FieldRecorder::on_step(const Simulation& sim) {
+  end_s_ = sim.time_s();
+  const std::vector<double>& angles = sim.group_angles_rad();
+  for (FieldFrame& f : frames_) {
+    const double angle = f.group < 0 ? 0.0 : angles[static_cast<std::size_t>(f.group)];
+    for (const ContactIncrement& inc : sim.step_increments()) {
+      FieldCell& c = f.cells[f.grid.cell_of(f.grid.local(inc.point_m), angle)];
+      c.channel_J += inc.energy_J;
+      c.loss_by_kind_J[index_of(inc.kind)] += inc.energy_J.sum(ChannelRole::loss);
+      if (inc.impact) c.impacts += 1.0;
+    }
+  }
+  if (sim.time_s() >= next_sample_s_ - 1e-6 * state_interval_s_) {  // (the clock rounds)
+    sample_particles(sim);
+    next_sample_s_ += state_interval_s_;
+  }
+}
+
+void FieldRecorder::sample_particles(const Simulation& sim) {
+  ++samples_;
+  const ParticleStore& p = sim.particles();
+  const std::vector<double>& angles = sim.group_angles_rad();
+  for (std::size_t k = 0; k < frames_.size(); ++k) {
+    FieldFrame& f = frames_[k];
+    const double angle = f.group < 0 ? 0.0 : angles[static_cast<std::size_t>(f.group)];
+    const double omega = group_speed_rad_s_[k];
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const CylindricalGrid::Local l = f.grid.local(p.position_m[i]);
+      FieldCell& c = f.cells[f.grid.cell_of(l, angle)];
+      const Vec3& v = p.velocity_m_s[i];
+      const double r_i = p.radius_m[i];
+      const Vec3 cyl{dot(v, l.radial), dot(v, l.tangential), dot(v, f.grid.axis())};
+      c.particles += 1.0;
+      const double volume = 4.0 / 3.0 * pi * r_i * r_i * r_i;
+      f.grid.spread_sphere(l, angle, r_i, [&](std::size_t cell, double fraction) {
+        f.cells[cell].volume_m3 += fraction * volume;
+      });
+      c.velocity_m_s += cyl;
+      c.relative_theta_velocity_m_s += cyl.y - omega * l.r_m;
+      c.speed2_m2_s2 += norm2(v);
+    }
+  }
+}
+
+std::vector<FieldQuantity> field_quantities(const FieldRecorder& r, const FieldFrame& f) {
+  const std::size_t n = f.cells.size();
+  const double window_s = r.window_s();
+  const auto samples = static_cast<double>(r.state_samples());
+  std::vector<FieldQuantity> q;
+  auto add = [&](std::string name, auto&& value) {
+    FieldQuantity fq{std::move(name), std::vector<double>(n)};
+    for (std::size_t k = 0; k < n; ++k) fq.values[k] = value(f.cells[k], f.grid.volume_m3(k));
+    q.push_back(std::move(fq));
+  };
+  auto rate = [&](double amount, double volume_m3) {
+    return window_s > 0.0 ? amount / (volume_m3 * window_s) : 0.0;
+  };
+  add("dissipation_W_m3", [&](const FieldCell& c, double v) {
+    return rate(c.channel_J.sum(ChannelRole::loss), v);
+  });
+  for (const ChannelInfo& ch : kChannels)
+    add(std::string(ch.name) + "_W_m3",
+        [&](const FieldCell& c, double v) { return rate(c.channel_J[ch.channel], v); });
+  for (LossMode mode : {LossMode::normal, LossMode::shear})
+    add(mode == LossMode::normal ? "normal_W_m3" : "shear_W_m3",
+        [&](const FieldCell& c, double v) { return rate(c.channel_J.sum(mode), v); });
+  for (const ContactKindInfo& kind : kContactKinds)
+    add(std::string(kind.name) + "_dissipation_W_m3", [&](const FieldCell& c, double v) {
+      return rate(c.loss_by_kind_J[index_of(kind.kind)], v);
+    });
+  add("collisions_1_m3_s", [&](const FieldCell& c, double v) { return rate(c.impacts, v); });
+  add("solid_fraction", [&](const FieldCell& c, double v) {
+    return samples > 0 ? c.volume_m3 / (v * samples) : 0.0;
+  });
+  auto mean = [](double sum, double count) { return count > 0.0 ? sum / count : 0.0; };
+  add("velocity_r_m_s",
+      [&](const FieldCell& c, double) { return mean(c.velocity_m_s.x, c.particles); });
+  add("velocity_theta_m_s",
+      [&](const FieldCell& c, double) { return mean(c.velocity_m_s.y, c.particles); });
+  add("velocity_z_m_s",
+      [&](const FieldCell& c, double) { return mean(c.velocity_m_s.z, c.particles); });
+  if (f.group >= 0)
+    add("velocity_theta_relative_m_s", [&](const FieldCell& c, double) {
+      return mean(c.relative_theta_velocity_m_s, c.particles);
+    });
+  // Granular temperature T = (<|v|^2> - |<v>|^2) / 3, about the cell's mean velocity.
+  add("granular_temperature_m2_s2", [&](const FieldCell& c, double) {
+    if (c.particles < 2.0) return 0.0;
+    const Vec3 m = c.velocity_m_s / c.particles;
+    return std::max(0.0, (c.speed2_m2_s2 / c.particles - norm2(m)) / 3.0);
+  });
+  add("particle_samples", [&](const FieldCell& c, double) { return c.particles; });
+  return q;
+}
+
+}  // namespace stirdem

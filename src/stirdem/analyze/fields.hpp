@@ -1,0 +1,162 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "stirdem/contact/contact_kind.hpp"
+#include "stirdem/contact/energy_channels.hpp"
+#include "stirdem/core/constants.hpp"
+#include "stirdem/core/vec3.hpp"
+#include "stirdem/engine/simulation.hpp"
+
+namespace stirdem {
+
+// A grid of cylindrical cells about an axis: r from 0 to r_max, theta over the full turn
+// (one cell: axisymmetric), and the axial coordinate from z_min to z_max. Points beyond the
+// grid are counted in its edge cells (contact points lie on the walls, at r = r_max).
+class CylindricalGrid {
+ public:
+  CylindricalGrid(Vec3 axis_point_m, Vec3 axis, double r_max_m, double z_min_m, double z_max_m,
+                  double cell_r_m, double cell_z_m, int theta_cells);
+
+  std::size_t r_cells() const { return nr_; }
+  std::size_t theta_cells() const { return nt_; }
+  std::size_t z_cells() const { return nz_; }
+  std::size_t size() const { return nr_ * nt_ * nz_; }
+  // Cell index of (ir, it, iz), r fastest: the order of VTK's cell data.
+  std::size_t index(std::size_t ir, std::size_t it, std::size_t iz) const {
+    return ir + nr_ * (it + nt_ * iz);
+  }
+  double r_edge_m(std::size_t k) const { return static_cast<double>(k) * dr_; }
+  double theta_edge_rad(std::size_t k) const { return static_cast<double>(k) * dtheta_; }
+  double z_edge_m(std::size_t k) const { return z_min_ + static_cast<double>(k) * dz_; }
+  double volume_m3(std::size_t cell) const;
+
+  struct Local {
+    double r_m, theta_rad, z_m;  // theta in [0, 2 pi) from the grid's first radial direction
+    Vec3 radial, tangential;     // unit vectors there (tangential = axis x radial)
+  };
+  Local local(const Vec3& x) const;
+  // The cell of a point, its angle turned back by `frame_angle_rad` (a rotating frame).
+  std::size_t cell_of(const Local& l, double frame_angle_rad) const;
+  // f(cell, fraction) for each cell that a sphere of radius `radius_m` centred at l reaches,
+  // with the fraction of its volume there: the product of the fractions of its volume between
+  // each pair of cell faces in r, z and theta (arc length r dtheta), each exact for a sphere
+  // between two parallel planes, so that the fractions add up to 1 (edge cells take what lies
+  // beyond the grid).
+  template <class F>
+  void spread_sphere(const Local& l, double frame_angle_rad, double radius_m, F&& f) const;
+
+  const Vec3& axis() const { return axis_; }
+
+ private:
+  Vec3 origin_, axis_, e1_, e2_;
+  double dr_, dz_, dtheta_, z_min_;
+  std::size_t nr_, nt_, nz_;
+};
+
+namespace detail {
+// The fraction of a sphere's volume below the plane at x from its centre (spherical cap).
+inline double sphere_below(double x, double radius) {
+  const double h = std::clamp(x + radius, 0.0, 2.0 * radius);
+  return h * h * (3.0 * radius - h) / (4.0 * radius * radius * radius);
+}
+// f(index, fraction) for the cells of width w (n of them from 0) that [c - R, c + R] reaches.
+template <class F>
+void spread_1d(double c, double radius, double w, std::size_t n, bool periodic, F&& f) {
+  const auto lo = static_cast<long>(std::floor((c - radius) / w));
+  const auto hi = static_cast<long>(std::floor((c + radius) / w));
+  const auto last = static_cast<long>(n) - 1;
+  for (long k = lo; k <= hi; ++k) {
+    const double below = k == lo ? 0.0 : sphere_below(static_cast<double>(k) * w - c, radius);
+    const double above =
+        k == hi ? 1.0 : sphere_below(static_cast<double>(k + 1) * w - c, radius);
+    long cell = k;
+    if (periodic) cell = ((k % (last + 1)) + last + 1) % (last + 1);
+    else cell = std::clamp(k, 0L, last);
+    f(static_cast<std::size_t>(cell), above - below);
+  }
+}
+}  // namespace detail
+
+template <class F>
+void CylindricalGrid::spread_sphere(const Local& l, double frame_angle_rad, double radius_m,
+                                    F&& f) const {
+  double theta = l.theta_rad - frame_angle_rad;
+  theta -= 2.0 * pi * std::floor(theta / (2.0 * pi));
+  const double arc_radius = nt_ > 1 ? radius_m / std::max(l.r_m, radius_m) : 0.0;
+  detail::spread_1d(l.z_m - z_min_, radius_m, dz_, nz_, false, [&](std::size_t iz, double wz) {
+    detail::spread_1d(l.r_m, radius_m, dr_, nr_, false, [&](std::size_t ir, double wr) {
+      if (nt_ == 1) return f(index(ir, 0, iz), wz * wr);
+      detail::spread_1d(theta, arc_radius, dtheta_, nt_, true, [&](std::size_t it, double wt) {
+        f(index(ir, it, iz), wz * wr * wt);
+      });
+    });
+  });
+}
+
+// What each cell of a field accumulates over the window.
+struct FieldCell {
+  ChannelEnergies channel_J;  // dissipated (and model work) at contact points in the cell
+  std::array<double, kContactKindCount> loss_by_kind_J{};
+  double impacts = 0.0;  // contacts begun
+  // Particle samples summed over the samples: their volume in the cell (each sphere spread
+  // over the cells it reaches); and of those whose centre is in the cell, the count, velocity
+  // in (r, theta, z) components, theta velocity relative to the frame's rotation, squared
+  // speed.
+  double particles = 0.0;
+  double volume_m3 = 0.0;
+  Vec3 velocity_m_s;
+  double relative_theta_velocity_m_s = 0.0;
+  double speed2_m2_s2 = 0.0;
+};
+
+// One frame's field: its grid, and whether it turns with a group (the stirrer's frame, theta
+// counted from the group's first radial direction at angle zero).
+struct FieldFrame {
+  std::string_view name;  // "lab" or "stirrer"
+  CylindricalGrid grid;
+  int group = -1;  // -1: the lab frame
+  std::vector<FieldCell> cells;
+};
+
+// Time-averaged fields over a sampling window, in the lab frame and in a rotating group's
+// frame: the energy of each contact's step is placed at its contact point (simple binning),
+// the particles are sampled every `state_interval_s` by their centres. Needs the simulation to
+// record its contact increments.
+class FieldRecorder {
+ public:
+  FieldRecorder(const Simulation& sim, std::vector<FieldFrame> frames, double state_interval_s);
+  void on_step(const Simulation& sim);
+
+  double window_s() const { return end_s_ - start_s_; }
+  std::uint64_t state_samples() const { return samples_; }
+  const std::vector<FieldFrame>& frames() const { return frames_; }
+  double group_speed_rad_s(const FieldFrame& f) const;
+
+ private:
+  void sample_particles(const Simulation& sim);
+
+  std::vector<FieldFrame> frames_;
+  std::vector<double> group_speed_rad_s_;
+  double state_interval_s_;
+  double start_s_, end_s_, next_sample_s_;
+  std::uint64_t samples_ = 0;
+};
+
+// The value of each reported quantity of a cell, per unit volume and time where it is a rate:
+// the names are the column names of fields/*.csv and the arrays of fields/*.vtr.
+struct FieldQuantity {
+  std::string name;
+  std::vector<double> values;  // one per cell
+};
+std::vector<FieldQuantity> field_quantities(const FieldRecorder& r, const FieldFrame& f);
+
+}  // namespace stirdem

@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: MIT
+// The fields of a sampling window: the grid's cells tile the chamber, a sphere's volume is
+// spread without loss, a field fixed in a rotating frame is recovered in that frame, and on
+// the small pin mill every dissipation field integrates to its channel in the ledger.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "stirdem/analyze/fields.hpp"
+#include "stirdem/app/mill_job.hpp"
+#include "stirdem/case/mill_case.hpp"
+#include "stirdem/core/constants.hpp"
+
+namespace stirdem {
+namespace {
+
+TEST(CylindricalGrid, CellsTileTheCylinder) {
+  const CylindricalGrid g({0, 0, 0}, {0, 0, 1}, 0.09, 0.0, 0.224, 0.006, 0.008, 12);
+  EXPECT_EQ(g.r_cells(), 15u);
+  EXPECT_EQ(g.z_cells(), 28u);
+  double v = 0.0;
+  for (std::size_t k = 0; k < g.size(); ++k) v += g.volume_m3(k);
+  EXPECT_NEAR(v, pi * 0.09 * 0.09 * 0.224, 1e-12);
+  // A point's cell: r, theta (from +x, counterclockwise) and z.
+  const auto l = g.local({-0.02, 0.02, 0.05});
+  EXPECT_NEAR(l.r_m, std::sqrt(8e-4), 1e-15);
+  EXPECT_NEAR(l.theta_rad, 0.75 * pi, 1e-15);
+  EXPECT_EQ(g.cell_of(l, 0.0), g.index(4, 4, 6));
+  // In a frame turned by a quarter turn the same point is a quarter turn back.
+  EXPECT_EQ(g.cell_of(l, 0.5 * pi), g.index(4, 1, 6));
+}
+
+TEST(CylindricalGrid, SpreadsASphereWithoutLoss) {
+  const CylindricalGrid g({0, 0, 0}, {0, 0, 1}, 0.03, 0.0, 0.06, 0.003, 0.003, 24);
+  // Centred on a z face: half below, half above (a sphere cut through its centre).
+  const auto l = g.local({0.0150, 0.0010, 0.0300});
+  double total = 0.0, below = 0.0;
+  g.spread_sphere(l, 0.0, 0.003, [&](std::size_t cell, double f) {
+    EXPECT_GE(f, -1e-15);  // (a rounding below zero where a cell holds almost nothing)
+    total += f;
+    if (cell / (g.r_cells() * g.theta_cells()) < 10) below += f;
+  });
+  EXPECT_NEAR(total, 1.0, 1e-14);
+  EXPECT_NEAR(below, 0.5, 1e-14);
+  // Near the axis and beyond the grid's edges the fractions still add up to 1.
+  for (const Vec3& x : {Vec3{0.0005, 0, 0.001}, Vec3{0.0299, 0, 0.0599}, Vec3{0, -0.001, 0.02}}) {
+    total = 0.0;
+    g.spread_sphere(g.local(x), 1.0, 0.004, [&](std::size_t, double f) { total += f; });
+    EXPECT_NEAR(total, 1.0, 1e-14);
+  }
+  // The fraction between two parallel planes is the spherical segment's: the slab
+  // |x| < R/2 of a sphere of radius R holds 11/16 of its volume.
+  EXPECT_NEAR(detail::sphere_below(0.5, 1.0) - detail::sphere_below(-0.5, 1.0), 11.0 / 16.0,
+              1e-15);
+}
+
+// An analytic field fixed in the stirrer's frame, sampled at points that turn with it, comes
+// back cell for cell in that frame and is smeared out in the lab frame.
+TEST(CylindricalGrid, RecoversAFieldFixedInARotatingFrame) {
+  const CylindricalGrid g({0, 0, 0}, {0, 0, 1}, 0.05, 0.0, 0.01, 0.01, 0.01, 8);
+  auto field = [](double theta_rotor) { return 1.0 + std::cos(theta_rotor); };
+  std::vector<double> rotor(g.size(), 0.0), lab(g.size(), 0.0), count(g.size(), 0.0);
+  for (int step = 0; step < 2000; ++step) {
+    const double angle = 3.0 * 2.0 * pi * step / 2000.0;  // three turns
+    for (int k = 0; k < 8; ++k) {
+      const double theta0 = (k + 0.5) * 2.0 * pi / 8.0;  // the middle of rotor cell k
+      const double theta = theta0 + angle;
+      const auto l = g.local({0.025 * std::cos(theta), 0.025 * std::sin(theta), 0.005});
+      rotor[g.cell_of(l, angle)] += field(theta0);
+      count[g.cell_of(l, angle)] += 1.0;
+      lab[g.cell_of(l, 0.0)] += field(theta0);
+    }
+  }
+  for (int k = 0; k < 8; ++k) {
+    const std::size_t c = g.index(2, static_cast<std::size_t>(k), 0);
+    EXPECT_NEAR(rotor[c] / count[c], field((k + 0.5) * 2.0 * pi / 8.0), 1e-12) << k;
+    EXPECT_NEAR(lab[c] / 2000.0, 1.0, 0.05) << k;  // the turning field's mean
+  }
+}
+
+// The small pin mill (examples/08) stirred for 1200 steps: each channel's field, integrated
+// over the chamber and the window, is the ledger's change of that channel; the kinds add up;
+// the solid fraction integrates to the beads' volume; the same for the stirrer's frame.
+TEST(FieldRecorder, DissipationFieldsIntegrateToTheLedger) {
+  MillCase c = read_mill_case(STIRDEM_SOURCE_DIR "/examples/08_small_pin_mill/case.toml");
+  c.fields.record = true;
+  c.fields.cell_r_m = 0.004;
+  c.fields.cell_z_m = 0.004;
+  c.fields.theta_cells = 6;
+  Simulation sim(c.setup, c.settings);
+  fill_mill(sim, c);
+  sim.initialize();
+  for (int k = 0; k < 3000; ++k) sim.step();  // the beads fall and start to move
+  sim.record_contact_increments(true);
+  const double state_interval_s = 25 * c.settings.time_step_s;
+  auto frames = [&] {
+    auto grid = [&](int theta) {
+      return CylindricalGrid({0, 0, 0}, {0, 0, 1}, 0.5 * c.mill.chamber_diameter_m, 0.0,
+                             c.mill.chamber_height_m, c.fields.cell_r_m, c.fields.cell_z_m, theta);
+    };
+    return std::vector<FieldFrame>{{"lab", grid(6), -1, {}},
+                                   {"stirrer", grid(12), c.stirrer_group, {}}};
+  };
+  FieldRecorder rec(sim, frames(), state_interval_s);
+  const EnergyLedger start = sim.ledger();
+  for (int k = 0; k < 1200; ++k) {
+    sim.step();
+    rec.on_step(sim);
+  }
+  const ChannelEnergies ledger = sim.ledger().channel_J - start.channel_J;
+  ASSERT_GT(ledger.losses(), 0.0);
+  EXPECT_EQ(rec.state_samples(), 48u);
+  double beads_m3 = 0.0;
+  for (double r : sim.particles().radius_m) beads_m3 += 4.0 / 3.0 * pi * r * r * r;
+  for (const FieldFrame& f : rec.frames()) {
+    const std::vector<FieldQuantity> q = field_quantities(rec, f);
+    auto integral = [&](const std::string& name, bool per_time = true) {
+      for (const FieldQuantity& fq : q)
+        if (fq.name == name) {
+          double s = 0.0;
+          for (std::size_t k = 0; k < fq.values.size(); ++k)
+            s += fq.values[k] * f.grid.volume_m3(k);
+          return per_time ? s * rec.window_s() : s;
+        }
+      ADD_FAILURE() << "no field " << name;
+      return 0.0;
+    };
+    for (const ChannelInfo& ch : kChannels) {
+      const double want = ledger[ch.channel];
+      EXPECT_NEAR(integral(std::string(ch.name) + "_W_m3"), want, 1e-9 * ledger.losses())
+          << f.name << " " << ch.name;
+    }
+    EXPECT_NEAR(integral("dissipation_W_m3"), ledger.losses(), 1e-9 * ledger.losses());
+    double kinds = 0.0;
+    for (const ContactKindInfo& k : kContactKinds)
+      kinds += integral(std::string(k.name) + "_dissipation_W_m3");
+    EXPECT_NEAR(kinds, ledger.losses(), 1e-9 * ledger.losses());
+    EXPECT_NEAR(integral("solid_fraction", false), beads_m3, 1e-9 * beads_m3);
+    EXPECT_GT(integral("collisions_1_m3_s"), 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace stirdem
