@@ -64,6 +64,7 @@ struct Options {
   std::string lab_case =
       std::string(STIRDEM_SOURCE_DIR) + "/examples/06_lab_mill_real_beads/case.toml";
   bool json = false;
+  std::string wear_recorders = "off";  // the fields and wear recorders: off, on, or both
 };
 
 // The lab case text grown (or shrunk) to about `beads` beads: every length scaled, or, wide,
@@ -213,6 +214,7 @@ void prepare(const MillCase& c, const fs::path& path, int threads) {
 
 struct Result {
   long beads = 0;
+  bool wear_recorders = false;  // the fields and wear recorders on
   std::string grow;
   long steps = 0;
   int threads = 0;
@@ -232,6 +234,7 @@ nlohmann::json to_json(const Result& r) {
   const double wall = r.wall_s;
   const double rest = std::max(0.0, wall - r.phases.total() - r.recorders_s);  // step bookkeeping
   return {{"beads", r.beads},
+          {"fields_and_wear", r.wear_recorders},
           {"grow", r.grow},
           {"steps", r.steps},
           {"threads", r.threads},
@@ -268,11 +271,24 @@ MillCase grown_case(const Options& o, long beads) {
                          fmt::format("lab mill grown {} to {} beads", o.grow, beads));
 }
 
+// The case with the fields and the wear recorders on (their default cells) or off.
+MillCase with_recorders(MillCase c, bool on) {
+  c.fields.record = on;
+  c.wear.record = on;
+  return c;
+}
+
+// The recorder settings to time: off, on, or each (side by side).
+std::vector<bool> recorder_settings(const Options& o) {
+  if (o.wear_recorders == "both") return {false, true};
+  return {o.wear_recorders == "on"};
+}
+
 // A grown mill loaded from its cached state and warmed up, ready for timed windows.
 class TimedMill {
  public:
-  TimedMill(const Options& o, long beads, int threads)
-      : case_(grown_case(o, beads)), sim_(case_.setup, [&] {
+  TimedMill(const Options& o, long beads, int threads, bool wear_recorders)
+      : case_(with_recorders(grown_case(o, beads), wear_recorders)), sim_(case_.setup, [&] {
           SimulationSettings settings = case_.settings;
           settings.threads = threads;
           return settings;
@@ -287,6 +303,7 @@ class TimedMill {
       recorders_->on_step(sim_);
     }
     result_.beads = static_cast<long>(sim_.particles().size());
+    result_.wear_recorders = wear_recorders;
     result_.grow = o.grow;
     result_.threads = threads;
   }
@@ -315,6 +332,7 @@ class TimedMill {
       r.phases += phases;
     } else if (r.steps == 0 || wall_s < r.wall_s) {
       r = Result{.beads = r.beads,
+                 .wear_recorders = r.wear_recorders,
                  .grow = r.grow,
                  .steps = steps,
                  .threads = r.threads,
@@ -347,8 +365,8 @@ long window_steps(const Options& o, long beads) {
 }
 
 // One measurement (in the child process).
-Result measure(const Options& o, long beads, int threads) {
-  TimedMill mill(o, beads, threads);
+Result measure(const Options& o, long beads, int threads, bool wear_recorders) {
+  TimedMill mill(o, beads, threads, wear_recorders);
   // The machine is shared (a virtual machine): the best of --repeat windows is the one least
   // disturbed.
   for (int k = 0; k < o.repeat; ++k) mill.window(window_steps(o, mill.beads()), false);
@@ -361,7 +379,9 @@ Result measure(const Options& o, long beads, int threads) {
 // so the costs per particle-step compare where separate runs minutes apart do not.
 std::vector<Result> measure_side_by_side(const Options& o, int threads) {
   std::vector<std::unique_ptr<TimedMill>> mills;
-  for (long beads : o.sizes) mills.push_back(std::make_unique<TimedMill>(o, beads, threads));
+  for (long beads : o.sizes)
+    for (bool on : recorder_settings(o))
+      mills.push_back(std::make_unique<TimedMill>(o, beads, threads, on));
   for (int round = 0; round < o.repeat; ++round)
     for (std::size_t k = 0; k < mills.size(); ++k) {
       TimedMill& m = *mills[round % 2 == 0 ? k : mills.size() - 1 - k];
@@ -375,6 +395,7 @@ std::vector<Result> measure_side_by_side(const Options& o, int threads) {
 Result from_json(const nlohmann::json& j) {
   Result r;
   r.beads = j["beads"];
+  r.wear_recorders = j["fields_and_wear"];
   r.grow = j["grow"];
   r.steps = j["steps"];
   r.threads = j["threads"];
@@ -455,6 +476,10 @@ int run(int argc, char** argv) {
                "all sizes in one process, timed in alternating windows (--repeat of each, "
                "added up), so that they compare on the same machine speed");
   app.add_flag("--json", o.json, "print JSON (one object per measurement, in an array)");
+  app.add_option("--fields-and-wear", o.wear_recorders,
+                 "the fields and wear recorders ([fields] and [wear] record = true, default "
+                 "cells): off, on, or both (each timed; side by side, in alternating windows)")
+      ->check(CLI::IsMember({"off", "on", "both"}));
   CLI11_PARSE(app, argc, argv);
 
   nlohmann::json all = nlohmann::json::array();
@@ -488,14 +513,16 @@ int run(int argc, char** argv) {
         r.peak_rss_bytes / 1048576.0, j["simulation_bytes_per_bead"].get<double>());
     std::printf(
         "%8s per bead: %.2f pair and %.2f shape list entries; a rebuild every %.0f steps (grown "
-        "%s)\n",
-        "", r.pair_entries_per_bead, r.wall_entries_per_bead, r.steps_per_build, r.grow.c_str());
+        "%s)%s\n",
+        "", r.pair_entries_per_bead, r.wall_entries_per_bead, r.steps_per_build, r.grow.c_str(),
+        r.wear_recorders ? "; fields and wear recorded" : "");
     std::fflush(stdout);
   };
   for (int threads : o.threads) {
     if (!side_by_side) {
       for (long beads : o.sizes)
-        report(in_child([&] { return std::vector{measure(o, beads, threads)}; })[0]);
+        for (bool on : recorder_settings(o))
+          report(in_child([&] { return std::vector{measure(o, beads, threads, on)}; })[0]);
       continue;
     }
     const std::vector<Result> results = in_child([&] { return measure_side_by_side(o, threads); });

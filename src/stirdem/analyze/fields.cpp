@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "stirdem/analyze/owned_bins.hpp"
 #include "stirdem/core/constants.hpp"
 
 namespace stirdem {
@@ -29,8 +30,7 @@ std::size_t clamp_index(double u, std::size_t n) {
 }  // namespace
 
 CylindricalGrid::CylindricalGrid(Vec3 axis_point_m, Vec3 axis, double r_max_m, double z_min_m,
-                                 double z_max_m, double cell_r_m, double cell_z_m,
-                                 int theta_cells)
+                                 double z_max_m, double cell_r_m, double cell_z_m, int theta_cells)
     : origin_(axis_point_m),
       axis_(normalized(axis)),
       z_min_(z_min_m),
@@ -45,6 +45,9 @@ CylindricalGrid::CylindricalGrid(Vec3 axis_point_m, Vec3 axis, double r_max_m, d
   dr_ = r_max_m / static_cast<double>(nr_);
   dz_ = (z_max_m - z_min_m) / static_cast<double>(nz_);
   dtheta_ = 2.0 * pi / static_cast<double>(nt_);
+  inv_dr_ = 1.0 / dr_;
+  inv_dz_ = 1.0 / dz_;
+  inv_dtheta_ = 1.0 / dtheta_;
 }
 
 double CylindricalGrid::volume_m3(std::size_t cell) const {
@@ -53,7 +56,7 @@ double CylindricalGrid::volume_m3(std::size_t cell) const {
   return 0.5 * (r1 * r1 - r0 * r0) * dtheta_ * dz_;
 }
 
-CylindricalGrid::Local CylindricalGrid::local(const Vec3& x) const {
+CylindricalGrid::Local CylindricalGrid::local(const Vec3& x, bool with_theta) const {
   const Vec3 d = x - origin_;
   Local l;
   l.z_m = dot(d, axis_);
@@ -61,18 +64,17 @@ CylindricalGrid::Local CylindricalGrid::local(const Vec3& x) const {
   l.r_m = norm(across);
   l.radial = l.r_m > 0.0 ? across / l.r_m : e1_;
   l.tangential = cross(axis_, l.radial);
-  l.theta_rad = nt_ > 1 ? std::atan2(dot(across, e2_), dot(across, e1_)) : 0.0;
+  l.theta_rad = (with_theta || nt_ > 1) ? std::atan2(dot(across, e2_), dot(across, e1_)) : 0.0;
   return l;
 }
 
 std::size_t CylindricalGrid::cell_of(const Local& l, double frame_angle_rad) const {
-  const std::size_t ir = clamp_index(l.r_m / dr_, nr_);
-  const std::size_t iz = clamp_index((l.z_m - z_min_) / dz_, nz_);
+  const std::size_t ir = clamp_index(l.r_m * inv_dr_, nr_);
+  const std::size_t iz = clamp_index((l.z_m - z_min_) * inv_dz_, nz_);
   std::size_t it = 0;
   if (nt_ > 1) {
-    double theta = std::fmod(l.theta_rad - frame_angle_rad, 2.0 * pi);
-    if (theta < 0.0) theta += 2.0 * pi;
-    it = clamp_index(theta / dtheta_, nt_);
+    const double turns = (l.theta_rad - frame_angle_rad) * (0.5 / pi);
+    it = clamp_index((turns - std::floor(turns)) * static_cast<double>(nt_), nt_);
   }
   return index(ir, it, iz);
 }
@@ -85,6 +87,9 @@ FieldRecorder::FieldRecorder(const Simulation& sim, std::vector<FieldFrame> fram
       end_s_(sim.time_s()),
       next_sample_s_(sim.time_s() + state_interval_s) {
   for (FieldFrame& f : frames_) {
+    if (!f.grid.same_axis(frames_.front().grid))
+      throw std::invalid_argument("the frames of a field recorder share one axis");
+    with_theta_ = with_theta_ || f.grid.theta_cells() > 1;
     f.cells.assign(f.grid.size(), FieldCell{});
     group_speed_rad_s_.push_back(
         f.group < 0 ? 0.0
@@ -96,18 +101,44 @@ double FieldRecorder::group_speed_rad_s(const FieldFrame& f) const {
   return group_speed_rad_s_[static_cast<std::size_t>(&f - frames_.data())];
 }
 
+std::vector<double> FieldRecorder::frame_angles(const Simulation& sim) const {
+  std::vector<double> angle(frames_.size(), 0.0);
+  for (std::size_t f = 0; f < frames_.size(); ++f)
+    if (frames_[f].group >= 0)
+      angle[f] = sim.group_angles_rad()[static_cast<std::size_t>(frames_[f].group)];
+  return angle;
+}
+
+void FieldRecorder::place(std::size_t k, const Vec3& x, const std::vector<double>& angle) {
+  const std::size_t nf = frames_.size();
+  locals_[k] = frames_.front().grid.local(x, with_theta_);
+  for (std::size_t f = 0; f < nf; ++f)
+    cell_index_[k * nf + f] =
+        static_cast<std::uint32_t>(frames_[f].grid.cell_of(locals_[k], angle[f]));
+}
+
 void FieldRecorder::on_step(const Simulation& sim) {
   end_s_ = sim.time_s();
-  const std::vector<double>& angles = sim.group_angles_rad();
-  for (FieldFrame& f : frames_) {
-    const double angle = f.group < 0 ? 0.0 : angles[static_cast<std::size_t>(f.group)];
-    for (const ContactIncrement& inc : sim.step_increments()) {
-      FieldCell& c = f.cells[f.grid.cell_of(f.grid.local(inc.point_m), angle)];
-      c.channel_J += inc.energy_J;
-      c.loss_by_kind_J[index_of(inc.kind)] += inc.energy_J.sum(ChannelRole::loss);
-      if (inc.impact) c.impacts += 1.0;
-    }
-  }
+  const std::span<const ContactIncrement> incs = sim.step_increments();
+  const std::size_t nf = frames_.size();
+  const std::vector<double> angle = frame_angles(sim);
+  cell_index_.resize(incs.size() * nf);
+  locals_.resize(incs.size());
+  place_then_add(
+      sim.settings().threads, incs.size(), [&](std::size_t k) { place(k, incs[k].point_m, angle); },
+      [&](auto&& owns) {
+        for (std::size_t k = 0; k < incs.size(); ++k) {
+          const ContactIncrement& inc = incs[k];
+          for (std::size_t f = 0; f < nf; ++f) {
+            const std::uint32_t cell = cell_index_[k * nf + f];
+            if (!owns(cell)) continue;
+            FieldCell& c = frames_[f].cells[cell];
+            c.channel_J += inc.energy_J;
+            c.loss_by_kind_J[index_of(inc.kind)] += inc.energy_J.sum(ChannelRole::loss);
+            if (inc.impact) c.impacts += 1.0;
+          }
+        }
+      });
   if (sim.time_s() >= next_sample_s_ - 1e-6 * state_interval_s_) {  // (the clock rounds)
     sample_particles(sim);
     next_sample_s_ += state_interval_s_;
@@ -117,27 +148,35 @@ void FieldRecorder::on_step(const Simulation& sim) {
 void FieldRecorder::sample_particles(const Simulation& sim) {
   ++samples_;
   const ParticleStore& p = sim.particles();
-  const std::vector<double>& angles = sim.group_angles_rad();
-  for (std::size_t k = 0; k < frames_.size(); ++k) {
-    FieldFrame& f = frames_[k];
-    const double angle = f.group < 0 ? 0.0 : angles[static_cast<std::size_t>(f.group)];
-    const double omega = group_speed_rad_s_[k];
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const CylindricalGrid::Local l = f.grid.local(p.position_m[i]);
-      FieldCell& c = f.cells[f.grid.cell_of(l, angle)];
-      const Vec3& v = p.velocity_m_s[i];
-      const double r_i = p.radius_m[i];
-      const Vec3 cyl{dot(v, l.radial), dot(v, l.tangential), dot(v, f.grid.axis())};
-      c.particles += 1.0;
-      const double volume = 4.0 / 3.0 * pi * r_i * r_i * r_i;
-      f.grid.spread_sphere(l, angle, r_i, [&](std::size_t cell, double fraction) {
-        f.cells[cell].volume_m3 += fraction * volume;
+  const std::size_t nf = frames_.size();
+  const std::vector<double> angle = frame_angles(sim);
+  cell_index_.resize(p.size() * nf);
+  locals_.resize(p.size());
+  place_then_add(
+      sim.settings().threads, p.size(), [&](std::size_t i) { place(i, p.position_m[i], angle); },
+      [&](auto&& owns) {
+        for (std::size_t k = 0; k < nf; ++k) {
+          FieldFrame& f = frames_[k];
+          const double omega = group_speed_rad_s_[k];
+          for (std::size_t i = 0; i < p.size(); ++i) {
+            const CylindricalGrid::Local& l = locals_[i];
+            const double r_i = p.radius_m[i];
+            const double volume = 4.0 / 3.0 * pi * r_i * r_i * r_i;
+            f.grid.spread_sphere(l, angle[k], r_i, [&](std::size_t cell, double fraction) {
+              if (owns(cell)) f.cells[cell].volume_m3 += fraction * volume;
+            });
+            const std::uint32_t cell = cell_index_[i * nf + k];
+            if (!owns(cell)) continue;
+            FieldCell& c = f.cells[cell];
+            const Vec3& v = p.velocity_m_s[i];
+            const Vec3 cyl{dot(v, l.radial), dot(v, l.tangential), dot(v, f.grid.axis())};
+            c.particles += 1.0;
+            c.velocity_m_s += cyl;
+            c.relative_theta_velocity_m_s += cyl.y - omega * l.r_m;
+            c.speed2_m2_s2 += norm2(v);
+          }
+        }
       });
-      c.velocity_m_s += cyl;
-      c.relative_theta_velocity_m_s += cyl.y - omega * l.r_m;
-      c.speed2_m2_s2 += norm2(v);
-    }
-  }
 }
 
 std::vector<FieldQuantity> field_quantities(const FieldRecorder& r, const FieldFrame& f) {
@@ -153,9 +192,8 @@ std::vector<FieldQuantity> field_quantities(const FieldRecorder& r, const FieldF
   auto rate = [&](double amount, double volume_m3) {
     return window_s > 0.0 ? amount / (volume_m3 * window_s) : 0.0;
   };
-  add("dissipation_W_m3", [&](const FieldCell& c, double v) {
-    return rate(c.channel_J.sum(ChannelRole::loss), v);
-  });
+  add("dissipation_W_m3",
+      [&](const FieldCell& c, double v) { return rate(c.channel_J.sum(ChannelRole::loss), v); });
   for (const ChannelInfo& ch : kChannels)
     add(std::string(ch.name) + "_W_m3",
         [&](const FieldCell& c, double v) { return rate(c.channel_J[ch.channel], v); });

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -43,7 +44,11 @@ class CylindricalGrid {
     double r_m, theta_rad, z_m;  // theta in [0, 2 pi) from the grid's first radial direction
     Vec3 radial, tangential;     // unit vectors there (tangential = axis x radial)
   };
-  Local local(const Vec3& x) const;
+  // (theta only where asked for or where the grid has more than one theta cell)
+  Local local(const Vec3& x, bool with_theta = false) const;
+  bool same_axis(const CylindricalGrid& o) const {
+    return origin_ == o.origin_ && axis_ == o.axis_ && e1_ == o.e1_;
+  }
   // The cell of a point, its angle turned back by `frame_angle_rad` (a rotating frame).
   std::size_t cell_of(const Local& l, double frame_angle_rad) const;
   // f(cell, fraction) for each cell that a sphere of radius `radius_m` centred at l reaches,
@@ -59,6 +64,7 @@ class CylindricalGrid {
  private:
   Vec3 origin_, axis_, e1_, e2_;
   double dr_, dz_, dtheta_, z_min_;
+  double inv_dr_, inv_dz_, inv_dtheta_;
   std::size_t nr_, nt_, nz_;
 };
 
@@ -76,11 +82,12 @@ void spread_1d(double c, double radius, double w, std::size_t n, bool periodic, 
   const auto last = static_cast<long>(n) - 1;
   for (long k = lo; k <= hi; ++k) {
     const double below = k == lo ? 0.0 : sphere_below(static_cast<double>(k) * w - c, radius);
-    const double above =
-        k == hi ? 1.0 : sphere_below(static_cast<double>(k + 1) * w - c, radius);
+    const double above = k == hi ? 1.0 : sphere_below(static_cast<double>(k + 1) * w - c, radius);
     long cell = k;
-    if (periodic) cell = ((k % (last + 1)) + last + 1) % (last + 1);
-    else cell = std::clamp(k, 0L, last);
+    if (periodic)
+      cell = ((k % (last + 1)) + last + 1) % (last + 1);
+    else
+      cell = std::clamp(k, 0L, last);
     f(static_cast<std::size_t>(cell), above - below);
   }
 }
@@ -95,9 +102,8 @@ void CylindricalGrid::spread_sphere(const Local& l, double frame_angle_rad, doub
   detail::spread_1d(l.z_m - z_min_, radius_m, dz_, nz_, false, [&](std::size_t iz, double wz) {
     detail::spread_1d(l.r_m, radius_m, dr_, nr_, false, [&](std::size_t ir, double wr) {
       if (nt_ == 1) return f(index(ir, 0, iz), wz * wr);
-      detail::spread_1d(theta, arc_radius, dtheta_, nt_, true, [&](std::size_t it, double wt) {
-        f(index(ir, it, iz), wz * wr * wt);
-      });
+      detail::spread_1d(theta, arc_radius, dtheta_, nt_, true,
+                        [&](std::size_t it, double wt) { f(index(ir, it, iz), wz * wr * wt); });
     });
   });
 }
@@ -143,8 +149,14 @@ class FieldRecorder {
 
  private:
   void sample_particles(const Simulation& sim);
+  std::vector<double> frame_angles(const Simulation& sim) const;
+  // Point k's local coordinates and its cell in each frame (slot k * frames + f).
+  void place(std::size_t k, const Vec3& x, const std::vector<double>& angle);
 
   std::vector<FieldFrame> frames_;
+  bool with_theta_ = false;
+  std::vector<std::uint32_t> cell_index_;
+  std::vector<CylindricalGrid::Local> locals_;
   std::vector<double> group_speed_rad_s_;
   double state_interval_s_;
   double start_s_, end_s_, next_sample_s_;

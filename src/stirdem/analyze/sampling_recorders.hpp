@@ -1,25 +1,44 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <optional>
+#include <vector>
+
+#include "stirdem/analyze/fields.hpp"
 #include "stirdem/analyze/power_sampler.hpp"
 #include "stirdem/analyze/spectra.hpp"
+#include "stirdem/analyze/wear_recorder.hpp"
 #include "stirdem/case/mill_case.hpp"
 #include "stirdem/engine/simulation.hpp"
 
 namespace stirdem {
 
-// What the sampling stage of a mill run records after every step: the power intervals and the
-// energy spectra of the contact events. `stirdem run` and the benchmark both step through this.
+// The lab frame's and the stirrer's field grids over a mill's chamber.
+std::vector<FieldFrame> mill_field_frames(const MillCase& c);
+// A map of every surface of a mill: the floor and lid polar, the wall by height, the pins and
+// the shaft along their axes.
+std::vector<SurfaceMap> mill_surface_maps(const MillCase& c);
+
+// What the sampling stage of a mill run records after every step: the power intervals, the
+// energy spectra of the contact events, and the fields and the wear sums where the case asks
+// for them (they turn on the simulation's contact increments). `stirdem run` and the benchmark
+// both step through this.
 class SamplingRecorders {
  public:
-  SamplingRecorders(const Simulation& sim, const MillCase& c)
+  SamplingRecorders(Simulation& sim, const MillCase& c)
       : power_(sim, c.stirrer_group, c.power_interval_s),
         spectra_(
             {c.spectrum_classes == SpectrumClasses::log, c.classes_per_decade, c.class_width_J},
-            c.species, c.class_width_J) {}
+            c.species, c.class_width_J) {
+    if (c.fields.record) fields_.emplace(sim, mill_field_frames(c), c.fields.state_interval_s);
+    if (c.wear.record) wear_.emplace(sim, mill_surface_maps(c), c.wear.shear_impact_threshold_J);
+    sim.record_contact_increments(fields_ || wear_);
+  }
   void on_step(const Simulation& sim) {
     power_.on_step(sim);
     for (const ContactEvent& e : sim.step_events()) spectra_.add(e);
+    if (fields_) fields_->on_step(sim);
+    if (wear_) wear_->on_step(sim);
   }
   // Hands the contacts still open at the end of the window to the spectra.
   void close(Simulation& sim) {
@@ -28,10 +47,14 @@ class SamplingRecorders {
   }
   const PowerSampler& power() const { return power_; }
   const SpectrumAnalyzer& spectra() const { return spectra_; }
+  const std::optional<FieldRecorder>& fields() const { return fields_; }
+  const std::optional<WearRecorder>& wear() const { return wear_; }
 
  private:
   PowerSampler power_;
   SpectrumAnalyzer spectra_;
+  std::optional<FieldRecorder> fields_;
+  std::optional<WearRecorder> wear_;
 };
 
 }  // namespace stirdem

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "stirdem/analyze/owned_bins.hpp"
 #include "stirdem/core/constants.hpp"
 
 namespace stirdem {
@@ -203,7 +204,8 @@ std::vector<Vec3> SurfaceMap::corners_m(std::size_t cell) const {
     return {origin_ + axis_ * u, on_surface(u, v0), on_surface(u, v1)};
   }
   const double u0 = u_lo(cell), u1 = u_hi(cell);
-  if (layout_ == Layout::polar && u0 == 0.0) return {origin_, on_surface(u1, v0), on_surface(u1, v1)};
+  if (layout_ == Layout::polar && u0 == 0.0)
+    return {origin_, on_surface(u1, v0), on_surface(u1, v1)};
   return {on_surface(u0, v0), on_surface(u1, v0), on_surface(u1, v1), on_surface(u0, v1)};
 }
 
@@ -228,27 +230,37 @@ const SurfaceMap* WearRecorder::map_of_shape(std::size_t s) const {
 void WearRecorder::on_step(const Simulation& sim) {
   end_s_ = sim.time_s();
   const std::vector<double>& angles = sim.group_angles_rad();
-  for (const ContactIncrement& inc : sim.step_increments()) {
-    if (inc.kind == ContactKind::bead_bead) {
-      beads_[inc.particle_id].add(inc, 0.5, threshold_J_);
-      beads_[inc.partner].add(inc, 0.5, threshold_J_);
-      continue;
-    }
-    beads_[inc.particle_id].add(inc, 1.0, threshold_J_);
-    const int m = map_of_shape_[inc.partner];
-    if (m < 0) continue;
-    SurfaceMap& map = maps_[static_cast<std::size_t>(m)];
-    const int group = sim.setup().shapes[inc.partner].group;
-    const double angle = group < 0 ? 0.0 : angles[static_cast<std::size_t>(group)];
-    map.cells()[map.cell_of(inc.point_m, angle)].add(inc, 1.0, threshold_J_);
-  }
+  const std::span<const ContactIncrement> incs = sim.step_increments();
+  map_cell_.resize(incs.size());
+  place_then_add(
+      sim.settings().threads, incs.size(),
+      [&](std::size_t k) {
+        const ContactIncrement& inc = incs[k];
+        map_cell_[k] = kNoCell;
+        if (inc.kind == ContactKind::bead_bead || map_of_shape_[inc.partner] < 0) return;
+        const SurfaceMap& map = maps_[static_cast<std::size_t>(map_of_shape_[inc.partner])];
+        const int group = sim.setup().shapes[inc.partner].group;
+        const double angle = group < 0 ? 0.0 : angles[static_cast<std::size_t>(group)];
+        map_cell_[k] = static_cast<std::uint32_t>(map.cell_of(inc.point_m, angle));
+      },
+      [&](auto&& owns) {
+        for (std::size_t k = 0; k < incs.size(); ++k) {
+          const ContactIncrement& inc = incs[k];
+          const bool pair = inc.kind == ContactKind::bead_bead;
+          const double share = pair ? 0.5 : 1.0;
+          if (owns(inc.particle_id)) beads_[inc.particle_id].add(inc, share, threshold_J_);
+          if (pair && owns(inc.partner)) beads_[inc.partner].add(inc, share, threshold_J_);
+          if (map_cell_[k] != kNoCell && owns(map_cell_[k]))
+            maps_[static_cast<std::size_t>(map_of_shape_[inc.partner])].cells()[map_cell_[k]].add(
+                inc, 1.0, threshold_J_);
+        }
+      });
 }
 
 WearRates WearRates::of(const WearSums& s, double window_s) {
   const double w = window_s > 0.0 ? 1.0 / window_s : 0.0;
-  return {s.normal_J() * w,          s.shear_J() * w,
-          s.channel_J[Channel::rolling] * w, s.archard_N_m * w,
-          s.impact_normal_J * w,     s.impact_shear_J * w,
+  return {s.normal_J() * w,           s.shear_J() * w,       s.channel_J[Channel::rolling] * w,
+          s.archard_N_m * w,          s.impact_normal_J * w, s.impact_shear_J * w,
           s.impact_shear_above_J * w, s.impacts * w};
 }
 
@@ -265,9 +277,14 @@ WearRates& WearRates::operator+=(const WearRates& o) {
 }
 
 WearRates WearRates::operator/(double n) const {
-  return {normal_W / n,        shear_W / n,        rolling_W / n,
-          archard_W / n,       impact_normal_W / n, impact_shear_W / n,
-          impact_shear_above_W / n, impacts_1_s / n};
+  return {normal_W / n,
+          shear_W / n,
+          rolling_W / n,
+          archard_W / n,
+          impact_normal_W / n,
+          impact_shear_W / n,
+          impact_shear_above_W / n,
+          impacts_1_s / n};
 }
 
 std::vector<BeadIdentity> bead_identities(const ParticleStore& p,
@@ -289,16 +306,15 @@ std::vector<BeadIdentity> bead_identities(const ParticleStore& p,
   return out;
 }
 
-std::vector<BeadClass> bead_classes(const WearRecorder& r,
-                                    const std::vector<BeadIdentity>& beads,
+std::vector<BeadClass> bead_classes(const WearRecorder& r, const std::vector<BeadIdentity>& beads,
                                     const std::vector<Species>& species) {
   std::vector<BeadClass> classes;
   std::vector<std::vector<std::size_t>> index(species.size());
   for (std::size_t k = 0; k < species.size(); ++k)
     for (std::size_t c = 0; c < species[k].sizes.class_count(); ++c) {
       index[k].push_back(classes.size());
-      classes.push_back({k, c, species[k].name + " " + species[k].sizes.class_name(c), 0, 0.0,
-                         0.0, {}});
+      classes.push_back(
+          {k, c, species[k].name + " " + species[k].sizes.class_name(c), 0, 0.0, 0.0, {}});
     }
   for (std::size_t id = 0; id < beads.size(); ++id) {
     BeadClass& c = classes[index[beads[id].species][beads[id].size_class]];
@@ -346,10 +362,9 @@ std::vector<WearZone> wear_prone_zones(const WearRecorder& r, double fraction) {
                      shear_W / m.area_m2(k), shear_W});
     }
   const auto keep = static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(all.size())));
-  std::partial_sort(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(std::min(keep, all.size())),
-                    all.end(), [](const WearZone& a, const WearZone& b) {
-                      return a.shear_W_m2 > b.shear_W_m2;
-                    });
+  std::partial_sort(
+      all.begin(), all.begin() + static_cast<std::ptrdiff_t>(std::min(keep, all.size())), all.end(),
+      [](const WearZone& a, const WearZone& b) { return a.shear_W_m2 > b.shear_W_m2; });
   all.resize(std::min(keep, all.size()));
   std::erase_if(all, [](const WearZone& z) { return !(z.shear_W > 0.0); });
   return all;

@@ -3,7 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <optional>
+#include <span>
 #include <string>
 #include <variant>
 #include <vector>
@@ -91,8 +91,8 @@ class SurfaceMap {
   const ShapeGroup* group_;
   bool flat_ends_ = false;
   bool leading_face_ = false;
-  bool mirrored_half_ = false;  // a pin through the axis: its far half moves the other way
-  double s_axis_m_ = 0.0;       // where along it the axis crosses
+  bool mirrored_half_ = false;    // a pin through the axis: its far half moves the other way
+  double s_axis_m_ = 0.0;         // where along it the axis crosses
   Vec3 origin_, axis_, e1_, e2_;  // the map's frame: origin, axis, radial directions
   double radius_m_ = 0.0, length_m_ = 0.0, du_ = 0.0, dv_ = 0.0, u0_ = 0.0;
   std::size_t nu_ = 1, nv_ = 1;
@@ -118,6 +118,8 @@ class WearRecorder {
   std::vector<SurfaceMap> maps_;
   std::vector<int> map_of_shape_;  // by shape index, -1: none
   std::vector<WearSums> beads_;
+  static constexpr std::uint32_t kNoCell = 0xffffffffu;
+  std::vector<std::uint32_t> map_cell_;  // this step's, by increment
   double threshold_J_;
   double start_s_, end_s_;
 };
@@ -160,8 +162,7 @@ struct BeadIdentity {
 };
 std::vector<BeadIdentity> bead_identities(const ParticleStore& p,
                                           const std::vector<Species>& species);
-std::vector<BeadClass> bead_classes(const WearRecorder& r,
-                                    const std::vector<BeadIdentity>& beads,
+std::vector<BeadClass> bead_classes(const WearRecorder& r, const std::vector<BeadIdentity>& beads,
                                     const std::vector<Species>& species);
 
 // A surface map's quantities per cell, per m2 and s: impacts, normal, shear and total

@@ -10,7 +10,6 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
-#include <variant>
 
 #include "stirdem/analyze/sampling_recorders.hpp"
 #include "stirdem/analyze/schedule.hpp"
@@ -59,39 +58,12 @@ bool run_stage(Simulation& sim, const PinMill& mill, const std::string& stage, d
   return true;
 }
 
-// The lab frame's and the stirrer's field grids over the chamber.
-std::vector<FieldFrame> mill_field_frames(const MillCase& c) {
-  const FieldOptions& f = c.fields;
-  const double radius = 0.5 * c.mill.chamber_diameter_m;
-  auto grid = [&](int theta_cells) {
-    return CylindricalGrid({0, 0, 0}, {0, 0, 1}, radius, 0.0, c.mill.chamber_height_m, f.cell_r_m,
-                           f.cell_z_m, theta_cells);
-  };
-  return {{"lab", grid(f.theta_cells), -1, {}},
-          {"stirrer", grid(f.stirrer_theta_cells), c.stirrer_group, {}}};
-}
-
-// A map of every surface: the floor and lid polar, the wall by height, pins and shaft along.
-std::vector<SurfaceMap> mill_surface_maps(const MillCase& c) {
-  std::vector<SurfaceMap> maps;
-  for (std::size_t s = 0; s < c.setup.shapes.size(); ++s) {
-    const Shape& shape = c.setup.shapes[s];
-    const ShapeGroup* group =
-        shape.group >= 0 ? &c.setup.groups[static_cast<std::size_t>(shape.group)] : nullptr;
-    const double extent = std::holds_alternative<Plane>(shape.geometry)
-                              ? 0.5 * c.mill.chamber_diameter_m
-                              : c.mill.chamber_height_m;
-    maps.emplace_back(s, shape, group, Vec3{0, 0, 0}, Vec3{0, 0, 1}, extent, c.wear.surface_cell_m,
-                      c.wear.around_cells);
-  }
-  return maps;
-}
-
 // Writes the fields and the wear files of the sampling window; their figures where matplotlib
 // draws them (a run is not lost for a figure: the reason goes into the summary).
 void write_recorded(RunDirectory& out, const Simulation& sim, const MillCase& c,
-                    const std::optional<FieldRecorder>& fields,
-                    const std::optional<WearRecorder>& wear, MillRunSummary& s) {
+                    const SamplingRecorders& recorders, MillRunSummary& s) {
+  const std::optional<FieldRecorder>& fields = recorders.fields();
+  const std::optional<WearRecorder>& wear = recorders.wear();
   if (wear) {
     write_bead_wear(out.staged("wear"), *wear, sim.particles(), c.species, c.setup.materials);
     write_surface_maps(out.staged("surfaces"), *wear, c.setup.materials);
@@ -213,8 +185,6 @@ MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const std::atomic<
     const auto t_sampling = Clock::now();
     running = run_stage(sim, c.mill, "sampling", c.sampling_s, stop, progress, blew_up, [&] {
       recorders.on_step(sim);
-      if (fields) fields->on_step(sim);
-      if (wear) wear->on_step(sim);
       if (c.frame_interval_s > 0.0 && frame_schedule.due(sim.time_s()))
         write_vtk_frame(frames / fmt::format("frame_{:06d}.vtk", frame++), sim);
       return true;
@@ -243,7 +213,7 @@ MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const std::atomic<
       legacy.smallest_bead_m = std::min(legacy.smallest_bead_m, sp.sizes.smallest_m());
     }
   out.write_text("legacy/detailed.txt", legacy_detailed_text(legacy, samples));
-  write_recorded(out, sim, c, fields, wear, s);
+  write_recorded(out, sim, c, recorders, s);
   s.wall_time_s = seconds_since(t_start);
   out.write_text("summary.json", mill_summary_json(s));
   return s;

@@ -75,8 +75,8 @@ void write_vtr(const fs::path& path, const FieldRecorder& r, const FieldFrame& f
 void write_field_csv(const fs::path& path, const FieldFrame& f,
                      const std::vector<FieldQuantity>& q) {
   const CylindricalGrid& g = f.grid;
-  std::vector<std::string> header{"r_lo_m",  "r_hi_m", "theta_lo_rad", "theta_hi_rad",
-                                  "z_lo_m",  "z_hi_m", "volume_m3"};
+  std::vector<std::string> header{"r_lo_m", "r_hi_m", "theta_lo_rad", "theta_hi_rad",
+                                  "z_lo_m", "z_hi_m", "volume_m3"};
   for (const FieldQuantity& fq : q) header.push_back(fq.name);
   CsvWriter csv(path, header);
   for (std::size_t iz = 0; iz < g.z_cells(); ++iz)
@@ -119,8 +119,7 @@ FigureMap rz_map(const CylindricalGrid& g, const FieldQuantity& fq, std::string 
 
 std::string file_stem(const std::string& name) {
   std::string s;
-  for (char c : name)
-    s += (std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '-') ? c : '_';
+  for (char c : name) s += (std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '-') ? c : '_';
   return s.empty() ? "surface" : s;
 }
 
@@ -137,12 +136,10 @@ void draw_field_maps(const fs::path& dir, const FieldRecorder& r) {
   for (const FieldFrame& f : r.frames()) {
     if (f.group >= 0) continue;  // the r-z plane is the lab frame's
     const std::vector<FieldQuantity> q = field_quantities(r, f);
-    Figure fig{fmt::format("Where the energy goes ({} frame, {:.3g} s)", f.name, r.window_s()),
-               {}};
-    for (const auto& [name, label] :
-         {std::pair{"dissipation_W_m3", "dissipation (W/m3)"},
-          std::pair{"shear_W_m3", "shear dissipation (W/m3)"},
-          std::pair{"solid_fraction", "solid fraction"}}) {
+    Figure fig{fmt::format("Where the energy goes ({} frame, {:.3g} s)", f.name, r.window_s()), {}};
+    for (const auto& [name, label] : {std::pair{"dissipation_W_m3", "dissipation (W/m3)"},
+                                      std::pair{"shear_W_m3", "shear dissipation (W/m3)"},
+                                      std::pair{"solid_fraction", "solid fraction"}}) {
       FigurePanel p{"r (mm)", "z (mm)", false, {}};
       p.map = rz_map(f.grid, quantity(q, name), label);
       fig.panels.push_back(std::move(p));
@@ -155,9 +152,14 @@ void write_bead_wear(const fs::path& dir, const WearRecorder& r, const ParticleS
                      const std::vector<Species>& species, const std::vector<Material>& materials) {
   fs::create_directories(dir);
   const std::vector<BeadIdentity> beads = bead_identities(particles, species);
-  const std::vector<std::string> rates{"normal_W",        "shear_W",          "rolling_W",
-                                       "archard_W",       "impact_normal_W",  "impact_shear_W",
-                                       "impact_shear_above_threshold_W",      "impacts_1_s"};
+  const std::vector<std::string> rates{"normal_W",
+                                       "shear_W",
+                                       "rolling_W",
+                                       "archard_W",
+                                       "impact_normal_W",
+                                       "impact_shear_W",
+                                       "impact_shear_above_threshold_W",
+                                       "impacts_1_s"};
   auto add_rates = [](CsvWriter& csv, const WearRates& w) {
     csv.add(w.normal_W).add(w.shear_W).add(w.rolling_W).add(w.archard_W);
     csv.add(w.impact_normal_W).add(w.impact_shear_W).add(w.impact_shear_above_W);
@@ -266,9 +268,8 @@ void draw_surface_maps(const fs::path& dir, const WearRecorder& r) {
     const char* along = m.layout() == SurfaceMap::Layout::polar  ? "ring (r from the axis)"
                         : m.layout() == SurfaceMap::Layout::wall ? "row (z from the floor)"
                                                                  : "row (along its axis)";
-    const char* around = m.from_leading_face()
-                             ? "phi (deg, 0 = leading face, 90 = top)"
-                             : "theta (deg)";
+    const char* around =
+        m.from_leading_face() ? "phi (deg, 0 = leading face, 90 = top)" : "theta (deg)";
     FigurePanel p{around, along, false, {}};
     p.map = std::move(map);
     draw_figure({fmt::format("{}: shear power, {:.3g} s", m.name(), r.window_s()), {p}},

@@ -51,8 +51,7 @@ TEST(CylindricalGrid, SpreadsASphereWithoutLoss) {
   }
   // The fraction between two parallel planes is the spherical segment's: the slab
   // |x| < R/2 of a sphere of radius R holds 11/16 of its volume.
-  EXPECT_NEAR(detail::sphere_below(0.5, 1.0) - detail::sphere_below(-0.5, 1.0), 11.0 / 16.0,
-              1e-15);
+  EXPECT_NEAR(detail::sphere_below(0.5, 1.0) - detail::sphere_below(-0.5, 1.0), 11.0 / 16.0, 1e-15);
 }
 
 // An analytic field fixed in the stirrer's frame, sampled at points that turn with it, comes

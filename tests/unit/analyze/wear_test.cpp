@@ -38,8 +38,7 @@ Slide slide_on_plane(double v0, double mu, double g) {
   const double mass = 7800 * 4.0 / 3.0 * pi * std::pow(radius, 3);
   const double dt = linear_contact_duration_s(1e6, mass, 0.3) / 50;
   Simulation sim(setup, test::settings(dt, {0, 0, -g}, 0.1 * radius));
-  sim.add_particle(
-      {{0, 0, radius - mass * g / 1e6}, {v0, 0, 0}, {}, radius, 0});
+  sim.add_particle({{0, 0, radius - mass * g / 1e6}, {v0, 0, 0}, {}, radius, 0});
   sim.initialize();
   const EnergyLedger start = sim.ledger();
   sim.record_contact_increments(true);
@@ -136,7 +135,8 @@ TEST(SurfaceMap, CellsCoverEachSurface) {
   const Vec3 up{0, 0, 1};
   // A point at phi on the +along half, and its mirror image on the other half.
   auto at = [&](double phi, double side) {
-    return centre + along * (side * out) + lead * (side * r * std::cos(phi)) + up * (r * std::sin(phi));
+    return centre + along * (side * out) + lead * (side * r * std::cos(phi)) +
+           up * (r * std::sin(phi));
   };
   for (double side : {1.0, -1.0}) {
     EXPECT_EQ(m.cell_of(at(0.3, side), 0.0) % 4, 0u) << side;             // leading
@@ -163,8 +163,7 @@ TEST(WearRecorder, MapsAndBeadsAddUpToTheLedger) {
     const ShapeGroup* group = shape.group >= 0 ? &c.setup.groups[0] : nullptr;
     const bool plane = std::holds_alternative<Plane>(shape.geometry);
     maps.emplace_back(s, shape, group, Vec3{0, 0, 0}, Vec3{0, 0, 1},
-                      plane ? 0.5 * c.mill.chamber_diameter_m : c.mill.chamber_height_m, 0.003,
-                      12);
+                      plane ? 0.5 * c.mill.chamber_diameter_m : c.mill.chamber_height_m, 0.003, 12);
   }
   WearRecorder rec(sim, std::move(maps), 0.0);
   const EnergyLedger start = sim.ledger();
