@@ -60,7 +60,7 @@ stirdem_layer(analyze
           stirdem/analyze/spectra.cpp stirdem/analyze/energy_split.cpp
           stirdem/analyze/mill_summary.cpp stirdem/analyze/fields.cpp
           stirdem/analyze/sampling_recorders.cpp
-          stirdem/analyze/wear_recorder.cpp
+          stirdem/analyze/wear_recorder.cpp stirdem/analyze/wear_models.cpp
   LINKS stirdem::engine stirdem::case)
 stirdem_layer(output
   SOURCES stirdem/output/run_directory.cpp stirdem/output/csv_writer.cpp
@@ -71,6 +71,7 @@ stirdem_layer(output
 target_compile_definitions(stirdem_output
   PRIVATE STIRDEM_FIGURES_SCRIPT="${PROJECT_SOURCE_DIR}/python/stirdem_figures.py")
 stirdem_layer(app SOURCES stirdem/app/scene_job.cpp stirdem/app/mill_job.cpp stirdem/app/lab_jobs.cpp
+              stirdem/app/wear_jobs.cpp
               LINKS stirdem::output stirdem::lab)
 
 # The build fails on an include that goes up (or across) the layers.
@@ -101,6 +102,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 
 add_executable(stirdem cli/main.cpp cli/run_command.cpp cli/check_command.cpp
                cli/convert_command.cpp cli/lab_command.cpp cli/compare_command.cpp cli/keys_command.cpp
+               cli/wear_command.cpp
                ${CMAKE_CURRENT_BINARY_DIR}/default_case.cpp)
 target_include_directories(stirdem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stirdem PRIVATE stirdem::app CLI11::CLI11 stirdem_warnings)

@@ -36,5 +36,6 @@ void add_convert_command(CLI::App& app, int& exit_status);
 void add_lab_command(CLI::App& app, int& exit_status);
 void add_compare_command(CLI::App& app, int& exit_status);
 void add_keys_command(CLI::App& app, int& exit_status);
+void add_wear_command(CLI::App& app, int& exit_status);
 
 }  // namespace stirdem::cli

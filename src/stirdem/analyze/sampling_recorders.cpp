@@ -25,8 +25,8 @@ std::vector<SurfaceMap> mill_surface_maps(const MillCase& c) {
     const double extent = std::holds_alternative<Plane>(shape.geometry)
                               ? 0.5 * c.mill.chamber_diameter_m
                               : c.mill.chamber_height_m;
-    maps.emplace_back(s, shape, group, Vec3{0, 0, 0}, Vec3{0, 0, 1}, extent,
-                      c.wear.surface_cell_m, c.wear.around_cells);
+    maps.emplace_back(s, shape, group, Vec3{0, 0, 0}, Vec3{0, 0, 1}, extent, c.wear.surface_cell_m,
+                      c.wear.around_cells);
   }
   return maps;
 }

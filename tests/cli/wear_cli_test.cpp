@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: MIT
+// A mill run with [fields] and [wear]: its fields, surface maps and bead wear files, adding up
+// to its summary; `stirdem wear calibrate` and `predict` on the example bead-wear table (a
+// prediction of the calibration's own run and hours gives back the lab's loss); and their bad
+// input.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/cli.hpp"
+
+namespace stirdem {
+namespace {
+
+using test::num;
+
+const std::string kLabWear =
+    std::string(STIRDEM_SOURCE_DIR) + "/examples/09_lab_data/bead_wear_example.tsv";
+
+// The small pin mill, short, with fields and wear recorded (once for all the tests here).
+const std::filesystem::path& recorded_run() {
+  static const std::filesystem::path out = [] {
+    const auto dir = test::scratch_dir("wear_cli");
+    std::string text = test::with(test::read_text(test::example("08_small_pin_mill")),
+                                  "sampling_revolutions = 4", "sampling_revolutions = 1");
+    text +=
+        "\n[fields]\nrecord = true\ncell_r_m = 0.003\ntheta_cells = 4\n\n[wear]\nrecord = true\n";
+    std::ofstream(dir / "case.toml") << text;
+    const auto r = test::run_stirdem("run " + (dir / "case.toml").string() + " --out " +
+                                     (dir / "run").string());
+    EXPECT_EQ(r.exit_status, 0) << r.output;
+    return dir / "run";
+  }();
+  return out;
+}
+
+double column_integral(const std::filesystem::path& csv, const std::string& column,
+                       const std::string& measure) {
+  double s = 0.0;
+  for (const auto& row : test::read_csv(csv)) s += num(row, column) * num(row, measure);
+  return s;
+}
+
+TEST(WearCli, FieldsMapsAndBeadsAddUpToTheSummary) {
+  const auto& run = recorded_run();
+  const auto summary = nlohmann::json::parse(test::read_text(run / "summary.json"));
+  const double dissipation = summary["dissipation_W"]["total"].get<double>();
+  ASSERT_GT(dissipation, 0.0);
+  // The fields' volume integrals are the dissipation by channel, in both frames.
+  for (const char* frame : {"lab", "stirrer"}) {
+    const auto csv = run / "fields" / (std::string(frame) + ".csv");
+    EXPECT_NEAR(column_integral(csv, "dissipation_W_m3", "volume_m3"), dissipation,
+                1e-6 * dissipation)
+        << frame;
+    for (const char* ch : {"normal_damping", "tangential_damping", "sliding"})
+      EXPECT_NEAR(column_integral(csv, std::string(ch) + "_W_m3", "volume_m3"),
+                  summary["dissipation_W"][ch].get<double>(), 1e-6 * dissipation)
+          << frame << " " << ch;
+    EXPECT_TRUE(std::filesystem::exists(run / "fields" / (std::string(frame) + ".vtr")));
+  }
+  EXPECT_TRUE(std::filesystem::exists(run / "fields" / "lab_rz.png"));
+  // Each surface's map integrates to its dissipation in the summary.
+  for (const auto& s : summary["surfaces"]) {
+    const std::string name = s["name"].get<std::string>();
+    const auto csv = run / "surfaces" / (name + ".csv");
+    ASSERT_TRUE(std::filesystem::exists(csv)) << name;
+    EXPECT_NEAR(column_integral(csv, "dissipation_W_m2", "area_m2"),
+                s["dissipation_W"]["total"].get<double>(), 1e-6 * dissipation)
+        << name;
+    EXPECT_TRUE(std::filesystem::exists(run / "surfaces" / (name + ".vtp")));
+  }
+  // The beads take all of it (each bead of a pair half).
+  double beads_W = 0.0;
+  for (const auto& row : test::read_csv(run / "wear" / "beads.csv"))
+    beads_W += num(row, "normal_W") + num(row, "shear_W") + num(row, "rolling_W");
+  EXPECT_NEAR(beads_W, dissipation, 1e-6 * dissipation);
+  ASSERT_EQ(summary["wear"]["classes"].size(), 1u);
+  EXPECT_GT(summary["wear"]["wear_prone_zones"].size(), 0u);
+}
+
+TEST(WearCli, PredictingTheCalibrationGivesBackTheLabLoss) {
+  const auto& run = recorded_run();
+  const auto dir = test::scratch_dir("wear_cli_calibrate");
+  for (const char* model : {"energy", "archard", "shear_impact"}) {
+    const auto file = dir / (std::string(model) + ".toml");
+    const auto c = test::run_stirdem("wear calibrate --sim " + run.string() + " --lab " + kLabWear +
+                                     " --run 2h --model " + model + " --out " + file.string());
+    ASSERT_EQ(c.exit_status, 0) << c.output;
+    const auto p = test::run_stirdem("wear predict --sim " + run.string() + " --model " +
+                                     file.string() + " --hours 2 --lab " + kLabWear + " --out " +
+                                     (dir / model).string() + " --json --no-figures");
+    ASSERT_EQ(p.exit_status, 0) << p.output;
+    const auto j = nlohmann::json::parse(test::read_text(dir / model / "summary.json"));
+    // The lab's 2 h loss, for the simulated charge (the lab weighed 7 kg, the run has 181 g).
+    double lab_g = 0.0;
+    for (const auto& r : j["lab"])
+      if (r["run"] == "2h") lab_g = r["lab_loss_for_simulated_charge_g"].get<double>();
+    ASSERT_GT(lab_g, 0.0);
+    EXPECT_NEAR(j["loss_g"].get<double>(), lab_g, 1e-9 * lab_g) << model;
+    // The classes add up to the total.
+    double classes_g = 0.0;
+    for (const auto& [name, c2] : j["classes"].items()) classes_g += c2["loss_g"].get<double>();
+    EXPECT_NEAR(classes_g, j["loss_g"].get<double>(), 1e-9 * lab_g);
+  }
+}
+
+TEST(WearCli, BadWearInput) {
+  const auto& run = recorded_run();
+  const auto dir = test::scratch_dir("wear_cli_bad");
+  auto refused = [&](const std::string& args, const std::string& says) {
+    const auto r = test::run_stirdem(args);
+    EXPECT_EQ(r.exit_status, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(says), std::string::npos) << args << "\n" << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  };
+  // A run that recorded no wear.
+  const auto plain = dir / "plain";
+  std::filesystem::create_directories(plain);
+  std::ofstream(plain / "summary.json") << R"({"power_mean_W": 1.0, "sampling_s": 1.0})";
+  refused("wear calibrate --sim " + plain.string() + " --lab " + kLabWear,
+          "the run recorded no bead wear");
+  refused("wear calibrate --sim " + (dir / "none").string() + " --lab " + kLabWear,
+          "not a run directory");
+  // A lab run that is not in the table.
+  refused("wear calibrate --sim " + run.string() + " --lab " + kLabWear + " --run 3h",
+          "--run 3h: no such run");
+  // --scale energy without the solids mass.
+  refused("wear calibrate --sim " + run.string() + " --lab " + kLabWear + " --scale energy",
+          "--solids-kg");
+  // A model file of another version, or not a model file.
+  std::ofstream(dir / "v2.toml") << "format = \"stirdem-wear-model\"\nversion = 2\n";
+  refused("wear predict --sim " + run.string() + " --model " + (dir / "v2.toml").string() +
+              " --hours 2 --out " + (dir / "p").string(),
+          "wear model version 2");
+  std::ofstream(dir / "other.toml") << "a = 1\n";
+  refused("wear predict --sim " + run.string() + " --model " + (dir / "other.toml").string() +
+              " --hours 2 --out " + (dir / "p").string(),
+          "not a stirdem wear model");
+  EXPECT_FALSE(std::filesystem::exists(dir / "p"));
+  refused("wear predict --sim " + run.string() + " --model x --hours -1", "--hours");
+}
+
+}  // namespace
+}  // namespace stirdem
