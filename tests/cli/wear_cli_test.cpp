@@ -28,6 +28,10 @@ const std::filesystem::path& recorded_run() {
                                   "sampling_revolutions = 4", "sampling_revolutions = 1");
     text +=
         "\n[fields]\nrecord = true\ncell_r_m = 0.003\ntheta_cells = 4\n\n[wear]\nrecord = true\n";
+    // The stirrer's and the chamber's steel, with Archard's constants (for the depth maps).
+    text +=
+        "\n[[material]]\nname = \"steel\"\ndensity_kg_m3 = 7800\nhardness_Pa = 2e9\n"
+        "archard_coefficient = 1e-4\n";
     std::ofstream(dir / "case.toml") << text;
     const auto r = test::run_stirdem("run " + (dir / "case.toml").string() + " --out " +
                                      (dir / "run").string());
@@ -100,6 +104,15 @@ TEST(WearCli, PredictingTheCalibrationGivesBackTheLabLoss) {
       if (r["run"] == "2h") lab_g = r["lab_loss_for_simulated_charge_g"].get<double>();
     ASSERT_GT(lab_g, 0.0);
     EXPECT_NEAR(j["loss_g"].get<double>(), lab_g, 1e-9 * lab_g) << model;
+    // The depth worn: the wear rate of the deepest cell of each surface times the hours.
+    ASSERT_EQ(j["deepest_surface_wear_m"].size(), 6u);  // wall, floor, lid, shaft, two pins
+    for (const auto& [surface, depth] : j["deepest_surface_wear_m"].items()) {
+      double deepest_rate = 0.0;
+      for (const auto& row : test::read_csv(run / "surfaces" / (surface + ".csv")))
+        deepest_rate = std::max(deepest_rate, num(row, "archard_wear_m_s"));
+      EXPECT_NEAR(depth.get<double>(), deepest_rate * 2 * 3600, 1e-12 * depth.get<double>())
+          << surface;
+    }
     // The classes add up to the total.
     double classes_g = 0.0;
     for (const auto& [name, c2] : j["classes"].items()) classes_g += c2["loss_g"].get<double>();

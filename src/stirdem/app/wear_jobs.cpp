@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "stirdem/analyze/wear_models.hpp"
@@ -168,6 +169,48 @@ ModelFile read_model_file(const std::string& path) {
   if (!(m.spec.constant >= 0.0) || !std::isfinite(m.spec.constant))
     throw InputError(path + ": constant: expected a finite number >= 0");
   return m;
+}
+
+// The depth each surface cell wears in `hours`, from the run's surfaces/*.csv where the
+// surface's material has Archard's K and H (the column archard_wear_m_s): one row per cell
+// into `csv_path`, and the deepest cell of each surface returned.
+nlohmann::json write_surface_depths(const fs::path& run, double hours, const fs::path& csv_path) {
+  nlohmann::json deepest = nlohmann::json::object();
+  const fs::path dir = run / "surfaces";
+  if (!fs::is_directory(dir)) return deepest;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".csv") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  std::unique_ptr<CsvWriter> csv;
+  for (const fs::path& f : files) {
+    const lab::Table t = lab::read_table(f.string());
+    if (t.rows.empty()) continue;
+    const std::vector<std::string>& header = t.rows[0];
+    const int rate = lab::find_column(header, {"archard_wear_m_s"});
+    if (rate < 0) continue;
+    std::vector<std::size_t> coordinates;
+    for (const char* name : {"u_lo", "u_hi", "v_lo_rad", "v_hi_rad"}) {
+      const int c = lab::find_column(header, {name});
+      if (c < 0) throw InputError(f.string() + ": not a stirdem surface map (no " + name + ")");
+      coordinates.push_back(static_cast<std::size_t>(c));
+    }
+    if (!csv)
+      csv = std::make_unique<CsvWriter>(
+          csv_path,
+          std::vector<std::string>{"surface", "u_lo", "u_hi", "v_lo_rad", "v_hi_rad", "depth_m"});
+    double max_depth = 0.0;
+    for (std::size_t r = 1; r < t.rows.size(); ++r) {
+      const double depth =
+          lab::number_at(t, r, static_cast<std::size_t>(rate), "archard_wear_m_s") * hours * 3600.0;
+      max_depth = std::max(max_depth, depth);
+      csv->add(f.stem().string());
+      for (std::size_t c : coordinates) csv->add(lab::number_at(t, r, c, header[c]));
+      csv->add(depth).end_row();
+    }
+    deepest[f.stem().string()] = max_depth;
+  }
+  return deepest;
 }
 
 double exponent_for(const WearModelSpec& spec, const std::vector<BeadDriver>& beads,
@@ -369,6 +412,8 @@ JobReport wear_predict_job(const WearPredictOptions& o) {
                       {"mass_after_g", 1e3 * c.after_kg},
                       {"loss_g", 1e3 * (c.before_kg - c.after_kg)},
                       {"rate_now_g_h", 3.6e6 * c.rate_kg_s}};
+  const nlohmann::json depths =
+      write_surface_depths(o.sim_run, o.hours, dir.staged("surface_depths.csv"));
   nlohmann::json jlab = nlohmann::json::array();
   for (const lab::WearRun& r : lab_runs)
     jlab.push_back({{"run", r.run},
@@ -390,7 +435,8 @@ JobReport wear_predict_job(const WearPredictOptions& o) {
                          {"g_per_kWh", rate_g_h * hours_per_kWh},
                          {"charge_before_g", 1e3 * p.initial_mass_kg},
                          {"classes", jclasses},
-                         {"lab", jlab}};
+                         {"lab", jlab},
+                         {"deepest_surface_wear_m", depths}};
   std::string table = fmt::format(
       "{} model ({} {:.6g}), {}: after {:g} h, {:.4g} g lost of {:.6g} g ({:.4g} g/h now, "
       "{:.4g} g/kWh at the simulated {:.4g} W; diameter exponent {:.3f})\n",
@@ -407,6 +453,9 @@ JobReport wear_predict_job(const WearPredictOptions& o) {
         "g\n",
         r["run"].get<std::string>(), r["hours"].get<double>(), r["lab_loss_g"].get<double>(),
         r["lab_loss_for_simulated_charge_g"].get<double>(), r["predicted_loss_g"].get<double>());
+  for (const auto& [surface, depth] : depths.items())
+    table += fmt::format("  {}: worn {:.3g} um deep in its deepest cell (Archard, its K and H)\n",
+                         surface, 1e6 * depth.get<double>());
   const std::string json = j.dump(2) + "\n";
   dir.write_text("summary.json", json);
   dir.commit();

@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "stirdem/analyze/fields.hpp"
+#include "stirdem/analyze/owned_bins.hpp"
 #include "stirdem/app/mill_job.hpp"
 #include "stirdem/case/mill_case.hpp"
 #include "stirdem/core/constants.hpp"
@@ -138,6 +140,41 @@ TEST(FieldRecorder, DissipationFieldsIntegrateToTheLedger) {
     EXPECT_NEAR(integral("solid_fraction", false), beads_m3, 1e-9 * beads_m3);
     EXPECT_GT(integral("collisions_1_m3_s"), 0.0);
   }
+}
+
+}  // namespace
+}  // namespace stirdem
+
+namespace stirdem {
+namespace {
+
+// Many items into bins on 1 and 2 threads: every bin's sum is the same to the last bit, since
+// each bin is summed by one thread in item order.
+TEST(OwnedBins, SumsDoNotDependOnTheThreadCount) {
+  const std::size_t items = 50000, bins = 777;
+  std::vector<double> value(items);
+  std::vector<std::uint32_t> bin_of(items);
+  for (std::size_t k = 0; k < items; ++k) value[k] = std::sin(0.37 * k) * 1e-3 + 1.0 / (k + 1);
+  auto sums = [&](int threads) {
+    std::vector<double> sum(bins, 0.0);
+    place_then_add(
+        threads, items,
+        [&](std::size_t k) { bin_of[k] = static_cast<std::uint32_t>((k * 7919) % bins); },
+        [&](auto&& owns) {
+          for (std::size_t k = 0; k < items; ++k)
+            if (owns(bin_of[k])) sum[bin_of[k]] += value[k];
+        });
+    return sum;
+  };
+  const std::vector<double> one = sums(1), two = sums(2);
+  double total = 0.0;
+  for (std::size_t b = 0; b < bins; ++b) {
+    EXPECT_EQ(std::memcmp(&one[b], &two[b], sizeof(double)), 0) << b;
+    total += one[b];
+  }
+  double want = 0.0;
+  for (double v : value) want += v;
+  EXPECT_NEAR(total, want, 1e-9 * want);
 }
 
 }  // namespace
