@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -81,6 +82,15 @@ TEST(WearCli, FieldsMapsAndBeadsAddUpToTheSummary) {
   for (const auto& row : test::read_csv(run / "wear" / "beads.csv"))
     beads_W += num(row, "normal_W") + num(row, "shear_W") + num(row, "rolling_W");
   EXPECT_NEAR(beads_W, dissipation, 1e-6 * dissipation);
+  // The VTK files read as VTK XML: every array as long as its cells, points and coordinates.
+  std::string files;
+  for (const auto& d : {run / "fields", run / "surfaces"})
+    for (const auto& e : std::filesystem::directory_iterator(d))
+      if (e.path().extension() == ".vtr" || e.path().extension() == ".vtp")
+        files += " " + e.path().string();
+  const std::string check = "/usr/bin/python3 " + std::string(STIRDEM_SOURCE_DIR) +
+                            "/scripts/check_vtk_xml.py" + files;
+  EXPECT_EQ(std::system(check.c_str()), 0) << check;
   ASSERT_EQ(summary["wear"]["classes"].size(), 1u);
   EXPECT_GT(summary["wear"]["wear_prone_zones"].size(), 0u);
 }

@@ -80,8 +80,9 @@ std::size_t CylindricalGrid::cell_of(const Local& l, double frame_angle_rad) con
 }
 
 FieldRecorder::FieldRecorder(const Simulation& sim, std::vector<FieldFrame> frames,
-                             double state_interval_s)
+                             double state_interval_s, double gaussian_width_m)
     : frames_(std::move(frames)),
+      gaussian_width_m_(gaussian_width_m),
       state_interval_s_(state_interval_s),
       start_s_(sim.time_s()),
       end_s_(sim.time_s()),
@@ -129,13 +130,22 @@ void FieldRecorder::on_step(const Simulation& sim) {
       [&](auto&& owns) {
         for (std::size_t k = 0; k < incs.size(); ++k) {
           const ContactIncrement& inc = incs[k];
+          auto add = [&](FieldCell& c, double weight) {
+            for (std::size_t ch = 0; ch < kChannelCount; ++ch)
+              c.channel_J.J[ch] += weight * inc.energy_J.J[ch];
+            c.loss_by_kind_J[index_of(inc.kind)] += weight * inc.energy_J.sum(ChannelRole::loss);
+            if (inc.impact) c.impacts += weight;
+          };
           for (std::size_t f = 0; f < nf; ++f) {
+            if (gaussian_width_m_ > 0.0) {
+              frames_[f].grid.spread(locals_[k], angle[f], CylindricalGrid::Kernel::gaussian,
+                                     gaussian_width_m_, [&](std::size_t cell, double weight) {
+                                       if (owns(cell)) add(frames_[f].cells[cell], weight);
+                                     });
+              continue;
+            }
             const std::uint32_t cell = cell_index_[k * nf + f];
-            if (!owns(cell)) continue;
-            FieldCell& c = frames_[f].cells[cell];
-            c.channel_J += inc.energy_J;
-            c.loss_by_kind_J[index_of(inc.kind)] += inc.energy_J.sum(ChannelRole::loss);
-            if (inc.impact) c.impacts += 1.0;
+            if (owns(cell)) add(frames_[f].cells[cell], 1.0);
           }
         }
       });
@@ -162,18 +172,29 @@ void FieldRecorder::sample_particles(const Simulation& sim) {
             const CylindricalGrid::Local& l = locals_[i];
             const double r_i = p.radius_m[i];
             const double volume = 4.0 / 3.0 * pi * r_i * r_i * r_i;
-            f.grid.spread_sphere(l, angle[k], r_i, [&](std::size_t cell, double fraction) {
-              if (owns(cell)) f.cells[cell].volume_m3 += fraction * volume;
-            });
-            const std::uint32_t cell = cell_index_[i * nf + k];
-            if (!owns(cell)) continue;
-            FieldCell& c = f.cells[cell];
             const Vec3& v = p.velocity_m_s[i];
             const Vec3 cyl{dot(v, l.radial), dot(v, l.tangential), dot(v, f.grid.axis())};
-            c.particles += 1.0;
-            c.velocity_m_s += cyl;
-            c.relative_theta_velocity_m_s += cyl.y - omega * l.r_m;
-            c.speed2_m2_s2 += norm2(v);
+            auto add = [&](FieldCell& c, double weight, bool with_volume) {
+              if (with_volume) c.volume_m3 += weight * volume;
+              c.particles += weight;
+              c.velocity_m_s += cyl * weight;
+              c.relative_theta_velocity_m_s += weight * (cyl.y - omega * l.r_m);
+              c.speed2_m2_s2 += weight * norm2(v);
+            };
+            if (gaussian_width_m_ > 0.0) {
+              f.grid.spread(l, angle[k], CylindricalGrid::Kernel::gaussian, gaussian_width_m_,
+                            [&](std::size_t cell, double weight) {
+                              if (owns(cell)) add(f.cells[cell], weight, true);
+                            });
+              continue;
+            }
+            // Binned: the velocities by the centre's cell, the volume spread over the sphere's.
+            f.grid.spread(l, angle[k], CylindricalGrid::Kernel::sphere, r_i,
+                          [&](std::size_t cell, double fraction) {
+                            if (owns(cell)) f.cells[cell].volume_m3 += fraction * volume;
+                          });
+            const std::uint32_t cell = cell_index_[i * nf + k];
+            if (owns(cell)) add(f.cells[cell], 1.0, false);
           }
         }
       });

@@ -51,13 +51,15 @@ class CylindricalGrid {
   }
   // The cell of a point, its angle turned back by `frame_angle_rad` (a rotating frame).
   std::size_t cell_of(const Local& l, double frame_angle_rad) const;
-  // f(cell, fraction) for each cell that a sphere of radius `radius_m` centred at l reaches,
-  // with the fraction of its volume there: the product of the fractions of its volume between
-  // each pair of cell faces in r, z and theta (arc length r dtheta), each exact for a sphere
-  // between two parallel planes, so that the fractions add up to 1 (edge cells take what lies
-  // beyond the grid).
+  // f(cell, fraction) for each cell that a kernel of size `size_m` centred at l reaches, with
+  // the fraction of its weight there: the product of its fractions between each pair of cell
+  // faces in r, z and theta (arc length r dtheta), so that they add up to 1 (edge cells take
+  // what lies beyond the grid). The sphere's fractions (size: its radius) are its volume's,
+  // exact between parallel planes; the Gaussian's (size: its width w, cut at 3 w) its integral
+  // over the cell (coarse graining, Weinhart et al. 2012).
+  enum class Kernel { sphere, gaussian };
   template <class F>
-  void spread_sphere(const Local& l, double frame_angle_rad, double radius_m, F&& f) const;
+  void spread(const Local& l, double frame_angle_rad, Kernel kernel, double size_m, F&& f) const;
 
   const Vec3& axis() const { return axis_; }
 
@@ -74,15 +76,23 @@ inline double sphere_below(double x, double radius) {
   const double h = std::clamp(x + radius, 0.0, 2.0 * radius);
   return h * h * (3.0 * radius - h) / (4.0 * radius * radius * radius);
 }
-// f(index, fraction) for the cells of width w (n of them from 0) that [c - R, c + R] reaches.
-template <class F>
-void spread_1d(double c, double radius, double w, std::size_t n, bool periodic, F&& f) {
-  const auto lo = static_cast<long>(std::floor((c - radius) / w));
-  const auto hi = static_cast<long>(std::floor((c + radius) / w));
+// The fraction of a Gaussian of width w, cut at 3 w, below x from its centre.
+inline double gaussian_below(double x, double w) {
+  const double cut = std::erf(3.0 / std::sqrt(2.0));
+  const double u = std::clamp(x / w, -3.0, 3.0);
+  return 0.5 * (1.0 + std::erf(u / std::sqrt(2.0)) / cut);
+}
+// f(index, fraction) for the cells of width w (n of them from 0) that [c - reach, c + reach]
+// reaches; below(x) is the kernel's fraction below x from its centre.
+template <class Below, class F>
+void spread_1d(double c, double reach, double w, std::size_t n, bool periodic, Below&& below_of,
+               F&& f) {
+  const auto lo = static_cast<long>(std::floor((c - reach) / w));
+  const auto hi = static_cast<long>(std::floor((c + reach) / w));
   const auto last = static_cast<long>(n) - 1;
   for (long k = lo; k <= hi; ++k) {
-    const double below = k == lo ? 0.0 : sphere_below(static_cast<double>(k) * w - c, radius);
-    const double above = k == hi ? 1.0 : sphere_below(static_cast<double>(k + 1) * w - c, radius);
+    const double below = k == lo ? 0.0 : below_of(static_cast<double>(k) * w - c);
+    const double above = k == hi ? 1.0 : below_of(static_cast<double>(k + 1) * w - c);
     long cell = k;
     if (periodic)
       cell = ((k % (last + 1)) + last + 1) % (last + 1);
@@ -94,18 +104,29 @@ void spread_1d(double c, double radius, double w, std::size_t n, bool periodic, 
 }  // namespace detail
 
 template <class F>
-void CylindricalGrid::spread_sphere(const Local& l, double frame_angle_rad, double radius_m,
-                                    F&& f) const {
+void CylindricalGrid::spread(const Local& l, double frame_angle_rad, Kernel kernel, double size_m,
+                             F&& f) const {
   double theta = l.theta_rad - frame_angle_rad;
   theta -= 2.0 * pi * std::floor(theta / (2.0 * pi));
-  const double arc_radius = nt_ > 1 ? radius_m / std::max(l.r_m, radius_m) : 0.0;
-  detail::spread_1d(l.z_m - z_min_, radius_m, dz_, nz_, false, [&](std::size_t iz, double wz) {
-    detail::spread_1d(l.r_m, radius_m, dr_, nr_, false, [&](std::size_t ir, double wr) {
-      if (nt_ == 1) return f(index(ir, 0, iz), wz * wr);
-      detail::spread_1d(theta, arc_radius, dtheta_, nt_, true,
-                        [&](std::size_t it, double wt) { f(index(ir, it, iz), wz * wr * wt); });
-    });
-  });
+  const bool sphere = kernel == Kernel::sphere;
+  const double reach = sphere ? size_m : 3.0 * size_m;
+  auto below = [sphere](double size) {
+    return [sphere, size](double x) {
+      return sphere ? detail::sphere_below(x, size) : detail::gaussian_below(x, size);
+    };
+  };
+  // Around the axis the kernel's size is an angle: its size over r (at least the size).
+  const double arc = size_m / std::max(l.r_m, size_m);
+  detail::spread_1d(
+      l.z_m - z_min_, reach, dz_, nz_, false, below(size_m), [&](std::size_t iz, double wz) {
+        detail::spread_1d(
+            l.r_m, reach, dr_, nr_, false, below(size_m), [&](std::size_t ir, double wr) {
+              if (nt_ == 1) return f(index(ir, 0, iz), wz * wr);
+              detail::spread_1d(
+                  theta, reach / size_m * arc, dtheta_, nt_, true, below(arc),
+                  [&](std::size_t it, double wt) { f(index(ir, it, iz), wz * wr * wt); });
+            });
+      });
 }
 
 // What each cell of a field accumulates over the window.
@@ -139,7 +160,10 @@ struct FieldFrame {
 // record its contact increments.
 class FieldRecorder {
  public:
-  FieldRecorder(const Simulation& sim, std::vector<FieldFrame> frames, double state_interval_s);
+  // `gaussian_width_m` > 0: coarse graining, every quantity spread with a Gaussian of that
+  // width instead of binned in one cell (the volume by the Gaussian too).
+  FieldRecorder(const Simulation& sim, std::vector<FieldFrame> frames, double state_interval_s,
+                double gaussian_width_m = 0.0);
   void on_step(const Simulation& sim);
 
   double window_s() const { return end_s_ - start_s_; }
@@ -154,6 +178,7 @@ class FieldRecorder {
   void place(std::size_t k, const Vec3& x, const std::vector<double>& angle);
 
   std::vector<FieldFrame> frames_;
+  double gaussian_width_m_;
   bool with_theta_ = false;
   std::vector<std::uint32_t> cell_index_;
   std::vector<CylindricalGrid::Local> locals_;

@@ -30,7 +30,9 @@ class SamplingRecorders {
         spectra_(
             {c.spectrum_classes == SpectrumClasses::log, c.classes_per_decade, c.class_width_J},
             c.species, c.class_width_J) {
-    if (c.fields.record) fields_.emplace(sim, mill_field_frames(c), c.fields.state_interval_s);
+    if (c.fields.record)
+      fields_.emplace(sim, mill_field_frames(c), c.fields.state_interval_s,
+                      c.fields.gaussian_width_m);
     if (c.wear.record) wear_.emplace(sim, mill_surface_maps(c), c.wear.shear_impact_threshold_J);
     sim.record_contact_increments(fields_ || wear_);
   }

@@ -356,6 +356,12 @@ std::vector<TableSpec> mill_schema() {
                    "cells around the axis in the lab frame (1: averaged around the axis)"),
            integer("stirrer_theta_cells", 36, 1, 3600,
                    "cells around the axis in the stirrer's frame (theta from pin 1)"),
+           other("kernel", OptionType::choice, std::string("bins"), "",
+                 "bins (each contact's energy in the cell of its contact point, each bead in "
+                 "its centre's cell) or gaussian (coarse graining: spread with a Gaussian)",
+                 {"bins", "gaussian"}),
+           positive("kernel_width_m", std::nullopt, "m",
+                    "width w of the Gaussian (cut at 3 w; default: the largest bead radius)"),
            positive("state_interval_s", std::nullopt, "s",
                     "interval of the particle samples (solid fraction, velocity, granular "
                     "temperature; default: 50 time steps)"),

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 
 #include "stirdem/case/case_reader.hpp"
@@ -118,6 +119,14 @@ class MillReader {
     f.stirrer_theta_cells = static_cast<int>(fields.integer("stirrer_theta_cells"));
     f.state_interval_s =
         fields.optional_real("state_interval_s").value_or(50.0 * c.settings.time_step_s);
+    if (fields.text("kernel") == "gaussian") {
+      double largest_m = 0.0;
+      for (const auto& d : c.diameters_m)
+        for (double x : d) largest_m = std::max(largest_m, x);
+      f.gaussian_width_m = fields.optional_real("kernel_width_m").value_or(0.5 * largest_m);
+    } else if (fields.has("kernel_width_m")) {
+      throw InputError(fields.where("kernel_width_m") + "a width goes with kernel = \"gaussian\"");
+    }
     WearOptions& w = c.wear;
     w.record = wear.boolean("record");
     w.surface_cell_m = wear.optional_real("surface_cell_m").value_or(0.5 * c.mill.pin_diameter_m);
@@ -324,18 +333,20 @@ std::string resolved_case_toml(const MillCase& c) {
   const std::string header = fmt::format(
       "# stirdem resolved case, from {}\n# time step {:.6g} s = shortest contact ({}) / {:.2f}\n",
       c.source, c.settings.time_step_s, c.time_step_limit.limiting_pair, c.steps_per_contact);
-  return header +
-         format_resolved_tables(
-             c.tables, {{"run.time_step_s", fmt::format("{}", c.settings.time_step_s)},
-                        {"run.neighbor_skin_m", fmt::format("{}", c.settings.neighbor_skin_m)},
-                        {"run.settle_kinetic_J", fmt::format("{}", c.settle_kinetic_J)},
-                        {"run.spin_up_s", fmt::format("{}", c.spin_up_s)},
-                        {"run.sampling_s", fmt::format("{}", c.sampling_s)},
-                        {"output.power_interval_s", fmt::format("{}", c.power_interval_s)},
-                        {"fields.cell_r_m", fmt::format("{}", c.fields.cell_r_m)},
-                        {"fields.cell_z_m", fmt::format("{}", c.fields.cell_z_m)},
-                        {"fields.state_interval_s", fmt::format("{}", c.fields.state_interval_s)},
-                        {"wear.surface_cell_m", fmt::format("{}", c.wear.surface_cell_m)}});
+  std::map<std::string, std::string> filled{
+      {"run.time_step_s", fmt::format("{}", c.settings.time_step_s)},
+      {"run.neighbor_skin_m", fmt::format("{}", c.settings.neighbor_skin_m)},
+      {"run.settle_kinetic_J", fmt::format("{}", c.settle_kinetic_J)},
+      {"run.spin_up_s", fmt::format("{}", c.spin_up_s)},
+      {"run.sampling_s", fmt::format("{}", c.sampling_s)},
+      {"output.power_interval_s", fmt::format("{}", c.power_interval_s)},
+      {"fields.cell_r_m", fmt::format("{}", c.fields.cell_r_m)},
+      {"fields.cell_z_m", fmt::format("{}", c.fields.cell_z_m)},
+      {"fields.state_interval_s", fmt::format("{}", c.fields.state_interval_s)},
+      {"wear.surface_cell_m", fmt::format("{}", c.wear.surface_cell_m)}};
+  if (c.fields.gaussian_width_m > 0.0)
+    filled["fields.kernel_width_m"] = fmt::format("{}", c.fields.gaussian_width_m);
+  return header + format_resolved_tables(c.tables, filled);
 }
 
 std::string describe_mill_case(const MillCase& c) {

@@ -38,7 +38,7 @@ TEST(CylindricalGrid, SpreadsASphereWithoutLoss) {
   // Centred on a z face: half below, half above (a sphere cut through its centre).
   const auto l = g.local({0.0150, 0.0010, 0.0300});
   double total = 0.0, below = 0.0;
-  g.spread_sphere(l, 0.0, 0.003, [&](std::size_t cell, double f) {
+  g.spread(l, 0.0, CylindricalGrid::Kernel::sphere, 0.003, [&](std::size_t cell, double f) {
     EXPECT_GE(f, -1e-15);  // (a rounding below zero where a cell holds almost nothing)
     total += f;
     if (cell / (g.r_cells() * g.theta_cells()) < 10) below += f;
@@ -48,9 +48,24 @@ TEST(CylindricalGrid, SpreadsASphereWithoutLoss) {
   // Near the axis and beyond the grid's edges the fractions still add up to 1.
   for (const Vec3& x : {Vec3{0.0005, 0, 0.001}, Vec3{0.0299, 0, 0.0599}, Vec3{0, -0.001, 0.02}}) {
     total = 0.0;
-    g.spread_sphere(g.local(x), 1.0, 0.004, [&](std::size_t, double f) { total += f; });
+    g.spread(g.local(x), 1.0, CylindricalGrid::Kernel::sphere, 0.004,
+             [&](std::size_t, double f) { total += f; });
     EXPECT_NEAR(total, 1.0, 1e-14);
   }
+  // The Gaussian's fractions add up to 1 too, and lie symmetric about a cell's centre.
+  const auto mid = g.local({0.0165, 0, 0.0315});  // the centre of cell (5, 0, 10)
+  std::vector<double> by_r(g.r_cells(), 0.0);
+  total = 0.0;
+  g.spread(mid, 0.0, CylindricalGrid::Kernel::gaussian, 0.002, [&](std::size_t cell, double f) {
+    by_r[cell % g.r_cells()] += f;
+    total += f;
+  });
+  EXPECT_NEAR(total, 1.0, 1e-14);
+  EXPECT_NEAR(by_r[4], by_r[6], 1e-14);
+  EXPECT_GT(by_r[5], by_r[4]);
+  // Its fraction within one width of the centre: erf(1 / sqrt 2) of the cut Gaussian.
+  EXPECT_NEAR(detail::gaussian_below(1.0, 1.0) - detail::gaussian_below(-1.0, 1.0),
+              std::erf(1.0 / std::sqrt(2.0)) / std::erf(3.0 / std::sqrt(2.0)), 1e-15);
   // The fraction between two parallel planes is the spherical segment's: the slab
   // |x| < R/2 of a sphere of radius R holds 11/16 of its volume.
   EXPECT_NEAR(detail::sphere_below(0.5, 1.0) - detail::sphere_below(-0.5, 1.0), 11.0 / 16.0, 1e-15);
@@ -103,43 +118,47 @@ TEST(FieldRecorder, DissipationFieldsIntegrateToTheLedger) {
     return std::vector<FieldFrame>{{"lab", grid(6), -1, {}},
                                    {"stirrer", grid(12), c.stirrer_group, {}}};
   };
+  // Binned, and coarse grained with a Gaussian of 3 mm: both conserve every quantity.
   FieldRecorder rec(sim, frames(), state_interval_s);
+  FieldRecorder coarse(sim, frames(), state_interval_s, 0.003);
   const EnergyLedger start = sim.ledger();
   for (int k = 0; k < 1200; ++k) {
     sim.step();
     rec.on_step(sim);
+    coarse.on_step(sim);
   }
   const ChannelEnergies ledger = sim.ledger().channel_J - start.channel_J;
   ASSERT_GT(ledger.losses(), 0.0);
   EXPECT_EQ(rec.state_samples(), 48u);
   double beads_m3 = 0.0;
   for (double r : sim.particles().radius_m) beads_m3 += 4.0 / 3.0 * pi * r * r * r;
-  for (const FieldFrame& f : rec.frames()) {
-    const std::vector<FieldQuantity> q = field_quantities(rec, f);
-    auto integral = [&](const std::string& name, bool per_time = true) {
-      for (const FieldQuantity& fq : q)
-        if (fq.name == name) {
-          double s = 0.0;
-          for (std::size_t k = 0; k < fq.values.size(); ++k)
-            s += fq.values[k] * f.grid.volume_m3(k);
-          return per_time ? s * rec.window_s() : s;
-        }
-      ADD_FAILURE() << "no field " << name;
-      return 0.0;
-    };
-    for (const ChannelInfo& ch : kChannels) {
-      const double want = ledger[ch.channel];
-      EXPECT_NEAR(integral(std::string(ch.name) + "_W_m3"), want, 1e-9 * ledger.losses())
-          << f.name << " " << ch.name;
+  for (const FieldRecorder* r : {&rec, &coarse})
+    for (const FieldFrame& f : r->frames()) {
+      const std::vector<FieldQuantity> q = field_quantities(*r, f);
+      auto integral = [&](const std::string& name, bool per_time = true) {
+        for (const FieldQuantity& fq : q)
+          if (fq.name == name) {
+            double s = 0.0;
+            for (std::size_t k = 0; k < fq.values.size(); ++k)
+              s += fq.values[k] * f.grid.volume_m3(k);
+            return per_time ? s * r->window_s() : s;
+          }
+        ADD_FAILURE() << "no field " << name;
+        return 0.0;
+      };
+      for (const ChannelInfo& ch : kChannels) {
+        const double want = ledger[ch.channel];
+        EXPECT_NEAR(integral(std::string(ch.name) + "_W_m3"), want, 1e-9 * ledger.losses())
+            << f.name << " " << ch.name;
+      }
+      EXPECT_NEAR(integral("dissipation_W_m3"), ledger.losses(), 1e-9 * ledger.losses());
+      double kinds = 0.0;
+      for (const ContactKindInfo& k : kContactKinds)
+        kinds += integral(std::string(k.name) + "_dissipation_W_m3");
+      EXPECT_NEAR(kinds, ledger.losses(), 1e-9 * ledger.losses());
+      EXPECT_NEAR(integral("solid_fraction", false), beads_m3, 1e-9 * beads_m3);
+      EXPECT_GT(integral("collisions_1_m3_s"), 0.0);
     }
-    EXPECT_NEAR(integral("dissipation_W_m3"), ledger.losses(), 1e-9 * ledger.losses());
-    double kinds = 0.0;
-    for (const ContactKindInfo& k : kContactKinds)
-      kinds += integral(std::string(k.name) + "_dissipation_W_m3");
-    EXPECT_NEAR(kinds, ledger.losses(), 1e-9 * ledger.losses());
-    EXPECT_NEAR(integral("solid_fraction", false), beads_m3, 1e-9 * beads_m3);
-    EXPECT_GT(integral("collisions_1_m3_s"), 0.0);
-  }
 }
 
 }  // namespace
