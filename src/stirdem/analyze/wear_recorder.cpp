@@ -126,9 +126,15 @@ std::size_t SurfaceMap::cell_of(const Vec3& world_point_m, double angle_rad) con
       break;
     case Layout::along:
       if (mirrored_half_ && along < s_axis_m_) v = pi - v;
-      if (flat_ends_)
-        iu = along < 0.0 ? 0 : along > length_m_ ? nu_ - 1 : 1 + clamp_index(along / du_, nu_ - 2);
-      else
+      if (flat_ends_) {
+        // The face or the side, whichever is nearer: a contact point lies inside the overlap,
+        // so one on an end face is just inside the end, not beyond it.
+        const double to_side = radius_m_ - norm(across);
+        if (std::min(along, length_m_ - along) < to_side)
+          iu = along < 0.5 * length_m_ ? 0 : nu_ - 1;
+        else
+          iu = 1 + clamp_index(along / du_, nu_ - 2);
+      } else
         iu = clamp_index((along - u0_) / du_, nu_);
       break;
   }

@@ -148,6 +148,12 @@ TEST(SurfaceMap, CellsCoverEachSurface) {
   EXPECT_EQ(m.cell_of(rotate_about(p, {0, 0, 1}, 1.1), 1.1), m.cell_of(p, 0.0));
   // The tip faces are rows of their own.
   EXPECT_EQ(m.part(m.cell_of(cyl.end_m + along * 1e-5, 0.0)), "end_face");
+  // A contact point lies inside the overlap: half an overlap inside the tip face is the face,
+  // half an overlap inside the side next to the tip is the side.
+  const double half_overlap = 2e-5;
+  EXPECT_EQ(m.part(m.cell_of(cyl.end_m - along * half_overlap + up * (0.5 * r), 0.0)), "end_face");
+  EXPECT_EQ(m.part(m.cell_of(cyl.start_m + along * half_overlap, 0.0)), "start_face");
+  EXPECT_EQ(m.part(m.cell_of(cyl.end_m - along * 0.001 + up * (r - half_overlap), 0.0)), "side");
 }
 
 TEST(WearRecorder, MapsAndBeadsAddUpToTheLedger) {
