@@ -88,8 +88,8 @@ TEST(WearCli, FieldsMapsAndBeadsAddUpToTheSummary) {
     for (const auto& e : std::filesystem::directory_iterator(d))
       if (e.path().extension() == ".vtr" || e.path().extension() == ".vtp")
         files += " " + e.path().string();
-  const std::string check = "/usr/bin/python3 " + std::string(STIRDEM_SOURCE_DIR) +
-                            "/scripts/check_vtk_xml.py" + files;
+  const std::string check =
+      "/usr/bin/python3 " + std::string(STIRDEM_SOURCE_DIR) + "/scripts/check_vtk_xml.py" + files;
   EXPECT_EQ(std::system(check.c_str()), 0) << check;
   ASSERT_EQ(summary["wear"]["classes"].size(), 1u);
   EXPECT_GT(summary["wear"]["wear_prone_zones"].size(), 0u);
