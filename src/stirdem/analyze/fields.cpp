@@ -16,17 +16,6 @@ std::size_t cells_across(double length_m, double cell_m) {
   return static_cast<std::size_t>(std::max(1.0, std::round(length_m / cell_m)));
 }
 
-// A unit vector normal to `a`.
-Vec3 any_normal(const Vec3& a) {
-  const Vec3 t = std::abs(a.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-  return normalized(t - a * dot(t, a));
-}
-
-std::size_t clamp_index(double u, std::size_t n) {
-  if (!(u > 0.0)) return 0;
-  return std::min(static_cast<std::size_t>(u), n - 1);
-}
-
 }  // namespace
 
 CylindricalGrid::CylindricalGrid(Vec3 axis_point_m, Vec3 axis, double r_max_m, double z_min_m,
@@ -40,7 +29,7 @@ CylindricalGrid::CylindricalGrid(Vec3 axis_point_m, Vec3 axis, double r_max_m, d
   if (!(r_max_m > 0.0) || !(z_max_m > z_min_m))
     throw std::invalid_argument("a field grid needs a radius and a height");
   // The radial reference: the x axis where the axis is z (so theta is the usual angle).
-  e1_ = any_normal(axis_);
+  e1_ = detail::unit_normal_to(axis_);
   e2_ = cross(axis_, e1_);
   dr_ = r_max_m / static_cast<double>(nr_);
   dz_ = (z_max_m - z_min_m) / static_cast<double>(nz_);
@@ -69,12 +58,12 @@ CylindricalGrid::Local CylindricalGrid::local(const Vec3& x, bool with_theta) co
 }
 
 std::size_t CylindricalGrid::cell_of(const Local& l, double frame_angle_rad) const {
-  const std::size_t ir = clamp_index(l.r_m * inv_dr_, nr_);
-  const std::size_t iz = clamp_index((l.z_m - z_min_) * inv_dz_, nz_);
+  const std::size_t ir = detail::clamp_index(l.r_m * inv_dr_, nr_);
+  const std::size_t iz = detail::clamp_index((l.z_m - z_min_) * inv_dz_, nz_);
   std::size_t it = 0;
   if (nt_ > 1) {
     const double turns = (l.theta_rad - frame_angle_rad) * (0.5 / pi);
-    it = clamp_index((turns - std::floor(turns)) * static_cast<double>(nt_), nt_);
+    it = detail::clamp_index((turns - std::floor(turns)) * static_cast<double>(nt_), nt_);
   }
   return index(ir, it, iz);
 }

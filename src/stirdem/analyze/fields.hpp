@@ -71,6 +71,17 @@ class CylindricalGrid {
 };
 
 namespace detail {
+// A unit vector normal to the unit vector a: the x axis where a is the z axis, so that angles
+// about z are the usual ones.
+inline Vec3 unit_normal_to(const Vec3& a) {
+  const Vec3 t = std::abs(a.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  return normalized(t - a * dot(t, a));
+}
+// The cell of a coordinate in cell widths, points beyond the ends in the end cells.
+inline std::size_t clamp_index(double u, std::size_t n) {
+  if (!(u > 0.0)) return 0;
+  return std::min(static_cast<std::size_t>(u), n - 1);
+}
 // The fraction of a sphere's volume below the plane at x from its centre (spherical cap).
 inline double sphere_below(double x, double radius) {
   const double h = std::clamp(x + radius, 0.0, 2.0 * radius);

@@ -13,16 +13,6 @@ namespace stirdem {
 
 namespace {
 
-Vec3 any_normal(const Vec3& a) {
-  const Vec3 t = std::abs(a.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-  return normalized(t - a * dot(t, a));
-}
-
-std::size_t clamp_index(double u, std::size_t n) {
-  if (!(u > 0.0)) return 0;
-  return std::min(static_cast<std::size_t>(u), n - 1);
-}
-
 double angle_in_turn(double a) {
   a = std::fmod(a, 2.0 * pi);
   return a < 0.0 ? a + 2.0 * pi : a;
@@ -87,7 +77,7 @@ SurfaceMap::SurfaceMap(std::size_t shape_index, const Shape& shape, const ShapeG
         }
       },
       shape.geometry);
-  e1_ = any_normal(axis_);
+  e1_ = detail::unit_normal_to(axis_);
   if (layout_ == Layout::along && group != nullptr && group->is_moving() &&
       norm(cross(group->axis, axis_)) > 1e-9) {
     // A pin: phi = 0 on the face that leads as the group turns.
@@ -119,10 +109,10 @@ std::size_t SurfaceMap::cell_of(const Vec3& world_point_m, double angle_rad) con
   std::size_t iu = 0;
   switch (layout_) {
     case Layout::polar:
-      iu = clamp_index(norm(across) / du_, nu_);
+      iu = detail::clamp_index(norm(across) / du_, nu_);
       break;
     case Layout::wall:
-      iu = clamp_index(along / du_, nu_);
+      iu = detail::clamp_index(along / du_, nu_);
       break;
     case Layout::along:
       if (mirrored_half_ && along < s_axis_m_) v = pi - v;
@@ -133,12 +123,12 @@ std::size_t SurfaceMap::cell_of(const Vec3& world_point_m, double angle_rad) con
         if (std::min(along, length_m_ - along) < to_side)
           iu = along < 0.5 * length_m_ ? 0 : nu_ - 1;
         else
-          iu = 1 + clamp_index(along / du_, nu_ - 2);
+          iu = 1 + detail::clamp_index(along / du_, nu_ - 2);
       } else
-        iu = clamp_index((along - u0_) / du_, nu_);
+        iu = detail::clamp_index((along - u0_) / du_, nu_);
       break;
   }
-  return iu * nv_ + clamp_index(angle_in_turn(v) / dv_, nv_);
+  return iu * nv_ + detail::clamp_index(angle_in_turn(v) / dv_, nv_);
 }
 
 std::string SurfaceMap::part(std::size_t cell) const {
