@@ -165,13 +165,6 @@ MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const std::atomic<
     s.spin_up_s = sim.time_s() - start;
   }
   SamplingRecorders recorders(sim, c);
-  std::optional<FieldRecorder> fields;
-  std::optional<WearRecorder> wear;
-  if (running && (c.fields.record || c.wear.record)) {
-    sim.record_contact_increments(true);
-    if (c.fields.record) fields.emplace(sim, mill_field_frames(c), c.fields.state_interval_s);
-    if (c.wear.record) wear.emplace(sim, mill_surface_maps(c), c.wear.shear_impact_threshold_J);
-  }
   if (running) {
     s.last_stage = "sampling";
     const std::filesystem::path frames = out.staged("frames");
