@@ -10,22 +10,14 @@
 
 namespace stirdem {
 
-namespace {
-
-std::size_t cells_across(double length_m, double cell_m) {
-  return static_cast<std::size_t>(std::max(1.0, std::round(length_m / cell_m)));
-}
-
-}  // namespace
-
 CylindricalGrid::CylindricalGrid(Vec3 axis_point_m, Vec3 axis, double r_max_m, double z_min_m,
                                  double z_max_m, double cell_r_m, double cell_z_m, int theta_cells)
     : origin_(axis_point_m),
       axis_(normalized(axis)),
       z_min_(z_min_m),
-      nr_(cells_across(r_max_m, cell_r_m)),
+      nr_(detail::cells_across(r_max_m, cell_r_m)),
       nt_(static_cast<std::size_t>(std::max(1, theta_cells))),
-      nz_(cells_across(z_max_m - z_min_m, cell_z_m)) {
+      nz_(detail::cells_across(z_max_m - z_min_m, cell_z_m)) {
   if (!(r_max_m > 0.0) || !(z_max_m > z_min_m))
     throw std::invalid_argument("a field grid needs a radius and a height");
   // The radial reference: the x axis where the axis is z (so theta is the usual angle).
@@ -85,10 +77,6 @@ FieldRecorder::FieldRecorder(const Simulation& sim, std::vector<FieldFrame> fram
         f.group < 0 ? 0.0
                     : sim.setup().groups[static_cast<std::size_t>(f.group)].angular_speed_rad_s);
   }
-}
-
-double FieldRecorder::group_speed_rad_s(const FieldFrame& f) const {
-  return group_speed_rad_s_[static_cast<std::size_t>(&f - frames_.data())];
 }
 
 std::vector<double> FieldRecorder::frame_angles(const Simulation& sim) const {

@@ -77,6 +77,10 @@ inline Vec3 unit_normal_to(const Vec3& a) {
   const Vec3 t = std::abs(a.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
   return normalized(t - a * dot(t, a));
 }
+// How many cells of about `cell_m` a length holds (at least one).
+inline std::size_t cells_across(double length_m, double cell_m) {
+  return static_cast<std::size_t>(std::max(1.0, std::round(length_m / cell_m)));
+}
 // The cell of a coordinate in cell widths, points beyond the ends in the end cells.
 inline std::size_t clamp_index(double u, std::size_t n) {
   if (!(u > 0.0)) return 0;
@@ -180,7 +184,6 @@ class FieldRecorder {
   double window_s() const { return end_s_ - start_s_; }
   std::uint64_t state_samples() const { return samples_; }
   const std::vector<FieldFrame>& frames() const { return frames_; }
-  double group_speed_rad_s(const FieldFrame& f) const;
 
  private:
   void sample_particles(const Simulation& sim);

@@ -39,9 +39,7 @@ SurfaceMap::SurfaceMap(std::size_t shape_index, const Shape& shape, const ShapeG
       group_(group),
       nv_(static_cast<std::size_t>(std::max(1, around_cells))) {
   axis = normalized(axis);
-  auto cells = [&](double length) {
-    return static_cast<std::size_t>(std::max(1.0, std::round(length / cell_m)));
-  };
+  auto cells = [cell_m](double length) { return detail::cells_across(length, cell_m); };
   std::visit(
       [&](const auto& g) {
         using G = std::decay_t<decltype(g)>;
