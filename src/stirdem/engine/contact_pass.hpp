@@ -52,10 +52,10 @@ struct ContactIncrement {
 };
 
 // The increment of one contact's step, at the contact point.
-inline ContactIncrement contact_increment(const Vec3& point_m, std::uint32_t particle_id,
-                                          std::uint32_t partner, ContactKind kind,
-                                          const ContactGeometry& g, const ContactOutcome& out,
-                                          double dt) {
+// (Out of line and cold: the contact loops stay as they are when nothing is recorded.)
+[[gnu::noinline, gnu::cold]] inline ContactIncrement contact_increment(
+    const Vec3& point_m, std::uint32_t particle_id, std::uint32_t partner, ContactKind kind,
+    const ContactGeometry& g, const ContactOutcome& out, double dt) {
   ContactIncrement inc{point_m, particle_id, partner, kind, out.energy_J, out.work_by_partner_J};
   const double vn = dot(g.relative_velocity_m_s, g.normal);
   const Vec3 vt = g.relative_velocity_m_s - g.normal * vn;
