@@ -96,6 +96,18 @@ void FieldRecorder::place(std::size_t k, const Vec3& x, const std::vector<double
 }
 
 void FieldRecorder::on_step(const Simulation& sim) {
+  add_contacts(sim);
+  sample_if_due(sim);
+}
+
+void FieldRecorder::sample_if_due(const Simulation& sim) {
+  if (sim.time_s() >= next_sample_s_ - 1e-6 * state_interval_s_) {  // (the clock rounds)
+    sample_particles(sim);
+    next_sample_s_ += state_interval_s_;
+  }
+}
+
+void FieldRecorder::add_contacts(const Simulation& sim) {
   end_s_ = sim.time_s();
   const std::span<const ContactIncrement> incs = sim.step_increments();
   const std::size_t nf = frames_.size();
@@ -108,7 +120,7 @@ void FieldRecorder::on_step(const Simulation& sim) {
         for (std::size_t k = 0; k < incs.size(); ++k) {
           const ContactIncrement& inc = incs[k];
           auto add = [&](FieldCell& c, double weight) {
-            for (std::size_t ch = 0; ch < kChannelCount; ++ch)
+            for (std::size_t ch = 0; ch < kEventChannelCount; ++ch)
               c.channel_J.J[ch] += weight * inc.energy_J.J[ch];
             c.loss_by_kind_J[index_of(inc.kind)] += weight * inc.energy_J.sum(ChannelRole::loss);
             if (inc.impact) c.impacts += weight;
@@ -126,10 +138,6 @@ void FieldRecorder::on_step(const Simulation& sim) {
           }
         }
       });
-  if (sim.time_s() >= next_sample_s_ - 1e-6 * state_interval_s_) {  // (the clock rounds)
-    sample_particles(sim);
-    next_sample_s_ += state_interval_s_;
-  }
 }
 
 void FieldRecorder::sample_particles(const Simulation& sim) {
@@ -139,40 +147,38 @@ void FieldRecorder::sample_particles(const Simulation& sim) {
   const std::vector<double> angle = frame_angles(sim);
   cell_index_.resize(p.size() * nf);
   locals_.resize(p.size());
-  place_then_add(
-      sim.settings().threads, p.size(), [&](std::size_t i) { place(i, p.position_m[i], angle); },
-      [&](auto&& owns) {
-        for (std::size_t k = 0; k < nf; ++k) {
-          FieldFrame& f = frames_[k];
-          const double omega = group_speed_rad_s_[k];
-          for (std::size_t i = 0; i < p.size(); ++i) {
-            const CylindricalGrid::Local& l = locals_[i];
-            const double r_i = p.radius_m[i];
-            const double volume = 4.0 / 3.0 * pi * r_i * r_i * r_i;
-            const Vec3& v = p.velocity_m_s[i];
-            const Vec3 cyl{dot(v, l.radial), dot(v, l.tangential), dot(v, f.grid.axis())};
-            auto add = [&](FieldCell& c, double weight, bool with_volume) {
-              if (with_volume) c.volume_m3 += weight * volume;
-              c.particles += weight;
-              c.velocity_m_s += cyl * weight;
-              c.relative_theta_velocity_m_s += weight * (cyl.y - omega * l.r_m);
-              c.speed2_m2_s2 += weight * norm2(v);
-            };
-            if (gaussian_width_m_ > 0.0) {
-              f.grid.spread(l, angle[k], CylindricalGrid::Kernel::gaussian, gaussian_width_m_,
-                            [&](std::size_t cell, double weight) {
-                              if (owns(cell)) add(f.cells[cell], weight, true);
-                            });
-              continue;
-            }
-            // Binned: the velocities by the centre's cell, the volume spread over the sphere's.
-            f.grid.spread(l, angle[k], CylindricalGrid::Kernel::sphere, r_i,
-                          [&](std::size_t cell, double fraction) {
-                            if (owns(cell)) f.cells[cell].volume_m3 += fraction * volume;
-                          });
-            const std::uint32_t cell = cell_index_[i * nf + k];
-            if (owns(cell)) add(f.cells[cell], 1.0, false);
+  // (Each frame's sums on one thread: the spreading is the costly part, done once.)
+  place_then_add_by_part(
+      sim.settings().threads, p.size(), nf,
+      [&](std::size_t i) { place(i, p.position_m[i], angle); },
+      [&](std::size_t k) {
+        FieldFrame& f = frames_[k];
+        const double omega = group_speed_rad_s_[k];
+        for (std::size_t i = 0; i < p.size(); ++i) {
+          const CylindricalGrid::Local& l = locals_[i];
+          const double r_i = p.radius_m[i];
+          const double volume = 4.0 / 3.0 * pi * r_i * r_i * r_i;
+          const Vec3& v = p.velocity_m_s[i];
+          const Vec3 cyl{dot(v, l.radial), dot(v, l.tangential), dot(v, f.grid.axis())};
+          auto add = [&](FieldCell& c, double weight, bool with_volume) {
+            if (with_volume) c.volume_m3 += weight * volume;
+            c.particles += weight;
+            c.velocity_m_s += cyl * weight;
+            c.relative_theta_velocity_m_s += weight * (cyl.y - omega * l.r_m);
+            c.speed2_m2_s2 += weight * norm2(v);
+          };
+          if (gaussian_width_m_ > 0.0) {
+            f.grid.spread(
+                l, angle[k], CylindricalGrid::Kernel::gaussian, gaussian_width_m_,
+                [&](std::size_t cell, double weight) { add(f.cells[cell], weight, true); });
+            continue;
           }
+          // Binned: the velocities by the centre's cell, the volume spread over the sphere's.
+          f.grid.spread(l, angle[k], CylindricalGrid::Kernel::sphere, r_i,
+                        [&](std::size_t cell, double fraction) {
+                          f.cells[cell].volume_m3 += fraction * volume;
+                        });
+          add(f.cells[cell_index_[i * nf + k]], 1.0, false);
         }
       });
 }
@@ -192,7 +198,7 @@ std::vector<FieldQuantity> field_quantities(const FieldRecorder& r, const FieldF
   };
   add("dissipation_W_m3",
       [&](const FieldCell& c, double v) { return rate(c.channel_J.sum(ChannelRole::loss), v); });
-  for (const ChannelInfo& ch : kChannels)
+  for (const ChannelInfo& ch : kEventChannels)
     add(std::string(ch.name) + "_W_m3",
         [&](const FieldCell& c, double v) { return rate(c.channel_J[ch.channel], v); });
   for (LossMode mode : {LossMode::normal, LossMode::shear})

@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "stirdem/contact/contact_kind.hpp"
@@ -130,23 +131,30 @@ void CylindricalGrid::spread(const Local& l, double frame_angle_rad, Kernel kern
       return sphere ? detail::sphere_below(x, size) : detail::gaussian_below(x, size);
     };
   };
-  // Around the axis the kernel's size is an angle: its size over r (at least the size).
-  const double arc = size_m / std::max(l.r_m, size_m);
-  detail::spread_1d(
-      l.z_m - z_min_, reach, dz_, nz_, false, below(size_m), [&](std::size_t iz, double wz) {
-        detail::spread_1d(
-            l.r_m, reach, dr_, nr_, false, below(size_m), [&](std::size_t ir, double wr) {
-              if (nt_ == 1) return f(index(ir, 0, iz), wz * wr);
-              detail::spread_1d(
-                  theta, reach / size_m * arc, dtheta_, nt_, true, below(arc),
-                  [&](std::size_t it, double wt) { f(index(ir, it, iz), wz * wr * wt); });
-            });
-      });
+  // The fractions across r and around the axis, worked out once (not for every z cell).
+  thread_local std::vector<std::pair<std::size_t, double>> across, around;
+  across.clear();
+  around.clear();
+  detail::spread_1d(l.r_m, reach, dr_, nr_, false, below(size_m),
+                    [](std::size_t ir, double wr) { across.emplace_back(ir, wr); });
+  if (nt_ == 1) {
+    around.emplace_back(0, 1.0);
+  } else {
+    // Around the axis the kernel's size is an angle: its size over r (at least the size).
+    const double arc = size_m / std::max(l.r_m, size_m);
+    detail::spread_1d(theta, reach / size_m * arc, dtheta_, nt_, true, below(arc),
+                      [](std::size_t it, double wt) { around.emplace_back(it, wt); });
+  }
+  detail::spread_1d(l.z_m - z_min_, reach, dz_, nz_, false, below(size_m),
+                    [&](std::size_t iz, double wz) {
+                      for (const auto& [it, wt] : around)
+                        for (const auto& [ir, wr] : across) f(index(ir, it, iz), wz * wr * wt);
+                    });
 }
 
 // What each cell of a field accumulates over the window.
 struct FieldCell {
-  ChannelEnergies channel_J;  // dissipated (and model work) at contact points in the cell
+  EventEnergies channel_J;  // dissipated at contact points in the cell, by loss channel
   std::array<double, kContactKindCount> loss_by_kind_J{};
   double impacts = 0.0;  // contacts begun
   // Particle samples summed over the samples: their volume in the cell (each sphere spread
@@ -170,16 +178,18 @@ struct FieldFrame {
 };
 
 // Time-averaged fields over a sampling window, in the lab frame and in a rotating group's
-// frame: the energy of each contact's step is placed at its contact point (simple binning),
-// the particles are sampled every `state_interval_s` by their centres. Needs the simulation to
-// record its contact increments.
+// frame: the energy of each contact is placed at its contact point whenever the simulation
+// places it (simple binning), the particles are sampled every `state_interval_s` by their
+// centres. Needs the simulation to record its contact increments.
 class FieldRecorder {
  public:
   // `gaussian_width_m` > 0: coarse graining, every quantity spread with a Gaussian of that
   // width instead of binned in one cell (the volume by the Gaussian too).
   FieldRecorder(const Simulation& sim, std::vector<FieldFrame> frames, double state_interval_s,
                 double gaussian_width_m = 0.0);
-  void on_step(const Simulation& sim);
+  void on_step(const Simulation& sim);        // add_contacts, then sample_if_due
+  void add_contacts(const Simulation& sim);   // the step's increments
+  void sample_if_due(const Simulation& sim);  // the particles, every state interval
 
   double window_s() const { return end_s_ - start_s_; }
   std::uint64_t state_samples() const { return samples_; }

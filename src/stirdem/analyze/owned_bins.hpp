@@ -26,4 +26,21 @@ void place_then_add(int threads, std::size_t items, Place&& place, Add&& add) {
   }
 }
 
+// The same where the sums fall into parts of their own (a field's frames) and adding is the
+// costly half: the items are placed in parallel, then each part takes all of them, in order,
+// on one thread (`add_part(part)`).
+template <class Place, class AddPart>
+void place_then_add_by_part(int threads, std::size_t items, std::size_t parts, Place&& place,
+                            AddPart&& add_part) {
+  const auto n = static_cast<std::ptrdiff_t>(items);
+  const auto m = static_cast<std::ptrdiff_t>(parts);
+#pragma omp parallel num_threads(threads) if (items > 4096)
+  {
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t k = 0; k < n; ++k) place(static_cast<std::size_t>(k));
+#pragma omp for schedule(static, 1)
+    for (std::ptrdiff_t k = 0; k < m; ++k) add_part(static_cast<std::size_t>(k));
+  }
+}
+
 }  // namespace stirdem

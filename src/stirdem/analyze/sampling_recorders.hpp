@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -34,18 +37,22 @@ class SamplingRecorders {
       fields_.emplace(sim, mill_field_frames(c), c.fields.state_interval_s,
                       c.fields.gaussian_width_m);
     if (c.wear.record) wear_.emplace(sim, mill_surface_maps(c), c.wear.shear_impact_threshold_J);
-    sim.record_contact_increments(fields_ || wear_);
+    sim.record_contact_increments(
+        fields_ || wear_, std::max<std::uint64_t>(1, std::llround(c.fields.placement_interval_s /
+                                                                  c.settings.time_step_s)));
   }
   void on_step(const Simulation& sim) {
     power_.on_step(sim);
     for (const ContactEvent& e : sim.step_events()) spectra_.add(e);
-    if (fields_) fields_->on_step(sim);
-    if (wear_) wear_->on_step(sim);
+    add_contacts(sim);
+    if (fields_) fields_->sample_if_due(sim);
   }
-  // Hands the contacts still open at the end of the window to the spectra.
+  // Hands the contacts still open at the end of the window to the spectra, and their energy
+  // not placed yet to the fields and the wear sums.
   void close(Simulation& sim) {
     sim.close_open_contacts();
     for (const ContactEvent& e : sim.step_events()) spectra_.add(e);
+    add_contacts(sim);
   }
   const PowerSampler& power() const { return power_; }
   const SpectrumAnalyzer& spectra() const { return spectra_; }
@@ -53,6 +60,19 @@ class SamplingRecorders {
   const std::optional<WearRecorder>& wear() const { return wear_; }
 
  private:
+  // The fields' and the wear's sums of the step's increments, side by side on two threads where
+  // both are recorded (each sums in increment order, so the sums do not depend on it).
+  void add_contacts(const Simulation& sim) {
+    const bool both = fields_ && wear_ && sim.settings().threads > 1;
+#pragma omp parallel sections num_threads(2) if (both && sim.step_increments().size() > 64)
+    {
+#pragma omp section
+      if (fields_) fields_->add_contacts(sim);
+#pragma omp section
+      if (wear_) wear_->on_step(sim);
+    }
+  }
+
   PowerSampler power_;
   SpectrumAnalyzer spectra_;
   std::optional<FieldRecorder> fields_;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 
 #include "stirdem/analyze/owned_bins.hpp"
 #include "stirdem/core/constants.hpp"
@@ -21,7 +22,7 @@ double angle_in_turn(double a) {
 }  // namespace
 
 void WearSums::add(const ContactIncrement& inc, double share, double threshold_J) {
-  for (std::size_t k = 0; k < kChannelCount; ++k) channel_J.J[k] += share * inc.energy_J.J[k];
+  for (std::size_t k = 0; k < kEventChannelCount; ++k) channel_J.J[k] += share * inc.energy_J.J[k];
   archard_N_m += inc.archard_N_m;
   if (!inc.impact) return;
   impacts += 1.0;
@@ -94,13 +95,14 @@ SurfaceMap::SurfaceMap(std::size_t shape_index, const Shape& shape, const ShapeG
   cells_.assign(size(), WearSums{});
 }
 
-Vec3 SurfaceMap::body_point(const Vec3& x, double angle_rad) const {
-  if (group_ == nullptr || angle_rad == 0.0) return x;
-  return group_->axis_point_m + rotate_about(x - group_->axis_point_m, group_->axis, -angle_rad);
+Vec3 SurfaceMap::body_point(const Vec3& x, double cos_back, double sin_back) const {
+  if (group_ == nullptr || (cos_back == 1.0 && sin_back == 0.0)) return x;
+  return group_->axis_point_m +
+         rotate_about(x - group_->axis_point_m, group_->axis, cos_back, sin_back);
 }
 
-std::size_t SurfaceMap::cell_of(const Vec3& world_point_m, double angle_rad) const {
-  const Vec3 d = body_point(world_point_m, angle_rad) - origin_;
+std::size_t SurfaceMap::cell_of(const Vec3& world_point_m, double cos_back, double sin_back) const {
+  const Vec3 d = body_point(world_point_m, cos_back, sin_back) - origin_;
   const double along = dot(d, axis_);
   const Vec3 across = d - axis_ * along;
   double v = std::atan2(dot(across, e2_), dot(across, e1_));
@@ -223,7 +225,9 @@ const SurfaceMap* WearRecorder::map_of_shape(std::size_t s) const {
 
 void WearRecorder::on_step(const Simulation& sim) {
   end_s_ = sim.time_s();
-  const std::vector<double>& angles = sim.group_angles_rad();
+  // Each group turned back by its angle, once for the step.
+  std::vector<std::pair<double, double>> back;
+  for (double a : sim.group_angles_rad()) back.emplace_back(std::cos(a), -std::sin(a));
   const std::span<const ContactIncrement> incs = sim.step_increments();
   map_cell_.resize(incs.size());
   place_then_add(
@@ -234,8 +238,8 @@ void WearRecorder::on_step(const Simulation& sim) {
         if (inc.kind == ContactKind::bead_bead || map_of_shape_[inc.partner] < 0) return;
         const SurfaceMap& map = maps_[static_cast<std::size_t>(map_of_shape_[inc.partner])];
         const int group = sim.setup().shapes[inc.partner].group;
-        const double angle = group < 0 ? 0.0 : angles[static_cast<std::size_t>(group)];
-        map_cell_[k] = static_cast<std::uint32_t>(map.cell_of(inc.point_m, angle));
+        const auto [c, s] = group < 0 ? std::pair(1.0, 0.0) : back[static_cast<std::size_t>(group)];
+        map_cell_[k] = static_cast<std::uint32_t>(map.cell_of(inc.point_m, c, s));
       },
       [&](auto&& owns) {
         for (std::size_t k = 0; k < incs.size(); ++k) {

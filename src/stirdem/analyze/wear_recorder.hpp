@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -23,7 +24,7 @@ namespace stirdem {
 // contacts begun (1/2 m* v_n^2 and 1/2 m* |v_t|^2; the shear ones above the threshold
 // apart) and their count.
 struct WearSums {
-  ChannelEnergies channel_J;
+  EventEnergies channel_J;
   double archard_N_m = 0.0;
   double impact_normal_J = 0.0;
   double impact_shear_J = 0.0;
@@ -63,8 +64,12 @@ class SurfaceMap {
   int material() const { return material_; }
   // True when v = 0 is the face that leads as the group turns (a pin).
   bool from_leading_face() const { return leading_face_; }
-  // The cell of a world contact point, its group at `angle_rad`.
-  std::size_t cell_of(const Vec3& world_point_m, double angle_rad) const;
+  // The cell of a world contact point, its group at `angle_rad`; or with the cosine and sine
+  // of minus that angle (worked out once for many points).
+  std::size_t cell_of(const Vec3& world_point_m, double angle_rad) const {
+    return cell_of(world_point_m, std::cos(angle_rad), -std::sin(angle_rad));
+  }
+  std::size_t cell_of(const Vec3& world_point_m, double cos_back, double sin_back) const;
   double area_m2(std::size_t cell) const;
   // The cell's coordinates, lower and upper (u in m, v in rad), and for a flat-ended
   // cylinder's first and last rows the face they stand for.
@@ -80,7 +85,7 @@ class SurfaceMap {
   std::vector<WearSums>& cells() { return cells_; }
 
  private:
-  Vec3 body_point(const Vec3& world_point_m, double angle_rad) const;
+  Vec3 body_point(const Vec3& world_point_m, double cos_back, double sin_back) const;
   Vec3 on_surface(double u, double v) const;  // a point of the surface at (u, v)
   std::size_t u_index(std::size_t cell) const { return cell / nv_; }
 

@@ -364,7 +364,12 @@ std::vector<TableSpec> mill_schema() {
                     "width w of the Gaussian (cut at 3 w; default: the largest bead radius)"),
            positive("state_interval_s", std::nullopt, "s",
                     "interval of the particle samples (solid fraction, velocity, granular "
-                    "temperature; default: 50 time steps)"),
+                    "temperature; default: 10 durations of the shortest contact)"),
+           positive("placement_interval_s", std::nullopt, "s",
+                    "how often each open contact's energy since it was last placed is placed at "
+                    "its contact point, for the fields and the wear maps (and when it ends; "
+                    "default: the time in which the stirrer's tips move a twentieth of the "
+                    "finest cell, 1 to 50 time steps; rounded to whole steps)"),
        },
        "time-averaged fields: dissipation by channel and kind, collisions, solid fraction, "
        "velocity, granular temperature"});

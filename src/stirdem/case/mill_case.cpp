@@ -117,8 +117,9 @@ class MillReader {
     f.cell_z_m = fields.optional_real("cell_z_m").value_or(f.cell_r_m);
     f.theta_cells = static_cast<int>(fields.integer("theta_cells"));
     f.stirrer_theta_cells = static_cast<int>(fields.integer("stirrer_theta_cells"));
-    f.state_interval_s =
-        fields.optional_real("state_interval_s").value_or(50.0 * c.settings.time_step_s);
+    // Particle samples ten of the shortest contacts apart: nearly independent, and cheap.
+    f.state_interval_s = fields.optional_real("state_interval_s")
+                             .value_or(10.0 * c.time_step_limit.shortest_contact_s);
     if (fields.text("kernel") == "gaussian") {
       double largest_m = 0.0;
       for (const auto& d : c.diameters_m)
@@ -132,6 +133,15 @@ class MillReader {
     w.surface_cell_m = wear.optional_real("surface_cell_m").value_or(0.5 * c.mill.pin_diameter_m);
     w.around_cells = static_cast<int>(wear.integer("around_cells"));
     w.shear_impact_threshold_J = wear.real("shear_impact_threshold_J");
+    // Each contact's energy placed at most a twentieth of the finest cell from where it was
+    // dissipated: the time in which the stirrer's tips move that far, 1 to 50 steps.
+    const double finest_m = std::min(
+        {f.cell_r_m, f.cell_z_m, w.surface_cell_m, pi * c.mill.pin_diameter_m / w.around_cells,
+         2.0 * pi * c.mill.tip_radius_m() / std::max(f.theta_cells, f.stirrer_theta_cells)});
+    const double dt = c.settings.time_step_s;
+    f.placement_interval_s =
+        fields.optional_real("placement_interval_s")
+            .value_or(std::clamp(finest_m / 20.0 / c.mill.tip_speed_m_s(), dt, 50.0 * dt));
   }
 
   std::vector<OptionValues> read_species(MillCase& c) {
@@ -343,6 +353,7 @@ std::string resolved_case_toml(const MillCase& c) {
       {"fields.cell_r_m", fmt::format("{}", c.fields.cell_r_m)},
       {"fields.cell_z_m", fmt::format("{}", c.fields.cell_z_m)},
       {"fields.state_interval_s", fmt::format("{}", c.fields.state_interval_s)},
+      {"fields.placement_interval_s", fmt::format("{}", c.fields.placement_interval_s)},
       {"wear.surface_cell_m", fmt::format("{}", c.wear.surface_cell_m)}};
   if (c.fields.gaussian_width_m > 0.0)
     filled["fields.kernel_width_m"] = fmt::format("{}", c.fields.gaussian_width_m);

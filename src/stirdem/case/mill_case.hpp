@@ -23,7 +23,8 @@ struct FieldOptions {
   int theta_cells = 1;
   int stirrer_theta_cells = 36;
   double state_interval_s = 0.0;
-  double gaussian_width_m = 0.0;  // 0: binned; else coarse graining with this width
+  double placement_interval_s = 0.0;  // (the wear maps' too)
+  double gaussian_width_m = 0.0;      // 0: binned; else coarse graining with this width
 };
 
 // Bead wear and the surfaces' wear maps ([wear]).

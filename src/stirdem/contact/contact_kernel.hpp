@@ -83,10 +83,9 @@ struct SpringSliderStep {
   double stored_J = 0.0;
 };
 
-inline SpringSliderStep spring_slider(Vec3& s, const Vec3& n, const Vec3& rate,
-                                      const Vec3& damping_rate, double dt, double k_now,
-                                      double k_prev, double cap, double gamma,
-                                      const Vec3& prev_elastic, const Vec3& prev_damping) {
+[[gnu::always_inline]] inline SpringSliderStep spring_slider(
+    Vec3& s, const Vec3& n, const Vec3& rate, const Vec3& damping_rate, double dt, double k_now,
+    double k_prev, double cap, double gamma, const Vec3& prev_elastic, const Vec3& prev_damping) {
   SpringSliderStep out;
   // Rotate onto the tangent plane, keeping the length.
   const double len2 = norm2(s);

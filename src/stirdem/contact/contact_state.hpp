@@ -39,12 +39,16 @@ struct EventTotals {
   double strain_energy_J = 0.0;  // integral of F_n,el d(delta) along the path
   double max_strain_energy_J = 0.0;
   EventEnergies energy_J;  // the losses of the event, by channel
+  // Archard's load times sliding distance, the sum of max(F_n, 0) |v_t| dt (N m), summed only
+  // while the run records its contacts' increments (contact_pass.hpp).
+  double archard_N_m = 0.0;
 
   template <class Self, class F>
   static void fields(Self& t, F&& f) {
     f(t.start_time_s), f(t.impact_speed_m_s), f(t.max_overlap_m), f(t.max_normal_force_N);
     f(t.strain_energy_J), f(t.max_strain_energy_J);
     for (auto& e : t.energy_J.J) f(e);
+    f(t.archard_N_m);
   }
 };
 
@@ -91,6 +95,7 @@ struct ContactEvent {
   double max_normal_force_N = 0.0;
   double max_strain_energy_J = 0.0;
   EventEnergies energy_J;
+  double archard_N_m = 0.0;         // (where recorded: EventTotals)
   bool ended_by_separation = true;  // false: the run ended while the contact lasted
 
   double normal_dissipation_J() const { return energy_J.sum(LossMode::normal); }
@@ -109,6 +114,7 @@ inline void fill_open_event(const ContactState& st, double time_s, ContactEvent&
   ev.max_normal_force_N = t.max_normal_force_N;
   ev.max_strain_energy_J = t.max_strain_energy_J;
   ev.energy_J = t.energy_J;
+  ev.archard_N_m = t.archard_N_m;
   ev.ended_by_separation = false;
 }
 

@@ -12,6 +12,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string_view>
 
 namespace stirdem {
@@ -78,6 +79,9 @@ static_assert(detail::channels_in_order(), "kChannels lists the channels in enum
 inline constexpr std::size_t kEventChannelCount = detail::count_event_channels();
 static_assert(kEventChannelCount <= kChannelCount,
               "the channels a contact event totals come first in kChannels");
+// Those channels.
+inline constexpr std::span<const ChannelInfo, kEventChannelCount> kEventChannels =
+    std::span(kChannels).first<kEventChannelCount>();
 
 // One value per channel (the first N channels), indexed by Channel.
 template <std::size_t N>

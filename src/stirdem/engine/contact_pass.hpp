@@ -32,40 +32,74 @@ struct GroupLoad {
   double power_W = 0.0;
 };
 
-// One contact's part of a step, for the analyzers that place energy in space (fields, wear
-// maps): where, between which bodies, and the step's energy by channel.
+// What the analyzers that place energy in space (fields, wear maps) get of a contact: where,
+// between which bodies, and what it brings since it was last placed: its event's energy by
+// channel and its Archard sum, max(F_n, 0) |v_slip| dt (N m; the slip is the tangential
+// velocity of the contact points); and, where it began since, its impact, with the impact
+// energies of its approach, 1/2 m* v_n^2 and 1/2 m* |v_t|^2 (Xie and Zhao: the shear impact
+// energy is the tangential part). A contact is placed every few steps, when it ends, and at the
+// end of a window, so that all of its energy is placed, at most a few steps from where it was
+// dissipated.
 struct ContactIncrement {
   Vec3 point_m;
   std::uint32_t particle_id = 0;
   std::uint32_t partner = 0;  // particle id, or shape index
   ContactKind kind = ContactKind::bead_bead;
-  ChannelEnergies energy_J;
-  double work_by_partner_J = 0.0;  // work of a moving shape on the particle
-  // For the wear models: the Archard sum's step, max(F_n, 0) |v_slip| dt (N m; the slip is the
-  // tangential velocity of the contact points), and, on the contact's first step only, the
-  // impact energies of its approach, 1/2 m* v_n^2 and 1/2 m* |v_t|^2 (Xie and Zhao: the shear
-  // impact energy is the tangential part).
+  bool impact = false;
+  EventEnergies energy_J;
   double archard_N_m = 0.0;
   double impact_normal_J = 0.0;
   double impact_shear_J = 0.0;
-  bool impact = false;  // the contact's first step
 };
 
-// The increment of one contact's step, at the contact point.
-// (Out of line and cold: the contact loops stay as they are when nothing is recorded.)
-[[gnu::noinline, gnu::cold]] inline ContactIncrement contact_increment(
-    const Vec3& point_m, std::uint32_t particle_id, std::uint32_t partner, ContactKind kind,
-    const ContactGeometry& g, const ContactOutcome& out, double dt) {
-  ContactIncrement inc{point_m, particle_id, partner, kind, out.energy_J, out.work_by_partner_J};
+// An increment with its point and bodies, nothing placed yet.
+inline ContactIncrement increment_at(const Vec3& point_m, std::uint32_t particle_id,
+                                     std::uint32_t partner,
+                                     ContactKind kind = ContactKind::bead_bead) {
+  ContactIncrement inc;
+  inc.point_m = point_m;
+  inc.particle_id = particle_id;
+  inc.partner = partner;
+  inc.kind = kind;
+  return inc;
+}
+
+// What of an event is not placed yet (by its totals so far), as an increment at `at`'s point;
+// the record is then up to date.
+[[gnu::noinline]] inline void place_energy(std::vector<ContactIncrement>& to, ContactIncrement at,
+                                           const EventEnergies& event_J, double event_archard_N_m,
+                                           PlacementRecord& record) {
+  at.energy_J = event_J - record.placed_J;
+  at.archard_N_m = event_archard_N_m - record.placed_archard_N_m;
+  at.impact = record.impact;
+  at.impact_normal_J = record.impact_normal_J;
+  at.impact_shear_J = record.impact_shear_J;
+  record = PlacementRecord{event_J, event_archard_N_m};
+  to.push_back(at);
+}
+
+// The impact of a recorded contact on its first step, held until it is placed.
+[[gnu::noinline, gnu::cold]] inline void hold_impact(PlacementRecord& r, const ContactGeometry& g,
+                                                     double vn, const Vec3& vt) {
+  r.impact = true;
+  r.impact_normal_J = 0.5 * g.effective_mass_kg * vn * vn;
+  r.impact_shear_J = 0.5 * g.effective_mass_kg * norm2(vt);
+}
+
+// A recorded contact's step: its Archard sum, its impact on its first step, and, when the step
+// places, what it brings (at(): its point and bodies).
+template <class At>
+[[gnu::always_inline]] inline void record_contact_step(std::vector<ContactIncrement>& to, At&& at,
+                                                       const StateRef& ref,
+                                                       const ContactGeometry& g,
+                                                       const ContactOutcome& out, double dt,
+                                                       bool placing) {
   const double vn = dot(g.relative_velocity_m_s, g.normal);
   const Vec3 vt = g.relative_velocity_m_s - g.normal * vn;
-  inc.archard_N_m = std::max(dot(out.force_on_i_N, g.normal), 0.0) * norm(vt) * dt;
-  if (out.started) {
-    inc.impact = true;
-    inc.impact_normal_J = 0.5 * g.effective_mass_kg * vn * vn;
-    inc.impact_shear_J = 0.5 * g.effective_mass_kg * norm2(vt);
-  }
-  return inc;
+  EventTotals& event = ref.state->event;
+  event.archard_N_m += std::max(dot(out.force_on_i_N, g.normal), 0.0) * norm(vt) * dt;
+  if (out.started) hold_impact(*ref.record, g, vn, vt);
+  if (placing) place_energy(to, at(), event.energy_J, event.archard_N_m, *ref.record);
 }
 
 struct Spill {
@@ -106,7 +140,8 @@ struct ContactPassInputs {
   double dt = 0.0;
   double time_s = 0.0;
   bool compacting = false;
-  bool record_increments = false;
+  bool recording = false;  // the contacts' increments (ContactIncrement)
+  bool placing = false;    // this step places every open contact's energy
 };
 
 // Who an event between particles i and j is about: kind, ids, materials and radii.
@@ -188,18 +223,26 @@ template <NormalLaw Law>
 
 // The law for one touching entry: a contact that goes on (or starts) is evaluated in its state;
 // one whose overlap has ended is finished, its event handed to `on_end` and its slot freed.
-template <NormalLaw Law, class OnEnd>
+// When recording, the contact's increments (at(): its point and bodies) go to `buf`.
+template <NormalLaw Law, class At, class OnEnd>
 [[gnu::always_inline]] inline ContactOutcome step_contact(
     const ContactPassInputs& in, StatePool& pool, std::uint32_t chunk, std::uint32_t& slot,
-    const ContactModel& model, const ContactGeometry& g, OnEnd&& on_end) {
+    const ContactModel& model, const ContactGeometry& g, ChunkResults& buf, At&& at,
+    OnEnd&& on_end) {
   if (g.overlap_m > 0.0) {
-    const auto [st, rolling] = pool.keep(chunk, slot, in.pools.with_rolling(), in.compacting);
-    return evaluate_contact<Law>(model, g, *st, in.dt, in.time_s, rolling);
+    const StateRef ref = pool.keep(chunk, slot, in.pools.beside(), in.compacting);
+    const ContactOutcome out =
+        evaluate_contact<Law>(model, g, *ref.state, in.dt, in.time_s, ref.rolling);
+    if (in.recording) record_contact_step(buf.increments, at, ref, g, out, in.dt, in.placing);
+    return out;
   }
   ContactEvent ev;
   const ContactOutcome out = finish_contact<Law>(model, g, in.pools.state(slot), in.dt, in.time_s,
                                                  ev, in.pools.rolling(slot));
   on_end(ev);
+  buf.events.push_back(ev);
+  if (in.recording)
+    place_energy(buf.increments, at(), ev.energy_J, ev.archard_N_m, in.pools.record(slot));
   slot = kNoContact;
   return out;
 }
@@ -256,15 +299,11 @@ void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
     const ContactModel& model = table.get(p.material[i], p.material[j]);
     pair_geometry<Law>(p, i, j, model, half_dt, g);
 
+    const auto at = [&] { return increment_at(xi - g.normal * g.lever_i_m, p.id[i], p.id[j]); };
     const ContactOutcome out =
-        step_contact<Law>(in, pool, chunk, slot, model, g, [&](ContactEvent& ev) {
-          name_bead_pair(ev, p, i, j);
-          buf.events.push_back(ev);
-        });
+        step_contact<Law>(in, pool, chunk, slot, model, g, buf, at,
+                          [&](ContactEvent& ev) { name_bead_pair(ev, p, i, j); });
     add_step_energies(buf.step, out);
-    if (in.record_increments)
-      buf.increments.push_back(contact_increment(xi - g.normal * g.lever_i_m, p.id[i], p.id[j],
-                                                 ContactKind::bead_bead, g, out, in.dt));
     const Vec3 tangential_torque = cross(g.normal, out.tangential_force_N);
     force[i] += out.force_on_i_N;
     torque[i] += out.rolling_torque_on_i_N_m - tangential_torque * g.lever_i_m;
@@ -344,16 +383,13 @@ void wall_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
     const ContactModel& model = in.setup.contacts.get(p.material[i], shape.material);
     const ContactKind kind = g.partner_moves ? ContactKind::bead_stirrer : ContactKind::bead_wall;
 
-    const ContactOutcome out =
-        step_contact<Law>(in, pool, chunk, slot, model, g, [&](ContactEvent& ev) {
-          name_bead_shape(ev, p, i, s, kind, shape.material);
-          buf.events.push_back(ev);
-        });
+    const auto at = [&] { return increment_at(contact_point, p.id[i], s, kind); };
+    const ContactOutcome out = step_contact<Law>(
+        in, pool, chunk, slot, model, g, buf, at,
+        [&](ContactEvent& ev) { name_bead_shape(ev, p, i, s, kind, shape.material); });
     add_step_energies(buf.step, out);
     buf.step.surface_channel_J[s] += out.energy_J;
     buf.step.surface_work_J[s] += out.work_by_partner_J;
-    if (in.record_increments)
-      buf.increments.push_back(contact_increment(contact_point, p.id[i], s, kind, g, out, in.dt));
     const Vec3 torque_i =
         out.rolling_torque_on_i_N_m - cross(g.normal, out.tangential_force_N) * g.lever_i_m;
     force[i] += out.force_on_i_N;

@@ -147,6 +147,7 @@ void Simulation::step() {
   initialize();
   const double dt = settings_.time_step_s;
   step_events_.clear();
+  step_increments_.clear();
   open_step(dt);  // v(t + dt/2), x(t + dt)
   turn_groups(dt);
   if (needs_rebuild())
@@ -230,10 +231,7 @@ void Simulation::rebuild_neighbors() {
   const std::vector<std::uint32_t> old_id = p.id;
   const NeighborLists old = std::move(lists_);
   std::vector<StatePool> old_pools = std::move(pools_.pools());
-  for (StatePool& pool : old_pools) {  // (their spare buffers are empty between steps)
-    pool.next = {};
-    pool.rolling_next = {};
-  }
+  for (StatePool& pool : old_pools) pool.drop_spares();
   // Sort the particles by cell so that neighbours sit close in memory.
   grid_.build(p.position_m, 2.0 * max_radius_m_ + skin);
   std::vector<std::uint32_t> new_index_of_old(n);
@@ -268,7 +266,7 @@ void Simulation::rebuild_neighbors() {
   old_pools = {};
   // Room for the states that go on, made only now that the old pools are gone (the peak).
   for (StatePool& pool : pools_.pools())
-    pool.make_room(pool.states.size() / 4 + 8, pools_.with_rolling());
+    pool.make_room(pool.states.size() / 4 + 8, pools_.beside());
 
   position_at_build_m_ = p.position_m;
   group_angle_at_build_rad_ = group_angle_rad_;
@@ -286,7 +284,7 @@ void Simulation::rebuild_neighbors() {
 // The open contacts' states, from the old pools into the pools of their new chunks (each
 // chunk's in the order of its particles' entries); the slots point to them.
 void Simulation::move_states_into_pools(const std::vector<StatePool>& old_pools) {
-  const bool with_rolling = pools_.with_rolling();
+  const Beside beside = pools_.beside();
   const std::size_t chunk_count = schedule_.count();
 #pragma omp parallel for num_threads(settings_.threads) schedule(dynamic, 1)
   for (std::size_t c = 0; c < chunk_count; ++c) {
@@ -295,8 +293,7 @@ void Simulation::move_states_into_pools(const std::vector<StatePool>& old_pools)
     const std::size_t first = schedule_.begin(c);
     const std::size_t last = schedule_.end(c);
     auto carry = [&](std::uint32_t old_slot) {
-      return pool.add(chunk, old_pools[chunk_of_slot(old_slot)], index_of_slot(old_slot),
-                      with_rolling);
+      return pool.add(chunk, old_pools[chunk_of_slot(old_slot)], index_of_slot(old_slot), beside);
     };
     const auto open = [](std::uint32_t s) { return s != kNoContact; };
     const auto count = static_cast<std::size_t>(
@@ -304,8 +301,7 @@ void Simulation::move_states_into_pools(const std::vector<StatePool>& old_pools)
                       lists_.pair_slot.begin() + lists_.pair_offset[last], open) +
         std::count_if(lists_.wall_slot.begin() + lists_.wall_offset[first],
                       lists_.wall_slot.begin() + lists_.wall_offset[last], open));
-    pool.states.reserve(count);
-    if (with_rolling) pool.rolling.reserve(count);
+    pool.make_room(count, beside);
     for (std::size_t i = first; i < last; ++i) {
       for (std::uint32_t e = lists_.pair_offset[i]; e < lists_.pair_offset[i + 1]; ++e)
         if (lists_.pair_slot[e] != kNoContact) lists_.pair_slot[e] = carry(lists_.pair_slot[e]);
@@ -324,9 +320,15 @@ void Simulation::end_lost_contacts(const NeighborLists& old, const std::vector<c
     for (std::uint32_t oe = old.pair_offset[oi]; oe < old.pair_offset[oi + 1]; ++oe) {
       const std::uint32_t slot = old.pair_slot[oe];
       if (slot == kNoContact || carried[oe]) continue;
-      step_events_.push_back(
-          open_pair_event(old_pools[chunk_of_slot(slot)].states[index_of_slot(slot)],
-                          new_index_of_old[oi], new_index_of_old[old.pair_partner[oe]]));
+      const std::uint32_t i = new_index_of_old[oi], j = new_index_of_old[old.pair_partner[oe]];
+      const StatePool& pool = old_pools[chunk_of_slot(slot)];
+      const ContactState& st = pool.states[index_of_slot(slot)];
+      step_events_.push_back(open_pair_event(st, i, j));
+      if (pools_.beside().records) {
+        PlacementRecord record = pool.records[index_of_slot(slot)];
+        place_energy(step_increments_, pair_point(i, j), st.event.energy_J, st.event.archard_N_m,
+                     record);
+      }
     }
   }
 }
@@ -358,7 +360,8 @@ void Simulation::fused_pass(double dt, bool drift_next) {
                              dt,
                              time_s_,
                              pass % kCompactSteps == 0,
-                             record_increments_};
+                             pools_.beside().records,
+                             pools_.beside().records && (step_count_ + 1) % placement_steps_ == 0};
 
 #pragma omp parallel num_threads(threads)
   {
@@ -452,7 +455,6 @@ void Simulation::merge_chunks() {
   ledger_.stored = {};
   for (GroupLoad& l : group_loads_) l = GroupLoad{};
   std::fill(shape_force_N_.begin(), shape_force_N_.end(), Vec3{});
-  step_increments_.clear();
   for (const ChunkResults& b : chunks_) {
     const EnergyLedger& s = b.step;
     ledger_.channel_J += s.channel_J;
@@ -474,7 +476,53 @@ void Simulation::merge_chunks() {
     group_loads_[g].power_W = group_loads_[g].torque_N_m * setup_.groups[g].angular_speed_rad_s;
 }
 
+void Simulation::record_contact_increments(bool on, std::uint64_t placement_steps) {
+  if (placement_steps < 1) throw std::invalid_argument("contacts are placed every 1 or more steps");
+  placement_steps_ = placement_steps;
+  if (on != pools_.beside().records) pools_.keep_records(on);
+}
+
+ContactIncrement Simulation::pair_point(std::size_t i, std::size_t j) const {
+  const ParticleStore& p = particles_;
+  const Vec3 r = p.position_m[i] - p.position_m[j];
+  const double dist = norm(r);
+  const double overlap = p.radius_m[i] + p.radius_m[j] - dist;
+  return increment_at(p.position_m[i] - r * ((p.radius_m[i] - 0.5 * overlap) / dist), p.id[i],
+                      p.id[j]);
+}
+
+ContactIncrement Simulation::wall_point(std::size_t i, std::uint16_t s) const {
+  const ParticleStore& p = particles_;
+  const SurfaceQuery q = placed_shapes_[s].query(p.position_m[i]);
+  const double lever = p.radius_m[i] - 0.5 * (p.radius_m[i] - q.distance_m);
+  return increment_at(
+      p.position_m[i] - q.normal * lever, p.id[i], s,
+      placed_shapes_[s].moves() ? ContactKind::bead_stirrer : ContactKind::bead_wall);
+}
+
+template <class F>
+void Simulation::for_each_open_contact(F&& f) const {
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    for (std::uint32_t e = lists_.pair_offset[i]; e < lists_.pair_offset[i + 1]; ++e)
+      if (lists_.pair_slot[e] != kNoContact)
+        f(lists_.pair_slot[e], [&] { return pair_point(i, lists_.pair_partner[e]); });
+    for (std::uint32_t e = lists_.wall_offset[i]; e < lists_.wall_offset[i + 1]; ++e)
+      if (lists_.wall_slot[e] != kNoContact)
+        f(lists_.wall_slot[e], [&] { return wall_point(i, lists_.wall_shape[e]); });
+  }
+}
+
+void Simulation::place_open_contacts() {
+  step_increments_.clear();
+  if (!pools_.beside().records) return;
+  for_each_open_contact([&](std::uint32_t slot, auto&& at) {
+    const EventTotals& event = pools_.state(slot).event;
+    place_energy(step_increments_, at(), event.energy_J, event.archard_N_m, pools_.record(slot));
+  });
+}
+
 void Simulation::close_open_contacts() {
+  place_open_contacts();
   const ParticleStore& p = particles_;
   step_events_.clear();
   for (std::size_t i = 0; i < p.size(); ++i) {

@@ -70,10 +70,15 @@ class Simulation {
   // Force that each shape exerts on the particles at the current step (N).
   std::span<const Vec3> shape_forces() const { return shape_force_N_; }
   std::span<const ContactEvent> step_events() const { return step_events_; }
-  // Every contact's part of the last step (where, between which bodies, its energy by
-  // channel), in a fixed order; empty unless recorded (it costs a copy per contact and step).
-  void record_contact_increments(bool on) { record_increments_ = on; }
+  // The contacts' increments (contact_pass.hpp) of the last step, in a fixed order: the
+  // impacts of the contacts that began, the energy of those that ended, and, every
+  // `placement_steps` steps, the energy of every open contact since it was last placed. Turned
+  // on, the energy of the open contacts so far counts as placed. Empty unless recorded.
+  void record_contact_increments(bool on, std::uint64_t placement_steps = 1);
   std::span<const ContactIncrement> step_increments() const { return step_increments_; }
+  // The energy not yet placed of every open contact, now, as the increments (which replace
+  // the last step's); close_open_contacts() does it too.
+  void place_open_contacts();
   const PhaseTimes& phase_times() const { return phase_times_; }
   std::uint64_t neighbor_builds() const { return neighbor_builds_; }
   std::size_t active_contacts() const { return lists_.open_contacts(); }
@@ -134,6 +139,13 @@ class Simulation {
   void merge_chunks();  // the chunks' results, in chunk order: ledger, loads, events
   // Event of a pair contact that is still open (its pair left the list, or the run ends).
   ContactEvent open_pair_event(const ContactState& st, std::size_t i, std::size_t j) const;
+  // An increment's point and bodies for the contact of particles i and j, or of i and shape s,
+  // at the current positions.
+  ContactIncrement pair_point(std::size_t i, std::size_t j) const;
+  ContactIncrement wall_point(std::size_t i, std::uint16_t s) const;
+  // f(slot, at) for each open contact, at() its increment's point and bodies.
+  template <class F>
+  void for_each_open_contact(F&& f) const;
 
   SceneSetup setup_;
   SimulationSettings settings_;
@@ -177,7 +189,7 @@ class Simulation {
   std::vector<GroupLoad> group_loads_;
   std::vector<Vec3> shape_force_N_;
   std::vector<ContactEvent> step_events_;
-  bool record_increments_ = false;
+  std::uint64_t placement_steps_ = 1;
   std::vector<ContactIncrement> step_increments_;
   PhaseTimes phase_times_;
 };

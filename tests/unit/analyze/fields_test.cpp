@@ -108,7 +108,7 @@ TEST(FieldRecorder, DissipationFieldsIntegrateToTheLedger) {
   fill_mill(sim, c);
   sim.initialize();
   for (int k = 0; k < 3000; ++k) sim.step();  // the beads fall and start to move
-  sim.record_contact_increments(true);
+  sim.record_contact_increments(true, 7);
   const double state_interval_s = 25 * c.settings.time_step_s;
   auto frames = [&] {
     auto grid = [&](int theta) {
@@ -127,6 +127,9 @@ TEST(FieldRecorder, DissipationFieldsIntegrateToTheLedger) {
     rec.on_step(sim);
     coarse.on_step(sim);
   }
+  sim.place_open_contacts();
+  rec.add_contacts(sim);
+  coarse.add_contacts(sim);
   const ChannelEnergies ledger = sim.ledger().channel_J - start.channel_J;
   ASSERT_GT(ledger.losses(), 0.0);
   EXPECT_EQ(rec.state_samples(), 48u);
@@ -146,7 +149,7 @@ TEST(FieldRecorder, DissipationFieldsIntegrateToTheLedger) {
         ADD_FAILURE() << "no field " << name;
         return 0.0;
       };
-      for (const ChannelInfo& ch : kChannels) {
+      for (const ChannelInfo& ch : kEventChannels) {
         const double want = ledger[ch.channel];
         EXPECT_NEAR(integral(std::string(ch.name) + "_W_m3"), want, 1e-9 * ledger.losses())
             << f.name << " " << ch.name;

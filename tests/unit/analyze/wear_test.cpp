@@ -51,6 +51,8 @@ Slide slide_on_plane(double v0, double mu, double g) {
     sim.step();
     rec.on_step(sim);
   }
+  sim.place_open_contacts();
+  rec.on_step(sim);
   WearSums plane;
   for (const WearSums& c : rec.maps()[0].cells()) {
     plane.channel_J += c.channel_J;
@@ -162,7 +164,7 @@ TEST(WearRecorder, MapsAndBeadsAddUpToTheLedger) {
   fill_mill(sim, c);
   sim.initialize();
   for (int k = 0; k < 3000; ++k) sim.step();
-  sim.record_contact_increments(true);
+  sim.record_contact_increments(true, 7);
   std::vector<SurfaceMap> maps;
   for (std::size_t s = 0; s < c.setup.shapes.size(); ++s) {
     const Shape& shape = c.setup.shapes[s];
@@ -177,20 +179,22 @@ TEST(WearRecorder, MapsAndBeadsAddUpToTheLedger) {
     sim.step();
     rec.on_step(sim);
   }
+  sim.place_open_contacts();
+  rec.on_step(sim);
   const EnergyLedger& end = sim.ledger();
   const double scale = (end.channel_J - start.channel_J).losses();
   ASSERT_GT(scale, 0.0);
   for (const SurfaceMap& m : rec.maps()) {
-    ChannelEnergies sum;
+    EventEnergies sum;
     for (const WearSums& cell : m.cells()) sum += cell.channel_J;
     const ChannelEnergies want =
         end.surface_channel_J[m.shape_index()] - start.surface_channel_J[m.shape_index()];
-    for (const ChannelInfo& ch : kChannels)
+    for (const ChannelInfo& ch : kEventChannels)
       EXPECT_NEAR(sum[ch.channel], want[ch.channel], 1e-10 * scale) << m.name() << " " << ch.name;
   }
-  ChannelEnergies beads;
+  EventEnergies beads;
   for (const WearSums& b : rec.beads()) beads += b.channel_J;
-  for (const ChannelInfo& ch : kChannels)
+  for (const ChannelInfo& ch : kEventChannels)
     EXPECT_NEAR(beads[ch.channel], (end.channel_J - start.channel_J)[ch.channel], 1e-10 * scale);
 }
 
