@@ -369,7 +369,7 @@ std::vector<TableSpec> mill_schema() {
                     "how often each open contact's energy since it was last placed is placed at "
                     "its contact point, for the fields and the wear maps (and when it ends; "
                     "default: the time in which the stirrer's tips move a twentieth of the "
-                    "finest cell, 1 to 50 time steps; rounded to whole steps)"),
+                    "finest cell, 1 to 100 time steps; rounded to whole steps)"),
        },
        "time-averaged fields: dissipation by channel and kind, collisions, solid fraction, "
        "velocity, granular temperature"});

@@ -134,14 +134,14 @@ class MillReader {
     w.around_cells = static_cast<int>(wear.integer("around_cells"));
     w.shear_impact_threshold_J = wear.real("shear_impact_threshold_J");
     // Each contact's energy placed at most a twentieth of the finest cell from where it was
-    // dissipated: the time in which the stirrer's tips move that far, 1 to 50 steps.
+    // dissipated: the time in which the stirrer's tips move that far, 1 to 100 steps.
     const double finest_m = std::min(
         {f.cell_r_m, f.cell_z_m, w.surface_cell_m, pi * c.mill.pin_diameter_m / w.around_cells,
          2.0 * pi * c.mill.tip_radius_m() / std::max(f.theta_cells, f.stirrer_theta_cells)});
     const double dt = c.settings.time_step_s;
     f.placement_interval_s =
         fields.optional_real("placement_interval_s")
-            .value_or(std::clamp(finest_m / 20.0 / c.mill.tip_speed_m_s(), dt, 50.0 * dt));
+            .value_or(std::clamp(finest_m / 20.0 / c.mill.tip_speed_m_s(), dt, 100.0 * dt));
   }
 
   std::vector<OptionValues> read_species(MillCase& c) {

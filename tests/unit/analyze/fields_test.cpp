@@ -122,11 +122,13 @@ TEST(FieldRecorder, DissipationFieldsIntegrateToTheLedger) {
   FieldRecorder rec(sim, frames(), state_interval_s);
   FieldRecorder coarse(sim, frames(), state_interval_s, 0.003);
   const EnergyLedger start = sim.ledger();
+  const std::uint64_t builds = sim.neighbor_builds();
   for (int k = 0; k < 1200; ++k) {
     sim.step();
     rec.on_step(sim);
     coarse.on_step(sim);
   }
+  ASSERT_GT(sim.neighbor_builds(), builds);  // (the records carried over a rebuild)
   sim.place_open_contacts();
   rec.add_contacts(sim);
   coarse.add_contacts(sim);
@@ -197,6 +199,49 @@ TEST(OwnedBins, SumsDoNotDependOnTheThreadCount) {
   double want = 0.0;
   for (double v : value) want += v;
   EXPECT_NEAR(total, want, 1e-9 * want);
+}
+
+}  // namespace
+}  // namespace stirdem
+
+namespace stirdem {
+namespace {
+
+// The same stirring of the small pin mill with each contact placed every step and every 10
+// steps: the run is the same, the total is the same, and less than 1 % of the dissipation
+// falls into another cell of the stirrer's frame (a contact moves little in 10 steps).
+TEST(FieldRecorder, PlacingEveryFewStepsMovesLittleEnergy) {
+  MillCase c = read_mill_case(STIRDEM_SOURCE_DIR "/examples/08_small_pin_mill/case.toml");
+  auto dissipation = [&](std::uint64_t placement_steps) {
+    Simulation sim(c.setup, c.settings);
+    fill_mill(sim, c);
+    sim.initialize();
+    for (int k = 0; k < 3000; ++k) sim.step();
+    sim.record_contact_increments(true, placement_steps);
+    const CylindricalGrid grid({0, 0, 0}, {0, 0, 1}, 0.5 * c.mill.chamber_diameter_m, 0.0,
+                               c.mill.chamber_height_m, 0.003, 0.003, 24);
+    FieldRecorder rec(sim, {{"stirrer", grid, c.stirrer_group, {}}}, 1.0);
+    for (int k = 0; k < 1000; ++k) {
+      sim.step();
+      rec.add_contacts(sim);
+    }
+    sim.place_open_contacts();
+    rec.add_contacts(sim);
+    std::vector<double> watts = field_quantities(rec, rec.frames()[0])[0].values;  // W/m3
+    for (std::size_t k = 0; k < watts.size(); ++k) watts[k] *= grid.volume_m3(k);
+    return watts;
+  };
+  const std::vector<double> every = dissipation(1), tenth = dissipation(10);
+  double total = 0.0, total_tenth = 0.0, moved = 0.0;
+  for (std::size_t k = 0; k < every.size(); ++k) {
+    total += every[k];
+    total_tenth += tenth[k];
+    moved += std::abs(every[k] - tenth[k]);
+  }
+  ASSERT_GT(total, 0.0);
+  EXPECT_NEAR(total_tenth, total, 1e-9 * total);
+  EXPECT_GT(moved, 0.0);  // (placed elsewhere at all: the test sees the interval)
+  EXPECT_LT(0.5 * moved, 0.01 * total);
 }
 
 }  // namespace
