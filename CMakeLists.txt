@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(STIRDEM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STIRDEM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(STIRDEM_BUILD_FUZZ "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 
 # Every dependency is a Debian package (scripts/install-deps.sh); nothing is downloaded.
 find_package(OpenMP REQUIRED)
@@ -44,4 +45,8 @@ endif()
 if(STIRDEM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+if(STIRDEM_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -15,6 +15,7 @@ packages=(
   libgtest-dev libgmock-dev      # tests
   libbenchmark-dev               # benchmarks
   clang-format                   # code formatting
+  clang libomp-dev               # the sanitizer and fuzz build (scripts/sanitize.sh): libFuzzer, OpenMP
 )
 
 missing=()

@@ -15,15 +15,24 @@ function(stirdem_add_test source)
   if(name IN_LIST two_thread_tests)
     set(processors 2)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 PROCESSORS ${processors})
+  # Labelled by their folder (unit, cli, verification, regression): the sanitizer run takes some.
+  file(RELATIVE_PATH relative ${CMAKE_CURRENT_SOURCE_DIR} ${source})
+  string(REGEX REPLACE "/.*" "" label ${relative})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 600 PROCESSORS ${processors} LABELS ${label})
 endfunction()
 
 # The executables whose tests run simulations on two threads; every other test runs one.
 set(two_thread_tests threads_test run_examples_test increments_test regression_test)
 
-file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-foreach(source ${test_sources})
-  stirdem_add_test(${source})
+# The folders whose tests are built: all of them, or fewer (the sanitizer build takes unit and
+# cli).
+set(STIRDEM_TEST_FOLDERS "unit;cli;verification;regression" CACHE STRING "test folders to build")
+foreach(folder ${STIRDEM_TEST_FOLDERS})
+  file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  foreach(source ${test_sources})
+    stirdem_add_test(${source})
+  endforeach()
 endforeach()
 
 # The layer check refuses an include that goes up the layers: a tree where the engine includes

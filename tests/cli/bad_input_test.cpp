@@ -17,28 +17,7 @@
 namespace stirdem {
 namespace {
 
-const char* good_case = R"(
-[run]
-duration_s = 1e-4
-
-[[material]]
-name = "bead"
-density_kg_m3 = 4000
-
-[contact]
-normal_stiffness_N_m = 1e7
-
-[[shape]]
-kind = "plane"
-point_m = [0, 0, 0]
-normal = [0, 0, 1]
-material = "bead"
-
-[[particle]]
-position_m = [0, 0, 0.003]
-radius_m = 0.0025
-material = "bead"
-)";
+const std::string good_case = test::good_scene_case;
 
 TEST(BadInput, TheGoodCaseRuns) {
   const auto dir = test::scratch_dir("good");
@@ -46,49 +25,6 @@ TEST(BadInput, TheGoodCaseRuns) {
   const auto r =
       test::run_stirdem("run " + (dir / "case.toml").string() + " --out " + (dir / "run").string());
   EXPECT_EQ(r.exit_status, 0) << r.output;
-}
-
-TEST(BadInput, EachMistakeGetsOneLineAndStatusTwo) {
-  test::expect_run_refused(
-      "unknown_key", test::with(good_case, "density_kg_m3", "densty_kg_m3"),
-      "case.toml:7:1: material[0].densty_kg_m3: unknown key (did you mean \"density_kg_m3\"?)");
-  test::expect_run_refused("unknown_table", test::with(good_case, "[contact]", "[contacts]"),
-                           "unknown table \"contacts\" (did you mean \"contact\"?)");
-  test::expect_run_refused("wrong_type",
-                           test::with(good_case, "radius_m = 0.0025", "radius_m = \"big\""),
-                           "particle[0].radius_m: expected a number > 0, got \"big\"");
-  test::expect_run_refused("negative_density", test::with(good_case, "4000", "-4000"),
-                           "material[0].density_kg_m3: expected a number > 0, got -4000");
-  test::expect_run_refused("restitution_range",
-                           test::with(good_case, "normal_stiffness_N_m = 1e7", "restitution = 1.5"),
-                           "contact.restitution: expected a number in [0, 1], got 1.5");
-  test::expect_run_refused("missing_material",
-                           test::with(good_case, "radius_m = 0.0025\nmaterial = \"bead\"",
-                                      "radius_m = 0.0025\nmaterial = \"glass\""),
-                           "particle[0].material: no material named \"glass\"");
-  test::expect_run_refused("missing_key", test::with(good_case, "radius_m = 0.0025\n", ""),
-                           "missing required key \"radius_m\"");
-  test::expect_run_refused(
-      "time_step",
-      test::with(good_case, "duration_s = 1e-4", "duration_s = 1e-4\ntime_step_s = 1e-5"),
-      "run.time_step_s: 1e-05 s gives");
-  test::expect_run_refused("inside_wall", test::with(good_case, "[0, 0, 0.003]", "[0, 0, 0.001]"),
-                           "particle[0] starts 60 % of its radius inside shape");
-  test::expect_run_refused("not_toml", test::with(good_case, "[run]", "[run"), "not valid TOML");
-  test::expect_run_refused("shape_keys", test::with(good_case, "normal = [0, 0, 1]\n", ""),
-                           "a plane needs normal");
-  // Physics that gives no time step, or a run no machine finishes.
-  const std::string hertz = test::with(
-      test::with(good_case, "normal_stiffness_N_m = 1e7", "law = \"hertz_mindlin\""),
-      "density_kg_m3 = 4000", "density_kg_m3 = 4000\nyoungs_modulus_Pa = 1e9\npoisson_ratio = 0.2");
-  test::expect_run_refused("poisson_limit",
-                           test::with(hertz, "poisson_ratio = 0.2", "poisson_ratio = -1"),
-                           "material[0].poisson_ratio: expected a number in (-1, 0.5], got -1");
-  test::expect_run_refused(
-      "no_stiffness", test::with(hertz, "youngs_modulus_Pa = 1e9", "youngs_modulus_Pa = 1e-300"),
-      "run.duration_s: 0.0001 s is shorter than one time step");
-  test::expect_run_refused(
-      "endless", test::with(good_case, "duration_s = 1e-4", "duration_s = 1e20"), "steps of");
 }
 
 TEST(BadInput, ABlownUpRunStopsWithItsParticleNamed) {

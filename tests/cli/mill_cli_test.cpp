@@ -195,10 +195,11 @@ TEST(MillCli, ContactsTooSoftStopTheRun) {
 }
 
 TEST(MillCli, CheckRefusesWhatTheRunWouldRefuse) {
-  // One bead of 50 mm: small enough in volume, too big to sit clear of the stirrer.
+  // One bead of 22 mm: small enough in volume and narrower than the gap between the shaft and
+  // the wall, too big to sit clear of the stirrer.
   const auto dir = test::scratch_dir("check_fill");
   std::ofstream(dir / "case.toml")
-      << test::with(test::with(small_mill(), "diameters_m = [0.006]", "diameters_m = [0.05]"),
+      << test::with(test::with(small_mill(), "diameters_m = [0.006]", "diameters_m = [0.022]"),
                     "count = 400", "count = 1");
   const auto r = test::run_stirdem("check " + (dir / "case.toml").string());
   EXPECT_EQ(r.exit_status, 2) << r.output;

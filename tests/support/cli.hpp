@@ -85,6 +85,31 @@ inline std::string read_text(const std::filesystem::path& path) {
   return ss.str();
 }
 
+// A scene case that runs in a moment: one bead resting on a plane (the bad-input tests break it
+// one key at a time).
+inline const std::string good_scene_case = R"(
+[run]
+duration_s = 1e-4
+
+[[material]]
+name = "bead"
+density_kg_m3 = 4000
+
+[contact]
+normal_stiffness_N_m = 1e7
+
+[[shape]]
+kind = "plane"
+point_m = [0, 0, 0]
+normal = [0, 0, 1]
+material = "bead"
+
+[[particle]]
+position_m = [0, 0, 0.003]
+radius_m = 0.0025
+material = "bead"
+)";
+
 // `text` with the first `from` replaced by `to` (a failure when `from` is not there).
 inline std::string with(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);

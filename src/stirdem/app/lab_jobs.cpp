@@ -233,7 +233,7 @@ JobReport stress_energy_job(const std::vector<double>& diameters_mm,
       table += fmt::format("{:>6g} mm {:>7g} kg/m3: {:.4g} J\n", d_mm, rho, se);
     }
   const nlohmann::json j = {{"tip_speed_m_s", v_t}, {"exponent", 2}, {"media", rows}};
-  return {j.dump(2) + "\n", table, {}};
+  return {j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", table, {}};
 }
 
 JobReport compare_job(const std::vector<std::string>& runs, const std::string& measured_W,
@@ -298,7 +298,7 @@ JobReport compare_job(const std::vector<std::string>& runs, const std::string& m
       "is what the slurry takes when the simulation has none (stirdem does not simulate slurry "
       "yet)\n";
   const nlohmann::json j = {{"measured_from", exp_source}, {"comparisons", rows}};
-  return {j.dump(2) + "\n", table, {}};
+  return {j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", table, {}};
 }
 
 }  // namespace stirdem

@@ -299,7 +299,9 @@ JobReport wear_calibrate_job(const WearCalibrateOptions& o) {
                    {"diameter_exponent", exponent},
                    {"simulated_power_W", sim.power_W},
                    {"model_file", out.string()}};
-  return {j.dump(2) + "\n", table + "model in " + out.string() + "\n", {}};
+  return {j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n",
+          table + "model in " + out.string() + "\n",
+          {}};
 }
 
 JobReport wear_predict_job(const WearPredictOptions& o) {
@@ -456,7 +458,7 @@ JobReport wear_predict_job(const WearPredictOptions& o) {
   for (const auto& [surface, depth] : depths.items())
     table += fmt::format("  {}: worn {:.3g} um deep in its deepest cell (Archard, its K and H)\n",
                          surface, 1e6 * depth.get<double>());
-  const std::string json = j.dump(2) + "\n";
+  const std::string json = j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
   dir.write_text("summary.json", json);
   dir.commit();
   return {json, table, dir.final_path()};

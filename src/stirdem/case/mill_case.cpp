@@ -244,6 +244,14 @@ class MillReader {
   static void check_charge_can_fit(const MillCase& c, const std::vector<OptionValues>& tables) {
     const double free_m3 = c.mill.chamber_volume_m3() - c.mill.stirrer_volume_m3();
     double solid_m3 = 0.0;
+    // A bead wider than the gap between the shaft and the wall fits nowhere.
+    const double gap_m = 0.5 * (c.mill.chamber_diameter_m - c.mill.shaft_diameter_m);
+    for (std::size_t k = 0; k < c.species.size(); ++k)
+      if (!(c.species[k].sizes.largest_m() < std::min(gap_m, c.mill.chamber_height_m)))
+        throw InputError(fmt::format(
+            "{}a bead of {:.4g} m does not fit between the shaft and the wall ({:.4g} m)",
+            tables[k].where(tables[k].has("diameters_m") ? "diameters_m" : "diameter_range_m"),
+            c.species[k].sizes.largest_m(), gap_m));
     for (std::size_t k = 0; k < c.species.size(); ++k) {
       const Species& s = c.species[k];
       const double d = s.sizes.smallest_m();

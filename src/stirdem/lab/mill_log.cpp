@@ -186,7 +186,7 @@ std::string mill_log_json(const MillLogAnalysis& a) {
       {"steady", avg(a.steady)},
       {"steady_detected", a.steady_detected},
   };
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace stirdem::lab

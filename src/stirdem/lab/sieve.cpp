@@ -246,7 +246,7 @@ std::string sieve_json(const std::vector<SieveResult>& results, Interpolation in
   }
   const json j = {{"interpolation", interpolation == Interpolation::linear ? "linear" : "log"},
                   {"tests", tests}};
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace stirdem::lab

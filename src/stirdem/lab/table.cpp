@@ -53,13 +53,68 @@ char detect_separator(std::string_view text) {
   return '\t';
 }
 
+// Well-formed UTF-8 (no overlong forms, surrogates or code points past U+10FFFF).
+bool is_utf8(std::string_view text) {
+  auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  for (std::size_t k = 0; k < text.size();) {
+    const unsigned char c = byte(k);
+    std::size_t n = 0;
+    unsigned char lo = 0x80, hi = 0xBF;  // the second byte's range
+    if (c < 0x80)
+      n = 1;
+    else if (c >= 0xC2 && c <= 0xDF)
+      n = 2;
+    else if (c >= 0xE0 && c <= 0xEF)
+      n = 3, lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;
+    else if (c >= 0xF0 && c <= 0xF4)
+      n = 4, lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;
+    if (n == 0 || k + n > text.size()) return false;
+    if (n > 1 && (byte(k + 1) < lo || byte(k + 1) > hi)) return false;
+    for (std::size_t m = 2; m < n; ++m)
+      if ((byte(k + m) >> 6) != 0x2) return false;
+    k += n;
+  }
+  return true;
+}
+
+// Windows-1252, which Excel writes on Windows, decoded to UTF-8 (its five unassigned bytes as
+// U+FFFD): 0x80-0x9F by the code page's table, 0xA0-0xFF as Latin-1.
+std::string from_windows_1252(std::string_view text) {
+  static constexpr char16_t high[32] = {
+      0x20AC, 0xFFFD, 0x201A, 0x0192, 0x201E, 0x2026, 0x2020, 0x2021, 0x02C6, 0x2030, 0x0160,
+      0x2039, 0x0152, 0xFFFD, 0x017D, 0xFFFD, 0xFFFD, 0x2018, 0x2019, 0x201C, 0x201D, 0x2022,
+      0x2013, 0x2014, 0x02DC, 0x2122, 0x0161, 0x203A, 0x0153, 0xFFFD, 0x017E, 0x0178};
+  std::string out;
+  out.reserve(text.size() + text.size() / 8);
+  for (char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    const char32_t u = c < 0x80 ? c : c < 0xA0 ? high[c - 0x80] : c;
+    if (u < 0x80) {
+      out += static_cast<char>(u);
+    } else if (u < 0x800) {
+      out += static_cast<char>(0xC0 | (u >> 6));
+      out += static_cast<char>(0x80 | (u & 0x3F));
+    } else {
+      out += static_cast<char>(0xE0 | (u >> 12));
+      out += static_cast<char>(0x80 | ((u >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (u & 0x3F));
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 Table parse_table(std::string_view text, const std::string& file) {
   Table t;
   t.file = file;
-  // Skip a UTF-8 byte-order mark.
+  // Skip a UTF-8 byte-order mark; a table that is not UTF-8 is read as Windows-1252.
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  std::string decoded;
+  if (!is_utf8(text)) {
+    decoded = from_windows_1252(text);
+    text = decoded;
+  }
   t.separator = detect_separator(text);
   csv_parser parser;
   if (csv_init(&parser, CSV_APPEND_NULL) != 0)
@@ -133,15 +188,19 @@ std::string cell_where(const Table& t, std::size_t row, const std::string& colum
 
 std::string shown(std::string_view cell) {
   constexpr std::size_t kLongest = 40;
+  // (A table's text is UTF-8: its characters are shown, control bytes escaped, and a long cell
+  // is cut between characters.)
   std::string out;
-  for (std::size_t k = 0; k < cell.size() && k < kLongest; ++k) {
+  std::size_t k = 0;
+  for (; k < cell.size(); ++k) {
     const auto c = static_cast<unsigned char>(cell[k]);
-    if (c < 0x20 || c > 0x7e)
+    if (k >= kLongest && (c & 0xC0) != 0x80) break;
+    if (c < 0x20 || c == 0x7f)
       out += fmt::format("\\x{:02x}", c);
     else
       out += static_cast<char>(c);
   }
-  if (cell.size() > kLongest) out += "...";
+  if (k < cell.size()) out += "...";
   return out;
 }
 

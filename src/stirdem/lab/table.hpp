@@ -23,6 +23,7 @@ struct Table {
   std::size_t find_header_row(bool (*is_header_cell)(const std::string&), int min_cells) const;
 };
 
+// (A table that is not UTF-8 is read as Windows-1252, which Excel writes on Windows.)
 Table read_table(const std::string& path);
 Table parse_table(std::string_view text, const std::string& file);
 
@@ -36,8 +37,8 @@ std::vector<double> parse_decimal_list(const std::string& text, const std::strin
 
 // Where a cell is, for messages: "file:line: column "name": ".
 std::string cell_where(const Table& t, std::size_t row, const std::string& column);
-// A cell's text as a message quotes it: control bytes and bytes above 0x7e as \xNN, cut after
-// 40 characters, so that the message stays one readable line.
+// A cell's text as a message quotes it: control bytes as \xNN, cut after 40 bytes (between
+// characters), so that the message stays one readable line.
 std::string shown(std::string_view cell);
 
 // The number in a cell, or InputError naming file, line and column and what was expected.

@@ -145,7 +145,7 @@ std::string wear_json(const WearAnalysis& a) {
   const json j = {{"runs", runs},
                   {"loss_g_vs_duration_h", fit(a.loss_vs_time)},
                   {"loss_g_vs_specific_energy_kWh_t", fit(a.loss_vs_energy)}};
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace stirdem::lab

@@ -205,7 +205,7 @@ std::string mill_summary_json(const MillRunSummary& s) {
   };
   if (s.wear_recorded) j["wear"] = wear_json(s);
   if (!s.figures_error.empty()) j["figures_error"] = s.figures_error;
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace stirdem

@@ -52,6 +52,22 @@ TEST(Table, SeparatorsAreFoundFromTheHeader) {
   EXPECT_DOUBLE_EQ(number_at(t, 1, 0, "a"), 1.5);
 }
 
+// A table that is not UTF-8 is Excel's Windows-1252: its labels come out as UTF-8 (a micro
+// sign, curly quotes, the euro sign), and a UTF-8 table is left as it is.
+TEST(Table, Windows1252IsReadAsSuch) {
+  const Table t = parse_table("Feed Size (\xb5m)\t\x93Run\x94 \x80\n1\t2\n", "x.tsv");
+  EXPECT_EQ(t.rows[0][0], "Feed Size (\u00b5m)");
+  EXPECT_EQ(t.rows[0][1], "\u201cRun\u201d \u20ac");
+  const Table u = parse_table("Feed Size (\u00b5m)\tb\n1\t2\n", "x.tsv");
+  EXPECT_EQ(u.rows[0][0], "Feed Size (\u00b5m)");
+  // An overlong form or a lone continuation byte is not UTF-8 either.
+  EXPECT_EQ(parse_table("\xc0\xaf"
+                        "a\tb\n1\t2\n",
+                        "x.tsv")
+                .rows[0][0],
+            "\u00c0\u00afa");
+}
+
 // A log whose torque and speed are known functions of time: T = 2 + 0.01 t N m (linear, so
 // the trapezoid rule is exact), N = 300 rpm; E = integral 2 pi T N / 60 dt.
 std::string analytic_log(const std::string& sep) {

@@ -1,0 +1,225 @@
+// SPDX-License-Identifier: MIT
+// The table of bad inputs: every row is a command on files of its own, and every one must end
+// with exit status 2, one line that says what was wrong (`message`), and nothing left behind
+// (the folder holds the row's files and nothing else, each unchanged).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "support/cli.hpp"
+
+namespace stirdem {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string scene = test::good_scene_case;
+
+std::string example_text(const std::string& relative) {
+  return test::read_text(fs::path(STIRDEM_SOURCE_DIR) / "examples" / relative);
+}
+
+struct Row {
+  std::string name;
+  std::map<std::string, std::string> files;  // written into the row's folder
+  std::string arguments;                     // run there
+  std::string message;                       // in the one line
+};
+
+// A case file `case.toml` with `from` replaced by `to`, run.
+Row run_case(std::string name, const std::string& base, const std::string& from,
+             const std::string& to, std::string message) {
+  return {std::move(name),
+          {{"case.toml", test::with(base, from, to)}},
+          "run case.toml --out run",
+          std::move(message)};
+}
+
+std::vector<Row> rows() {
+  const std::string mill = example_text("08_small_pin_mill/case.toml");
+  const std::string log = example_text("09_lab_data/mill_log_coarse_5kWht_excerpt.tsv");
+  const std::string sieve = example_text("09_lab_data/sieve_analysis_tests1-6.tsv");
+  const std::string wear = example_text("09_lab_data/bead_wear_example.tsv");
+  const std::string legacy = example_text("07_legacy_input/StirrExp1.dat");
+  const std::string hertz = test::with(
+      test::with(scene, "normal_stiffness_N_m = 1e7", "law = \"hertz_mindlin\""),
+      "density_kg_m3 = 4000", "density_kg_m3 = 4000\nyoungs_modulus_Pa = 1e9\npoisson_ratio = 0.2");
+  std::vector<Row> r = {
+      // Scene cases.
+      run_case("unknown_key", scene, "density_kg_m3", "densty_kg_m3",
+               "material[0].densty_kg_m3: unknown key (did you mean \"density_kg_m3\"?)"),
+      run_case("unknown_table", scene, "[contact]", "[contacts]", "unknown table \"contacts\""),
+      run_case("wrong_type", scene, "radius_m = 0.0025", "radius_m = \"big\"",
+               "particle[0].radius_m: expected a number > 0, got \"big\""),
+      run_case("negative_density", scene, "4000", "-4000",
+               "material[0].density_kg_m3: expected a number > 0, got -4000"),
+      run_case("nan_density", scene, "4000", "nan", "material[0].density_kg_m3"),
+      run_case("inf_radius", scene, "radius_m = 0.0025", "radius_m = inf", "particle[0].radius_m"),
+      run_case("restitution_range", scene, "normal_stiffness_N_m = 1e7", "restitution = 1.5",
+               "contact.restitution: expected a number in [0, 1], got 1.5"),
+      run_case("missing_material", scene, "radius_m = 0.0025\nmaterial = \"bead\"",
+               "radius_m = 0.0025\nmaterial = \"glass\"", "no material named \"glass\""),
+      run_case("missing_key", scene, "radius_m = 0.0025\n", "",
+               "missing required key \"radius_m\""),
+      run_case("time_step", scene, "duration_s = 1e-4", "duration_s = 1e-4\ntime_step_s = 1e-5",
+               "run.time_step_s: 1e-05 s gives"),
+      run_case("inside_wall", scene, "[0, 0, 0.003]", "[0, 0, 0.001]", "inside shape"),
+      run_case("not_toml", scene, "[run]", "[run", "not valid TOML"),
+      run_case("plane_without_normal", scene, "normal = [0, 0, 1]\n", "", "a plane needs normal"),
+      run_case("zero_normal", scene, "normal = [0, 0, 1]", "normal = [0, 0, 0]", "normal"),
+      run_case("short_vector", scene, "point_m = [0, 0, 0]", "point_m = [0, 0]", "point_m"),
+      run_case("unknown_shape", scene, "kind = \"plane\"", "kind = \"cone\"", "kind"),
+      run_case("poisson_limit", hertz, "poisson_ratio = 0.2", "poisson_ratio = -1",
+               "material[0].poisson_ratio: expected a number in (-1, 0.5], got -1"),
+      run_case("no_stiffness", hertz, "youngs_modulus_Pa = 1e9", "youngs_modulus_Pa = 1e-300",
+               "shorter than one time step"),
+      run_case("endless", scene, "duration_s = 1e-4", "duration_s = 1e20", "steps of"),
+      run_case("negative_duration", scene, "duration_s = 1e-4", "duration_s = -1",
+               "run.duration_s"),
+      run_case("threads_zero", scene, "duration_s = 1e-4", "duration_s = 1e-4\nthreads = 0",
+               "run.threads"),
+      // Mill cases.
+      run_case("mill_unknown_key", mill, "speed_rpm", "speed_rmp", "did you mean \"speed_rpm\""),
+      run_case("mill_no_species", mill, "[[species]]", "[[specie]]", "specie"),
+      run_case("mill_pins_longer_than_chamber", mill, "pin_length_m = ", "pin_length_m = 10 + 0 * ",
+               "not valid TOML"),
+      run_case("mill_negative_diameter", mill, "diameters_m = [0.006]", "diameters_m = [-0.006]",
+               "diameters_m"),
+      run_case("mill_zero_pins", mill, "pin_count = 2", "pin_count = -1", "pin_count"),
+      run_case("mill_beads_larger_than_chamber", mill, "diameters_m = [0.006]",
+               "diameters_m = [1e300]", "diameters_m"),
+      run_case("mill_speed_nan", mill, "speed_rpm = ", "speed_rpm = nan # ", "speed_rpm"),
+      run_case("mill_fields_width_without_kernel", mill, "[mill]",
+               "[fields]\nrecord = true\nkernel_width_m = 0.001\n\n[mill]",
+               "a width goes with kernel = \"gaussian\""),
+      run_case("mill_cells_negative", mill, "[mill]",
+               "[fields]\nrecord = true\ncell_r_m = -0.001\n\n[mill]", "fields.cell_r_m"),
+      run_case("mill_wear_cells", mill, "[mill]", "[wear]\naround_cells = 0\n\n[mill]",
+               "wear.around_cells"),
+      // Case files that are not there or not files.
+      {"missing_case", {}, "run nothere.toml", "nothere.toml: cannot open the case file"},
+      {"case_is_directory", {{"sub/keep.txt", "x"}}, "run sub", "a directory, expected the case"},
+      {"check_missing", {}, "check nothere.toml", "nothere.toml: cannot open the case file"},
+      {"empty_case", {{"case.toml", ""}}, "run case.toml --out run", "case.toml"},
+      {"binary_case",
+       {{"case.toml", std::string("\x00\xff\xfe\x01", 4)}},
+       "run case.toml --out run",
+       "case.toml"},
+      // The command line.
+      {"unknown_command", {}, "frobnicate", "A subcommand is required"},
+      {"threads_range", {{"case.toml", scene}}, "run case.toml --threads -1", "--threads"},
+      {"threads_text", {{"case.toml", scene}}, "run case.toml --threads abc", "--threads"},
+      {"unknown_option", {{"case.toml", scene}}, "run case.toml --fast", "--fast"},
+      {"out_under_a_file", {{"case.toml", scene}, {"f", "x"}}, "run case.toml --out f/run", "f"},
+      {"overwrite_current",
+       {{"case.toml", scene}},
+       "run case.toml --out . --overwrite",
+       "current directory"},
+      {"overwrite_other_files",
+       {{"case.toml", scene}, {"mine/notes.txt", "keep"}},
+       "run case.toml --out mine --overwrite",
+       "not a stirdem run directory"},
+      // Legacy input.
+      {"convert_missing", {}, "convert nothere.dat", "nothere.dat: cannot open the legacy input"},
+      {"convert_toml", {{"a.dat", scene}}, "convert a.dat", "a.dat:"},
+      {"convert_truncated",
+       {{"a.dat", legacy.substr(0, legacy.size() / 3)}},
+       "convert a.dat",
+       "a.dat"},
+      // Lab tables.
+      {"log_missing", {}, "lab log nothere.tsv", "nothere.tsv: cannot open the table"},
+      {"log_header_only", {{"t.tsv", "size_um\tmass_g\n"}}, "lab log t.tsv", "t.tsv"},
+      {"log_of_a_sieve_table", {{"t.tsv", sieve}}, "lab log t.tsv", "mill log's columns"},
+      {"log_mass_nan", {{"t.tsv", log}}, "lab log t.tsv --mass-kg nan", "--mass-kg"},
+      {"log_mass_inf", {{"t.tsv", log}}, "lab log t.tsv --mass-kg inf", "--mass-kg"},
+      {"log_torque_nan",
+       {{"t.tsv", log}},
+       "lab log t.tsv --no-load-torque-Nm nan",
+       "--no-load-torque-Nm"},
+      {"log_steady_inf", {{"t.tsv", log}}, "lab log t.tsv --steady-from-s inf", "--steady-from-s"},
+      {"log_directory", {{"d/keep.txt", "x"}}, "lab log d", "a directory, expected the table"},
+      {"sieve_header_only",
+       {{"t.tsv", "size_um\tmass_g\n"}},
+       "lab sieve t.tsv",
+       "a header and no sieve rows"},
+      {"sieve_windows_1252",
+       {{"t.tsv", "a\tb\n\x93x\x94\t1\n"}},
+       "lab sieve t.tsv",
+       "expected a number, got \"\u201cx\u201d\""},
+      {"sieve_of_a_log", {{"t.tsv", log}}, "lab sieve t.tsv", "expected a number"},
+      {"sieve_empty", {{"t.tsv", ""}}, "lab sieve t.tsv", "t.tsv"},
+      {"wear_header_only",
+       {{"t.tsv", "run\tsize_class\tmass_before_g\tmass_after_g\n"}},
+       "lab wear t.tsv",
+       "missing column"},
+      {"wear_of_a_sieve_table", {{"t.tsv", sieve}}, "lab wear t.tsv", "no header row"},
+      {"wear_solids_nan", {{"t.tsv", wear}}, "lab wear t.tsv --solids-kg nan", "--solids-kg"},
+      // Comparisons and wear models.
+      {"compare_text_power",
+       {{"s.json", "{\"power_mean_W\": \"x\"}"}},
+       "compare --sim s.json --measured-W 120",
+       "power_mean_W is not a finite number"},
+      {"compare_null_power",
+       {{"s.json", "{\"power_mean_W\": null}"}},
+       "compare --sim s.json --measured-W 120",
+       "power_mean_W is not a finite number"},
+      {"compare_not_json",
+       {{"s.json", "power"}},
+       "compare --sim s.json --measured-W 120",
+       "s.json"},
+      {"compare_zero_measured",
+       {{"s.json", "{\"power_mean_W\": 100}"}},
+       "compare --sim s.json --measured-W 0",
+       "--measured-W"},
+      {"wear_predict_not_a_run",
+       {{"d/keep.txt", "x"}},
+       "wear predict --sim d --model m.toml --hours 2",
+       "not a run directory"},
+      {"wear_calibrate_not_a_run",
+       {{"d/keep.txt", "x"}, {"t.tsv", wear}},
+       "wear calibrate --sim d --lab t.tsv --model energy",
+       "not a run directory"},
+  };
+  return r;
+}
+
+// Everything under `dir`: each file with its contents, each folder with "/".
+std::map<std::string, std::string> entries_in(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    out[fs::relative(e.path(), dir).string()] =
+        e.is_regular_file() ? test::read_text(e.path()) : std::string("/");
+  return out;
+}
+
+TEST(BadInputTable, EveryRowGetsOneLineStatusTwoAndLeavesNothing) {
+  const std::vector<Row> table = rows();
+  ASSERT_GE(table.size(), 60u);
+  for (const Row& row : table) {
+    SCOPED_TRACE(row.name + ": stirdem " + row.arguments);
+    const fs::path dir = test::scratch_dir("table_" + row.name);
+    for (const auto& [name, text] : row.files) {
+      fs::create_directories((dir / name).parent_path());
+      std::ofstream(dir / name, std::ios::binary) << text;
+    }
+    const std::map<std::string, std::string> before = entries_in(dir);
+    const test::CommandResult r = test::run_stirdem(row.arguments, dir);
+    EXPECT_EQ(r.exit_status, 2) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output.substr(0, 500);
+    EXPECT_NE(r.output.find(row.message), std::string::npos) << r.output.substr(0, 500);
+    EXPECT_EQ(r.output.rfind("stirdem: error: ", 0), 0u) << r.output.substr(0, 500);
+    const std::map<std::string, std::string> after = entries_in(dir);
+    for (const auto& [name, content] : after)
+      EXPECT_TRUE(before.count(name) && before.at(name) == content) << "left or changed: " << name;
+    for (const auto& [name, content] : before) EXPECT_TRUE(after.count(name)) << "gone: " << name;
+  }
+}
+
+}  // namespace
+}  // namespace stirdem
