@@ -222,8 +222,9 @@ template <NormalLaw Law>
 }
 
 // The law for one touching entry: a contact that goes on (or starts) is evaluated in its state;
-// one whose overlap has ended is finished, its event handed to `on_end` and its slot freed.
-// When recording, the contact's increments (at(): its point and bodies) go to `buf`.
+// one whose overlap has ended is finished, its event named by `on_end` and kept in `buf`, and
+// its slot freed. When recording, the contact's increments (at(): its point and bodies) go to
+// `buf` too.
 template <NormalLaw Law, class At, class OnEnd>
 [[gnu::always_inline]] inline ContactOutcome step_contact(
     const ContactPassInputs& in, StatePool& pool, std::uint32_t chunk, std::uint32_t& slot,
