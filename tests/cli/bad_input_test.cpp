@@ -43,6 +43,20 @@ TEST(BadInput, ABlownUpRunStopsWithItsParticleNamed) {
   EXPECT_EQ(summary["stopped_by"].get<std::string>().rfind("watchdog: blew up at step 1", 0), 0u);
 }
 
+TEST(BadInput, ABeadTooFastForTheTimeStepStopsTheRun) {
+  // Fired at 1e8 m/s, the bead would cross 40 km of the plane's side in a step.
+  const auto dir = test::scratch_dir("too_fast");
+  std::ofstream(dir / "case.toml")
+      << test::with(test::with(good_case, "duration_s = 1e-4", "duration_s = 1e-2"),
+                    "radius_m = 0.0025\nmaterial = \"bead\"",
+                    "radius_m = 0.0025\nmaterial = \"bead\"\nvelocity_m_s = [1e8, 0, 0]");
+  const auto r =
+      test::run_stirdem("run " + (dir / "case.toml").string() + " --out " + (dir / "run").string());
+  EXPECT_EQ(r.exit_status, 3) << r.output;
+  EXPECT_NE(r.output.find("particle 0 (bead) moves "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("of its radius in a step (1e+08 m/s"), std::string::npos) << r.output;
+}
+
 TEST(BadInput, TheCaseNamesItsRunDirectory) {
   const auto dir = test::scratch_dir("case_directory");
   std::ofstream(dir / "case.toml")

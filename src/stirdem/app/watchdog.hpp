@@ -75,10 +75,34 @@ inline std::optional<std::string> outside_chamber(const Simulation& sim, const P
       sim.step_count(), sim.time_s(), p.id[*first], material_of(sim, p.id[*first]), x.x, x.y, x.z);
 }
 
+// Every kDeepCheckSteps steps, the particles' speeds: one that moves more than
+// kMaxStepFraction of its radius in a step passes through what it should hit (a bead fired at
+// 1e8 m/s flew 500 km through the floor).
+inline constexpr double kMaxStepFraction = 0.5;
+inline std::optional<std::string> too_fast(const Simulation& sim) {
+  if (sim.step_count() % kDeepCheckSteps != 0) return std::nullopt;
+  const ParticleStore& p = sim.particles();
+  const double dt = sim.settings().time_step_s;
+  std::optional<std::size_t> first;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (norm(p.velocity_m_s[i]) * dt > kMaxStepFraction * p.radius_m[i] &&
+        (!first || p.id[i] < p.id[*first]))
+      first = i;
+  if (!first) return std::nullopt;
+  const double speed = norm(p.velocity_m_s[*first]);
+  return fmt::format(
+      "blew up at step {}, t = {:.6g} s: particle {} ({}) moves {:.3g} of its radius in a step "
+      "({:.4g} m/s; more than {:g}: it passes through what it should hit, a time step too long "
+      "for the speeds)",
+      sim.step_count(), sim.time_s(), p.id[*first], material_of(sim, p.id[*first]),
+      speed * dt / p.radius_m[*first], speed, kMaxStepFraction);
+}
+
 // What the watchdog checks after a step, the first problem it finds.
 inline std::optional<std::string> watchdog(const Simulation& sim) {
   if (auto why = blow_up(sim)) return why;
-  return too_deep(sim);
+  if (auto why = too_deep(sim)) return why;
+  return too_fast(sim);
 }
 
 // Exit status of a run stopped by the watchdog (a signal gives 130).
