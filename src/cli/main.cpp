@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <new>
 #include <string>
 
 #include "cli/commands.hpp"
@@ -33,6 +34,11 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   } catch (const stirdem::InputError& e) {
     std::fprintf(stderr, "stirdem: error: %s\n", e.what());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr,
+                 "stirdem: error: out of memory (the case or the table asks for more memory than "
+                 "this machine has)\n");
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "stirdem: internal error: %s\n", e.what());

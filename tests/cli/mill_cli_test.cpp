@@ -194,6 +194,31 @@ TEST(MillCli, ContactsTooSoftStopTheRun) {
   EXPECT_EQ(summary["stopped_by"].get<std::string>().rfind("watchdog: blew up", 0), 0u);
 }
 
+// (AddressSanitizer reserves more address space than the limit below: the test is skipped there.)
+#if defined(__SANITIZE_ADDRESS__)
+#define STIRDEM_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define STIRDEM_ASAN 1
+#endif
+#endif
+
+TEST(MillCli, OutOfMemoryIsOneLine) {
+#ifdef STIRDEM_ASAN
+  GTEST_SKIP() << "built with AddressSanitizer";
+#endif
+  // 20 million beads of 0.2 mm fit in the small mill, but not in 600 MB of address space.
+  const auto dir = test::scratch_dir("out_of_memory");
+  std::ofstream(dir / "case.toml")
+      << test::with(test::with(small_mill(), "diameters_m = [0.006]", "diameters_m = [0.0002]"),
+                    "count = 400", "count = 20000000");
+  const auto r = test::run_stirdem("check case.toml", dir, "ulimit -v 600000; ");
+  EXPECT_EQ(r.exit_status, 2) << r.output;
+  EXPECT_EQ(r.output,
+            "stirdem: error: out of memory (the case or the table asks for more memory "
+            "than this machine has)\n");
+}
+
 TEST(MillCli, CheckRefusesWhatTheRunWouldRefuse) {
   // One bead of 22 mm: small enough in volume and narrower than the gap between the shaft and
   // the wall, too big to sit clear of the stirrer.

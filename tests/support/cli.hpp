@@ -23,11 +23,13 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-// Runs stirdem with `arguments` in `directory` (default: where the test runs).
+// Runs stirdem with `arguments` in `directory` (default: where the test runs), after the shell
+// commands of `before` (a limit, say).
 inline CommandResult run_stirdem(const std::string& arguments,
-                                 const std::filesystem::path& directory = {}) {
+                                 const std::filesystem::path& directory = {},
+                                 const std::string& before = "") {
   const std::string command = (directory.empty() ? "" : "cd '" + directory.string() + "' && ") +
-                              std::string(STIRDEM_EXECUTABLE) + " " + arguments + " 2>&1";
+                              before + std::string(STIRDEM_EXECUTABLE) + " " + arguments + " 2>&1";
   CommandResult r;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return r;
