@@ -39,10 +39,12 @@ bool run_stage(Simulation& sim, const PinMill& mill, const std::string& stage, d
   const auto steps = static_cast<std::uint64_t>(std::ceil(duration_s / dt - 1e-9));
   const auto t0 = Clock::now();
   auto last = t0;
+  BalanceWatch balance(sim);
   for (std::uint64_t k = 0; k < steps; ++k) {
     if (stop.load(std::memory_order_relaxed)) return false;
     sim.step();
-    if (auto why = watchdog(sim); why || (why = outside_chamber(sim, mill))) {
+    if (auto why = watchdog(sim);
+        why || (why = outside_chamber(sim, mill)) || (why = balance.check(sim))) {
       blew_up = *why;
       return false;
     }

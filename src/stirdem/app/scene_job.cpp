@@ -56,6 +56,7 @@ RunSummary run_scene(const SceneCase& c, RunDirectory& out, const std::atomic<bo
       static_cast<std::uint64_t>(std::ceil(c.duration_s / c.settings.time_step_s - 1e-9));
   const auto t0 = Clock::now();
   auto last_report = t0;
+  BalanceWatch balance(sim);
   for (std::uint64_t k = 0; k < steps; ++k) {
     if (stop.load(std::memory_order_relaxed)) {
       s.complete = false;
@@ -63,7 +64,7 @@ RunSummary run_scene(const SceneCase& c, RunDirectory& out, const std::atomic<bo
       break;
     }
     sim.step();
-    if (const auto why = watchdog(sim)) {
+    if (auto why = watchdog(sim); why || (why = balance.check(sim))) {
       s.complete = false;
       s.stopped_by = "watchdog: " + *why;
       break;

@@ -3,7 +3,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -97,6 +99,42 @@ inline std::optional<std::string> too_fast(const Simulation& sim) {
       sim.step_count(), sim.time_s(), p.id[*first], material_of(sim, p.id[*first]),
       speed * dt / p.radius_m[*first], speed, kMaxStepFraction);
 }
+
+// Over each window of kBalanceSteps steps, the energy balance (work in = change of stored +
+// losses): a residual above kMaxBalanceError of the window's largest flow (the work in, the
+// losses, the change of stored energy, the kinetic and elastic energy at either end) means the
+// integration has lost the physics (gravity of 1e6 m/s2 gave a balance error of 2700 %). A
+// sound run's residual is 1e-3 of that or less, so the limit leaves a wide margin.
+inline constexpr std::uint64_t kBalanceSteps = 2000;
+inline constexpr double kMaxBalanceError = 0.5;
+class BalanceWatch {
+ public:
+  explicit BalanceWatch(const Simulation& sim)
+      : from_(sim.ledger()), from_step_(sim.step_count()) {}
+  std::optional<std::string> check(const Simulation& sim) {
+    if (sim.step_count() < from_step_ + kBalanceSteps) return std::nullopt;
+    const EnergyLedger& to = sim.ledger();
+    const BalanceTerms b = balance_terms(from_, to);
+    const double scale =
+        std::max({std::abs(b.work_in_J), std::abs(b.dissipated_J), std::abs(b.stored_change_J),
+                  from_.kinetic_J(), to.kinetic_J(), from_.elastic_J(), to.elastic_J()});
+    const double error = std::abs(b.residual_J) / scale;
+    const std::uint64_t from_step = from_step_;
+    from_ = to;
+    from_step_ = sim.step_count();
+    if (!(scale > 0.0) || error <= kMaxBalanceError) return std::nullopt;
+    return fmt::format(
+        "blew up at step {}, t = {:.6g} s: the energy balance over steps {} to {} is off by "
+        "{:.3g} J, {:.0f} % of its largest flow (more than {:.0f} %: a time step too long for "
+        "the forces)",
+        sim.step_count(), sim.time_s(), from_step, sim.step_count(), b.residual_J, 100 * error,
+        100 * kMaxBalanceError);
+  }
+
+ private:
+  EnergyLedger from_;
+  std::uint64_t from_step_;
+};
 
 // What the watchdog checks after a step, the first problem it finds.
 inline std::optional<std::string> watchdog(const Simulation& sim) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The watchdog: quiet for a sound mill, and each of its checks names the particle that went
-// wrong (a bead outside the chamber, a bead deep inside a wall, a non-finite state).
+// wrong (a bead outside the chamber, a bead deep inside a wall, a non-finite state), or the
+// window whose energy balance is off.
 
 #include <gtest/gtest.h>
 
@@ -22,11 +23,34 @@ struct FilledMill {
 TEST(Watchdog, QuietForASoundMill) {
   FilledMill m;
   m.sim.initialize();
-  while (m.sim.step_count() < 2 * kDeepCheckSteps) {
+  BalanceWatch balance(m.sim);
+  while (m.sim.step_count() < 2 * kBalanceSteps) {
     m.sim.step();
     ASSERT_FALSE(watchdog(m.sim)) << *watchdog(m.sim);
     ASSERT_FALSE(outside_chamber(m.sim, m.c.mill)) << *outside_chamber(m.sim, m.c.mill);
+    ASSERT_FALSE(balance.check(m.sim)) << *balance.check(m.sim);
   }
+}
+
+// Energy that comes from nowhere (a bead added at 100 m/s halfway through a window, which no work
+// brought in) is the window's residual: the balance check stops the run, naming the window.
+TEST(Watchdog, AnEnergyBalanceThatIsOffStopsTheRun) {
+  FilledMill m;
+  m.sim.initialize();
+  BalanceWatch balance(m.sim);
+  for (std::uint64_t k = 0; k < kBalanceSteps / 2; ++k) m.sim.step();
+  m.sim.add_particle({{0.0, 0.02, 0.05}, {100.0, 0.0, 0.0}, {}, 0.003, 0});
+  std::optional<std::string> why;
+  while (!why && m.sim.step_count() < 2 * kBalanceSteps) {
+    m.sim.step();
+    why = balance.check(m.sim);
+  }
+  ASSERT_TRUE(why);
+  EXPECT_EQ(m.sim.step_count(), kBalanceSteps);
+  EXPECT_NE(why->find("the energy balance over steps 0 to " + std::to_string(kBalanceSteps) +
+                      " is off by "),
+            std::string::npos)
+      << *why;
 }
 
 TEST(Watchdog, ABeadOutsideTheChamberIsNamed) {
