@@ -14,6 +14,15 @@
 
 namespace stirdem {
 
+// The particle, of lowest id, for which `bad(i)` holds, if any.
+template <class Bad>
+std::optional<std::size_t> first_by_id(const ParticleStore& p, Bad&& bad) {
+  std::optional<std::size_t> first;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (bad(i) && (!first || p.id[i] < p.id[*first])) first = i;
+  return first;
+}
+
 inline const std::string& material_of(const Simulation& sim, std::uint32_t particle_id) {
   const ParticleStore& p = sim.particles();
   std::size_t i = 0;
@@ -61,14 +70,12 @@ inline std::optional<std::string> outside_chamber(const Simulation& sim, const P
   if (sim.step_count() % kDeepCheckSteps != 0) return std::nullopt;
   const ParticleStore& p = sim.particles();
   const double top_m = mill.chamber_height_m + (mill.lid ? 0.0 : mill.chamber_diameter_m);
-  std::optional<std::size_t> first;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  const auto first = first_by_id(p, [&](std::size_t i) {
     const Vec3& x = p.position_m[i];
     const double r = p.radius_m[i];
-    const bool inside =
-        std::hypot(x.x, x.y) <= 0.5 * mill.chamber_diameter_m + r && x.z >= -r && x.z <= top_m + r;
-    if (!inside && (!first || p.id[i] < p.id[*first])) first = i;
-  }
+    return !(std::hypot(x.x, x.y) <= 0.5 * mill.chamber_diameter_m + r && x.z >= -r &&
+             x.z <= top_m + r);
+  });
   if (!first) return std::nullopt;
   const Vec3& x = p.position_m[*first];
   return fmt::format(
@@ -85,11 +92,9 @@ inline std::optional<std::string> too_fast(const Simulation& sim) {
   if (sim.step_count() % kDeepCheckSteps != 0) return std::nullopt;
   const ParticleStore& p = sim.particles();
   const double dt = sim.settings().time_step_s;
-  std::optional<std::size_t> first;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (norm(p.velocity_m_s[i]) * dt > kMaxStepFraction * p.radius_m[i] &&
-        (!first || p.id[i] < p.id[*first]))
-      first = i;
+  const auto first = first_by_id(p, [&](std::size_t i) {
+    return norm(p.velocity_m_s[i]) * dt > kMaxStepFraction * p.radius_m[i];
+  });
   if (!first) return std::nullopt;
   const double speed = norm(p.velocity_m_s[*first]);
   return fmt::format(

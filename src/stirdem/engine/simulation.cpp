@@ -500,48 +500,44 @@ ContactIncrement Simulation::wall_point(std::size_t i, std::uint16_t s) const {
       placed_shapes_[s].moves() ? ContactKind::bead_stirrer : ContactKind::bead_wall);
 }
 
-template <class F>
-void Simulation::for_each_open_contact(F&& f) const {
+template <class Pair, class Wall>
+void Simulation::for_each_open_contact(Pair&& pair, Wall&& wall) const {
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     for (std::uint32_t e = lists_.pair_offset[i]; e < lists_.pair_offset[i + 1]; ++e)
-      if (lists_.pair_slot[e] != kNoContact)
-        f(lists_.pair_slot[e], [&] { return pair_point(i, lists_.pair_partner[e]); });
+      if (lists_.pair_slot[e] != kNoContact) pair(lists_.pair_slot[e], i, lists_.pair_partner[e]);
     for (std::uint32_t e = lists_.wall_offset[i]; e < lists_.wall_offset[i + 1]; ++e)
-      if (lists_.wall_slot[e] != kNoContact)
-        f(lists_.wall_slot[e], [&] { return wall_point(i, lists_.wall_shape[e]); });
+      if (lists_.wall_slot[e] != kNoContact) wall(lists_.wall_slot[e], i, lists_.wall_shape[e]);
   }
 }
 
 void Simulation::place_open_contacts() {
   step_increments_.clear();
   if (!pools_.beside().records) return;
-  for_each_open_contact([&](std::uint32_t slot, auto&& at) {
+  auto place = [&](std::uint32_t slot, const ContactIncrement& at) {
     const EventTotals& event = pools_.state(slot).event;
-    place_energy(step_increments_, at(), event.energy_J, event.archard_N_m, pools_.record(slot));
-  });
+    place_energy(step_increments_, at, event.energy_J, event.archard_N_m, pools_.record(slot));
+  };
+  for_each_open_contact(
+      [&](std::uint32_t slot, std::size_t i, std::size_t j) { place(slot, pair_point(i, j)); },
+      [&](std::uint32_t slot, std::size_t i, std::uint16_t s) { place(slot, wall_point(i, s)); });
 }
 
 void Simulation::close_open_contacts() {
   place_open_contacts();
-  const ParticleStore& p = particles_;
   step_events_.clear();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    for (std::uint32_t e = lists_.pair_offset[i]; e < lists_.pair_offset[i + 1]; ++e)
-      if (lists_.pair_slot[e] != kNoContact)
-        step_events_.push_back(
-            open_pair_event(pools_.state(lists_.pair_slot[e]), i, lists_.pair_partner[e]));
-    for (std::uint32_t e = lists_.wall_offset[i]; e < lists_.wall_offset[i + 1]; ++e) {
-      if (lists_.wall_slot[e] == kNoContact) continue;
-      const std::uint16_t s = lists_.wall_shape[e];
-      ContactEvent ev;
-      fill_open_event(pools_.state(lists_.wall_slot[e]), time_s_, ev);
-      name_bead_shape(
-          ev, p, i, s,
-          placed_shapes_[s].moves() ? ContactKind::bead_stirrer : ContactKind::bead_wall,
-          setup_.shapes[s].material);
-      step_events_.push_back(ev);
-    }
-  }
+  for_each_open_contact(
+      [&](std::uint32_t slot, std::size_t i, std::size_t j) {
+        step_events_.push_back(open_pair_event(pools_.state(slot), i, j));
+      },
+      [&](std::uint32_t slot, std::size_t i, std::uint16_t s) {
+        ContactEvent ev;
+        fill_open_event(pools_.state(slot), time_s_, ev);
+        name_bead_shape(
+            ev, particles_, i, s,
+            placed_shapes_[s].moves() ? ContactKind::bead_stirrer : ContactKind::bead_wall,
+            setup_.shapes[s].material);
+        step_events_.push_back(ev);
+      });
 }
 
 std::size_t Simulation::memory_bytes() const {

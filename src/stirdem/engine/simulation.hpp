@@ -143,9 +143,9 @@ class Simulation {
   // at the current positions.
   ContactIncrement pair_point(std::size_t i, std::size_t j) const;
   ContactIncrement wall_point(std::size_t i, std::uint16_t s) const;
-  // f(slot, at) for each open contact, at() its increment's point and bodies.
-  template <class F>
-  void for_each_open_contact(F&& f) const;
+  // pair(slot, i, j) for each open pair contact, wall(slot, i, shape) for each shape contact.
+  template <class Pair, class Wall>
+  void for_each_open_contact(Pair&& pair, Wall&& wall) const;
 
   SceneSetup setup_;
   SimulationSettings settings_;
