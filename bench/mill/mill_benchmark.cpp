@@ -95,23 +95,6 @@ std::string scaled_case(const std::string& lab_text, long beads, const std::stri
   return out.str();
 }
 
-// The same contacts with every stiffness times `factor` (linear law: the restitution, and so
-// the damping factor, stays).
-ContactTable softened(const ContactTable& table, double factor) {
-  const int n = table.material_count();
-  std::vector<ContactModel> models;
-  for (int a = 0; a < n; ++a)
-    for (int b = 0; b < n; ++b) {
-      ContactModel m = table.get(a, b);
-      m.normal_stiffness_N_m *= factor;
-      m.tangential_stiffness_N_m *= factor;
-      m.youngs_star_Pa *= factor;
-      m.shear_star_Pa *= factor;
-      models.push_back(m);
-    }
-  return ContactTable(n, std::move(models));
-}
-
 // The state of the beads and the stirrer, as cached.
 struct SavedState {
   double time_s = 0.0;
@@ -181,7 +164,7 @@ void prepare(const MillCase& c, const fs::path& path, int threads) {
   for (double factor = kSoftening; factor < 1.5; factor *= 4.0) {
     factor = std::min(factor, 1.0);
     SceneSetup setup = c.setup;
-    setup.contacts = softened(c.setup.contacts, factor);
+    setup.contacts = c.setup.contacts.with_stiffness_times(factor);
     SimulationSettings settings = c.settings;
     settings.threads = threads;
     settings.time_step_s /= std::sqrt(factor);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The mill's physics checks on the small pin mill (examples/08_small_pin_mill): the energy
-// balance over the sampling window, power against speed, and no power without losses.
+// balance over the sampling window, power against speed, no power without losses, and the
+// stages: a soft preparation gives the power of a full-stiffness one, the spin-up ends on the
+// settled power and the sampling on the power's standard error.
 
 #include <gtest/gtest.h>
 
@@ -79,6 +81,61 @@ TEST(Mill, WithoutLossesTheMeanPowerVanishes) {
   EXPECT_LT(std::abs(s.power.mean), 0.05 * lossy.power.mean);
   std::printf("[measured] lossless small mill: power %.3g +- %.2g W (lossy: %.4g W)\n",
               s.power.mean, s.power.standard_error, lossy.power.mean);
+}
+
+// The small mill's stages, from `preparation`, with a fixed sampling window of 12 revolutions.
+std::string staged_mill(const std::string& preparation, const std::string& spin_up) {
+  std::string text = test::with(small_mill(), "spin_up_revolutions = 2", spin_up);
+  text = test::with(text, "sampling_revolutions = 4", "sampling_revolutions = 12");
+  return test::with(text, "[run]", "[run]\npreparation = \"" + preparation + "\"");
+}
+
+TEST(Mill, SoftPreparationGivesThePowerOfAFullOne) {
+  // Full stiffness throughout and a fixed spin-up of 2 revolutions, against the soft
+  // preparation (settled and stirred for 2 revolutions at 0.055 x the stiffness with a 4.3 x
+  // longer step, then raised) and a spin-up that ends on the settled power.
+  const MillRunSummary full = run(staged_mill("full", "spin_up_revolutions = 2"), "full");
+  const MillRunSummary soft = run(staged_mill("soft", "min_spin_up_revolutions = 0.25"), "soft");
+  const double apart = std::abs(soft.power.mean - full.power.mean) /
+                       std::hypot(soft.power.standard_error, full.power.standard_error);
+  EXPECT_LT(apart, 2.0);
+  EXPECT_EQ(full.soft_stiffness_factor, 1.0);
+  EXPECT_LT(soft.soft_stiffness_factor, 0.1);
+  // The soft stages ran at the longer step, the spin-up and the sampling at the case's.
+  const double dt = full.time_step_s;
+  ASSERT_GE(soft.stages.size(), 4u);
+  EXPECT_NEAR(soft.stages.front().time_step_s / dt, 4.26, 0.05);
+  EXPECT_EQ(soft.stages.back().name, "sampling");
+  EXPECT_DOUBLE_EQ(soft.stages.back().time_step_s, dt);
+  EXPECT_DOUBLE_EQ(soft.stages[soft.stages.size() - 2].time_step_s, dt);
+  EXPECT_EQ(soft.spin_up_end, "settled power (MSER-5)");
+  EXPECT_LT(soft.spin_up_s, 0.5 * full.spin_up_s);
+  EXPECT_LT(std::abs(soft.energy_balance_error_rel), 0.01);
+  std::printf(
+      "[measured] small mill power: full preparation %.4g +- %.2g W, soft %.4g +- %.2g W "
+      "(%.2f standard errors apart); spin-up at the case's stiffness: full %.3g s, soft %.3g s\n",
+      full.power.mean, full.power.standard_error, soft.power.mean, soft.power.standard_error, apart,
+      full.spin_up_s, soft.spin_up_s);
+}
+
+TEST(Mill, SamplingEndsAtTheTargetStandardError) {
+  std::string text = test::with(small_mill(), "sampling_revolutions = 4",
+                                "target_sem_rel = 0.05\nmax_sampling_revolutions = 60");
+  const MillRunSummary s = run(text, "target");
+  EXPECT_EQ(s.sampling_end, "target standard error");
+  EXPECT_LE(s.power.standard_error, 0.05 * s.power.mean);
+  // Ended well before the most, after at least the least (1 revolution, 32 intervals).
+  const double revolution_s = 60.0 / s.speed_rpm;
+  EXPECT_LT(s.sampling_s, 30.0 * revolution_s);
+  EXPECT_GE(s.sampling_s, 1.0 * revolution_s - s.time_step_s);
+  // A target of 0 samples to the most.
+  text = test::with(text, "target_sem_rel = 0.05\nmax_sampling_revolutions = 60",
+                    "target_sem_rel = 0\nmax_sampling_revolutions = 2");
+  const MillRunSummary most = run(text, "most");
+  EXPECT_EQ(most.sampling_end, "most");
+  EXPECT_NEAR(most.sampling_s, 2.0 * revolution_s, most.time_step_s);
+  std::printf("[measured] small mill sampled %.3g s to a standard error of %.2g %%\n", s.sampling_s,
+              100.0 * s.power.standard_error / s.power.mean);
 }
 
 }  // namespace

@@ -14,6 +14,17 @@
 
 namespace stirdem {
 
+// One stage of a run as run: simulated time, wall time, steps and their step, and where the
+// wall time went.
+struct StageTime {
+  std::string name;
+  double simulated_s = 0.0;
+  double wall_s = 0.0;
+  std::uint64_t steps = 0;
+  double time_step_s = 0.0;
+  PhaseTimes phases;
+};
+
 // What a mill run reports (summary.json and the headline numbers).
 struct MillRunSummary {
   std::string case_source;
@@ -28,8 +39,12 @@ struct MillRunSummary {
   std::uint64_t steps = 0;
   bool settled = false;
   double settle_s = 0.0;
-  double spin_up_s = 0.0;   // as run
-  double sampling_s = 0.0;  // as run
+  double soft_stiffness_factor = 1.0;  // of the preparation (1: none)
+  double spin_up_s = 0.0;              // as run (at the case's stiffness)
+  double sampling_s = 0.0;             // as run
+  std::string spin_up_end;             // what ended it: fixed, settled power, most
+  std::string sampling_end;            // fixed, target standard error, most
+  std::vector<StageTime> stages;
   double speed_rpm = 0.0;
   double tip_speed_m_s = 0.0;
   double wall_time_s = 0.0;

@@ -38,4 +38,34 @@ SeriesStatistics series_statistics(const std::vector<double>& values) {
   return s;
 }
 
+std::optional<std::size_t> mser_truncation(const std::vector<double>& values, std::size_t batch,
+                                           std::size_t min_batches) {
+  const std::size_t k = values.size() / batch;
+  if (k < std::max<std::size_t>(min_batches, 2)) return std::nullopt;
+  std::vector<double> y(k, 0.0);
+  for (std::size_t j = 0; j < k; ++j) {
+    for (std::size_t i = 0; i < batch; ++i) y[j] += values[j * batch + i];
+    y[j] /= static_cast<double>(batch);
+  }
+  // Sums over the tail j >= d, from the end: sum of y and of y^2 (the tail's squares about its
+  // mean are sum y^2 - (sum y)^2 / count). Each tail keeps at least two batches.
+  double sum = 0.0;
+  double squares = 0.0;
+  std::size_t best = k;
+  double best_z = 0.0;
+  for (std::size_t d = k; d-- > 0;) {
+    sum += y[d];
+    squares += y[d] * y[d];
+    const auto count = static_cast<double>(k - d);
+    if (k - d < 2) continue;
+    const double z = std::max(0.0, squares - sum * sum / count) / (count * count);
+    if (best == k || z <= best_z) {
+      best = d;
+      best_z = z;
+    }
+  }
+  if (2 * best > k) return std::nullopt;
+  return best * batch;
+}
+
 }  // namespace stirdem

@@ -316,12 +316,47 @@ std::vector<TableSpec> mill_schema() {
                             "settled when the mean kinetic energy per particle is below this "
                             "(default: that of the mean bead at 1 cm/s)"),
                    positive("settle_max_s", 2.0, "s", "longest settling allowed"),
+                   other("preparation", OptionType::choice, std::string("soft"), "",
+                         "soft: settle and stir at a softened stiffness with a longer step, then "
+                         "raise it to the case's before the spin-up; full: all at the case's",
+                         {"soft", "full"}),
+                   real("soft_stiffness_factor", std::nullopt, "", 0.0, 1.0,
+                        "the soft stiffness / the case's (default: from soft_overlap_fraction, "
+                        "at least 1/256)",
+                        true),
+                   real("soft_overlap_fraction", 0.05, "", 0.0, 0.5,
+                        "the deepest overlap of an impact at the tip speed at the soft "
+                        "stiffness, as a fraction of the smallest radius",
+                        true),
+                   real("soft_spin_up_revolutions", std::nullopt, "", 0.0, 1e6,
+                        "revolutions stirred at the soft stiffness (default 2)"),
+                   real("soft_spin_up_s", std::nullopt, "s", 0.0, 1e6,
+                        "or seconds stirred at the soft stiffness"),
+                   integer("rise_steps", 400, 1, 1e7,
+                           "steps at each stiffness (x4 each) of the rise from the soft one"),
                    real("spin_up_revolutions", std::nullopt, "", 0.0, 1e6,
-                        "revolutions before sampling (default: demo 2, actual 10)"),
-                   real("spin_up_s", std::nullopt, "s", 0.0, 1e6, "or seconds before sampling"),
+                        "a fixed spin-up before sampling, in revolutions (default: until the "
+                        "power has settled)"),
+                   real("spin_up_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
+                   real("min_spin_up_revolutions", std::nullopt, "", 0.0, 1e6,
+                        "the least spin-up when it ends on the settled power (default 0.25)"),
+                   real("min_spin_up_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
+                   real("max_spin_up_revolutions", std::nullopt, "", 0.0, 1e6,
+                        "the most spin-up (default: demo 2, actual 10)"),
+                   real("max_spin_up_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
                    real("sampling_revolutions", std::nullopt, "", 0.0, 1e7,
-                        "revolutions sampled (default: demo 8, actual 40)"),
-                   real("sampling_s", std::nullopt, "s", 0.0, 1e6, "or seconds sampled"),
+                        "a fixed sampling window, in revolutions (default: until the power's "
+                        "standard error reaches target_sem_rel)"),
+                   real("sampling_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
+                   real("target_sem_rel", 0.02, "", 0.0, 1.0,
+                        "sampling ends when the standard error of the mean power is this "
+                        "fraction of the mean (0: at the most)"),
+                   real("min_sampling_revolutions", std::nullopt, "", 0.0, 1e7,
+                        "the least sampling (default 1, and at least 32 power intervals)"),
+                   real("min_sampling_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
+                   real("max_sampling_revolutions", std::nullopt, "", 0.0, 1e7,
+                        "the most sampling (default: demo 8, actual 40)"),
+                   real("max_sampling_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
                },
                "the stages: fill, settle, spin-up, sampling"});
   s.push_back({"output",
@@ -331,7 +366,7 @@ std::vector<TableSpec> mill_schema() {
                          "run directory (relative to the working directory; --out overrides it; "
                          "default: runs/<case name>)"),
                    positive("power_interval_s", std::nullopt, "s",
-                            "interval of the rows of power.csv (default: 1/8 revolution)"),
+                            "interval of the rows of power.csv (default: 1/32 revolution)"),
                    other("spectrum_classes", OptionType::choice, std::string("log"), "",
                          "energy classes of spectra.csv: log (per decade) or linear (of width "
                          "class_width_J)",

@@ -80,17 +80,12 @@ class MillReader {
     choose_time_step(c, run);
 
     const double revolution_s = c.mill.speed_rpm > 0.0 ? 60.0 / c.mill.speed_rpm : 0.0;
-    const bool demo = c.mode == "demo";
     c.settle_kinetic_J =
         run.optional_real("settle_kinetic_J").value_or(0.5 * mean_bead_mass * 1e-4);
     c.settle_max_s = run.real("settle_max_s");
-    c.spin_up_s = duration(run, "spin_up", revolution_s, demo ? 2.0 : 10.0);
-    c.sampling_s = duration(run, "sampling", revolution_s, demo ? 8.0 : 40.0);
-    check_step_count(c.settle_max_s, c.settings.time_step_s, run, "settle_max_s");
-    check_step_count(c.spin_up_s, c.settings.time_step_s, run, "spin_up_s");
-    check_step_count(c.sampling_s, c.settings.time_step_s, run, "sampling_s");
     c.power_interval_s = output.optional_real("power_interval_s")
-                             .value_or(revolution_s > 0.0 ? revolution_s / 8.0 : 0.01);
+                             .value_or(revolution_s > 0.0 ? revolution_s / 32.0 : 0.01);
+    read_stages(c, run, revolution_s, d_min);
     c.spectrum_classes =
         output.text("spectrum_classes") == "log" ? SpectrumClasses::log : SpectrumClasses::linear;
     c.classes_per_decade = output.real("classes_per_decade");
@@ -295,6 +290,71 @@ class MillReader {
     return revolutions * revolution_s;
   }
 
+  // The stages' lengths: fixed, or between a least and a most, ending on what is measured.
+  static void read_stages(MillCase& c, const OptionValues& run, double revolution_s, double d_min) {
+    const bool demo = c.mode == "demo";
+    const double dt = c.settings.time_step_s;
+    check_step_count(c.settle_max_s, dt, run, "settle_max_s");
+    // Fixed (spin_up_s) or ending on the measure (min_/max_spin_up_s); a stirrer at rest has no
+    // revolutions to count and no power to watch, so its stages are fixed.
+    auto stage = [&](const std::string& name, double least_rev, double most_rev, double& least,
+                     double& most) {
+      const bool fixed = run.has(name + "_s") || run.has(name + "_revolutions");
+      for (const char* bound : {"min_", "max_"})
+        for (const char* unit : {"_s", "_revolutions"})
+          if (fixed && run.has(bound + name + unit))
+            throw InputError(run.where(bound + name + unit) + "give " + name +
+                             "_s (a fixed length) or its least and most, not both");
+      if (fixed || revolution_s == 0.0) {
+        least = most = duration(run, name, revolution_s, most_rev);
+      } else {
+        least = duration(run, "min_" + name, revolution_s, least_rev);
+        most = duration(run, "max_" + name, revolution_s, most_rev);
+        if (least > most)
+          throw InputError(
+              run.where("min_" + name + (run.has("min_" + name + "_s") ? "_s" : "_revolutions")) +
+              fmt::format("{:g} s is longer than the most, {:g} s", least, most));
+      }
+      check_step_count(most, dt, run, name + "_s");
+    };
+    stage("spin_up", 0.25, demo ? 2.0 : 10.0, c.min_spin_up_s, c.spin_up_s);
+    stage("sampling", 1.0, demo ? 8.0 : 40.0, c.min_sampling_s, c.sampling_s);
+    c.target_sem_rel = c.min_sampling_s < c.sampling_s ? run.real("target_sem_rel") : 0.0;
+
+    // The soft stiffness: an impact at the tip speed overlaps at most soft_overlap_fraction of
+    // the smallest radius, whose depth is about v t_c / pi (linear; Hertz 2.94 for pi), and a
+    // contact lasts at most 16 times longer.
+    Preparation& p = c.preparation;
+    p.rise_steps = static_cast<int>(run.integer("rise_steps"));
+    if (run.text("preparation") != "soft") return;
+    const ContactTable& table = c.setup.contacts;
+    double factor = 1.0;
+    if (run.has("soft_stiffness_factor")) {
+      factor = run.real("soft_stiffness_factor");
+    } else {
+      const double v = std::max(c.mill.tip_speed_m_s(), 0.5);
+      const double longest_s = pi * run.real("soft_overlap_fraction") * 0.5 * d_min / v;
+      const double lengthening = std::clamp(longest_s / c.time_step_limit.shortest_contact_s, 1.0,
+                                            table.duration_factor(1.0 / 256));
+      // duration_factor falls as the factor rises: bisect on its logarithm.
+      double lo = std::log(1.0 / 256);
+      double hi = 0.0;
+      for (int k = 0; k < 60; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (table.duration_factor(std::exp(mid)) > lengthening ? lo : hi) = mid;
+      }
+      factor = std::exp(hi);
+    }
+    if (factor > 0.99) return;  // (soft enough already)
+    p.soft = true;
+    p.stiffness_factor = factor;
+    p.time_step_s = dt * table.duration_factor(factor);
+    p.stir_s = revolution_s > 0.0 ? duration(run, "soft_spin_up", revolution_s, 2.0)
+                                  : run.optional_real("soft_spin_up_s").value_or(0.0);
+    check_step_count(c.settle_max_s, p.time_step_s, run, "settle_max_s");
+    check_step_count(p.stir_s, p.time_step_s, run, "soft_spin_up_s");
+  }
+
   void choose_time_step(MillCase& c, const OptionValues& run) {
     std::vector<MaterialSizes> sizes(c.setup.materials.size());
     for (std::size_t k = 0; k < c.species.size(); ++k) {
@@ -317,6 +377,13 @@ class MillReader {
 };
 
 }  // namespace
+
+std::vector<double> Preparation::rise_factors() const {
+  std::vector<double> rise;
+  if (soft)
+    for (double f = 4.0 * stiffness_factor; f < 0.999; f *= 4.0) rise.push_back(f);
+  return rise;
+}
 
 std::size_t MillCase::particle_count() const {
   std::size_t n = 0;
@@ -355,14 +422,35 @@ std::string resolved_case_toml(const MillCase& c) {
       {"run.time_step_s", fmt::format("{}", c.settings.time_step_s)},
       {"run.neighbor_skin_m", fmt::format("{}", c.settings.neighbor_skin_m)},
       {"run.settle_kinetic_J", fmt::format("{}", c.settle_kinetic_J)},
-      {"run.spin_up_s", fmt::format("{}", c.spin_up_s)},
-      {"run.sampling_s", fmt::format("{}", c.sampling_s)},
       {"output.power_interval_s", fmt::format("{}", c.power_interval_s)},
       {"fields.cell_r_m", fmt::format("{}", c.fields.cell_r_m)},
       {"fields.cell_z_m", fmt::format("{}", c.fields.cell_z_m)},
       {"fields.state_interval_s", fmt::format("{}", c.fields.state_interval_s)},
       {"fields.placement_interval_s", fmt::format("{}", c.fields.placement_interval_s)},
       {"wear.surface_cell_m", fmt::format("{}", c.wear.surface_cell_m)}};
+  // The stages' lengths in seconds, where the case gave neither form.
+  const OptionValues& run =
+      *std::find_if(c.tables.begin(), c.tables.end(),
+                    [](const OptionValues& t) { return t.spec().name == "run"; });
+  auto fill_length = [&](const std::string& key, double value_s) {
+    if (!run.has(key + "_revolutions")) filled["run." + key + "_s"] = fmt::format("{}", value_s);
+  };
+  if (c.min_spin_up_s == c.spin_up_s) {
+    fill_length("spin_up", c.spin_up_s);
+  } else {
+    fill_length("min_spin_up", c.min_spin_up_s);
+    fill_length("max_spin_up", c.spin_up_s);
+  }
+  if (c.min_sampling_s == c.sampling_s) {
+    fill_length("sampling", c.sampling_s);
+  } else {
+    fill_length("min_sampling", c.min_sampling_s);
+    fill_length("max_sampling", c.sampling_s);
+  }
+  if (c.preparation.soft) {
+    filled["run.soft_stiffness_factor"] = fmt::format("{}", c.preparation.stiffness_factor);
+    fill_length("soft_spin_up", c.preparation.stir_s);
+  }
   if (c.fields.gaussian_width_m > 0.0)
     filled["fields.kernel_width_m"] = fmt::format("{}", c.fields.gaussian_width_m);
   return header + format_resolved_tables(c.tables, filled);
@@ -393,10 +481,31 @@ std::string describe_mill_case(const MillCase& c) {
       out += fmt::format("  {} {}: {:.4g} J\n", s.name, s.sizes.class_name(k),
                          media_stress_energy_J(d, s.density_kg_m3, v_t));
     }
+  const Preparation& p = c.preparation;
+  if (p.soft) {
+    std::string rise;
+    for (double f : p.rise_factors()) rise += fmt::format("{}{:.3g}", rise.empty() ? "" : ", ", f);
+    out += fmt::format(
+        "preparation: soft, {:.3g} x the stiffness with a {:.3g} x longer step ({:.4g} s): "
+        "settle (at most {:g} s), stir {:.4g} s, {} steps at each of {} x the stiffness\n",
+        p.stiffness_factor, p.time_step_s / c.settings.time_step_s, p.time_step_s, c.settle_max_s,
+        p.stir_s, p.rise_steps, rise.empty() ? "none" : rise);
+  } else {
+    out += fmt::format("preparation: full stiffness: settle (at most {:g} s)\n", c.settle_max_s);
+  }
+  auto stage = [](double least, double most, const std::string& until) {
+    return least == most ? fmt::format("{:.4g} s", most)
+                         : fmt::format("{:.4g} to {:.4g} s, {}", least, most, until);
+  };
   out += fmt::format(
-      "stages: settle (at most {:g} s), spin-up {:.4g} s, sampling {:.4g} s; {:.0f} steps "
-      "after settling\n",
-      c.settle_max_s, c.spin_up_s, c.sampling_s,
+      "spin-up: {}\nsampling: {}\nsteps at the case's stiffness: {:.0f} to {:.0f}\n",
+      stage(c.min_spin_up_s, c.spin_up_s, "until the power has settled (MSER-5)"),
+      stage(c.min_sampling_s, c.sampling_s,
+            c.target_sem_rel > 0.0
+                ? fmt::format("until the standard error of the mean power is {:g} % of the mean",
+                              100.0 * c.target_sem_rel)
+                : "to the most"),
+      std::ceil((c.min_spin_up_s + c.min_sampling_s) / c.settings.time_step_s),
       std::ceil((c.spin_up_s + c.sampling_s) / c.settings.time_step_s));
   return out;
 }

@@ -35,6 +35,20 @@ struct WearOptions {
   double shear_impact_threshold_J = 0.0;
 };
 
+// How a run brings the bed to the measured spin-up ([run] preparation): soft, the fill settles
+// and is stirred at a fraction of the stiffness with a longer step (the same restitution, so
+// the same losses per impact), then the stiffness rises by factors of 4, `rise_steps` steps at
+// each, to the case's own.
+struct Preparation {
+  bool soft = false;
+  double stiffness_factor = 1.0;
+  double time_step_s = 0.0;  // at the soft stiffness
+  double stir_s = 0.0;       // stirred at the soft stiffness
+  int rise_steps = 400;
+  // The stiffnesses of the rise, as factors: above the soft one, below 1.
+  std::vector<double> rise_factors() const;
+};
+
 // A mill case, validated, in SI units, every default resolved; the charge's diameters are
 // drawn (from the seed), so the particle count and the time step are known before a run.
 struct MillCase {
@@ -49,8 +63,16 @@ struct MillCase {
   unsigned long long seed = 1;
   double settle_kinetic_J = 0.0;
   double settle_max_s = 0.0;
-  double spin_up_s = 0.0;
-  double sampling_s = 0.0;
+  Preparation preparation;
+  // The spin-up at the case's stiffness ends between its least and its most, when the power
+  // has settled (MSER-5); equal: a fixed length.
+  double min_spin_up_s = 0.0;
+  double spin_up_s = 0.0;  // the most
+  // Sampling ends between its least and its most, when the standard error of the mean power
+  // is at most target_sem_rel of the mean (0: at the most).
+  double min_sampling_s = 0.0;
+  double sampling_s = 0.0;  // the most
+  double target_sem_rel = 0.0;
   double power_interval_s = 0.0;
   SpectrumClasses spectrum_classes = SpectrumClasses::log;
   double classes_per_decade = 5.0;

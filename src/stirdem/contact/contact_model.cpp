@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "stirdem/contact/contact_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "stirdem/core/constants.hpp"
@@ -94,6 +95,24 @@ ContactTable build_contact_table(const std::vector<Material>& materials,
     }
   }
   return ContactTable(n, std::move(models));
+}
+
+ContactTable ContactTable::with_stiffness_times(double factor) const {
+  ContactTable t = *this;
+  for (ContactModel& m : t.models_) {
+    m.normal_stiffness_N_m *= factor;
+    m.tangential_stiffness_N_m *= factor;
+    m.youngs_star_Pa *= factor;
+    m.shear_star_Pa *= factor;
+  }
+  return t;
+}
+
+double ContactTable::duration_factor(double stiffness_factor) const {
+  double least = std::pow(stiffness_factor, -0.5);
+  for (const ContactModel& m : models_)
+    if (m.law == NormalLaw::hertz) least = std::min(least, std::pow(stiffness_factor, -0.4));
+  return least;
 }
 
 }  // namespace stirdem

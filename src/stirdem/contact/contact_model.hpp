@@ -89,6 +89,12 @@ class ContactTable {
       : count_(material_count), models_(std::move(models)) {}
   const ContactModel& get(int a, int b) const { return models_[a * count_ + b]; }
   int material_count() const { return count_; }
+  // The same contacts with every stiffness (linear k_n, k_t; Hertz E*, G*) times `factor`; the
+  // restitution, so the damping factor, stays (a soft preparation).
+  ContactTable with_stiffness_times(double factor) const;
+  // How much longer every contact lasts at `factor` times the stiffness: linear t_c ~ k^-1/2,
+  // Hertz t_c ~ E*^-2/5 (Johnson 1985, 11.4); the least over the pairs.
+  double duration_factor(double stiffness_factor) const;
 
  private:
   int count_ = 0;

@@ -178,8 +178,11 @@ std::string mill_summary_json(const MillRunSummary& s) {
       {"steps", s.steps},
       {"settled", s.settled},
       {"settle_s", s.settle_s},
+      {"soft_stiffness_factor", s.soft_stiffness_factor},
       {"spin_up_s", s.spin_up_s},
+      {"spin_up_ended_by", s.spin_up_end},
       {"sampling_s", s.sampling_s},
+      {"sampling_ended_by", s.sampling_end},
       {"power_mean_W", s.power.mean},
       {"power_std_W", s.power.standard_deviation},
       {"power_sem_W", s.power.standard_error},
@@ -203,6 +206,14 @@ std::string mill_summary_json(const MillRunSummary& s) {
       {"particle_steps_per_second", s.particle_steps_per_second()},
       {"phase_share", phase_share_json(s.phases)},
   };
+  json stages = json::array();
+  for (const StageTime& st : s.stages)
+    stages.push_back({{"name", st.name},
+                      {"simulated_s", st.simulated_s},
+                      {"wall_s", st.wall_s},
+                      {"steps", st.steps},
+                      {"time_step_s", st.time_step_s}});
+  j["stages"] = stages;
   if (s.wear_recorded) j["wear"] = wear_json(s);
   if (!s.figures_error.empty()) j["figures_error"] = s.figures_error;
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";

@@ -24,6 +24,32 @@ TEST(Statistics, IndependentSamples) {
   EXPECT_NEAR(s.standard_error / (2.0 / 64.0), 1.0, 0.35);
 }
 
+// An exponential start-up transient over noise: MSER-5 cuts where the transient has fallen
+// into the noise, and not while the series still drifts.
+TEST(Statistics, MserCutsTheTransient) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  const double tau = 40.0;  // samples
+  std::vector<double> v;
+  for (int i = 0; i < 1000; ++i) v.push_back(100.0 + 30.0 * std::exp(-i / tau) + noise(rng));
+  const auto cut = mser_truncation(v);
+  ASSERT_TRUE(cut.has_value());
+  // The transient is under the batch noise (1 / sqrt(5) = 0.45) after tau ln(30 / 0.45) = 168
+  // samples; MSER cuts within a few batches of that, and not at the start.
+  EXPECT_GT(*cut, 100u);
+  EXPECT_LT(*cut, 260u);
+  // Still falling at the end (the first 150 samples): no answer.
+  EXPECT_FALSE(mser_truncation(std::vector<double>(v.begin(), v.begin() + 150)).has_value());
+  // Stationary from the start: cut at or near 0.
+  std::vector<double> flat;
+  for (int i = 0; i < 400; ++i) flat.push_back(100.0 + noise(rng));
+  const auto none = mser_truncation(flat);
+  ASSERT_TRUE(none.has_value());
+  EXPECT_LT(*none, 100u);
+  // Too few batches to tell.
+  EXPECT_FALSE(mser_truncation(std::vector<double>(flat.begin(), flat.begin() + 30)).has_value());
+}
+
 TEST(Statistics, CorrelatedSamplesNeedBlocking) {
   // AR(1) with phi = 0.9: the error of the mean is sqrt((1 + phi)/(1 - phi)) = 4.36 times the
   // naive sigma / sqrt(n).
