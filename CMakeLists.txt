@@ -16,6 +16,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
+find_package(ZLIB REQUIRED)
 # Python 3 runs the layer check (scripts/check_layers.py) and draws the figures.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # libcsv (Debian libcsv-dev) ships no CMake package.

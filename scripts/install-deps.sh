@@ -10,6 +10,7 @@ packages=(
   nlohmann-json3-dev             # JSON summaries
   libfmt-dev                     # text formatting
   libcsv-dev                     # lab tables (CSV/TSV tokenising)
+  zlib1g-dev                     # checkpoints (CRC-32)
   python3                        # the layer check (scripts/check_layers.py), scripts/*.py
   python3-matplotlib             # figures (python/stirdem_figures.py)
   libgtest-dev libgmock-dev      # tests

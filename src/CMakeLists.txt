@@ -52,12 +52,12 @@ stirdem_layer(lab
 target_include_directories(stirdem_lab PRIVATE ${CSV_INCLUDE_DIR})
 target_link_libraries(stirdem_lab PRIVATE ${CSV_LIBRARY})
 stirdem_layer(engine
-  SOURCES stirdem/engine/simulation.cpp stirdem/engine/neighbor_lists.cpp
+  SOURCES stirdem/engine/simulation.cpp stirdem/engine/simulation_io.cpp stirdem/engine/neighbor_lists.cpp
           stirdem/engine/chunk_schedule.cpp
               LINKS stirdem::model PUBLIC_DEPS OpenMP::OpenMP_CXX)
 stirdem_layer(analyze
   SOURCES stirdem/analyze/statistics.cpp stirdem/analyze/power_sampler.cpp
-          stirdem/analyze/spectra.cpp stirdem/analyze/energy_split.cpp
+          stirdem/analyze/spectra.cpp stirdem/analyze/energy_split.cpp stirdem/analyze/recorder_io.cpp
           stirdem/analyze/mill_summary.cpp stirdem/analyze/fields.cpp
           stirdem/analyze/sampling_recorders.cpp
           stirdem/analyze/wear_recorder.cpp stirdem/analyze/wear_models.cpp
@@ -66,10 +66,12 @@ stirdem_layer(output
   SOURCES stirdem/output/run_directory.cpp stirdem/output/csv_writer.cpp
           stirdem/output/vtk_frames.cpp stirdem/output/figures.cpp stirdem/output/summary_json.cpp
           stirdem/output/scene_files.cpp stirdem/output/mill_files.cpp
-          stirdem/output/field_files.cpp
+          stirdem/output/field_files.cpp stirdem/output/checkpoint_file.cpp
   LINKS stirdem::analyze PUBLIC_DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(stirdem_output
-  PRIVATE STIRDEM_FIGURES_SCRIPT="${PROJECT_SOURCE_DIR}/python/stirdem_figures.py")
+  PRIVATE STIRDEM_FIGURES_SCRIPT="${PROJECT_SOURCE_DIR}/python/stirdem_figures.py"
+          STIRDEM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(stirdem_output PRIVATE ZLIB::ZLIB)
 stirdem_layer(app SOURCES stirdem/app/scene_job.cpp stirdem/app/mill_job.cpp stirdem/app/lab_jobs.cpp
               stirdem/app/wear_jobs.cpp
               LINKS stirdem::output stirdem::lab)

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <csignal>
 #include <filesystem>
+#include <optional>
 
 #include "cli/commands.hpp"
 #include "stirdem/app/mill_job.hpp"
@@ -13,6 +14,9 @@
 #include "stirdem/case/case_reader.hpp"
 #include "stirdem/case/mill_case.hpp"
 #include "stirdem/case/scene_case.hpp"
+#include "stirdem/core/byte_stream.hpp"
+#include "stirdem/core/error.hpp"
+#include "stirdem/output/checkpoint_file.hpp"
 
 namespace stirdem::cli {
 
@@ -31,6 +35,7 @@ struct RunOptions {
   std::string out_dir;
   int threads = 0;
   bool overwrite = false;
+  std::string resume;
 };
 
 // "normal_damping 1.2, tangential_damping 0.3, ..." for the loss channels.
@@ -93,15 +98,82 @@ void run_scene_case(SceneCase c, const RunOptions& opt, int& exit_status) {
   }
 }
 
-void run_mill_case(MillCase c, const RunOptions& opt, int& exit_status) {
+// What a mill run prints when it ends, and its exit status.
+void report_mill_run(const MillRunSummary& s, const RunDirectory& dir, int& exit_status);
+
+void run_mill_case(MillCase c, const std::string& case_text, const RunOptions& opt,
+                   int& exit_status) {
   if (opt.threads > 0) c.settings.threads = opt.threads;
   RunDirectory dir(out_dir(opt, c.output_directory), opt.overwrite, {opt.case_path});
   fmt::print(
       "{}: {} particles, time step {:.4g} s ({:.4g} steps per contact), tip speed {:.3g} m/s\n",
       c.source, c.particle_count(), c.settings.time_step_s, c.steps_per_contact,
       c.mill.tip_speed_m_s());
-  const MillRunSummary s = run_mill(c, dir, stop_requested, print_progress);
+  const MillJobControl control{
+      stop_requested, print_progress, case_text, c.checkpoint_interval_s, {}};
+  const MillRunSummary s = run_mill(c, dir, control);
   dir.commit();
+  report_mill_run(s, dir, exit_status);
+}
+
+// `run --resume RUNDIR`: the newest checkpoint of a run into RUNDIR (stopped by a signal, or
+// killed: then in the staging folder it left), its case from the checkpoint, on from there.
+void resume_mill_run(const RunOptions& opt, int& exit_status) {
+  const std::filesystem::path final = opt.resume;
+  const std::optional<std::filesystem::path> from = RunDirectory::resumable(final);
+  if (!from)
+    throw InputError(final.string() +
+                     ": no checkpoint to resume from (no run directory with a checkpoint.bin, and "
+                     "no staging folder of a stopped run beside it)");
+  const std::string payload = read_checkpoint(*from / RunDirectory::kCheckpoint);
+  ByteReader r(payload, (*from / RunDirectory::kCheckpoint).string());
+  std::string case_text;
+  std::string source;
+  try {
+    case_text = r.get_string();
+    source = r.get_string();
+  } catch (const std::runtime_error& e) {
+    throw InputError(e.what());
+  }
+  if (case_text.empty())
+    throw InputError((*from / RunDirectory::kCheckpoint).string() +
+                     ": the checkpoint holds no case text to resume from");
+  MillCase c = parse_mill_case(case_text, source);
+  if (opt.threads > 0) c.settings.threads = opt.threads;
+  // A dead process's staging folder is taken up under this process's name (back again if the
+  // resume fails before it is done), so that the run directory made now does not remove it.
+  const bool staged = *from != final;
+  std::filesystem::path source_dir = staged ? RunDirectory::take_up(*from, final) : *from;
+  struct GiveBack {
+    std::filesystem::path taken, original;
+    bool done = false;
+    ~GiveBack() {
+      std::error_code ignored;
+      if (done)
+        std::filesystem::remove_all(taken, ignored);
+      else if (!taken.empty())
+        std::filesystem::rename(taken, original, ignored);
+    }
+  } give_back{staged ? source_dir : std::filesystem::path{}, *from};
+  RunDirectory dir(final, true);
+  dir.copy_in(source_dir, "frames");
+  fmt::print("{}: resuming from {}\n", final.string(),
+             (*from / RunDirectory::kCheckpoint).string());
+  const MillJobControl control{stop_requested, print_progress, case_text, c.checkpoint_interval_s,
+                               payload};
+  MillRunSummary s;
+  try {
+    s = run_mill(c, dir, control);
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const InputError*>(&e)) throw;
+    throw InputError((*from / RunDirectory::kCheckpoint).string() + ": " + e.what());
+  }
+  dir.commit();
+  give_back.done = true;
+  report_mill_run(s, dir, exit_status);
+}
+
+void report_mill_run(const MillRunSummary& s, const RunDirectory& dir, int& exit_status) {
   if (isatty(STDERR_FILENO)) fmt::print(stderr, "\n");
   const double d = s.dissipation_W();
   auto pct = [&](double w) { return d > 0.0 ? 100.0 * w / d : 0.0; };
@@ -153,14 +225,24 @@ void add_run_command(CLI::App& app, int& exit_status) {
   cmd->add_option("--threads", opt->threads, "OpenMP threads (overrides the case)")
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--overwrite", opt->overwrite, "replace an existing run directory");
+  cmd->add_option("--resume", opt->resume,
+                  "go on with a stopped or killed mill run from its last checkpoint (its case "
+                  "comes from the checkpoint)")
+      ->excludes("case");
   cmd->callback([opt, &exit_status] {
+    std::signal(SIGINT, request_stop);
+    std::signal(SIGTERM, request_stop);
+    if (!opt->resume.empty()) {
+      if (!opt->out_dir.empty() || opt->overwrite)
+        throw InputError("--resume goes on in the run directory it names: no --out or --overwrite");
+      resume_mill_run(*opt, exit_status);
+      return;
+    }
     const std::string source = opt->case_path.empty() ? "<default lab mill case>" : opt->case_path;
     const std::string text = opt->case_path.empty() ? std::string(default_case_toml)
                                                     : read_file_text(opt->case_path, "case file");
-    std::signal(SIGINT, request_stop);
-    std::signal(SIGTERM, request_stop);
     if (is_mill_case(text, source))
-      run_mill_case(parse_mill_case(text, source), *opt, exit_status);
+      run_mill_case(parse_mill_case(text, source), text, *opt, exit_status);
     else
       run_scene_case(parse_scene_case(text, source), *opt, exit_status);
   });

@@ -195,6 +195,11 @@ class FieldRecorder {
   std::uint64_t state_samples() const { return samples_; }
   const std::vector<FieldFrame>& frames() const { return frames_; }
 
+  // What it has summed so far, as bytes (a checkpoint), and back into one made for the same
+  // case (std::runtime_error when the bytes do not fit it).
+  void save(ByteWriter& out) const;
+  void load(ByteReader& in);
+
  private:
   void sample_particles(const Simulation& sim);
   std::vector<double> frame_angles(const Simulation& sim) const;

@@ -37,6 +37,11 @@ class PowerSampler {
   const std::vector<PowerSample>& samples() const { return samples_; }
   const EnergyLedger& window_start() const { return window_start_; }
 
+  // What it has summed so far, as bytes (a checkpoint), and back into one made for the same
+  // case (std::runtime_error when the bytes do not fit it).
+  void save(ByteWriter& out) const;
+  void load(ByteReader& in);
+
  private:
   int group_;
   double interval_s_;

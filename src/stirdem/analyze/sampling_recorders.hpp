@@ -28,7 +28,9 @@ std::vector<SurfaceMap> mill_surface_maps(const MillCase& c);
 // both step through this.
 class SamplingRecorders {
  public:
-  SamplingRecorders(Simulation& sim, const MillCase& c)
+  // `resumed`: for a simulation loaded from a checkpoint, which keeps its placement records
+  // (load() then brings back the sums).
+  SamplingRecorders(Simulation& sim, const MillCase& c, bool resumed = false)
       : power_(sim, c.stirrer_group, c.power_interval_s),
         spectra_(
             {c.spectrum_classes == SpectrumClasses::log, c.classes_per_decade, c.class_width_J},
@@ -37,9 +39,22 @@ class SamplingRecorders {
       fields_.emplace(sim, mill_field_frames(c), c.fields.state_interval_s,
                       c.fields.gaussian_width_m);
     if (c.wear.record) wear_.emplace(sim, mill_surface_maps(c), c.wear.shear_impact_threshold_J);
-    sim.record_contact_increments(
-        fields_ || wear_, std::max<std::uint64_t>(1, std::llround(c.fields.placement_interval_s /
-                                                                  c.settings.time_step_s)));
+    if (!resumed)
+      sim.record_contact_increments(
+          fields_ || wear_, std::max<std::uint64_t>(1, std::llround(c.fields.placement_interval_s /
+                                                                    c.settings.time_step_s)));
+  }
+  void save(ByteWriter& out) const {
+    power_.save(out);
+    spectra_.save(out);
+    if (fields_) fields_->save(out);
+    if (wear_) wear_->save(out);
+  }
+  void load(ByteReader& in) {
+    power_.load(in);
+    spectra_.load(in);
+    if (fields_) fields_->load(in);
+    if (wear_) wear_->load(in);
   }
   void on_step(const Simulation& sim) {
     power_.on_step(sim);

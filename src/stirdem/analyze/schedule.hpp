@@ -12,6 +12,9 @@ class Schedule {
     while (next_s_ <= time_s + 1e-12 * interval_s_) next_s_ += interval_s_;
     return true;
   }
+  // When it fires next (a checkpoint keeps it).
+  double next_s() const { return next_s_; }
+  void set_next_s(double t) { next_s_ = t; }
 
  private:
   double interval_s_;

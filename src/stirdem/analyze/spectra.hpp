@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "stirdem/contact/contact_state.hpp"
+#include "stirdem/core/byte_stream.hpp"
 #include "stirdem/particles/charge.hpp"
 
 namespace stirdem {
@@ -70,6 +71,8 @@ class SpectrumAnalyzer {
       for (; above != far_.end(); ++above) f(above->first, above->second);
     }
     static constexpr std::size_t kMaxRun = 1 << 14;
+    void save(ByteWriter& out) const;
+    void load(ByteReader& in);
 
    private:
     int first_ = 0;
@@ -88,6 +91,11 @@ class SpectrumAnalyzer {
   // as the seed's mill program counted them.
   const EnergyClasses& legacy_classes() const { return legacy_classes_; }
   const std::map<int, std::uint64_t>& legacy_counts() const { return legacy_counts_; }
+
+  // What it has summed so far, as bytes (a checkpoint), and back into one made for the same
+  // case (std::runtime_error when the bytes do not fit it).
+  void save(ByteWriter& out) const;
+  void load(ByteReader& in);
 
  private:
   // The row of a key, found in the map once and then through row_of_ (map nodes stay put).

@@ -119,6 +119,11 @@ class WearRecorder {
   const SurfaceMap* map_of_shape(std::size_t s) const;
   double shear_threshold_J() const { return threshold_J_; }
 
+  // What it has summed so far, as bytes (a checkpoint), and back into one made for the same
+  // case (std::runtime_error when the bytes do not fit it).
+  void save(ByteWriter& out) const;
+  void load(ByteReader& in);
+
  private:
   std::vector<SurfaceMap> maps_;
   std::vector<int> map_of_shape_;  // by shape index, -1: none

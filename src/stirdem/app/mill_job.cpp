@@ -17,6 +17,7 @@
 #include "stirdem/analyze/statistics.hpp"
 #include "stirdem/app/watchdog.hpp"
 #include "stirdem/core/error.hpp"
+#include "stirdem/output/checkpoint_file.hpp"
 #include "stirdem/output/field_files.hpp"
 #include "stirdem/output/mill_files.hpp"
 #include "stirdem/output/vtk_frames.hpp"
@@ -29,52 +30,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-// Steps the simulation for `duration_s` (a whole number of steps), calling on_step after each
-// step, which returns false to end the stage there. Returns false when stopped early (by a
-// signal, or by the watchdog: then `blew_up` says why). The stage's times go into `stages`.
-template <class OnStep>
-bool run_stage(Simulation& sim, const PinMill& mill, const std::string& stage, double duration_s,
-               const std::atomic<bool>& stop, const ProgressCallback& progress,
-               std::string& blew_up, std::vector<StageTime>& stages, OnStep&& on_step) {
-  const double dt = sim.settings().time_step_s;
-  const auto steps = static_cast<std::uint64_t>(std::ceil(duration_s / dt - 1e-9));
-  const auto t0 = Clock::now();
-  const double start_s = sim.time_s();
-  const PhaseTimes phases_before = sim.phase_times();
-  auto last = t0;
-  BalanceWatch balance(sim);
-  bool running = true;
-  std::uint64_t k = 0;
-  for (; k < steps; ++k) {
-    if (stop.load(std::memory_order_relaxed)) {
-      running = false;
-      break;
-    }
-    sim.step();
-    if (auto why = watchdog(sim);
-        why || (why = outside_chamber(sim, mill)) || (why = balance.check(sim))) {
-      blew_up = *why;
-      running = false;
-      ++k;
-      break;
-    }
-    if (!on_step()) {
-      ++k;
-      break;
-    }
-    const auto now = Clock::now();
-    if (progress && now - last > std::chrono::milliseconds(1000)) {
-      const double rate = static_cast<double>(k + 1) / seconds_since(t0);
-      progress({stage, static_cast<double>(k + 1) * dt, duration_s, rate,
-                static_cast<double>(steps - k - 1) / rate});
-      last = now;
-    }
-  }
-  stages.push_back(
-      {stage, sim.time_s() - start_s, seconds_since(t0), k, dt, sim.phase_times() - phases_before});
-  return running;
 }
 
 // The simulation of a mill case at `factor` times its stiffness with the step `time_step_s`:
@@ -122,6 +77,410 @@ void write_recorded(RunDirectory& out, const Simulation& sim, const MillCase& c,
   }
 }
 
+// The stages of a run, in order, from its case.
+enum class StageKind : std::uint8_t { settle, stir, rise, spin_up, sampling };
+struct StagePlan {
+  StageKind kind;
+  std::string name;
+  double stiffness_factor;
+  double time_step_s;
+  double duration_s;
+  std::uint64_t steps() const {
+    return static_cast<std::uint64_t>(std::ceil(duration_s / time_step_s - 1e-9));
+  }
+};
+
+std::vector<StagePlan> stage_plan(const MillCase& c) {
+  const Preparation& p = c.preparation;
+  const double dt = c.settings.time_step_s;
+  const double f0 = p.soft ? p.stiffness_factor : 1.0;
+  const double dt0 = p.soft ? p.time_step_s : dt;
+  std::vector<StagePlan> plan{{StageKind::settle, "settle", f0, dt0, c.settle_max_s}};
+  if (p.soft) {
+    plan.push_back({StageKind::stir, "soft spin-up", f0, dt0, p.stir_s});
+    for (double f : p.rise_factors()) {
+      const double step = dt * c.setup.contacts.duration_factor(f);
+      plan.push_back({StageKind::rise, fmt::format("rise to {:.3g} x stiffness", f), f, step,
+                      static_cast<double>(p.rise_steps) * step});
+    }
+  }
+  plan.push_back({StageKind::spin_up, "spin-up", 1.0, dt, c.spin_up_s});
+  plan.push_back({StageKind::sampling, "sampling", 1.0, dt, c.sampling_s});
+  return plan;
+}
+
+void save_stage_time(ByteWriter& out, const StageTime& t) {
+  out.put_string(t.name);
+  out.put(t.simulated_s), out.put(t.wall_s), out.put(t.steps), out.put(t.time_step_s);
+  out.put(t.phases.neighbor_s), out.put(t.phases.pair_contacts_s);
+  out.put(t.phases.wall_contacts_s), out.put(t.phases.integration_s);
+}
+StageTime load_stage_time(ByteReader& in) {
+  StageTime t;
+  t.name = in.get_string();
+  in.get(t.simulated_s), in.get(t.wall_s), in.get(t.steps), in.get(t.time_step_s);
+  in.get(t.phases.neighbor_s), in.get(t.phases.pair_contacts_s);
+  in.get(t.phases.wall_contacts_s), in.get(t.phases.integration_s);
+  return t;
+}
+
+// A mill run as a sequence of stages that it can leave at any step and take up again from a
+// checkpoint: what a step of a stage reads beyond the simulation (the settling's clock, the
+// spin-up's power series, the sampling's recorders and frames) is a member, saved with it.
+class MillJob {
+ public:
+  MillJob(const MillCase& c, RunDirectory& out, const MillJobControl& control)
+      : c_(c), out_(out), control_(control), plan_(stage_plan(c)) {
+    omega_ = c.setup.groups[static_cast<std::size_t>(c.stirrer_group)].angular_speed_rad_s;
+    MillRunSummary& s = s_;
+    s.case_source = c.source;
+    s.threads = c.settings.threads;
+    s.media_mass_kg = c.media_mass_kg();
+    s.time_step_s = c.settings.time_step_s;
+    s.steps_per_contact = c.steps_per_contact;
+    s.speed_rpm = c.mill.speed_rpm;
+    s.tip_speed_m_s = c.mill.tip_speed_m_s();
+    s.soft_stiffness_factor = c.preparation.soft ? c.preparation.stiffness_factor : 1.0;
+  }
+
+  MillRunSummary run() {
+    const auto t_start = Clock::now();
+    out_.write_text("case.resolved.toml", resolved_case_toml(c_));
+    bool running = true;
+    bool entered = false;
+    if (!control_.resume_payload.empty()) {
+      resume(control_.resume_payload);
+      if (stage_done_ && stage().kind == StageKind::sampling)
+        throw InputError("the run is complete: there is nothing to resume");
+      // At a stage's end (its record is in): on to the next; within one: on with it.
+      if (stage_done_) ++stage_;
+      entered = !stage_done_;
+    }
+    while (running && !sampled_) {
+      if (!entered) enter_stage();
+      entered = false;
+      running = step_stage();
+      if (running) running = finish_stage();
+    }
+    s_.complete = running;
+    if (!running) s_.stopped_by = blew_up_.empty() ? "signal" : "watchdog: " + blew_up_;
+    if (!running && blew_up_.empty()) write_checkpoint_now();
+    if (running) {
+      recorders_->close(*sim_);
+      stage_done_ = true;  // (the final state)
+      write_checkpoint_now();
+    }
+    s_.wall_time_s = wall_before_s_ + seconds_since(t_start);
+    write_results();
+    return s_;
+  }
+
+ private:
+  const StagePlan& stage() const { return plan_[stage_]; }
+
+  // What a stage does before its first step (from a checkpoint, the loaded state replaces it).
+  void enter_stage() {
+    const StagePlan& st = stage();
+    stage_steps_ = 0;
+    stage_done_ = false;
+    stage_wall_s_ = 0.0;
+    wall_at_entry_ = 0.0;
+    s_.last_stage = st.name;
+    const bool new_stiffness = sim_ && st.stiffness_factor != sim_stiffness_;
+    switch (st.kind) {
+      case StageKind::settle:
+        sim_ = mill_simulation(c_, st.stiffness_factor, st.time_step_s, nullptr);
+        sim_->set_group_speed(c_.stirrer_group, 0.0);
+        fill_mill(*sim_, c_);
+        s_.particles = sim_->particles().size();
+        sim_->initialize();
+        break;
+      case StageKind::stir:
+      case StageKind::rise:
+      case StageKind::spin_up:
+        if (new_stiffness)
+          sim_ = mill_simulation(c_, st.stiffness_factor, st.time_step_s, sim_.get());
+        sim_->set_group_speed(c_.stirrer_group, omega_);
+        if (st.kind == StageKind::spin_up) {
+          detector_.emplace(*sim_, c_.stirrer_group, 0.25 * c_.power_interval_s);
+          detector_W_.clear();
+          s_.spin_up_end = c_.min_spin_up_s == c_.spin_up_s ? "fixed" : "most";
+        }
+        break;
+      case StageKind::sampling:
+        recorders_.emplace(*sim_, c_);
+        s_.sampling_end = c_.min_sampling_s == c_.sampling_s ? "fixed" : "most";
+        frame_schedule_ = Schedule(frame_interval());
+        frame_schedule_.due(sim_->time_s());
+        if (c_.frame_interval_s > 0.0) {
+          std::filesystem::create_directories(out_.staged("frames"));
+          write_frame();
+        }
+        break;
+    }
+    sim_stiffness_ = st.stiffness_factor;
+    stage_start_s_ = sim_->time_s();
+  }
+
+  // Steps the stage on to its end; false when stopped (a signal, or the watchdog: then
+  // blew_up_ says why).
+  bool step_stage() {
+    const StagePlan& st = stage();
+    const std::uint64_t steps = st.steps();
+    const auto t0 = Clock::now();
+    const std::uint64_t k0 = stage_steps_;
+    const PhaseTimes phases_before = sim_->phase_times();
+    auto last_report = t0;
+    BalanceWatch balance(*sim_);
+    bool running = true;
+    while (stage_steps_ < steps) {
+      const auto now = Clock::now();
+      if (control_.stop.load(std::memory_order_relaxed)) {
+        running = false;
+        break;
+      }
+      if (control_.checkpoint_interval_s > 0.0 &&
+          std::chrono::duration<double>(now - last_checkpoint_).count() >
+              control_.checkpoint_interval_s) {
+        stage_wall_s_ = wall_at_entry_ + seconds_since(t0);
+        write_checkpoint_now();
+      }
+      sim_->step();
+      ++stage_steps_;
+      if (auto why = watchdog(*sim_);
+          why || (why = outside_chamber(*sim_, c_.mill)) || (why = balance.check(*sim_))) {
+        blew_up_ = *why;
+        running = false;
+        break;
+      }
+      if (!on_step()) break;
+      if (control_.progress && now - last_report > std::chrono::milliseconds(1000)) {
+        const double rate = static_cast<double>(stage_steps_ - k0) / seconds_since(t0);
+        control_.progress({st.name, static_cast<double>(stage_steps_) * st.time_step_s,
+                           st.duration_s, rate, static_cast<double>(steps - stage_steps_) / rate});
+        last_report = now;
+      }
+    }
+    stage_wall_s_ = wall_at_entry_ + seconds_since(t0);
+    phases_ += sim_->phase_times() - phases_before;
+    return running;
+  }
+  // What a stage checks after each step; false ends it.
+  bool on_step() {
+    switch (stage().kind) {
+      case StageKind::settle: {
+        // Settled when the mean kinetic energy per particle is below the threshold, after at
+        // least the time a particle takes to fall one diameter.
+        if (sim_->step_count() % 50 != 0 || sim_->time_s() - stage_start_s_ < kMinSettleS)
+          return true;
+        s_.settled =
+            sim_->ledger().kinetic_J() / static_cast<double>(s_.particles) < c_.settle_kinetic_J;
+        return !s_.settled;
+      }
+      case StageKind::stir:
+      case StageKind::rise:
+        return true;
+      case StageKind::spin_up: {
+        // Until the power has settled: MSER-5 on the power of intervals a quarter of the
+        // power.csv interval, after at least min_spin_up_s.
+        if (c_.min_spin_up_s == c_.spin_up_s || !detector_->on_step(*sim_)) return true;
+        detector_W_.push_back(detector_->samples().back().power_W);
+        if (sim_->time_s() - stage_start_s_ + 1e-12 < c_.min_spin_up_s ||
+            !mser_truncation(detector_W_))
+          return true;
+        s_.spin_up_end = "settled power (MSER-5)";
+        return false;
+      }
+      case StageKind::sampling: {
+        recorders_->on_step(*sim_);
+        if (c_.frame_interval_s > 0.0 && frame_schedule_.due(sim_->time_s())) write_frame();
+        // With a target: at the first power interval after the least at which the standard
+        // error of the mean power is at most the target (the blocking given at least 32
+        // intervals).
+        const std::vector<PowerSample>& samples = recorders_->power().samples();
+        if (c_.target_sem_rel == 0.0 || samples.size() == checked_) return true;
+        checked_ = samples.size();
+        if (sim_->time_s() - stage_start_s_ + 1e-12 < c_.min_sampling_s || samples.size() < 32)
+          return true;
+        std::vector<double> power_W;
+        for (const PowerSample& p : samples) power_W.push_back(p.power_W);
+        const SeriesStatistics st = series_statistics(power_W);
+        if (!(st.standard_error <= c_.target_sem_rel * std::abs(st.mean))) return true;
+        s_.sampling_end = "target standard error";
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // The stage's record, a checkpoint at its end, and on to the next.
+  bool finish_stage() {
+    const StagePlan& st = stage();
+    s_.stages.push_back({st.name, sim_->time_s() - stage_start_s_, stage_wall_s_, stage_steps_,
+                         st.time_step_s, phases_});
+    phases_ = {};
+    wall_at_entry_ = 0.0;
+    if (st.kind == StageKind::settle) s_.settle_s = sim_->time_s() - stage_start_s_;
+    if (st.kind == StageKind::spin_up) s_.spin_up_s = sim_->time_s() - stage_start_s_;
+    sampled_ = st.kind == StageKind::sampling;
+    if (sampled_) return true;  // (the run's end writes the last checkpoint)
+    stage_done_ = true;
+    write_checkpoint_now();
+    ++stage_;
+    return true;
+  }
+
+  double frame_interval() const { return c_.frame_interval_s > 0.0 ? c_.frame_interval_s : 1e300; }
+  void write_frame() {
+    write_vtk_frame(out_.staged("frames") / fmt::format("frame_{:06d}.vtk", frame_++), *sim_);
+  }
+
+  // The checkpoint: the case, where the job is, the summary so far, the simulation and what
+  // the stage keeps.
+  void write_checkpoint_now() {
+    if (!sim_) return;
+    ByteWriter w;
+    w.put_string(control_.case_text);
+    w.put_string(c_.source);
+    w.put_string(resolved_case_toml(c_));
+    w.put(static_cast<std::uint64_t>(stage_));
+    w.put(stage_done_);
+    w.put(stage_steps_);
+    w.put(stage_start_s_);
+    w.put(stage_wall_s_);
+    w.put(wall_before_s_ + seconds_since(started_));
+    w.put(s_.particles);
+    w.put(s_.settled);
+    w.put(s_.settle_s);
+    w.put(s_.spin_up_s);
+    w.put_string(s_.spin_up_end);
+    w.put_string(s_.sampling_end);
+    w.put(static_cast<std::uint64_t>(s_.stages.size()));
+    for (const StageTime& t : s_.stages) save_stage_time(w, t);
+    sim_->save(w);
+    const StageKind kind = stage().kind;
+    if (kind == StageKind::spin_up) {
+      detector_->save(w);
+      w.put_vector(detector_W_);
+    }
+    if (kind == StageKind::sampling) {
+      recorders_->save(w);
+      w.put(frame_);
+      w.put(frame_schedule_.next_s());
+      w.put(static_cast<std::uint64_t>(checked_));
+    }
+    write_checkpoint(out_.staged("checkpoint.bin"), w.bytes());
+    last_checkpoint_ = Clock::now();
+  }
+
+  void resume(const std::string& payload) {
+    ByteReader r(payload, "checkpoint");
+    r.get_string();  // (the case text and source: read by the caller)
+    r.get_string();
+    if (r.get_string() != resolved_case_toml(c_))
+      throw InputError(
+          "the checkpoint's case resolves differently in this build of stirdem (its defaults "
+          "changed): start the run afresh");
+    stage_ = r.get<std::uint64_t>();
+    if (stage_ >= plan_.size()) r.fail("a stage past the last");
+    r.get(stage_done_);
+    r.get(stage_steps_);
+    r.get(stage_start_s_);
+    r.get(stage_wall_s_);
+    wall_at_entry_ = stage_wall_s_;
+    r.get(wall_before_s_);
+    r.get(s_.particles);
+    r.get(s_.settled);
+    r.get(s_.settle_s);
+    r.get(s_.spin_up_s);
+    s_.spin_up_end = r.get_string();
+    s_.sampling_end = r.get_string();
+    for (std::uint64_t n = r.length(1); n > 0; --n) s_.stages.push_back(load_stage_time(r));
+    const StagePlan& st = stage();
+    s_.last_stage = st.name;
+    sim_ = mill_simulation(c_, st.stiffness_factor, st.time_step_s, nullptr);
+    sim_->load(r);
+    sim_stiffness_ = st.stiffness_factor;
+    if (st.kind == StageKind::spin_up) {
+      detector_.emplace(*sim_, c_.stirrer_group, 0.25 * c_.power_interval_s);
+      detector_->load(r);
+      r.get_vector(detector_W_);
+    }
+    if (st.kind == StageKind::sampling) {
+      recorders_.emplace(*sim_, c_, true);
+      recorders_->load(r);
+      r.get(frame_);
+      frame_schedule_ = Schedule(frame_interval());
+      frame_schedule_.set_next_s(r.get<double>());
+      checked_ = r.get<std::uint64_t>();
+    }
+    if (!r.at_end()) r.fail("bytes left after the last part");
+  }
+
+  void write_results() {
+    MillRunSummary& s = s_;
+    const bool sampled = stage().kind == StageKind::sampling && recorders_;
+    if (!recorders_) recorders_.emplace(*sim_, c_);  // (stopped before sampling: empty files)
+    s.sampling_s = sampled ? sim_->time_s() - stage_start_s_ : 0.0;
+    s.sampling_wall_time_s = sampled ? stage_wall_s_ : 0.0;
+    for (const StageTime& st : s.stages) {
+      s.steps += st.steps;
+      s.phases += st.phases;
+    }
+    if (!s.complete) {  // (the stage it stopped in)
+      s.steps += stage_steps_;
+      s.phases += phases_;
+    }
+    const SamplingRecorders& rec = *recorders_;
+    const std::vector<PowerSample>& samples = rec.power().samples();
+    summarize_sampling(s, rec.power().window_start(), sim_->ledger(), sim_->setup(),
+                       c_.stirrer_group, samples, rec.spectra());
+    write_power_csv(out_.staged("power.csv"), samples, sim_->setup());
+    write_spectra_csv(out_.staged("spectra.csv"), rec.spectra(), s.sampling_s);
+    std::filesystem::create_directories(out_.staged("legacy"));
+    write_legacy_spectrum(out_.staged("legacy") / "spectrum.csv", rec.spectra());
+    LegacyReportHeader legacy{0.0, 1e300, c_.mill.speed_rpm, c_.class_width_J, c_.power_interval_s};
+    for (const Species& sp : c_.species)
+      if (sp.role == SpeciesRole::media) {
+        legacy.largest_bead_m = std::max(legacy.largest_bead_m, sp.sizes.largest_m());
+        legacy.smallest_bead_m = std::min(legacy.smallest_bead_m, sp.sizes.smallest_m());
+      }
+    out_.write_text("legacy/detailed.txt", legacy_detailed_text(legacy, samples));
+    write_recorded(out_, *sim_, c_, rec, s);
+    out_.write_text("summary.json", mill_summary_json(s));
+  }
+
+  static constexpr double kMinSettleS = 0.05;
+
+  const MillCase& c_;
+  RunDirectory& out_;
+  const MillJobControl& control_;
+  std::vector<StagePlan> plan_;
+  double omega_ = 0.0;
+  MillRunSummary s_;
+  std::string blew_up_;
+
+  std::unique_ptr<Simulation> sim_;
+  double sim_stiffness_ = 1.0;
+  std::size_t stage_ = 0;
+  bool stage_done_ = false;
+  bool sampled_ = false;
+  std::uint64_t stage_steps_ = 0;
+  double stage_start_s_ = 0.0;
+  double stage_wall_s_ = 0.0;
+  double wall_at_entry_ = 0.0;  // the stage's wall time before this process took it up
+  double wall_before_s_ = 0.0;  // the run's, before this process
+  PhaseTimes phases_;           // of the stage, in this process
+  std::optional<PowerSampler> detector_;
+  std::vector<double> detector_W_;
+  std::optional<SamplingRecorders> recorders_;
+  Schedule frame_schedule_{1e300};
+  int frame_ = 0;
+  std::size_t checked_ = 0;
+  Clock::time_point started_ = Clock::now();
+  Clock::time_point last_checkpoint_ = Clock::now();
+};
+
 }  // namespace
 
 void fill_mill(Simulation& sim, const MillCase& c) {
@@ -161,144 +520,13 @@ std::size_t check_mill_fill(const MillCase& c) {
   return sim.particles().size();
 }
 
+MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const MillJobControl& control) {
+  return MillJob(c, out, control).run();
+}
+
 MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const std::atomic<bool>& stop,
                         const ProgressCallback& progress) {
-  const auto t_start = Clock::now();
-  out.write_text("case.resolved.toml", resolved_case_toml(c));
-  MillRunSummary s;
-  s.case_source = c.source;
-  s.threads = c.settings.threads;
-  s.media_mass_kg = c.media_mass_kg();
-  s.time_step_s = c.settings.time_step_s;
-  s.steps_per_contact = c.steps_per_contact;
-  s.speed_rpm = c.mill.speed_rpm;
-  s.tip_speed_m_s = c.mill.tip_speed_m_s();
-  const Preparation& prep = c.preparation;
-  s.soft_stiffness_factor = prep.soft ? prep.stiffness_factor : 1.0;
-
-  std::unique_ptr<Simulation> sim =
-      prep.soft ? mill_simulation(c, prep.stiffness_factor, prep.time_step_s, nullptr)
-                : mill_simulation(c, 1.0, c.settings.time_step_s, nullptr);
-  std::string blew_up;
-  auto stage = [&](const std::string& name, double duration_s, auto&& on_step) {
-    s.last_stage = name;
-    return run_stage(*sim, c.mill, name, duration_s, stop, progress, blew_up, s.stages, on_step);
-  };
-  const double omega =
-      c.setup.groups[static_cast<std::size_t>(c.stirrer_group)].angular_speed_rad_s;
-  sim->set_group_speed(c.stirrer_group, 0.0);
-  s.last_stage = "fill";
-  fill_mill(*sim, c);
-  s.particles = sim->particles().size();
-  sim->initialize();
-
-  // Settle under gravity with the stirrer at rest, until the mean kinetic energy per particle
-  // is below the threshold (after at least the time a particle takes to fall one diameter).
-  const double min_settle_s = 0.05;
-  const auto n = static_cast<double>(s.particles);
-  const double t0 = sim->time_s();
-  bool running = stage("settle", c.settle_max_s, [&] {
-    if (sim->step_count() % 50 != 0 || sim->time_s() - t0 < min_settle_s) return true;
-    s.settled = sim->ledger().kinetic_J() / n < c.settle_kinetic_J;
-    return !s.settled;
-  });
-  s.settle_s = sim->time_s() - t0;
-
-  // The soft preparation's stirring, then the rise to the case's stiffness.
-  if (running && prep.soft) {
-    sim->set_group_speed(c.stirrer_group, omega);
-    running = stage("soft spin-up", prep.stir_s, [] { return true; });
-    for (double factor : prep.rise_factors()) {
-      if (!running) break;
-      sim = mill_simulation(
-          c, factor, c.settings.time_step_s * c.setup.contacts.duration_factor(factor), sim.get());
-      running = stage(fmt::format("rise to {:.3g} x stiffness", factor),
-                      static_cast<double>(prep.rise_steps) * sim->settings().time_step_s,
-                      [] { return true; });
-    }
-    if (running) sim = mill_simulation(c, 1.0, c.settings.time_step_s, sim.get());
-  }
-
-  // The spin-up at the case's stiffness: until the power has settled (MSER-5 on the power of
-  // intervals a quarter of the power.csv interval), at least min_spin_up_s.
-  double sampled_s = 0.0;
-  if (running) {
-    sim->set_group_speed(c.stirrer_group, omega);
-    const double start = sim->time_s();
-    const bool fixed = c.min_spin_up_s == c.spin_up_s;
-    s.spin_up_end = fixed ? "fixed" : "most";
-    PowerSampler detector(*sim, c.stirrer_group, 0.25 * c.power_interval_s);
-    std::vector<double> power_W;
-    running = stage("spin-up", c.spin_up_s, [&] {
-      if (fixed || !detector.on_step(*sim)) return true;
-      power_W.push_back(detector.samples().back().power_W);
-      if (sim->time_s() - start + 1e-12 < c.min_spin_up_s || !mser_truncation(power_W)) return true;
-      s.spin_up_end = "settled power (MSER-5)";
-      return false;
-    });
-    s.spin_up_s = sim->time_s() - start;
-  }
-  SamplingRecorders recorders(*sim, c);
-  if (running) {
-    const std::filesystem::path frames = out.staged("frames");
-    if (c.frame_interval_s > 0.0) std::filesystem::create_directories(frames);
-    Schedule frame_schedule(c.frame_interval_s > 0.0 ? c.frame_interval_s : 1e300);
-    int frame = 0;
-    const double start = sim->time_s();
-    frame_schedule.due(start);
-    if (c.frame_interval_s > 0.0)
-      write_vtk_frame(frames / fmt::format("frame_{:06d}.vtk", frame++), *sim);
-    // Sampling ends at the most, or, with a target, at the first power interval after the
-    // least at which the standard error of the mean power is at most the target (and the
-    // blocking has at least 32 intervals to work on).
-    const bool fixed = c.target_sem_rel == 0.0;
-    s.sampling_end = c.min_sampling_s == c.sampling_s ? "fixed" : "most";
-    std::size_t checked = 0;
-    const std::vector<PowerSample>& samples = recorders.power().samples();
-    running = stage("sampling", c.sampling_s, [&] {
-      recorders.on_step(*sim);
-      if (c.frame_interval_s > 0.0 && frame_schedule.due(sim->time_s()))
-        write_vtk_frame(frames / fmt::format("frame_{:06d}.vtk", frame++), *sim);
-      if (fixed || samples.size() == checked) return true;
-      checked = samples.size();
-      if (sim->time_s() - start + 1e-12 < c.min_sampling_s || samples.size() < 32) return true;
-      std::vector<double> power_W;
-      for (const PowerSample& p : samples) power_W.push_back(p.power_W);
-      const SeriesStatistics st = series_statistics(power_W);
-      if (!(st.standard_error <= c.target_sem_rel * std::abs(st.mean))) return true;
-      s.sampling_end = "target standard error";
-      return false;
-    });
-    s.sampling_wall_time_s = s.stages.back().wall_s;
-    sampled_s = sim->time_s() - start;
-    recorders.close(*sim);
-  }
-  s.complete = running;
-  if (!running) s.stopped_by = blew_up.empty() ? "signal" : "watchdog: " + blew_up;
-  s.sampling_s = sampled_s;
-  for (const StageTime& st : s.stages) {
-    s.steps += st.steps;
-    s.phases += st.phases;
-  }
-  const std::vector<PowerSample>& samples = recorders.power().samples();
-  summarize_sampling(s, recorders.power().window_start(), sim->ledger(), sim->setup(),
-                     c.stirrer_group, samples, recorders.spectra());
-
-  write_power_csv(out.staged("power.csv"), samples, sim->setup());
-  write_spectra_csv(out.staged("spectra.csv"), recorders.spectra(), sampled_s);
-  std::filesystem::create_directories(out.staged("legacy"));
-  write_legacy_spectrum(out.staged("legacy") / "spectrum.csv", recorders.spectra());
-  LegacyReportHeader legacy{0.0, 1e300, c.mill.speed_rpm, c.class_width_J, c.power_interval_s};
-  for (const Species& sp : c.species)
-    if (sp.role == SpeciesRole::media) {
-      legacy.largest_bead_m = std::max(legacy.largest_bead_m, sp.sizes.largest_m());
-      legacy.smallest_bead_m = std::min(legacy.smallest_bead_m, sp.sizes.smallest_m());
-    }
-  out.write_text("legacy/detailed.txt", legacy_detailed_text(legacy, samples));
-  write_recorded(out, *sim, c, recorders, s);
-  s.wall_time_s = seconds_since(t_start);
-  out.write_text("summary.json", mill_summary_json(s));
-  return s;
+  return run_mill(c, out, MillJobControl{stop, progress, {}, 0.0, {}});
 }
 
 }  // namespace stirdem

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <atomic>
+#include <string>
 
 #include "stirdem/analyze/mill_summary.hpp"
 #include "stirdem/app/progress.hpp"
@@ -20,8 +21,22 @@ void fill_mill(Simulation& sim, const MillCase& c);
 // when the charge does not fit in loose layers clear of the stirrer). Returns the particles.
 std::size_t check_mill_fill(const MillCase& c);
 
-// Runs a mill case into the run directory: fill -> settle -> spin-up -> sampling. Writes
-// case.resolved.toml, power.csv, spectra.csv, summary.json, legacy/ and frames/.
+// What a run is given beside its case: when to stop (a signal), where to report progress,
+// checkpoints (the case's text, which the checkpoint keeps; the wall time between them, 0:
+// only at each stage's end and when stopped), and a checkpoint's payload to go on from.
+struct MillJobControl {
+  const std::atomic<bool>& stop;
+  ProgressCallback progress;
+  std::string case_text;
+  double checkpoint_interval_s = 0.0;
+  std::string resume_payload;
+};
+
+// Runs a mill case into the run directory: fill -> settle -> (soft: stir, rise) -> spin-up ->
+// sampling. Writes case.resolved.toml, power.csv, spectra.csv, summary.json, legacy/, frames/,
+// the fields and wear files where recorded, and checkpoint.bin: at each stage's end, every
+// checkpoint interval, when stopped, and the final state.
+MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const MillJobControl& control);
 MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const std::atomic<bool>& stop,
                         const ProgressCallback& progress);
 

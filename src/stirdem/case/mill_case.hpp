@@ -77,7 +77,8 @@ struct MillCase {
   SpectrumClasses spectrum_classes = SpectrumClasses::log;
   double classes_per_decade = 5.0;
   double class_width_J = 0.05;
-  double frame_interval_s = 0.0;  // 0: no frames
+  double frame_interval_s = 0.0;       // 0: no frames
+  double checkpoint_interval_s = 0.0;  // wall time; 0: at stage ends and when stopped only
   FieldOptions fields;
   WearOptions wear;
   std::string output_directory;  // empty: the program chooses

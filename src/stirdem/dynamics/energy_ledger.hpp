@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "stirdem/core/byte_stream.hpp"
+
 #include "stirdem/contact/energy_channels.hpp"
 
 namespace stirdem {
@@ -104,6 +106,34 @@ inline BalanceTerms balance_terms(const EnergyLedger& from, const EnergyLedger& 
 }
 inline double balance_residual_J(const EnergyLedger& from, const EnergyLedger& to) {
   return balance_terms(from, to).residual_J;
+}
+
+// A ledger as bytes (checkpoints).
+inline void put_channels(ByteWriter& out, const std::vector<ChannelEnergies>& v) {
+  out.put(static_cast<std::uint64_t>(v.size()));
+  for (const ChannelEnergies& c : v) out.put(c.J);
+}
+inline void get_channels(ByteReader& in, std::vector<ChannelEnergies>& v) {
+  v.resize(in.length(sizeof(ChannelEnergies)));
+  for (ChannelEnergies& c : v) in.get(c.J);
+}
+
+inline void save_ledger(ByteWriter& out, const EnergyLedger& l) {
+  out.put(l.stored);
+  out.put(l.channel_J.J);
+  out.put_vector(l.group_work_J);
+  out.put_vector(l.surface_work_J);
+  put_channels(out, l.surface_channel_J);
+  out.put(l.bead_bead_channel_J.J);
+}
+
+inline void load_ledger(ByteReader& in, EnergyLedger& l) {
+  in.get(l.stored);
+  in.get(l.channel_J.J);
+  in.get_vector(l.group_work_J);
+  in.get_vector(l.surface_work_J);
+  get_channels(in, l.surface_channel_J);
+  in.get(l.bead_bead_channel_J.J);
 }
 
 }  // namespace stirdem

@@ -128,6 +128,8 @@ class ContactPools {
  public:
   std::vector<StatePool>& pools() { return pools_; }
   StatePool& operator[](std::size_t chunk) { return pools_[chunk]; }
+  const StatePool& operator[](std::size_t chunk) const { return pools_[chunk]; }
+  std::size_t size() const { return pools_.size(); }
   ContactState& state(std::uint32_t slot) {
     return pools_[chunk_of_slot(slot)].states[index_of_slot(slot)];
   }

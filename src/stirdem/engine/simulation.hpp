@@ -115,6 +115,11 @@ class Simulation {
   // a saved state (before the first step).
   void resume_at(double time_s, std::span<const double> group_angles_rad);
   const std::vector<double>& group_angles_rad() const { return group_angle_rad_; }
+  // Everything the next steps read, as bytes (a checkpoint), and back: load into a simulation
+  // made from the same setup and settings, without particles (std::runtime_error when the
+  // bytes do not fit it).
+  void save(ByteWriter& out) const;
+  void load(ByteReader& in);
   // Bytes held by the particles, the neighbour lists, the contact states and the chunk
   // buffers (capacities, not sizes).
   std::size_t memory_bytes() const;

@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include "stirdem/core/error.hpp"
@@ -56,17 +57,41 @@ void take_lock(const fs::path& lock, const fs::path& final) {
   throw InputError(final.string() + ": cannot take the lock " + lock.string());
 }
 
-// Staging folders `.<name>.partial-<pid>` left by processes that died (killed, power cut).
-void remove_stale_staging(const fs::path& parent, const std::string& name) {
-  const std::string prefix = "." + name + ".partial-";
+// The folders a process leaves beside a run directory while it writes it: its staging folder
+// (`.<name>.partial-<pid>`) and, while it resumes, the staging folder it took up
+// (`.<name>.resume-<pid>`). f(path, pid) for each.
+template <class F>
+void for_each_side_folder(const fs::path& parent, const std::string& name, F&& f) {
   std::error_code ec;
+  std::vector<std::pair<fs::path, long>> found;
   for (const auto& entry : fs::directory_iterator(parent, ec)) {
     const std::string file = entry.path().filename().string();
-    if (file.rfind(prefix, 0) != 0) continue;
-    const std::string pid = file.substr(prefix.size());
-    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
-    if (!process_alive(std::stol(pid))) fs::remove_all(entry.path(), ec);
+    for (const std::string& prefix : {"." + name + ".partial-", "." + name + ".resume-"}) {
+      if (file.rfind(prefix, 0) != 0) continue;
+      const std::string pid = file.substr(prefix.size());
+      if (pid.empty() || pid.size() > 9 || pid.find_first_not_of("0123456789") != std::string::npos)
+        continue;
+      found.emplace_back(entry.path(), std::stol(pid));
+    }
   }
+  for (const auto& [path, pid] : found) f(path, pid);
+}
+
+// The folders of processes that died (killed, power cut) are removed; one that holds a
+// checkpoint is a run that can go on, removed only by --overwrite.
+void remove_stale_staging(const fs::path& parent, const std::string& name, const fs::path& final,
+                          bool overwrite) {
+  for_each_side_folder(parent, name, [&](const fs::path& path, long pid) {
+    if (process_alive(pid)) return;
+    if (!overwrite && fs::exists(path / RunDirectory::kCheckpoint))
+      throw InputError(final.string() +
+                       ": a run into it stopped without finishing and left a "
+                       "checkpoint (" +
+                       path.string() + "): go on with `stirdem run --resume " + final.string() +
+                       "`, or start afresh with --overwrite");
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  });
 }
 
 }  // namespace
@@ -114,7 +139,14 @@ RunDirectory::RunDirectory(fs::path final_path, bool overwrite, std::vector<fs::
     throw;
   }
   lock_ = parent / ("." + name + ".lock");
-  remove_stale_staging(parent, name);
+  try {
+    remove_stale_staging(parent, name, final_, overwrite);
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(lock_, ignored);
+    for (const fs::path& p : made_) fs::remove(p, ignored);
+    throw;
+  }
   staging_ = parent / ("." + name + ".partial-" + std::to_string(getpid()));
   fs::remove_all(staging_);
   fs::create_directory(staging_);
@@ -127,6 +159,39 @@ RunDirectory::~RunDirectory() {
   if (!lock_.empty()) fs::remove(lock_, ignored);
   if (!committed_)
     for (const fs::path& p : made_) fs::remove(p, ignored);  // (only while empty)
+}
+
+std::optional<fs::path> RunDirectory::resumable(const fs::path& final_path) {
+  fs::path final = final_path;
+  if (!final.empty() && final.filename().empty()) final = final.parent_path();
+  std::optional<fs::path> best;
+  fs::file_time_type newest{};
+  auto consider = [&](const fs::path& dir) {
+    std::error_code ec;
+    const fs::path c = dir / kCheckpoint;
+    const auto t = fs::last_write_time(c, ec);
+    if (ec) return;
+    if (!best || t > newest) best = dir, newest = t;
+  };
+  if (fs::is_directory(final)) consider(final);
+  const fs::path parent = final.has_parent_path() ? final.parent_path() : fs::path(".");
+  for_each_side_folder(parent, final.filename().string(), [&](const fs::path& path, long pid) {
+    if (!process_alive(pid)) consider(path);
+  });
+  return best;
+}
+
+fs::path RunDirectory::take_up(const fs::path& stale, const fs::path& final_path) {
+  const fs::path claimed = stale.parent_path() / ("." + final_path.filename().string() +
+                                                  ".resume-" + std::to_string(getpid()));
+  fs::rename(stale, claimed);
+  return claimed;
+}
+
+void RunDirectory::copy_in(const fs::path& from, const std::string& folder) const {
+  if (fs::is_directory(from / folder))
+    fs::copy(from / folder, staging_ / folder,
+             fs::copy_options::recursive | fs::copy_options::overwrite_existing);
 }
 
 void RunDirectory::write_text(const std::string& name, const std::string& text) const {

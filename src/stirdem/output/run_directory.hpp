@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,10 +18,12 @@ namespace stirdem {
 // that holds a path in `keep` (the case file). The new directory is complete before the old one
 // goes. A lock file beside it (`.<name>.lock`, with the writer's process id) refuses a second
 // run into the same place while the first lives; the staging folders of dead processes are
-// removed.
+// removed, except one that holds a checkpoint (a run that can be resumed), which only
+// `overwrite` removes.
 class RunDirectory {
  public:
   static constexpr const char* kMarker = ".stirdem-run";
+  static constexpr const char* kCheckpoint = "checkpoint.bin";
 
   // Refuses (InputError) when `final_path` exists, unless `overwrite` and it is a run directory
   // that may be replaced.
@@ -34,6 +37,16 @@ class RunDirectory {
   // Writes a small file whole (temporary name, then rename).
   void write_text(const std::string& name, const std::string& text) const;
   void commit();
+  // Copies a folder of an earlier run's directory (frames/) into this one.
+  void copy_in(const std::filesystem::path& from, const std::string& folder) const;
+
+  // Where a run into `final_path` left its newest checkpoint: the run directory itself (a run
+  // stopped by a signal, or finished), or the staging folder of a process that died.
+  static std::optional<std::filesystem::path> resumable(const std::filesystem::path& final_path);
+  // Takes a dead process's staging folder for a resume (renamed to this process's name, so
+  // that no other run removes it); returns its new path.
+  static std::filesystem::path take_up(const std::filesystem::path& stale,
+                                       const std::filesystem::path& final_path);
   const std::filesystem::path& final_path() const { return final_; }
 
  private:

@@ -52,4 +52,30 @@ void ParticleStore::permute(std::span<const std::uint32_t> order) {
   apply_order(id, order, id_scratch);
 }
 
+namespace {
+template <class Visit>
+void for_each_array(Visit&& visit, auto& p) {
+  visit(p.position_m), visit(p.velocity_m_s), visit(p.angular_velocity_rad_s), visit(p.force_N);
+  visit(p.torque_N_m), visit(p.radius_m), visit(p.mass_kg), visit(p.inv_mass_1_kg);
+  visit(p.inertia_kg_m2), visit(p.inv_inertia_1_kg_m2), visit(p.material), visit(p.id);
+}
+}  // namespace
+
+void ParticleStore::save(ByteWriter& out) const {
+  for_each_array([&](const auto& v) { out.put_vector(v); }, *this);
+  out.put(next_id_);
+}
+
+void ParticleStore::load(ByteReader& in) {
+  for_each_array([&](auto& v) { in.get_vector(v); }, *this);
+  in.get(next_id_);
+  for (std::uint32_t i : id)
+    if (i >= next_id_) in.fail("a particle id past the next one");
+  for (const auto* v : {&radius_m, &mass_kg, &inv_mass_1_kg, &inertia_kg_m2, &inv_inertia_1_kg_m2})
+    if (v->size() != id.size()) in.fail("particle arrays of different lengths");
+  for (const auto* v : {&position_m, &velocity_m_s, &angular_velocity_rad_s, &force_N, &torque_N_m})
+    if (v->size() != id.size()) in.fail("particle arrays of different lengths");
+  if (material.size() != id.size()) in.fail("particle arrays of different lengths");
+}
+
 }  // namespace stirdem

@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+#include "stirdem/core/byte_stream.hpp"
 #include "stirdem/core/vec3.hpp"
 
 namespace stirdem {
@@ -29,6 +30,9 @@ class ParticleStore {
 
   // Applies a permutation: new index k holds what was at order[k].
   void permute(std::span<const std::uint32_t> order);
+  // Every array, in this order, and the next id (a checkpoint).
+  void save(ByteWriter& out) const;
+  void load(ByteReader& in);
 
   std::vector<Vec3> position_m;
   std::vector<Vec3> velocity_m_s;

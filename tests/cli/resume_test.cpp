@@ -1,0 +1,195 @@
+// SPDX-License-Identifier: MIT
+// Checkpoints and `stirdem run --resume`: a run killed with SIGKILL, or stopped by SIGINT, and
+// resumed ends bitwise equal to a run that was never stopped (power.csv, spectra, the fields,
+// the wear files, the frames, every number of the summary but the wall times), on 1 and 2
+// threads; a checkpoint that is truncated, corrupt or of another version is refused in one
+// line with nothing overwritten; a new run does not remove a killed run's checkpoint.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "support/cli.hpp"
+
+namespace stirdem {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The small mill, shorter, with the fields, the wear sums and frames recorded, and a
+// checkpoint every 60 ms of wall time.
+std::string resumable_case() {
+  std::string text = test::read_text(test::example("08_small_pin_mill"));
+  text = test::with(text, "spin_up_revolutions = 2", "spin_up_revolutions = 1");
+  text = test::with(text, "sampling_revolutions = 4", "sampling_revolutions = 2");
+  return text +
+         "\n[output]\ncheckpoint_interval_min = 0.001\nframe_interval_s = 0.05\n\n[fields]\n"
+         "record = true\n\n[wear]\nrecord = true\n";
+}
+
+// Starts stirdem in the background; returns its process id.
+pid_t start_stirdem(const fs::path& dir, const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (chdir(dir.c_str()) != 0) _exit(127);
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen("/dev/null", "w", stderr);
+    std::vector<char*> argv{const_cast<char*>(STIRDEM_EXECUTABLE)};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(STIRDEM_EXECUTABLE, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// The run's staging folder while it lives.
+fs::path staging_of(const fs::path& dir, pid_t pid) {
+  return dir / (".run.partial-" + std::to_string(pid));
+}
+
+// Waits until the process has written `count` checkpoints into its staging folder after its
+// spin-up (the sampling's), then signals it; returns its exit status (-signal when killed).
+int stop_in_sampling(const fs::path& dir, pid_t pid, int signal_number) {
+  const fs::path checkpoint = staging_of(dir, pid) / "checkpoint.bin";
+  const fs::path sampling_started = staging_of(dir, pid) / "frames" / "frame_000000.vtk";
+  int seen = 0;
+  fs::file_time_type last{};
+  for (int k = 0; k < 20000 && seen < 3; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::error_code ec;
+    if (!fs::exists(sampling_started, ec)) continue;
+    const auto t = fs::last_write_time(checkpoint, ec);
+    if (!ec && t != last) {
+      last = t;
+      ++seen;
+    }
+  }
+  kill(pid, signal_number);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFSIGNALED(status) ? -WTERMSIG(status) : WEXITSTATUS(status);
+}
+
+// Every file the two run directories should share, byte for byte, and the summaries but for
+// what the wall clock says.
+void expect_same_results(const fs::path& a, const fs::path& b) {
+  int files = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(a)) {
+    const fs::path rel = fs::relative(entry.path(), a);
+    const std::string ext = rel.extension().string();
+    if (!entry.is_regular_file() || rel == "summary.json" || rel == "checkpoint.bin" ||
+        ext == ".png" || ext == ".svg")  // (figures carry their date)
+      continue;
+    ASSERT_TRUE(fs::exists(b / rel)) << rel;
+    EXPECT_EQ(test::read_text(entry.path()), test::read_text(b / rel)) << rel;
+    ++files;
+  }
+  EXPECT_GT(files, 20);  // power, spectra, legacy, fields, surfaces, wear, frames
+  using nlohmann::json;
+  json sa = json::parse(test::read_text(a / "summary.json"));
+  json sb = json::parse(test::read_text(b / "summary.json"));
+  for (json* s : {&sa, &sb}) {
+    for (const char* wall :
+         {"wall_time_s", "sampling_wall_time_s", "particle_steps_per_second", "phase_share"})
+      s->erase(wall);
+    for (json& st : (*s)["stages"]) st.erase("wall_s");
+  }
+  for (const auto& [key, value] : sa.items()) EXPECT_EQ(value, sb[key]) << key;
+  EXPECT_TRUE(sb["complete"].get<bool>());
+}
+
+class Resume : public testing::TestWithParam<int> {};
+
+TEST_P(Resume, AKilledRunResumedEndsAsOneNeverStopped) {
+  const int threads = GetParam();
+  const fs::path dir = test::scratch_dir("resume-" + std::to_string(threads));
+  std::ofstream(dir / "case.toml") << resumable_case();
+  const std::string t = std::to_string(threads);
+  ASSERT_EQ(test::run_stirdem("run case.toml --out whole --threads " + t, dir).exit_status, 0);
+
+  const pid_t killed = start_stirdem(dir, {"run", "case.toml", "--out", "run", "--threads", t});
+  EXPECT_EQ(stop_in_sampling(dir, killed, SIGKILL), -SIGKILL);
+  ASSERT_TRUE(fs::exists(staging_of(dir, killed) / "checkpoint.bin"));
+  ASSERT_FALSE(fs::exists(dir / "run"));
+  // A new run into the same place does not remove what the killed one left.
+  const test::CommandResult again = test::run_stirdem("run case.toml --out run", dir);
+  EXPECT_EQ(again.exit_status, 2) << again.output;
+  EXPECT_NE(again.output.find("stirdem run --resume run"), std::string::npos) << again.output;
+  ASSERT_TRUE(fs::exists(staging_of(dir, killed) / "checkpoint.bin"));
+
+  const test::CommandResult resumed = test::run_stirdem("run --resume run --threads " + t, dir);
+  ASSERT_EQ(resumed.exit_status, 0) << resumed.output;
+  expect_same_results(dir / "whole", dir / "run");
+  // Nothing left beside the run directory.
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_NE(entry.path().filename().string()[0], '.') << entry.path();
+}
+
+INSTANTIATE_TEST_SUITE_P(Threads, Resume, testing::Values(1, 2));
+
+TEST(Resume, AnInterruptedRunKeepsWhatItHadAndGoesOn) {
+  const fs::path dir = test::scratch_dir("resume-sigint");
+  std::ofstream(dir / "case.toml") << resumable_case();
+  ASSERT_EQ(test::run_stirdem("run case.toml --out whole", dir).exit_status, 0);
+  const pid_t stopped = start_stirdem(dir, {"run", "case.toml", "--out", "run"});
+  EXPECT_EQ(stop_in_sampling(dir, stopped, SIGINT), 130);
+  // Committed, incomplete, with its checkpoint.
+  const auto partial = nlohmann::json::parse(test::read_text(dir / "run" / "summary.json"));
+  EXPECT_FALSE(partial["complete"].get<bool>());
+  EXPECT_EQ(partial["stopped_by"], "signal");
+  ASSERT_TRUE(fs::exists(dir / "run" / "checkpoint.bin"));
+  const test::CommandResult resumed = test::run_stirdem("run --resume run", dir);
+  ASSERT_EQ(resumed.exit_status, 0) << resumed.output;
+  expect_same_results(dir / "whole", dir / "run");
+  // A finished run has nothing to resume.
+  const test::CommandResult done = test::run_stirdem("run --resume run", dir);
+  EXPECT_EQ(done.exit_status, 2);
+  EXPECT_NE(done.output.find("complete"), std::string::npos) << done.output;
+}
+
+TEST(Resume, ABadCheckpointIsRefusedAndNothingIsOverwritten) {
+  const fs::path dir = test::scratch_dir("resume-bad");
+  std::ofstream(dir / "case.toml") << resumable_case();
+  const pid_t stopped = start_stirdem(dir, {"run", "case.toml", "--out", "run"});
+  ASSERT_EQ(stop_in_sampling(dir, stopped, SIGINT), 130);
+  const fs::path checkpoint = dir / "run" / "checkpoint.bin";
+  const std::string good = test::read_text(checkpoint);
+  const std::string summary = test::read_text(dir / "run" / "summary.json");
+  auto refused = [&](const std::string& bytes, const std::string& says) {
+    std::ofstream(checkpoint, std::ios::binary) << bytes;
+    const test::CommandResult r = test::run_stirdem("run --resume run", dir);
+    EXPECT_EQ(r.exit_status, 2) << says;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_NE(r.output.find(says), std::string::npos) << r.output;
+    EXPECT_EQ(test::read_text(checkpoint), bytes);
+    EXPECT_EQ(test::read_text(dir / "run" / "summary.json"), summary);
+  };
+  refused(good.substr(0, good.size() / 2), "truncated");
+  std::string corrupt = good;
+  corrupt[corrupt.size() / 2] ^= 0x10;
+  refused(corrupt, "corrupt");
+  std::string other_version = good;
+  const std::size_t v = other_version.find(STIRDEM_VERSION_TEXT);
+  ASSERT_NE(v, std::string::npos);
+  other_version[v] = '9';
+  refused(other_version, "a checkpoint of stirdem 9");
+  refused("not a checkpoint at all", "not a stirdem checkpoint");
+  refused(good.substr(0, 10), "truncated");
+  std::ofstream(checkpoint, std::ios::binary) << good;
+  EXPECT_EQ(test::run_stirdem("run --resume run", dir).exit_status, 0);
+  // No run to resume.
+  const test::CommandResult none = test::run_stirdem("run --resume nothing", dir);
+  EXPECT_EQ(none.exit_status, 2);
+  EXPECT_NE(none.output.find("nothing: no checkpoint to resume from"), std::string::npos)
+      << none.output;
+}
+
+}  // namespace
+}  // namespace stirdem
