@@ -15,7 +15,9 @@
 // deeper (a deeper bed is denser, and its contacts cost more per bead). Its settled, stirred
 // state is prepared once and cached (--cache): filled, settled for 0.15 s and stirred for one
 // revolution with the contact stiffness divided by 256 (a 16 times longer step, the same
-// restitution), then brought to the real stiffness in steps of 4. The timed windows start after
+// restitution), then brought to the real stiffness in steps of 4, and kept as a checkpoint
+// (output/checkpoint_file.hpp: the whole simulation, contacts included). The timed windows start
+// after
 // --warmup steps at the real stiffness, so that the contacts are the real ones.
 //
 // Each measurement runs in its own child process, so that its peak memory is its own.
@@ -32,12 +34,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "stirdem/analyze/sampling_recorders.hpp"
 #include "stirdem/app/mill_job.hpp"
+#include "stirdem/core/byte_stream.hpp"
 #include "stirdem/core/constants.hpp"
 #include "stirdem/core/error.hpp"
+#include "stirdem/output/checkpoint_file.hpp"
 
 namespace stirdem {
 namespace {
@@ -95,62 +100,6 @@ std::string scaled_case(const std::string& lab_text, long beads, const std::stri
   return out.str();
 }
 
-// The state of the beads and the stirrer, as cached.
-struct SavedState {
-  double time_s = 0.0;
-  std::vector<double> group_angles_rad;
-  std::vector<ParticleInit> particles;
-};
-
-template <class T>
-void put(std::ofstream& f, const T& v) {
-  f.write(reinterpret_cast<const char*>(&v), sizeof v);
-}
-template <class T>
-void get(std::ifstream& f, T& v) {
-  f.read(reinterpret_cast<char*>(&v), sizeof v);
-}
-
-SavedState saved_state(const Simulation& sim) {
-  SavedState s;
-  s.time_s = sim.time_s();
-  s.group_angles_rad = sim.group_angles_rad();
-  const ParticleStore& p = sim.particles();
-  for (std::size_t i = 0; i < p.size(); ++i)
-    s.particles.push_back({p.position_m[i], p.velocity_m_s[i], p.angular_velocity_rad_s[i],
-                           p.radius_m[i], p.material[i]});
-  return s;
-}
-
-void save(const fs::path& path, const SavedState& s) {
-  const fs::path tmp = path.string() + ".partial";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    put(f, s.time_s);
-    put(f, s.group_angles_rad.size());
-    for (double a : s.group_angles_rad) put(f, a);
-    put(f, s.particles.size());
-    for (const ParticleInit& p : s.particles) put(f, p);
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path);
-}
-
-SavedState load(const fs::path& path) {
-  std::ifstream f(path, std::ios::binary);
-  SavedState s;
-  std::size_t n = 0;
-  get(f, s.time_s);
-  get(f, n);
-  s.group_angles_rad.resize(n);
-  for (double& a : s.group_angles_rad) get(f, a);
-  get(f, n);
-  s.particles.resize(n);
-  for (ParticleInit& p : s.particles) get(f, p);
-  if (!f) throw std::runtime_error(path.string() + ": truncated benchmark state");
-  return s;
-}
-
 // Fill, settle and stir at the softened stiffness, then raise the stiffness in steps of 4 (each
 // rise leaves the beads near the bottom a little energy, 4x less than the one before, which
 // the contacts damp within a few contact times), and save.
@@ -160,39 +109,47 @@ void prepare(const MillCase& c, const fs::path& path, int threads) {
   const auto t0 = Clock::now();
   std::fprintf(stderr, "preparing %s (%zu beads) in %s\n", c.source.c_str(), c.particle_count(),
                path.string().c_str());
-  SavedState state;
+  std::unique_ptr<Simulation> last;
   for (double factor = kSoftening; factor < 1.5; factor *= 4.0) {
     factor = std::min(factor, 1.0);
     SceneSetup setup = c.setup;
     setup.contacts = c.setup.contacts.with_stiffness_times(factor);
+    if (last) setup.groups = last->setup().groups;
     SimulationSettings settings = c.settings;
     settings.threads = threads;
     settings.time_step_s /= std::sqrt(factor);
-    Simulation sim(std::move(setup), settings);
+    auto sim = std::make_unique<Simulation>(std::move(setup), settings);
     const double n = static_cast<double>(c.particle_count());
-    if (state.particles.empty()) {
-      sim.set_group_speed(c.stirrer_group, 0.0);
-      fill_mill(sim, c);
-      sim.initialize();
-      while (sim.time_s() < kSettleS) sim.step();
+    if (!last) {
+      sim->set_group_speed(c.stirrer_group, 0.0);
+      fill_mill(*sim, c);
+      sim->initialize();
+      while (sim->time_s() < kSettleS) sim->step();
       std::fprintf(stderr, "  settled for %.3g s at %.3g x the stiffness: %.2f contacts per bead\n",
-                   sim.time_s(), factor, static_cast<double>(sim.active_contacts()) / n);
-      sim.set_group_speed(c.stirrer_group, omega);
-      const double until = sim.time_s() + kStirRevolutions * 2.0 * pi / std::abs(omega);
-      while (sim.time_s() < until) sim.step();
+                   sim->time_s(), factor, static_cast<double>(sim->active_contacts()) / n);
+      sim->set_group_speed(c.stirrer_group, omega);
+      const double until = sim->time_s() + kStirRevolutions * 2.0 * pi / std::abs(omega);
+      while (sim->time_s() < until) sim->step();
     } else {
-      for (const ParticleInit& p : state.particles) sim.add_particle(p);
-      sim.resume_at(state.time_s, state.group_angles_rad);
-      for (int k = 0; k < 400; ++k) sim.step();
+      const ParticleStore& p = last->particles();
+      std::vector<std::size_t> by_id(p.size());
+      for (std::size_t i = 0; i < p.size(); ++i) by_id[p.id[i]] = i;
+      for (std::size_t i : by_id)
+        sim->add_particle({p.position_m[i], p.velocity_m_s[i], p.angular_velocity_rad_s[i],
+                           p.radius_m[i], p.material[i]});
+      sim->resume_at(last->time_s(), last->group_angles_rad());
+      for (int k = 0; k < 400; ++k) sim->step();
     }
     std::fprintf(stderr,
                  "  %.3g x the stiffness: t = %.4g s, %.2f contacts per bead, %.3g s wall\n",
-                 factor, sim.time_s(), static_cast<double>(sim.active_contacts()) / n,
+                 factor, sim->time_s(), static_cast<double>(sim->active_contacts()) / n,
                  std::chrono::duration<double>(Clock::now() - t0).count());
-    state = saved_state(sim);
+    last = std::move(sim);
   }
   fs::create_directories(path.parent_path());
-  save(path, state);
+  ByteWriter state;
+  last->save(state);
+  write_checkpoint(path, state.bytes());
 }
 
 struct Result {
@@ -241,7 +198,7 @@ nlohmann::json to_json(const Result& r) {
 
 fs::path cache_path(const Options& o, long beads) {
   return fs::path(o.cache_dir) /
-         fmt::format("mill_{}{}.state", o.grow == "wide" ? "wide_" : "", beads);
+         fmt::format("mill_{}{}.checkpoint", o.grow == "wide" ? "wide_" : "", beads);
 }
 
 MillCase grown_case(const Options& o, long beads) {
@@ -276,10 +233,9 @@ class TimedMill {
           settings.threads = threads;
           return settings;
         }()) {
-    const SavedState state = load(cache_path(o, beads));
-    for (const ParticleInit& p : state.particles) sim_.add_particle(p);
-    sim_.resume_at(state.time_s, state.group_angles_rad);
-    sim_.initialize();
+    const std::string state = read_checkpoint(cache_path(o, beads));
+    ByteReader in(state, cache_path(o, beads).string());
+    sim_.load(in);
     recorders_ = std::make_unique<SamplingRecorders>(sim_, case_);
     for (long k = 0; k < o.warmup_steps; ++k) {
       sim_.step();

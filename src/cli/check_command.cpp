@@ -12,6 +12,44 @@
 
 namespace stirdem::cli {
 
+namespace {
+
+std::string wall(double s) {
+  if (s < 120.0) return fmt::format("{:.0f} s", s);
+  if (s < 7200.0) return fmt::format("{:.0f} min", s / 60.0);
+  if (s < 2 * 86400.0) return fmt::format("{:.1f} h", s / 3600.0);
+  return fmt::format("{:.1f} days", s / 86400.0);
+}
+
+// What the run will take, from the probe: each stage, least to most, and the whole.
+std::string cost_report(const MillCase& c, const MillCost& cost) {
+  std::string out = fmt::format(
+      "bed: {:.4g} m high as filled (loose layers; a little lower settled), {:.2f} of the "
+      "chamber's free volume filled in bulk (at a packing of 0.6)\n",
+      cost.bed_height_m, cost.filling);
+  out += fmt::format(
+      "cost: a {}-step probe of the filled charge took {:.3g} ns per particle-step on {} "
+      "thread(s); the simulation holds {:.3g} MB\n",
+      cost.probe_steps, cost.probe_ns_per_particle_step, c.settings.threads,
+      static_cast<double>(cost.memory_bytes) / 1e6);
+  std::string stages;
+  for (const MillCost::Stage& st : cost.stages)
+    stages += fmt::format("{}{} {}", stages.empty() ? "" : ", ", st.name,
+                          st.least_wall_s == st.most_wall_s
+                              ? wall(st.most_wall_s)
+                              : wall(st.least_wall_s) + " to " + wall(st.most_wall_s));
+  out += fmt::format("wall time (estimated): {}; {} to {} in all\n", stages,
+                     wall(cost.least_wall_s()), wall(cost.most_wall_s()));
+  if (cost.least_wall_s() > 86400.0)
+    out += fmt::format(
+        "WARNING: this run takes more than a day even at its shortest ({}): fewer or larger "
+        "particles, fewer revolutions, or softer contacts (a longer step)\n",
+        wall(cost.least_wall_s()));
+  return out;
+}
+
+}  // namespace
+
 void add_check_command(CLI::App& app, int& exit_status) {
   auto* cmd = app.add_subcommand("check", "validate a case and print it resolved (nothing runs)");
   auto path = std::make_shared<std::string>();
@@ -20,9 +58,9 @@ void add_check_command(CLI::App& app, int& exit_status) {
     const std::string text = read_file_text(*path, "case file");
     if (is_mill_case(text, *path)) {
       const MillCase c = parse_mill_case(text, *path);
-      check_mill_fill(c);
+      const MillCost cost = check_mill_cost(c);
       fmt::print("{}\n", resolved_case_toml(c));
-      std::string report = describe_mill_case(c);
+      std::string report = describe_mill_case(c) + cost_report(c, cost);
       for (std::size_t at = 0;
            (at = report.find('\n', at)) != std::string::npos && at + 1 < report.size(); at += 3)
         report.replace(at, 1, "\n# ");

@@ -36,6 +36,9 @@ struct RunOptions {
   int threads = 0;
   bool overwrite = false;
   std::string resume;
+  double extend_s = 0.0;
+  std::string from;
+  std::string from_stage = "stirred";
 };
 
 // "normal_damping 1.2, tangential_damping 0.3, ..." for the loss channels.
@@ -109,8 +112,23 @@ void run_mill_case(MillCase c, const std::string& case_text, const RunOptions& o
       "{}: {} particles, time step {:.4g} s ({:.4g} steps per contact), tip speed {:.3g} m/s\n",
       c.source, c.particle_count(), c.settings.time_step_s, c.steps_per_contact,
       c.mill.tip_speed_m_s());
-  const MillJobControl control{
-      stop_requested, print_progress, case_text, c.checkpoint_interval_s, {}};
+  MillJobControl control{.stop = stop_requested,
+                         .progress = print_progress,
+                         .case_text = case_text,
+                         .checkpoint_interval_s = c.checkpoint_interval_s};
+  if (!opt.from.empty()) {
+    // Another run's settled bed (settled.checkpoint) or its stirred state (checkpoint.bin).
+    const bool settled = opt.from_stage == "settled";
+    const std::filesystem::path file = std::filesystem::path(opt.from) /
+                                       (settled ? kSettledCheckpoint : RunDirectory::kCheckpoint);
+    if (!std::filesystem::exists(file))
+      throw InputError(file.string() +
+                       ": no such state (--from takes a run directory; a run keeps its settled "
+                       "bed and its last state)");
+    control.from_payload = read_checkpoint(file);
+    control.from_settled = settled;
+    control.from_label = file.string();
+  }
   const MillRunSummary s = run_mill(c, dir, control);
   dir.commit();
   report_mill_run(s, dir, exit_status);
@@ -157,10 +175,15 @@ void resume_mill_run(const RunOptions& opt, int& exit_status) {
   } give_back{staged ? source_dir : std::filesystem::path{}, *from};
   RunDirectory dir(final, true);
   dir.copy_in(source_dir, "frames");
+  dir.copy_in(source_dir, kSettledCheckpoint);
   fmt::print("{}: resuming from {}\n", final.string(),
              (*from / RunDirectory::kCheckpoint).string());
-  const MillJobControl control{stop_requested, print_progress, case_text, c.checkpoint_interval_s,
-                               payload};
+  const MillJobControl control{.stop = stop_requested,
+                               .progress = print_progress,
+                               .case_text = case_text,
+                               .checkpoint_interval_s = c.checkpoint_interval_s,
+                               .resume_payload = payload,
+                               .extend_s = opt.extend_s};
   MillRunSummary s;
   try {
     s = run_mill(c, dir, control);
@@ -229,10 +252,24 @@ void add_run_command(CLI::App& app, int& exit_status) {
                   "go on with a stopped or killed mill run from its last checkpoint (its case "
                   "comes from the checkpoint)")
       ->excludes("case");
+  cmd->add_option("--extend-s", opt->extend_s,
+                  "sample a finished mill run this many seconds further: stirdem run --extend-s T "
+                  "RUNDIR")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--from", opt->from,
+                  "start a mill case from another run's state (the same charge and geometry; "
+                  "contacts, speed, stages and outputs may differ)");
+  cmd->add_option("--stage", opt->from_stage,
+                  "which state of the --from run: settled (after its settling) or stirred (its "
+                  "last)")
+      ->check(CLI::IsMember({"settled", "stirred"}));
   cmd->callback([opt, &exit_status] {
     std::signal(SIGINT, request_stop);
     std::signal(SIGTERM, request_stop);
+    if (opt->extend_s > 0.0 && opt->resume.empty()) std::swap(opt->resume, opt->case_path);
     if (!opt->resume.empty()) {
+      if (!opt->from.empty())
+        throw InputError("--resume goes on with a run's own state: no --from");
       if (!opt->out_dir.empty() || opt->overwrite)
         throw InputError("--resume goes on in the run directory it names: no --out or --overwrite");
       resume_mill_run(*opt, exit_status);
@@ -241,10 +278,12 @@ void add_run_command(CLI::App& app, int& exit_status) {
     const std::string source = opt->case_path.empty() ? "<default lab mill case>" : opt->case_path;
     const std::string text = opt->case_path.empty() ? std::string(default_case_toml)
                                                     : read_file_text(opt->case_path, "case file");
-    if (is_mill_case(text, source))
+    if (is_mill_case(text, source)) {
       run_mill_case(parse_mill_case(text, source), text, *opt, exit_status);
-    else
+    } else {
+      if (!opt->from.empty()) throw InputError(source + ": --from starts a mill case only");
       run_scene_case(parse_scene_case(text, source), *opt, exit_status);
+    }
   });
 }
 

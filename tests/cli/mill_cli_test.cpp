@@ -240,6 +240,23 @@ TEST(MillCli, CheckPrintsTheResolvedCase) {
   EXPECT_NE(r.output.find("steps per contact"), std::string::npos);
   EXPECT_NE(r.output.find("tip speed: 2.538 m/s"), std::string::npos);
   EXPECT_NE(r.output.find("beads 6 mm: 0.005567 J"), std::string::npos);  // 0.006^3 4000 2.538^2
+  // What the run will cost, and the bed: 7.01 kg / 4000 kg/m3 / 0.6 = 2921 cm3 in bulk, in a
+  // chamber of pi 9^2 22.4 = 5700 cm3 less about 200 cm3 of shaft and pins: 0.53.
+  EXPECT_NE(r.output.find("# wall time (estimated): settle"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("0.53 of the chamber's free volume"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("preparation: soft, 0.00545 x the stiffness"), std::string::npos);
+  EXPECT_EQ(r.output.find("WARNING"), std::string::npos);
+}
+
+TEST(MillCli, CheckSaysPlainlyWhenARunTakesMoreThanADay) {
+  const auto dir = test::scratch_dir("check-long");
+  std::ofstream(dir / "case.toml")
+      << test::with(test::read_text(test::example("08_small_pin_mill")), "sampling_revolutions = 4",
+                    "sampling_s = 100000");
+  const auto r = test::run_stirdem("check case.toml", dir);
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  EXPECT_NE(r.output.find("WARNING: this run takes more than a day"), std::string::npos)
+      << r.output;
 }
 
 TEST(MillCli, ConvertWritesACaseThatRuns) {

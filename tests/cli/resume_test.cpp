@@ -50,15 +50,16 @@ pid_t start_stirdem(const fs::path& dir, const std::vector<std::string>& args) {
 }
 
 // The run's staging folder while it lives.
-fs::path staging_of(const fs::path& dir, pid_t pid) {
-  return dir / (".run.partial-" + std::to_string(pid));
+fs::path staging_of(const fs::path& dir, pid_t pid, const std::string& name = "run") {
+  return dir / ("." + name + ".partial-" + std::to_string(pid));
 }
 
 // Waits until the process has written `count` checkpoints into its staging folder after its
 // spin-up (the sampling's), then signals it; returns its exit status (-signal when killed).
-int stop_in_sampling(const fs::path& dir, pid_t pid, int signal_number) {
-  const fs::path checkpoint = staging_of(dir, pid) / "checkpoint.bin";
-  const fs::path sampling_started = staging_of(dir, pid) / "frames" / "frame_000000.vtk";
+int stop_in_sampling(const fs::path& dir, pid_t pid, int signal_number,
+                     const std::string& name = "run") {
+  const fs::path checkpoint = staging_of(dir, pid, name) / "checkpoint.bin";
+  const fs::path sampling_started = staging_of(dir, pid, name) / "frames" / "frame_000000.vtk";
   int seen = 0;
   fs::file_time_type last{};
   for (int k = 0; k < 20000 && seen < 3; ++k) {
@@ -78,14 +79,16 @@ int stop_in_sampling(const fs::path& dir, pid_t pid, int signal_number) {
 }
 
 // Every file the two run directories should share, byte for byte, and the summaries but for
-// what the wall clock says.
-void expect_same_results(const fs::path& a, const fs::path& b) {
+// what the wall clock says (and the keys in `differ`).
+void expect_same_results(const fs::path& a, const fs::path& b,
+                         const std::vector<std::string>& differ = {}) {
   int files = 0;
   for (const auto& entry : fs::recursive_directory_iterator(a)) {
     const fs::path rel = fs::relative(entry.path(), a);
     const std::string ext = rel.extension().string();
-    if (!entry.is_regular_file() || rel == "summary.json" || rel == "checkpoint.bin" ||
-        ext == ".png" || ext == ".svg")  // (figures carry their date)
+    if (!entry.is_regular_file() || rel == "summary.json" || ext == ".bin" ||
+        ext == ".checkpoint" || rel == "case.resolved.toml" || ext == ".png" ||
+        ext == ".svg")  // (figures carry their date)
       continue;
     ASSERT_TRUE(fs::exists(b / rel)) << rel;
     EXPECT_EQ(test::read_text(entry.path()), test::read_text(b / rel)) << rel;
@@ -100,6 +103,7 @@ void expect_same_results(const fs::path& a, const fs::path& b) {
          {"wall_time_s", "sampling_wall_time_s", "particle_steps_per_second", "phase_share"})
       s->erase(wall);
     for (json& st : (*s)["stages"]) st.erase("wall_s");
+    for (const std::string& key : differ) s->erase(key);
   }
   for (const auto& [key, value] : sa.items()) EXPECT_EQ(value, sb[key]) << key;
   EXPECT_TRUE(sb["complete"].get<bool>());
@@ -152,6 +156,69 @@ TEST(Resume, AnInterruptedRunKeepsWhatItHadAndGoesOn) {
   const test::CommandResult done = test::run_stirdem("run --resume run", dir);
   EXPECT_EQ(done.exit_status, 2);
   EXPECT_NE(done.output.find("complete"), std::string::npos) << done.output;
+}
+
+TEST(Resume, AFinishedRunSampledFurtherEndsAsALongerRun) {
+  // 2 revolutions sampled, then 0.4 s (2 more) with --extend-s, against 4 at once.
+  const fs::path dir = test::scratch_dir("extend");
+  const std::string text = resumable_case();
+  std::ofstream(dir / "short.toml") << text;
+  std::ofstream(dir / "long.toml")
+      << test::with(text, "sampling_revolutions = 2", "sampling_revolutions = 4");
+  ASSERT_EQ(test::run_stirdem("run long.toml --out long", dir).exit_status, 0);
+  ASSERT_EQ(test::run_stirdem("run short.toml --out run", dir).exit_status, 0);
+  const test::CommandResult extended = test::run_stirdem("run --extend-s 0.4 run", dir);
+  ASSERT_EQ(extended.exit_status, 0) << extended.output;
+  expect_same_results(dir / "long", dir / "run", {"sampling_ended_by", "case"});
+  const auto s = nlohmann::json::parse(test::read_text(dir / "run" / "summary.json"));
+  EXPECT_EQ(s["sampling_ended_by"], "extended by 0.4 s");
+  // A run that did not finish cannot be extended.
+  const pid_t stopped = start_stirdem(dir, {"run", "short.toml", "--out", "cut"});
+  ASSERT_EQ(stop_in_sampling(dir, stopped, SIGINT, "cut"), 130);
+  const test::CommandResult refused = test::run_stirdem("run --extend-s 0.4 cut", dir);
+  EXPECT_EQ(refused.exit_status, 2);
+  EXPECT_NE(refused.output.find("did not finish"), std::string::npos) << refused.output;
+}
+
+TEST(Resume, ACaseStartsFromAnotherRunsBed) {
+  const fs::path dir = test::scratch_dir("from");
+  const std::string text = resumable_case();
+  std::ofstream(dir / "base.toml") << text;
+  ASSERT_EQ(test::run_stirdem("run base.toml --out base", dir).exit_status, 0);
+  ASSERT_TRUE(fs::exists(dir / "base" / "settled.checkpoint"));
+  // Another friction from the settled bed: no fill, no settling; the soft stages go on.
+  std::ofstream(dir / "slippery.toml")
+      << test::with(text, "sliding_friction = 0.4", "sliding_friction = 0.2");
+  const test::CommandResult settled =
+      test::run_stirdem("run slippery.toml --out slippery --from base --stage settled", dir);
+  ASSERT_EQ(settled.exit_status, 0) << settled.output;
+  auto s = nlohmann::json::parse(test::read_text(dir / "slippery" / "summary.json"));
+  EXPECT_NE(s["started_from"].get<std::string>().find("settled.checkpoint"), std::string::npos);
+  EXPECT_EQ(s["stages"][0]["name"], "soft spin-up");
+  EXPECT_TRUE(s["settled"].get<bool>());
+  EXPECT_EQ(s["particles"], 400);
+  // Another speed from the stirred bed: straight to the spin-up.
+  std::ofstream(dir / "slow.toml") << test::with(text, "speed_rpm = 300", "speed_rpm = 200");
+  const test::CommandResult stirred =
+      test::run_stirdem("run slow.toml --out slow --from base", dir);
+  ASSERT_EQ(stirred.exit_status, 0) << stirred.output;
+  s = nlohmann::json::parse(test::read_text(dir / "slow" / "summary.json"));
+  EXPECT_EQ(s["stages"][0]["name"], "spin-up");
+  EXPECT_EQ(s["stages"].size(), 2u);
+  EXPECT_GT(s["power_mean_W"].get<double>(), 0.0);
+  // What may not change: the charge, the geometry.
+  std::ofstream(dir / "fewer.toml") << test::with(text, "count = 400", "count = 300");
+  const test::CommandResult fewer =
+      test::run_stirdem("run fewer.toml --out fewer --from base", dir);
+  EXPECT_EQ(fewer.exit_status, 2);
+  EXPECT_NE(fewer.output.find("another charge"), std::string::npos) << fewer.output;
+  std::ofstream(dir / "wider.toml") << test::with(text, "diameter_m = 0.060", "diameter_m = 0.070");
+  const test::CommandResult wider =
+      test::run_stirdem("run wider.toml --out wider --from base", dir);
+  EXPECT_EQ(wider.exit_status, 2);
+  EXPECT_NE(wider.output.find("another geometry"), std::string::npos) << wider.output;
+  EXPECT_FALSE(fs::exists(dir / "fewer"));
+  EXPECT_FALSE(fs::exists(dir / "wider"));
 }
 
 TEST(Resume, ABadCheckpointIsRefusedAndNothingIsOverwritten) {

@@ -45,6 +45,7 @@ struct MillRunSummary {
   std::string spin_up_end;             // what ended it: fixed, settled power, most
   std::string sampling_end;            // fixed, target standard error, most
   std::vector<StageTime> stages;
+  std::string started_from;  // another run's state it started from (empty: a fill)
   double speed_rpm = 0.0;
   double tip_speed_m_s = 0.0;
   double wall_time_s = 0.0;

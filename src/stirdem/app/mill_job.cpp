@@ -16,6 +16,7 @@
 #include "stirdem/analyze/schedule.hpp"
 #include "stirdem/analyze/statistics.hpp"
 #include "stirdem/app/watchdog.hpp"
+#include "stirdem/core/constants.hpp"
 #include "stirdem/core/error.hpp"
 #include "stirdem/output/checkpoint_file.hpp"
 #include "stirdem/output/field_files.hpp"
@@ -85,8 +86,10 @@ struct StagePlan {
   double stiffness_factor;
   double time_step_s;
   double duration_s;
+  std::uint64_t fixed_steps = 0;  // (an extended sampling: this many, whatever the duration)
   std::uint64_t steps() const {
-    return static_cast<std::uint64_t>(std::ceil(duration_s / time_step_s - 1e-9));
+    return fixed_steps > 0 ? fixed_steps
+                           : static_cast<std::uint64_t>(std::ceil(duration_s / time_step_s - 1e-9));
   }
 };
 
@@ -124,6 +127,50 @@ StageTime load_stage_time(ByteReader& in) {
   return t;
 }
 
+// The summary's numbers that a checkpoint keeps (the rest comes from the state).
+void put_summary_so_far(ByteWriter& w, const MillRunSummary& s) {
+  w.put(s.particles);
+  w.put(s.settled);
+  w.put(s.settle_s);
+  w.put(s.spin_up_s);
+  w.put_string(s.spin_up_end);
+  w.put_string(s.sampling_end);
+  w.put_string(s.started_from);
+  w.put(static_cast<std::uint64_t>(s.stages.size()));
+  for (const StageTime& t : s.stages) save_stage_time(w, t);
+}
+void get_summary_so_far(ByteReader& r, MillRunSummary& s) {
+  r.get(s.particles);
+  r.get(s.settled);
+  r.get(s.settle_s);
+  r.get(s.spin_up_s);
+  s.spin_up_end = r.get_string();
+  s.sampling_end = r.get_string();
+  s.started_from = r.get_string();
+  for (std::uint64_t n = r.length(1); n > 0; --n) s.stages.push_back(load_stage_time(r));
+}
+
+// What may change between a run and one started from its state, and what may not: the charge
+// (the drawn diameters, densities, the fill's seed) and the geometry. Empty when they agree.
+std::string incompatibility(const MillCase& from, const MillCase& to) {
+  const PinMill& a = from.mill;
+  const PinMill& b = to.mill;
+  if (a.chamber_diameter_m != b.chamber_diameter_m || a.chamber_height_m != b.chamber_height_m ||
+      a.lid != b.lid || a.shaft_diameter_m != b.shaft_diameter_m ||
+      a.shaft_length_m != b.shaft_length_m || a.pin_count != b.pin_count ||
+      a.pin_diameter_m != b.pin_diameter_m || a.pin_length_m != b.pin_length_m ||
+      a.first_pin_from_top_m != b.first_pin_from_top_m || a.pin_spacing_m != b.pin_spacing_m ||
+      a.pin_phase_rad != b.pin_phase_rad)
+    return "another geometry ([mill] or [stirrer] dimensions)";
+  if (from.seed != to.seed || from.diameters_m != to.diameters_m ||
+      from.species.size() != to.species.size())
+    return "another charge ([[species]] sizes, masses or counts, or run.seed)";
+  for (std::size_t k = 0; k < from.species.size(); ++k)
+    if (from.species[k].density_kg_m3 != to.species[k].density_kg_m3)
+      return "another charge (species " + to.species[k].name + ": another density)";
+  return {};
+}
+
 // A mill run as a sequence of stages that it can leave at any step and take up again from a
 // checkpoint: what a step of a stage reads beyond the simulation (the settling's clock, the
 // spin-up's power series, the sampling's recorders and frames) is a member, saved with it.
@@ -150,12 +197,28 @@ class MillJob {
     bool entered = false;
     if (!control_.resume_payload.empty()) {
       resume(control_.resume_payload);
-      if (stage_done_ && stage().kind == StageKind::sampling)
-        throw InputError("the run is complete: there is nothing to resume");
+      const bool finished = stage_done_ && stage().kind == StageKind::sampling;
+      if (control_.extend_s > 0.0) {
+        // The sampling goes on from the final state, for a fixed number of steps more.
+        if (!finished)
+          throw InputError(
+              "--extend-s: the run did not finish its sampling; go on with it first (stirdem run "
+              "--resume)");
+        StagePlan& st = plan_.back();
+        st.fixed_steps = stage_steps_ + static_cast<std::uint64_t>(
+                                            std::ceil(control_.extend_s / st.time_step_s - 1e-9));
+        s_.stages.pop_back();
+        stage_done_ = false;
+        s_.sampling_end = fmt::format("extended by {:g} s", control_.extend_s);
+      } else if (finished) {
+        throw InputError(
+            "the run is complete: there is nothing to resume (--extend-s T samples it further)");
+      }
       // At a stage's end (its record is in): on to the next; within one: on with it.
       if (stage_done_) ++stage_;
       entered = !stage_done_;
     }
+    if (!control_.from_payload.empty()) start_from(control_.from_payload, control_.from_settled);
     while (running && !sampled_) {
       if (!entered) enter_stage();
       entered = false;
@@ -166,9 +229,11 @@ class MillJob {
     if (!running) s_.stopped_by = blew_up_.empty() ? "signal" : "watchdog: " + blew_up_;
     if (!running && blew_up_.empty()) write_checkpoint_now();
     if (running) {
-      recorders_->close(*sim_);
-      stage_done_ = true;  // (the final state)
+      // The final state, before the open contacts are handed out (so that --extend-s goes on
+      // as the run would have).
+      stage_done_ = true;
       write_checkpoint_now();
+      recorders_->close(*sim_);
     }
     s_.wall_time_s = wall_before_s_ + seconds_since(t_start);
     write_results();
@@ -202,7 +267,7 @@ class MillJob {
           sim_ = mill_simulation(c_, st.stiffness_factor, st.time_step_s, sim_.get());
         sim_->set_group_speed(c_.stirrer_group, omega_);
         if (st.kind == StageKind::spin_up) {
-          detector_.emplace(*sim_, c_.stirrer_group, 0.25 * c_.power_interval_s);
+          detector_.emplace(*sim_, c_.stirrer_group, kDetectorShare * c_.power_interval_s);
           detector_W_.clear();
           s_.spin_up_end = c_.min_spin_up_s == c_.spin_up_s ? "fixed" : "most";
         }
@@ -281,8 +346,8 @@ class MillJob {
       case StageKind::rise:
         return true;
       case StageKind::spin_up: {
-        // Until the power has settled: MSER-5 on the power of intervals a quarter of the
-        // power.csv interval, after at least min_spin_up_s.
+        // Until the power has settled: MSER-5 on the power of intervals half the power.csv
+        // interval, after at least min_spin_up_s.
         if (c_.min_spin_up_s == c_.spin_up_s || !detector_->on_step(*sim_)) return true;
         detector_W_.push_back(detector_->samples().back().power_W);
         if (sim_->time_s() - stage_start_s_ + 1e-12 < c_.min_spin_up_s ||
@@ -298,7 +363,8 @@ class MillJob {
         // error of the mean power is at most the target (the blocking given at least 32
         // intervals).
         const std::vector<PowerSample>& samples = recorders_->power().samples();
-        if (c_.target_sem_rel == 0.0 || samples.size() == checked_) return true;
+        if (c_.target_sem_rel == 0.0 || stage().fixed_steps > 0 || samples.size() == checked_)
+          return true;
         checked_ = samples.size();
         if (sim_->time_s() - stage_start_s_ + 1e-12 < c_.min_sampling_s || samples.size() < 32)
           return true;
@@ -326,6 +392,11 @@ class MillJob {
     if (sampled_) return true;  // (the run's end writes the last checkpoint)
     stage_done_ = true;
     write_checkpoint_now();
+    // The settled bed, kept for runs that start from it (--from RUNDIR --stage settled).
+    if (st.kind == StageKind::settle)
+      std::filesystem::copy_file(out_.staged(RunDirectory::kCheckpoint),
+                                 out_.staged(kSettledCheckpoint),
+                                 std::filesystem::copy_options::overwrite_existing);
     ++stage_;
     return true;
   }
@@ -349,14 +420,7 @@ class MillJob {
     w.put(stage_start_s_);
     w.put(stage_wall_s_);
     w.put(wall_before_s_ + seconds_since(started_));
-    w.put(s_.particles);
-    w.put(s_.settled);
-    w.put(s_.settle_s);
-    w.put(s_.spin_up_s);
-    w.put_string(s_.spin_up_end);
-    w.put_string(s_.sampling_end);
-    w.put(static_cast<std::uint64_t>(s_.stages.size()));
-    for (const StageTime& t : s_.stages) save_stage_time(w, t);
+    put_summary_so_far(w, s_);
     sim_->save(w);
     const StageKind kind = stage().kind;
     if (kind == StageKind::spin_up) {
@@ -389,20 +453,14 @@ class MillJob {
     r.get(stage_wall_s_);
     wall_at_entry_ = stage_wall_s_;
     r.get(wall_before_s_);
-    r.get(s_.particles);
-    r.get(s_.settled);
-    r.get(s_.settle_s);
-    r.get(s_.spin_up_s);
-    s_.spin_up_end = r.get_string();
-    s_.sampling_end = r.get_string();
-    for (std::uint64_t n = r.length(1); n > 0; --n) s_.stages.push_back(load_stage_time(r));
+    get_summary_so_far(r, s_);
     const StagePlan& st = stage();
     s_.last_stage = st.name;
     sim_ = mill_simulation(c_, st.stiffness_factor, st.time_step_s, nullptr);
     sim_->load(r);
     sim_stiffness_ = st.stiffness_factor;
     if (st.kind == StageKind::spin_up) {
-      detector_.emplace(*sim_, c_.stirrer_group, 0.25 * c_.power_interval_s);
+      detector_.emplace(*sim_, c_.stirrer_group, kDetectorShare * c_.power_interval_s);
       detector_->load(r);
       r.get_vector(detector_W_);
     }
@@ -415,6 +473,41 @@ class MillJob {
       checked_ = r.get<std::uint64_t>();
     }
     if (!r.at_end()) r.fail("bytes left after the last part");
+  }
+
+  // A run from another run's state: its particles, clock and angle (the contacts start
+  // afresh), into the stage after the settling (settled) or the spin-up (stirred).
+  void start_from(const std::string& payload, bool settled) {
+    ByteReader r(payload, "checkpoint");
+    const std::string text = r.get_string();
+    const std::string source = r.get_string();
+    r.get_string();
+    const MillCase from = parse_mill_case(text, source);
+    if (const std::string why = incompatibility(from, c_); !why.empty())
+      throw InputError(c_.source + ": cannot start from " + control_.from_label + ": " + why +
+                       "; what may change: contacts, speed, the stages, the outputs");
+    const std::vector<StagePlan> from_plan = stage_plan(from);
+    const auto from_stage = r.get<std::uint64_t>();
+    if (from_stage >= from_plan.size()) r.fail("a stage past the last");
+    const StageKind kind = from_plan[from_stage].kind;
+    r.get<bool>();
+    r.get<std::uint64_t>();
+    r.get<double>(), r.get<double>(), r.get<double>();
+    MillRunSummary before;
+    get_summary_so_far(r, before);
+    if (settled ? kind != StageKind::settle
+                : (kind != StageKind::spin_up && kind != StageKind::sampling))
+      throw InputError(control_.from_label + ": its state is not " +
+                       (settled ? "the settled bed" : "a stirred bed"));
+    sim_ = mill_simulation(from, from_plan[from_stage].stiffness_factor,
+                           from_plan[from_stage].time_step_s, nullptr);
+    sim_->load(r);
+    sim_stiffness_ = -1.0;  // (the next stage makes its own from these particles)
+    s_.particles = sim_->particles().size();
+    s_.settled = before.settled;
+    s_.settle_s = before.settle_s;
+    s_.started_from = control_.from_label;
+    stage_ = settled ? 1 : plan_.size() - 2;
   }
 
   void write_results() {
@@ -450,7 +543,15 @@ class MillJob {
     out_.write_text("summary.json", mill_summary_json(s));
   }
 
+ public:
   static constexpr double kMinSettleS = 0.05;
+
+ private:
+  // The spin-up's power intervals, as a share of power.csv's: MSER-5 needs 8 batches of 5, so
+  // at 1/64 revolution (the default) it can tell from 0.63 revolutions on. (At 1/256 it called
+  // the real-bead mill settled after 0.16 revolutions while its power still rose for 0.5 more:
+  // the noise of short intervals hides a slow trend; docs/performance.md.)
+  static constexpr double kDetectorShare = 1.0 / 2.0;
 
   const MillCase& c_;
   RunDirectory& out_;
@@ -514,10 +615,68 @@ void fill_mill(Simulation& sim, const MillCase& c) {
     sim.add_particle({sites[k], {}, {}, 0.5 * items[k].diameter_m, items[k].material});
 }
 
-std::size_t check_mill_fill(const MillCase& c) {
-  Simulation sim(c.setup, c.settings);
-  fill_mill(sim, c);
-  return sim.particles().size();
+double MillCost::least_wall_s() const {
+  double t = 0.0;
+  for (const Stage& st : stages) t += st.least_wall_s;
+  return t;
+}
+
+double MillCost::most_wall_s() const {
+  double t = 0.0;
+  for (const Stage& st : stages) t += st.most_wall_s;
+  return t;
+}
+
+MillCost check_mill_cost(const MillCase& c) {
+  const std::vector<StagePlan> plan = stage_plan(c);
+  std::unique_ptr<Simulation> sim =
+      mill_simulation(c, plan[0].stiffness_factor, plan[0].time_step_s, nullptr);
+  sim->set_group_speed(c.stirrer_group, 0.0);
+  fill_mill(*sim, c);
+  MillCost cost;
+  const ParticleStore& p = sim->particles();
+  cost.particles = p.size();
+  double solid_m3 = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    cost.bed_height_m = std::max(cost.bed_height_m, p.position_m[i].z + p.radius_m[i]);
+    solid_m3 += 4.0 / 3.0 * pi * p.radius_m[i] * p.radius_m[i] * p.radius_m[i];
+  }
+  cost.filling = solid_m3 / 0.6 / (c.mill.chamber_volume_m3() - c.mill.stirrer_volume_m3());
+  // The probe: steps of the filled charge, about a second's worth (at least 20), whose layers
+  // barely touch yet. A step of the stirred flow (about 0.3 open contacts a bead) costs 1.3
+  // times a probe step, 1.45 with the fields and the wear recorded; one of a bed at rest (2-3
+  // contacts a bead) 2.8 times (examples/06, docs/performance.md).
+  sim->initialize();
+  for (int k = 0; k < 5; ++k) sim->step();
+  const auto t0 = Clock::now();
+  const std::uint64_t most =
+      std::max<std::uint64_t>(20, 20'000'000 / std::max<std::size_t>(1, p.size()));
+  for (cost.probe_steps = 0; cost.probe_steps < most && seconds_since(t0) < 2.0; ++cost.probe_steps)
+    sim->step();
+  const double step_s = seconds_since(t0) / static_cast<double>(cost.probe_steps);
+  cost.probe_ns_per_particle_step =
+      1e9 * step_s / static_cast<double>(std::max<std::size_t>(1, p.size()));
+  cost.memory_bytes = sim->memory_bytes();
+  for (const StagePlan& st : plan) {
+    const bool at_rest = st.kind == StageKind::settle || st.kind == StageKind::stir;
+    const bool recorded = st.kind == StageKind::sampling && (c.fields.record || c.wear.record);
+    const double per_probe_step = at_rest ? 2.8 : recorded ? 1.45 : 1.3;
+    double least_s = st.duration_s;
+    if (st.kind == StageKind::settle) least_s = std::min(MillJob::kMinSettleS, st.duration_s);
+    if (st.kind == StageKind::spin_up) least_s = c.min_spin_up_s;
+    if (st.kind == StageKind::sampling) least_s = c.min_sampling_s;
+    const double per_s = per_probe_step * step_s / st.time_step_s;
+    if (!cost.stages.empty() && st.kind == StageKind::rise) {
+      if (cost.stages.back().name == "rise") {
+        cost.stages.back().least_wall_s += least_s * per_s;
+        cost.stages.back().most_wall_s += st.duration_s * per_s;
+        continue;
+      }
+    }
+    cost.stages.push_back(
+        {st.kind == StageKind::rise ? "rise" : st.name, least_s * per_s, st.duration_s * per_s});
+  }
+  return cost;
 }
 
 MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const MillJobControl& control) {
@@ -526,7 +685,7 @@ MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const MillJobContr
 
 MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const std::atomic<bool>& stop,
                         const ProgressCallback& progress) {
-  return run_mill(c, out, MillJobControl{stop, progress, {}, 0.0, {}});
+  return run_mill(c, out, MillJobControl{.stop = stop, .progress = progress});
 }
 
 }  // namespace stirdem

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "stirdem/analyze/mill_summary.hpp"
 #include "stirdem/app/progress.hpp"
@@ -18,19 +20,46 @@ namespace stirdem {
 void fill_mill(Simulation& sim, const MillCase& c);
 
 // What `stirdem check` does beyond reading the case: the fill, as a run makes it (InputError
-// when the charge does not fit in loose layers clear of the stirrer). Returns the particles.
-std::size_t check_mill_fill(const MillCase& c);
+// when the charge does not fit in loose layers clear of the stirrer), and a short timed probe
+// of the filled charge, from which what the run will cost.
+struct MillCost {
+  std::size_t particles = 0;
+  double bed_height_m = 0.0;  // the top of the fill's loose layers
+  double filling = 0.0;       // the charge in bulk (solid / 0.6) / the chamber's free volume
+  std::uint64_t probe_steps = 0;
+  double probe_ns_per_particle_step = 0.0;
+  std::size_t memory_bytes = 0;  // the simulation's
+  struct Stage {
+    std::string name;
+    double least_wall_s = 0.0;
+    double most_wall_s = 0.0;
+  };
+  std::vector<Stage> stages;
+  double least_wall_s() const;
+  double most_wall_s() const;
+};
+MillCost check_mill_cost(const MillCase& c);
 
 // What a run is given beside its case: when to stop (a signal), where to report progress,
 // checkpoints (the case's text, which the checkpoint keeps; the wall time between them, 0:
-// only at each stage's end and when stopped), and a checkpoint's payload to go on from.
+// only at each stage's end and when stopped), a checkpoint's payload to go on from, and, for
+// a finished run, how much longer to sample.
 struct MillJobControl {
   const std::atomic<bool>& stop;
-  ProgressCallback progress;
-  std::string case_text;
+  ProgressCallback progress{};
+  std::string case_text{};
   double checkpoint_interval_s = 0.0;
-  std::string resume_payload;
+  std::string resume_payload{};
+  double extend_s = 0.0;
+  // A run started from another's state: its checkpoint (settled.checkpoint or
+  // checkpoint.bin), which, and what to call it.
+  std::string from_payload{};
+  bool from_settled = false;
+  std::string from_label{};
 };
+
+// The settled bed of a run, beside its checkpoint.bin.
+inline constexpr const char* kSettledCheckpoint = "settled.checkpoint";
 
 // Runs a mill case into the run directory: fill -> settle -> (soft: stir, rise) -> spin-up ->
 // sampling. Writes case.resolved.toml, power.csv, spectra.csv, summary.json, legacy/, frames/,

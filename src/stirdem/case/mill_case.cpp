@@ -318,7 +318,7 @@ class MillReader {
       }
       check_step_count(most, dt, run, name + "_s");
     };
-    stage("spin_up", 0.25, demo ? 2.0 : 10.0, c.min_spin_up_s, c.spin_up_s);
+    stage("spin_up", 0.5, demo ? 2.0 : 10.0, c.min_spin_up_s, c.spin_up_s);
     stage("sampling", 1.0, demo ? 8.0 : 40.0, c.min_sampling_s, c.sampling_s);
     c.target_sem_rel = c.min_sampling_s < c.sampling_s ? run.real("target_sem_rel") : 0.0;
 
@@ -350,7 +350,7 @@ class MillReader {
     p.soft = true;
     p.stiffness_factor = factor;
     p.time_step_s = dt * table.duration_factor(factor);
-    p.stir_s = revolution_s > 0.0 ? duration(run, "soft_spin_up", revolution_s, 2.0)
+    p.stir_s = revolution_s > 0.0 ? duration(run, "soft_spin_up", revolution_s, 1.0)
                                   : run.optional_real("soft_spin_up_s").value_or(0.0);
     check_step_count(c.settle_max_s, p.time_step_s, run, "settle_max_s");
     check_step_count(p.stir_s, p.time_step_s, run, "soft_spin_up_s");

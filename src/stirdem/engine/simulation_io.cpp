@@ -104,19 +104,18 @@ void Simulation::load(ByteReader& in) {
   in.get_vector(lists_.wall_particle);
   in.get_vector(lists_.wall_slot);
   const bool lists_ok =
-      !initialized_ ||
-      (lists_.pair_offset.size() == n + 1 && lists_.wall_offset.size() == n + 1 &&
-       lists_.pair_offset.back() == lists_.pair_partner.size() &&
-       lists_.pair_slot.size() == lists_.pair_partner.size() &&
-       lists_.wall_offset.back() == lists_.wall_shape.size() &&
-       lists_.wall_particle.size() == lists_.wall_shape.size() &&
-       lists_.wall_slot.size() == lists_.wall_shape.size() &&
-       std::all_of(lists_.pair_partner.begin(), lists_.pair_partner.end(),
-                   [n](std::uint32_t j) { return j < n; }) &&
-       std::all_of(lists_.wall_particle.begin(), lists_.wall_particle.end(),
-                   [n](std::uint32_t i) { return i < n; }) &&
-       std::all_of(lists_.wall_shape.begin(), lists_.wall_shape.end(),
-                   [&](std::uint16_t s) { return s < placed_shapes_.size(); }));
+      !initialized_ || (lists_.pair_offset.size() == n + 1 && lists_.wall_offset.size() == n + 1 &&
+                        lists_.pair_offset.back() == lists_.pair_partner.size() &&
+                        lists_.pair_slot.size() == lists_.pair_partner.size() &&
+                        lists_.wall_offset.back() == lists_.wall_shape.size() &&
+                        lists_.wall_particle.size() == lists_.wall_shape.size() &&
+                        lists_.wall_slot.size() == lists_.wall_shape.size() &&
+                        std::all_of(lists_.pair_partner.begin(), lists_.pair_partner.end(),
+                                    [n](std::uint32_t j) { return j < n; }) &&
+                        std::all_of(lists_.wall_particle.begin(), lists_.wall_particle.end(),
+                                    [n](std::uint32_t i) { return i < n; }) &&
+                        std::all_of(lists_.wall_shape.begin(), lists_.wall_shape.end(),
+                                    [&](std::uint16_t s) { return s < placed_shapes_.size(); }));
   if (!lists_ok) in.fail("neighbour lists that do not fit the particles");
   Beside beside = pools_.beside();
   in.get(beside.records);
@@ -148,9 +147,8 @@ void Simulation::load(ByteReader& in) {
   }
   for (const auto* slots : {&lists_.pair_slot, &lists_.wall_slot})
     for (std::uint32_t slot : *slots)
-      if (slot != kNoContact &&
-          (chunk_of_slot(slot) >= pool_count ||
-           index_of_slot(slot) >= pools_[chunk_of_slot(slot)].states.size()))
+      if (slot != kNoContact && (chunk_of_slot(slot) >= pool_count ||
+                                 index_of_slot(slot) >= pools_[chunk_of_slot(slot)].states.size()))
         in.fail("a contact slot past its pool");
   load_ledger(in, ledger_);
   for (GroupLoad& g : group_loads_) in.get(g.torque_N_m), in.get(g.power_W);

@@ -69,8 +69,9 @@ std::string read_checkpoint(const std::filesystem::path& path) {
     const auto crc = r.get<std::uint32_t>();
     const std::string_view rest = r.all().substr(r.offset());
     if (rest.size() != length)
-      throw InputError(fmt::format("{}: truncated or padded: {} bytes of payload, the header says {}",
-                                   where, rest.size(), length));
+      throw InputError(
+          fmt::format("{}: truncated or padded: {} bytes of payload, the header says {}", where,
+                      rest.size(), length));
     if (crc32_of(rest) != crc)
       throw InputError(where + ": corrupt: its checksum does not match its bytes");
     return std::string(rest);

@@ -178,6 +178,7 @@ std::string mill_summary_json(const MillRunSummary& s) {
       {"steps", s.steps},
       {"settled", s.settled},
       {"settle_s", s.settle_s},
+      {"started_from", s.started_from},
       {"soft_stiffness_factor", s.soft_stiffness_factor},
       {"spin_up_s", s.spin_up_s},
       {"spin_up_ended_by", s.spin_up_end},

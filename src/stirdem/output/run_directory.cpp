@@ -188,9 +188,9 @@ fs::path RunDirectory::take_up(const fs::path& stale, const fs::path& final_path
   return claimed;
 }
 
-void RunDirectory::copy_in(const fs::path& from, const std::string& folder) const {
-  if (fs::is_directory(from / folder))
-    fs::copy(from / folder, staging_ / folder,
+void RunDirectory::copy_in(const fs::path& from, const std::string& name) const {
+  if (fs::exists(from / name))
+    fs::copy(from / name, staging_ / name,
              fs::copy_options::recursive | fs::copy_options::overwrite_existing);
 }
 

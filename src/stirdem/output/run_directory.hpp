@@ -37,8 +37,8 @@ class RunDirectory {
   // Writes a small file whole (temporary name, then rename).
   void write_text(const std::string& name, const std::string& text) const;
   void commit();
-  // Copies a folder of an earlier run's directory (frames/) into this one.
-  void copy_in(const std::filesystem::path& from, const std::string& folder) const;
+  // Copies a file or folder of an earlier run's directory (frames/) into this one.
+  void copy_in(const std::filesystem::path& from, const std::string& name) const;
 
   // Where a run into `final_path` left its newest checkpoint: the run directory itself (a run
   // stopped by a signal, or finished), or the staging folder of a process that died.
