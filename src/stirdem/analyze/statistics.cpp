@@ -48,16 +48,19 @@ std::optional<std::size_t> mser_truncation(const std::vector<double>& values, st
     y[j] /= static_cast<double>(batch);
   }
   // Sums over the tail j >= d, from the end: sum of y and of y^2 (the tail's squares about its
-  // mean are sum y^2 - (sum y)^2 / count). Each tail keeps at least two batches.
+  // mean are sum y^2 - (sum y)^2 / count). Each tail keeps at least a quarter of the batches:
+  // the statistic of a tail of two or three batches is mostly noise, and small by chance as
+  // often as not, which would call every series too short.
   double sum = 0.0;
   double squares = 0.0;
   std::size_t best = k;
   double best_z = 0.0;
+  const std::size_t shortest_tail = std::max<std::size_t>(2, k / 4);
   for (std::size_t d = k; d-- > 0;) {
     sum += y[d];
     squares += y[d] * y[d];
     const auto count = static_cast<double>(k - d);
-    if (k - d < 2) continue;
+    if (k - d < shortest_tail) continue;
     const double z = std::max(0.0, squares - sum * sum / count) / (count * count);
     if (best == k || z <= best_z) {
       best = d;

@@ -23,9 +23,9 @@ SeriesStatistics series_statistics(const std::vector<double>& values);
 
 // Where the start-up transient of a series ends, by MSER-m (White 1997, Simulation 69:323;
 // MSER-5: batches of m = 5): the batch means Y_1..Y_k, and the d that minimises
-// sum_{j>d} (Y_j - mean_{j>d})^2 / (k - d)^2. The answer, in values, counts only when d lies in
-// the first half of the batches (else the series is too short to tell, and this is empty);
-// fewer than `min_batches` batches also give none.
+// sum_{j>d} (Y_j - mean_{j>d})^2 / (k - d)^2, over tails of at least a quarter of the batches.
+// The answer, in values, counts only when d lies in the first half of the batches (else the
+// series is too short to tell, and this is empty); fewer than `min_batches` also give none.
 std::optional<std::size_t> mser_truncation(const std::vector<double>& values, std::size_t batch = 5,
                                            std::size_t min_batches = 8);
 
