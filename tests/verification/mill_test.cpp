@@ -101,7 +101,10 @@ TEST(Mill, SoftPreparationGivesThePowerOfAFullOne) {
   EXPECT_LT(apart, 2.0);
   EXPECT_EQ(full.soft_stiffness_factor, 1.0);
   EXPECT_LT(soft.soft_stiffness_factor, 0.1);
-  // The soft stages ran at the longer step, the spin-up and the sampling at the case's.
+  // The soft stages ran at the longer step, the spin-up and the sampling at the case's. The
+  // lengthening by hand: an impact at the tip speed 0.691 m/s may overlap 5 % of the 3 mm
+  // radius, so a contact may last pi 0.05 0.003 / 0.691 = 6.82e-4 s, 4.26 times the case's
+  // 1.60e-4 s.
   const double dt = full.time_step_s;
   ASSERT_GE(soft.stages.size(), 4u);
   EXPECT_NEAR(soft.stages.front().time_step_s / dt, 4.26, 0.05);
