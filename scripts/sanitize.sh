@@ -6,5 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --preset sanitize >/dev/null
 cmake --build --preset sanitize
-ctest --preset sanitize
+# (The end-to-end resume runs, 2 minutes each under the sanitizers, run in the release suite;
+# here only the one that reads damaged checkpoints.)
+ctest --preset sanitize -E 'Resume\.(AKilled|AnInterrupted|AFinished|ACaseStarts)|Threads/Resume'
 bash scripts/fuzz.sh "${1:-50000}"
