@@ -103,7 +103,9 @@ std::string scaled_case(const std::string& lab_text, long beads, const std::stri
 // Fill, settle and stir at the softened stiffness, then raise the stiffness in steps of 4 (each
 // rise leaves the beads near the bottom a little energy, 4x less than the one before, which
 // the contacts damp within a few contact times), and save.
-void prepare(const MillCase& c, const fs::path& path, int threads) {
+void prepare(const MillCase& case_in, const fs::path& path, int threads) {
+  MillCase c = case_in;
+  c.settings.threads = threads;
   const double omega =
       c.setup.groups[static_cast<std::size_t>(c.stirrer_group)].angular_speed_rad_s;
   const auto t0 = Clock::now();
@@ -112,13 +114,7 @@ void prepare(const MillCase& c, const fs::path& path, int threads) {
   std::unique_ptr<Simulation> last;
   for (double factor = kSoftening; factor < 1.5; factor *= 4.0) {
     factor = std::min(factor, 1.0);
-    SceneSetup setup = c.setup;
-    setup.contacts = c.setup.contacts.with_stiffness_times(factor);
-    if (last) setup.groups = last->setup().groups;
-    SimulationSettings settings = c.settings;
-    settings.threads = threads;
-    settings.time_step_s /= std::sqrt(factor);
-    auto sim = std::make_unique<Simulation>(std::move(setup), settings);
+    auto sim = mill_simulation(c, factor, c.settings.time_step_s / std::sqrt(factor), last.get());
     const double n = static_cast<double>(c.particle_count());
     if (!last) {
       sim->set_group_speed(c.stirrer_group, 0.0);
@@ -131,13 +127,6 @@ void prepare(const MillCase& c, const fs::path& path, int threads) {
       const double until = sim->time_s() + kStirRevolutions * 2.0 * pi / std::abs(omega);
       while (sim->time_s() < until) sim->step();
     } else {
-      const ParticleStore& p = last->particles();
-      std::vector<std::size_t> by_id(p.size());
-      for (std::size_t i = 0; i < p.size(); ++i) by_id[p.id[i]] = i;
-      for (std::size_t i : by_id)
-        sim->add_particle({p.position_m[i], p.velocity_m_s[i], p.angular_velocity_rad_s[i],
-                           p.radius_m[i], p.material[i]});
-      sim->resume_at(last->time_s(), last->group_angles_rad());
       for (int k = 0; k < 400; ++k) sim->step();
     }
     std::fprintf(stderr,

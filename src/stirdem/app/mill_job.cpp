@@ -33,29 +33,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// The simulation of a mill case at `factor` times its stiffness with the step `time_step_s`:
-// empty, or holding the particles of `from` (in id order, so that ids stay), at its clock, its
-// stirrer's angle and speed.
-std::unique_ptr<Simulation> mill_simulation(const MillCase& c, double factor, double time_step_s,
-                                            const Simulation* from) {
-  SceneSetup setup = c.setup;
-  if (factor != 1.0) setup.contacts = c.setup.contacts.with_stiffness_times(factor);
-  if (from) setup.groups = from->setup().groups;
-  SimulationSettings settings = c.settings;
-  settings.time_step_s = time_step_s;
-  auto sim = std::make_unique<Simulation>(std::move(setup), settings);
-  if (!from) return sim;
-  const ParticleStore& p = from->particles();
-  std::vector<std::size_t> by_id(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) by_id[p.id[i]] = i;
-  for (std::size_t i : by_id)
-    sim->add_particle({p.position_m[i], p.velocity_m_s[i], p.angular_velocity_rad_s[i],
-                       p.radius_m[i], p.material[i]});
-  sim->resume_at(from->time_s(), from->group_angles_rad());
-  sim->initialize();
-  return sim;
-}
-
 // Writes the fields and the wear files of the sampling window; their figures where matplotlib
 // draws them (a run is not lost for a figure: the reason goes into the summary).
 void write_recorded(RunDirectory& out, const Simulation& sim, const MillCase& c,
@@ -583,6 +560,26 @@ class MillJob {
 };
 
 }  // namespace
+
+std::unique_ptr<Simulation> mill_simulation(const MillCase& c, double factor, double time_step_s,
+                                            const Simulation* from) {
+  SceneSetup setup = c.setup;
+  if (factor != 1.0) setup.contacts = c.setup.contacts.with_stiffness_times(factor);
+  if (from) setup.groups = from->setup().groups;
+  SimulationSettings settings = c.settings;
+  settings.time_step_s = time_step_s;
+  auto sim = std::make_unique<Simulation>(std::move(setup), settings);
+  if (!from) return sim;
+  const ParticleStore& p = from->particles();
+  std::vector<std::size_t> by_id(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) by_id[p.id[i]] = i;
+  for (std::size_t i : by_id)
+    sim->add_particle({p.position_m[i], p.velocity_m_s[i], p.angular_velocity_rad_s[i],
+                       p.radius_m[i], p.material[i]});
+  sim->resume_at(from->time_s(), from->group_angles_rad());
+  sim->initialize();
+  return sim;
+}
 
 void fill_mill(Simulation& sim, const MillCase& c) {
   struct Item {

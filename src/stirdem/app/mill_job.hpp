@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,12 @@ namespace stirdem {
 // Fill: the charge on a hexagonal close packing of the largest diameter, lowest sites first,
 // clear of the stirrer, in a random order of particles (from the case's seed).
 void fill_mill(Simulation& sim, const MillCase& c);
+
+// The simulation of a mill case at `factor` times its stiffness with the step `time_step_s`:
+// empty, or holding the particles of `from` (in id order, so that ids stay) at its clock, its
+// stirrer's angle and speed, the contacts afresh (a soft preparation's rise).
+std::unique_ptr<Simulation> mill_simulation(const MillCase& c, double factor, double time_step_s,
+                                            const Simulation* from);
 
 // What `stirdem check` does beyond reading the case: the fill, as a run makes it (InputError
 // when the charge does not fit in loose layers clear of the stirrer), and a short timed probe
