@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "stirdem/core/constants.hpp"
 #include "support/scenes.hpp"
@@ -31,11 +33,13 @@ double hertz_time_constant() {
 
 struct Impact {
   double max_force_N, max_overlap_m, duration_s, restitution;
+  double velocity_restitution;  // from the spheres' velocities after the impact
 };
 
-// Two equal spheres approaching each other at +-v (or one sphere on a plane when on_wall).
+// Two equal spheres approaching each other at +-v (or one sphere on a plane when on_wall); the
+// first touch `phase` (0..1) of a step before the force's time.
 Impact collide(const Material& m, const Material& wall, double radius, double speed, bool on_wall,
-               const ContactSpec& spec, double steps_per_contact) {
+               const ContactSpec& spec, double steps_per_contact, double phase = 0.5) {
   std::vector<Material> mats{m, wall};
   std::vector<Shape> shapes;
   if (on_wall) shapes.push_back(test::plane_shape({0, 0, 0}, {0, 0, 1}, 1));
@@ -51,7 +55,7 @@ Impact collide(const Material& m, const Material& wall, double radius, double sp
           : linear_contact_duration_s(model.normal_stiffness_N_m, m_eff, spec.restitution);
   const double dt = t_c / steps_per_contact;
   Simulation sim(std::move(setup), test::settings(dt, {}, 0.05 * radius));
-  const double gap = 0.5 * v_rel * dt;  // contact starts inside the first steps
+  const double gap = phase * v_rel * dt;  // contact starts inside the first steps
   if (on_wall) {
     sim.add_particle({{0, 0, radius + gap}, {0, 0, -speed}, {}, radius, 0});
   } else {
@@ -63,8 +67,12 @@ Impact collide(const Material& m, const Material& wall, double radius, double sp
   if (events.empty()) return {};
   const ContactEvent& e = events.front();
   EXPECT_NEAR(e.impact_speed_m_s, v_rel, 1e-9 * v_rel);
+  sim.step();
+  const ParticleStore& p = sim.particles();
+  const double separation_m_s =
+      on_wall ? p.velocity_m_s[0].z : std::abs(p.velocity_m_s[0].z - p.velocity_m_s[1].z);
   return {e.max_normal_force_N, e.max_overlap_m, e.duration_s,
-          e.rebound_speed_m_s / e.impact_speed_m_s};
+          e.rebound_speed_m_s / e.impact_speed_m_s, separation_m_s / v_rel};
 }
 
 ContactSpec hertz_elastic() {
@@ -138,20 +146,64 @@ TEST(ChungOoi, Test3_RestitutionSweepBothLaws) {
   }
 }
 
-TEST(ChungOoi, Test3_AtTwentyStepsPerContactTheErrorStaysBelowThreePercent) {
-  // The time-step rule's resolution: the rebound e is low by 1-2 % for strong damping there,
-  // from entering and leaving the contact between steps.
+TEST(Restitution, WithinHalfAPercentAtTwentyStepsPerContact) {
+  // The production step: e in [0.1, 0.95], both laws, on a wall and between two beads, the
+  // first touch anywhere in a step (the discrete scheme's correction, contact_model.hpp). Read
+  // from the beads' velocities after the impact, and from the contact event.
   const Material m = material("alumina", 4000, 380e9, 0.23);
-  for (NormalLaw law : {NormalLaw::hertz, NormalLaw::linear}) {
-    for (double e : {0.2, 0.5, 0.9}) {
+  for (NormalLaw law : {NormalLaw::linear, NormalLaw::hertz}) {
+    for (double e : {0.1, 0.2, 0.3, 0.5, 0.7, 0.9, 0.95}) {
+      double lowest = 2.0, highest = 0.0;
+      for (bool on_wall : {true, false}) {
+        for (double phase : {0.05, 0.2, 0.35, 0.5, 0.65, 0.8, 0.95}) {
+          SCOPED_TRACE(std::string(law == NormalLaw::hertz ? "hertz" : "linear") +
+                       " e=" + std::to_string(e) + (on_wall ? " wall" : " pair") +
+                       " phase=" + std::to_string(phase));
+          ContactSpec spec;
+          spec.law = law;
+          spec.restitution = e;
+          spec.sliding_friction = 0.0;
+          const Impact got = collide(m, test::rigid_wall(), 0.0025, 3.9, on_wall, spec, 20, phase);
+          EXPECT_NEAR(got.velocity_restitution / e, 1.0, 0.005);
+          EXPECT_NEAR(got.restitution / got.velocity_restitution, 1.0, 1e-9);
+          lowest = std::min(lowest, got.velocity_restitution / e);
+          highest = std::max(highest, got.velocity_restitution / e);
+        }
+      }
+      std::printf("[measured] 20 steps/contact %s e=%.2f: e_out/e in [%.5f, %.5f]\n",
+                  law == NormalLaw::hertz ? "hertz" : "linear", e, lowest, highest);
+    }
+  }
+}
+
+TEST(Restitution, TheSchemeWithoutItsDampingCorrectionReboundsLow) {
+  // What the correction is for: the same impacts with a = 0 lose 1-4 % too much (the damped
+  // oscillator's discrete decay).
+  for (NormalLaw law : {NormalLaw::linear, NormalLaw::hertz}) {
+    for (double e : {0.1, 0.2, 0.5}) {
       ContactSpec spec;
       spec.law = law;
       spec.restitution = e;
-      spec.sliding_friction = 0.0;
-      const Impact got = collide(m, test::rigid_wall(), 0.0025, 3.9, true, spec, 20);
-      EXPECT_NEAR(got.restitution / e, 1.0, 0.03);
-      std::printf("[measured] 20 steps/contact %s e=%.1f: e_out/e = %.5f\n",
-                  law == NormalLaw::hertz ? "hertz" : "linear", e, got.restitution / e);
+      ContactModel model = resolve_contact(spec, material("a", 4000, 380e9, 0.23),
+                                           material("a", 4000, 380e9, 0.23));
+      const double corrected = scheme_restitution(model, 20.0) / e;
+      const double a = model.damping_step_correction;
+      model.damping_step_correction = 0.0;
+      const double uncorrected = scheme_restitution(model, 20.0) / e;
+      EXPECT_NEAR(corrected, 1.0, 1e-4);
+      EXPECT_LT(uncorrected, 0.995);
+      EXPECT_GT(uncorrected, 0.95);
+      model.damping_step_correction = a;
+      for (double steps : {15.0, 30.0, 50.0, 100.0}) {
+        // Made at 20 steps per contact; it carries to other steps through dt^2 S_n / m*.
+        const double other = scheme_restitution(model, steps) / e;
+        EXPECT_NEAR(other, 1.0, 0.005) << steps << " steps per contact";
+        std::printf("[measured] %s e=%.1f at %.0f steps/contact: %.5f of e\n",
+                    law == NormalLaw::hertz ? "hertz" : "linear", e, steps, other);
+      }
+      std::printf(
+          "[measured] %s e=%.1f at 20 steps/contact: %.5f of e uncorrected, %.7f with a = %.4f\n",
+          law == NormalLaw::hertz ? "hertz" : "linear", e, uncorrected, corrected, a);
     }
   }
 }

@@ -205,19 +205,56 @@ namespace slot {
 
 // Normal damping: the dashpot gamma_n = (damping factor) sqrt(m* S_n) on the predicted normal
 // velocity (Tsuji et al. 1992 with S_n the tangent stiffness), optionally clamped so that the
-// total normal force does not pull.
+// total normal force does not pull. The force's coefficient carries the discrete scheme's
+// correction (1 + a dt^2 S_n / m*) (contact_model.hpp); `gamma`, without it, is what the
+// tangential dashpot may take over.
 struct NormalDashpot {
   double gamma;
   double force_N;
 };
+[[gnu::always_inline]] inline double corrected_gamma(const ContactModel& m,
+                                                     const ContactGeometry& g, double gamma,
+                                                     double tangent_stiffness_N_m, double dt) {
+  return gamma * (1.0 + m.damping_step_correction * dt * dt * tangent_stiffness_N_m /
+                            g.effective_mass_kg);
+}
 [[gnu::always_inline]] inline NormalDashpot normal_dashpot(const ContactModel& m,
                                                            const ContactGeometry& g,
-                                                           const NormalSpring& spring) {
+                                                           const NormalSpring& spring,
+                                                           double dt) {
   const double gamma =
       m.normal_damping_factor * std::sqrt(g.effective_mass_kg * spring.tangent_stiffness_N_m);
-  double force = -gamma * dot(g.predicted_relative_velocity_m_s, g.normal);
+  double force = -corrected_gamma(m, g, gamma, spring.tangent_stiffness_N_m, dt) *
+                 dot(g.predicted_relative_velocity_m_s, g.normal);
   if (m.limit_normal_force && spring.force_N + force < 0.0) force = -spring.force_N;
   return {gamma, force};
+}
+
+// The first and the last step of a contact. Velocity Verlet applies each force for the whole
+// step around its time, but a contact begins and ends inside a step, and its dashpot force
+// jumps there (the linear law's by gamma_n v). So the impulse those two steps give is the law's
+// own over the time actually in contact, the overlap taken linear in time: for a force
+// C delta^p over the time T in which delta grows from 0 at the speed u, C (u T)^p T / (p + 1).
+struct NormalImpulse {
+  double elastic_N_s;
+  double damping_N_s;
+};
+template <NormalLaw Law>
+inline NormalImpulse normal_impulse(const ContactModel& m, const ContactGeometry& g,
+                                    double overlap_speed_m_s, double normal_velocity_m_s,
+                                    double covered_s, double dt) {
+  constexpr double spring_exponent = Law == NormalLaw::linear ? 1.0 : 1.5;
+  constexpr double dashpot_exponent = Law == NormalLaw::linear ? 0.0 : 0.25;  // sqrt(S_n)
+  const NormalSpring peak =
+      normal_spring<Law>(m, g.effective_radius_m, overlap_speed_m_s * covered_s);
+  const double gamma = corrected_gamma(
+      m, g, m.normal_damping_factor * std::sqrt(g.effective_mass_kg * peak.tangent_stiffness_N_m),
+      peak.tangent_stiffness_N_m, dt);
+  NormalImpulse out{peak.force_N * covered_s / (spring_exponent + 1.0),
+                    -gamma * normal_velocity_m_s * covered_s / (dashpot_exponent + 1.0)};
+  if (m.limit_normal_force && out.elastic_N_s + out.damping_N_s < 0.0)
+    out.damping_N_s = -out.elastic_N_s;
+  return out;
 }
 
 // Friction limit: Coulomb, mu max(F_n, 0), on the whole tangential force (Luding 2008 eq. 20).
@@ -313,8 +350,18 @@ template <NormalLaw Law>
 
   // normal -> damping
   const NormalSpring spring = normal_spring<Law>(m, g.effective_radius_m, delta);
-  const slot::NormalDashpot dashpot = slot::normal_dashpot(m, g, spring);
-  const double normal_force = spring.force_N + dashpot.force_N;
+  slot::NormalDashpot dashpot = slot::normal_dashpot(m, g, spring, dt);
+  double elastic_force = spring.force_N;
+  if (out.started && v_n < 0.0 && delta < -v_n * dt) {
+    // The contact began delta / |v_n| ago: this step's impulse covers that and the half step
+    // ahead.
+    const double covered_s = delta / -v_n + 0.5 * dt;
+    const slot::NormalImpulse first = slot::normal_impulse<Law>(
+        m, g, -v_n, dot(g.predicted_relative_velocity_m_s, n), covered_s, dt);
+    elastic_force = first.elastic_N_s / dt;
+    dashpot.force_N = first.damping_N_s / dt;
+  }
+  const double normal_force = elastic_force + dashpot.force_N;
   out.energy_J[Channel::normal_damping] = -0.5 * dt * (h.normal_damping_N + dashpot.force_N) * v_n;
   out.stored_normal_J = spring.energy_J;
 
@@ -350,13 +397,15 @@ template <NormalLaw Law>
     ev.impact_speed_m_s = -v_n;
     ev.start_time_s = v_n < 0.0 ? time_s - std::min(delta / -v_n, dt) : time_s;
   }
-  ev.strain_energy_J += 0.5 * (h.normal_elastic_N + spring.force_N) * (delta - h.overlap_m);
+  const double prev_elastic_N = out.started ? 0.0 : prev_spring.force_N;  // the law's, not
+                                                                          // the first impulse's
+  ev.strain_energy_J += 0.5 * (prev_elastic_N + spring.force_N) * (delta - h.overlap_m);
   ev.max_strain_energy_J = std::max(ev.max_strain_energy_J, ev.strain_energy_J);
   ev.max_overlap_m = std::max(ev.max_overlap_m, delta);
   ev.max_normal_force_N = std::max(ev.max_normal_force_N, normal_force);
   ev.energy_J += out.energy_J;
 
-  h.normal_elastic_N = spring.force_N;
+  h.normal_elastic_N = elastic_force;
   h.normal_damping_N = dashpot.force_N;
   h.tangential_elastic_N = tangential.elastic;
   h.tangential_damping_N = tangential.damping;
@@ -367,6 +416,27 @@ template <NormalLaw Law>
   h.overlap_m = delta;
   return out;
 }
+
+// The impulse the last touching step owed (or gave too much): its force acted for the whole
+// step around t_k, the contact lasted from t_k - dt/2 to t_k + sigma, sigma = delta_k / v_k with
+// v_k the separation speed at t_k (the drift's, less this contact's own last half kick). Given
+// at the step that finds the contact ended; none for a contact of one step, whose first
+// impulse already covered it.
+namespace detail {
+template <NormalLaw Law>
+inline slot::NormalImpulse last_step_remainder(const ContactModel& m, const ContactGeometry& g,
+                                               const ContactState& st, double dt, double time_s) {
+  const ContactHistory& h = st.history;
+  const double v_n = dot(g.relative_velocity_m_s, g.normal);
+  if (!(dt > 0.0) || st.event.start_time_s >= time_s - 2.0 * dt) return {};
+  double v_k = v_n - 0.5 * dt * (h.normal_elastic_N + h.normal_damping_N) / g.effective_mass_kg;
+  if (!(v_k > 0.0)) v_k = v_n;
+  if (!(v_k > 0.0)) return {};
+  const double covered_s = std::min(h.overlap_m / v_k, dt) + 0.5 * dt;
+  const slot::NormalImpulse exact = slot::normal_impulse<Law>(m, g, v_k, v_k, covered_s, dt);
+  return {exact.elastic_N_s - h.normal_elastic_N * dt, exact.damping_N_s - h.normal_damping_N * dt};
+}
+}  // namespace detail
 
 // Ends an active contact whose overlap became <= 0 during the drift of dt that ended at
 // time_s: the forces of the last touching step do their last half step of work, the energy
@@ -385,6 +455,9 @@ inline ContactOutcome finish_contact(const ContactModel& m, const ContactGeometr
   const Vec3 w_r = tangential_part(g.relative_angular_velocity_rad_s, n);
 
   out.energy_J[Channel::normal_damping] = -0.5 * dt * h.normal_damping_N * v_n;
+  const slot::NormalImpulse last = last_step_remainder<Law>(m, g, st, dt, time_s);
+  out.force_on_i_N = n * ((last.elastic_N_s + last.damping_N_s) / dt);
+  out.energy_J[Channel::normal_damping] -= last.damping_N_s * v_n;
   out.energy_J[Channel::tangential_damping] = -0.5 * dt * dot(h.tangential_damping_N, v_t);
   const NormalSpring prev_spring = normal_spring<Law>(m, g.effective_radius_m, h.overlap_m);
   const double k_t_prev =
@@ -404,12 +477,13 @@ inline ContactOutcome finish_contact(const ContactModel& m, const ContactGeometr
   }
   if (g.partner_moves)
     out.work_by_partner_J =
-        partner_work_J(g, previous_total_force(h, n), Vec3{}, prev_rolling_torque, Vec3{}, dt);
+        partner_work_J(g, previous_total_force(h, n), Vec3{}, prev_rolling_torque, Vec3{}, dt) +
+        dt * dot(out.force_on_i_N, g.partner_velocity_m_s);
 
   fill_open_event(st, time_s, event);
   const double separation_time_s = v_n > 0.0 ? time_s - std::min(-g.overlap_m / v_n, dt) : time_s;
   event.duration_s = separation_time_s - st.event.start_time_s;
-  event.rebound_speed_m_s = v_n;
+  event.rebound_speed_m_s = v_n + dt * dot(out.force_on_i_N, n) / g.effective_mass_kg;
   event.energy_J += out.energy_J;
   event.ended_by_separation = true;
   st = ContactState{};

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "stirdem/contact/contact_kernel.hpp"
 #include "stirdem/core/constants.hpp"
 
 namespace stirdem {
@@ -51,7 +52,77 @@ ContactModel resolve_contact(const ContactSpec& spec, const Material& a, const M
     m.normal_damping_factor = 2.0 * std::sqrt(5.0 / 6.0) * zeta;
     m.tangential_damping = spec.tangential_damping.value_or(TangentialDamping::from_stiffness);
   }
+  m.damping_step_correction = damping_step_correction(m);
   return m;
+}
+
+namespace {
+
+template <NormalLaw Law>
+double scheme_restitution_of(const ContactModel& model, double steps_per_contact, double phase) {
+  ContactModel m = model;
+  m.rolling = RollingModel::none;
+  m.normal_stiffness_N_m = 1.0;
+  m.youngs_star_Pa = 1.0;
+  const double mass_kg = 1.0, radius_m = 1.0, speed_m_s = 1.0;
+  const double duration_s =
+      Law == NormalLaw::linear ? linear_contact_duration_s(1.0, mass_kg, m.restitution)
+                               : hertz_contact_duration_s(1.0, radius_m, mass_kg, speed_m_s);
+  const double dt = duration_s / steps_per_contact;
+  // The engine's sequence (velocity_verlet.cpp): the force at x_k from the drift velocity
+  // v_{k-1/2} and the predicted v_{k-1/2} + a_{k-1} dt/2, then v_{k+1/2} = v_{k-1/2} + a_k dt.
+  ContactState state;
+  double overlap_m = (1.0 - phase) * speed_m_s * dt, velocity_m_s = -speed_m_s, force_N = 0.0;
+  const long most_steps = static_cast<long>(100.0 * steps_per_contact) + 100;
+  for (long k = 1; k < most_steps; ++k) {
+    ContactGeometry g;
+    g.normal = {0.0, 0.0, 1.0};
+    g.overlap_m = overlap_m;
+    g.lever_i_m = radius_m - 0.5 * overlap_m;
+    g.effective_radius_m = radius_m;
+    g.effective_mass_kg = mass_kg;
+    g.relative_velocity_m_s = {0.0, 0.0, velocity_m_s};
+    g.predicted_relative_velocity_m_s = {0.0, 0.0, velocity_m_s + 0.5 * dt * force_N / mass_kg};
+    const double time_s = static_cast<double>(k) * dt;
+    if (!(overlap_m > 0.0)) {
+      ContactEvent event;
+      const ContactOutcome out = finish_contact<Law>(m, g, state, dt, time_s, event);
+      return (velocity_m_s + dt * out.force_on_i_N.z / mass_kg) / speed_m_s;
+    }
+    force_N = evaluate_contact<Law>(m, g, state, dt, time_s).force_on_i_N.z;
+    velocity_m_s += dt * force_N / mass_kg;
+    overlap_m -= velocity_m_s * dt;
+  }
+  return velocity_m_s / speed_m_s;
+}
+
+}  // namespace
+
+double scheme_restitution(const ContactModel& model, double steps_per_contact, double phase) {
+  return model.law == NormalLaw::linear
+             ? scheme_restitution_of<NormalLaw::linear>(model, steps_per_contact, phase)
+             : scheme_restitution_of<NormalLaw::hertz>(model, steps_per_contact, phase);
+}
+
+double scheme_restitution(const ContactModel& model, double steps_per_contact) {
+  constexpr int phases = 16;
+  double sum = 0.0;
+  for (int p = 0; p < phases; ++p) sum += scheme_restitution(model, steps_per_contact, (p + 0.5) / phases);
+  return sum / phases;
+}
+
+double damping_step_correction(const ContactModel& model) {
+  if (!(model.restitution > 0.0 && model.restitution < 1.0)) return 0.0;
+  ContactModel m = model;
+  m.damping_step_correction = 0.0;
+  // The continuous law's rebound: the scheme at 1000 steps per contact.
+  const double target = scheme_restitution(m, 1000.0, 0.5);
+  double low = -2.0, high = 1.0;  // more correction, more damping, a lower e
+  for (int iteration = 0; iteration < 40; ++iteration) {
+    m.damping_step_correction = 0.5 * (low + high);
+    (scheme_restitution(m, 20.0) > target ? low : high) = m.damping_step_correction;
+  }
+  return 0.5 * (low + high);
 }
 
 double linear_contact_duration_s(double stiffness_N_m, double effective_mass_kg,

@@ -50,6 +50,9 @@ struct ContactModel {
   double tangential_stiffness_ratio = 0.0;
   // gamma_n = normal_damping_factor * sqrt(m* S_n), S_n the normal tangent stiffness.
   double normal_damping_factor = 0.0;
+  // a in the normal dashpot's factor (1 + a dt^2 S_n / m*): what makes the scheme's own impact
+  // rebound with the given e at 20 steps per contact (damping_step_correction below).
+  double damping_step_correction = 0.0;
   TangentialDamping tangential_damping = TangentialDamping::equal_normal;
   double tangential_damping_ratio = 1.0;
   double restitution = 0.0;
@@ -66,6 +69,18 @@ struct ContactModel {
 double damping_ratio_for_restitution(double restitution);
 
 ContactModel resolve_contact(const ContactSpec& spec, const Material& a, const Material& b);
+
+// The normal restitution the engine's own scheme gives a head-on impact on a wall at rest:
+// velocity Verlet with the kernel of contact_kernel.hpp, `steps_per_contact` steps in the
+// contact's duration (linear: damped, Hertz: elastic), the first touch at `phase` (0..1) of a
+// step. Dimensionless: m* = 1 kg, R* = 1 m, 1 m/s, the model's stiffness set to 1.
+double scheme_restitution(const ContactModel& model, double steps_per_contact, double phase);
+// The mean over 16 phases of the first touch.
+double scheme_restitution(const ContactModel& model, double steps_per_contact);
+// The correction a for which the scheme's impact at 20 steps per contact, averaged over where in
+// a step it begins, rebounds as the continuous law does (with e itself unless
+// limit_normal_force). Found by bisection on the one-dimensional impact.
+double damping_step_correction(const ContactModel& model);
 
 // Effective moduli (LIGGGHTS global_properties.cpp; Mindlin's combination for G*).
 double effective_youngs_modulus_Pa(const Material& a, const Material& b);
