@@ -24,9 +24,9 @@ std::string wall(double s) {
 // What the run will take, from the probe: each stage, least to most, and the whole.
 std::string cost_report(const MillCase& c, const MillCost& cost) {
   std::string out = fmt::format(
-      "bed: {:.4g} m high as filled (loose layers; a little lower settled), {:.2f} of the "
-      "chamber's free volume filled in bulk (at a packing of 0.6)\n",
-      cost.bed_height_m, cost.filling);
+      "bed: {:.4g} m high as filled (loose layers; a little lower settled), {:.3f} of the "
+      "chamber's free volume filled in bulk (species.bulk_solid_fraction)\n",
+      cost.bed_height_m, c.filling());
   out += fmt::format(
       "cost: a {}-step probe of the filled charge took {:.3g} ns per particle-step on {} "
       "thread(s); the simulation holds {:.3g} MB\n",

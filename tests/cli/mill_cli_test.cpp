@@ -243,9 +243,41 @@ TEST(MillCli, CheckPrintsTheResolvedCase) {
   // What the run will cost, and the bed: 7.01 kg / 4000 kg/m3 / 0.6 = 2921 cm3 in bulk, in a
   // chamber of pi 9^2 22.4 = 5700 cm3 less about 200 cm3 of shaft and pins: 0.53.
   EXPECT_NE(r.output.find("# wall time (estimated): settle"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("0.53 of the chamber's free volume"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("0.530 of the chamber's free volume"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("preparation: soft, 0.00545 x the stiffness"), std::string::npos);
   EXPECT_EQ(r.output.find("WARNING"), std::string::npos);
+}
+
+// The charge's mass as `check` prints it ("beads (media): N particles, M kg").
+double printed_mass_kg(const std::string& output) {
+  const auto at = output.find(" particles, ");
+  return at == std::string::npos ? 0.0 : std::stod(output.substr(at + 12));
+}
+
+TEST(MillCli, AChargeGivenAsAFillingDegree) {
+  // filling = 0.4 of the small mill's free volume: the drawn beads fill 0.400 of it in bulk
+  // (check recomputes that from the beads), and a looser bed (bulk solid fraction 0.5 instead
+  // of 0.6) takes 5/6 of the mass, to within a bead of the 347.
+  const auto dir = test::scratch_dir("check-filling");
+  const std::string given = test::read_text(test::example("08_small_pin_mill"));
+  std::ofstream(dir / "dense.toml") << test::with(given, "count = 400", "filling = 0.4");
+  std::ofstream(dir / "loose.toml")
+      << test::with(given, "count = 400", "filling = 0.4\nbulk_solid_fraction = 0.5");
+  std::ofstream(dir / "both.toml")
+      << test::with(given, "count = 400", "count = 400\nfilling = 0.4");
+  const auto dense = test::run_stirdem("check dense.toml", dir);
+  const auto loose = test::run_stirdem("check loose.toml", dir);
+  ASSERT_EQ(dense.exit_status, 0) << dense.output;
+  ASSERT_EQ(loose.exit_status, 0) << loose.output;
+  EXPECT_NE(dense.output.find("0.400 of the chamber's free volume"), std::string::npos)
+      << dense.output;
+  EXPECT_NE(loose.output.find("0.400 of the chamber's free volume"), std::string::npos)
+      << loose.output;
+  EXPECT_NEAR(printed_mass_kg(loose.output) / printed_mass_kg(dense.output), 5.0 / 6.0, 1.0 / 347);
+  const auto both = test::run_stirdem("check both.toml", dir);
+  EXPECT_EQ(both.exit_status, 2);
+  EXPECT_NE(both.output.find("give one of mass_kg, count or filling"), std::string::npos)
+      << both.output;
 }
 
 TEST(MillCli, CheckSaysPlainlyWhenARunTakesMoreThanADay) {

@@ -184,8 +184,8 @@ TEST(Restitution, TheSchemeWithoutItsDampingCorrectionReboundsLow) {
       ContactSpec spec;
       spec.law = law;
       spec.restitution = e;
-      ContactModel model = resolve_contact(spec, material("a", 4000, 380e9, 0.23),
-                                           material("a", 4000, 380e9, 0.23));
+      ContactModel model =
+          resolve_contact(spec, material("a", 4000, 380e9, 0.23), material("a", 4000, 380e9, 0.23));
       const double corrected = scheme_restitution(model, 20.0) / e;
       const double a = model.damping_step_correction;
       model.damping_step_correction = 0.0;

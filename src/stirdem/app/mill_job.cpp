@@ -633,12 +633,8 @@ MillCost check_mill_cost(const MillCase& c) {
   MillCost cost;
   const ParticleStore& p = sim->particles();
   cost.particles = p.size();
-  double solid_m3 = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::size_t i = 0; i < p.size(); ++i)
     cost.bed_height_m = std::max(cost.bed_height_m, p.position_m[i].z + p.radius_m[i]);
-    solid_m3 += 4.0 / 3.0 * pi * p.radius_m[i] * p.radius_m[i] * p.radius_m[i];
-  }
-  cost.filling = solid_m3 / 0.6 / (c.mill.chamber_volume_m3() - c.mill.stirrer_volume_m3());
   // The probe: steps of the filled charge, about a second's worth (at least 20), whose layers
   // barely touch yet. A step of the stirred flow (about 0.3 open contacts a bead) costs 1.3
   // times a probe step, 1.45 with the fields and the wear recorded; one of a bed at rest (2-3

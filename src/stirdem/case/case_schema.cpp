@@ -291,6 +291,13 @@ std::vector<TableSpec> mill_schema() {
                 "mass fraction of each listed diameter (default: equal masses)"),
            positive("mass_kg", std::nullopt, "kg", "total mass of the species"),
            positive("count", std::nullopt, "", "number of particles (instead of mass_kg)"),
+           real("filling", std::nullopt, "", 0.0, 1.0,
+                "fraction of the chamber's volume free of the stirrer that the species fills in "
+                "bulk (instead of mass_kg or count): mass = filling * free volume * "
+                "bulk_solid_fraction * density_kg_m3"),
+           real("bulk_solid_fraction", 0.6, "", 0.3, 0.74,
+                "solid fraction of the species' bed, bulk density / density (beads settle at "
+                "about 0.6)"),
        },
        "a kind of particle in the charge"});
   s.push_back(material_table());

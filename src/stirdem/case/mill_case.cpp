@@ -48,6 +48,15 @@ class MillReader {
     std::vector<OptionValues> species_tables = read_species(c);
     base_.read_materials();
     c.mill = pin_mill(mill, stirrer);
+    for (std::size_t k = 0; k < c.species.size(); ++k)
+      if (species_tables[k].has("filling")) {
+        Species& s = c.species[k];
+        const double free_m3 = c.mill.chamber_volume_m3() - c.mill.stirrer_volume_m3();
+        s.mass_kg =
+            species_tables[k].real("filling") * free_m3 * s.bulk_solid_fraction * s.density_kg_m3;
+        if (!(s.mass_kg > 0.0))
+          throw InputError(species_tables[k].where("filling") + "expected a filling above 0");
+      }
     c.setup.contacts = base_.read_contacts();
     c.setup.materials = base_.materials();
     const MillGeometry geometry = build_pin_mill(c.mill);
@@ -158,9 +167,10 @@ class MillReader {
       read_wear_properties(m, v);
       s.material = base_.add_material(m, v);
       s.sizes = sizes(v);
-      if (v.has("mass_kg") == v.has("count"))
-        throw InputError(v.where("") + "give either mass_kg or count");
+      if (int{v.has("mass_kg")} + int{v.has("count")} + int{v.has("filling")} != 1)
+        throw InputError(v.where("") + "give one of mass_kg, count or filling");
       s.mass_kg = v.optional_real("mass_kg").value_or(0.0);
+      s.bulk_solid_fraction = v.real("bulk_solid_fraction");
       if (v.has("count")) {
         const double n = v.real("count");
         if (n != std::floor(n)) throw InputError(v.where("count") + "expected a whole number");
@@ -384,6 +394,14 @@ std::vector<double> Preparation::rise_factors() const {
   if (soft)
     for (double f = 4.0 * stiffness_factor; f < 0.999; f *= 4.0) rise.push_back(f);
   return rise;
+}
+
+double MillCase::filling() const {
+  double bulk_m3 = 0.0;
+  for (std::size_t k = 0; k < species.size(); ++k)
+    for (double d : diameters_m[k])
+      bulk_m3 += pi / 6.0 * d * d * d / species[k].bulk_solid_fraction;
+  return bulk_m3 / (mill.chamber_volume_m3() - mill.stirrer_volume_m3());
 }
 
 std::size_t MillCase::particle_count() const {

@@ -88,6 +88,9 @@ struct MillCase {
 
   std::size_t particle_count() const;
   double media_mass_kg() const;
+  // The charge's bulk volume (each species' solid volume over its bulk solid fraction) over the
+  // chamber's volume free of the stirrer.
+  double filling() const;
 };
 
 bool is_mill_case(std::string_view toml_text, const std::string& source);

@@ -215,13 +215,12 @@ struct NormalDashpot {
 [[gnu::always_inline]] inline double corrected_gamma(const ContactModel& m,
                                                      const ContactGeometry& g, double gamma,
                                                      double tangent_stiffness_N_m, double dt) {
-  return gamma * (1.0 + m.damping_step_correction * dt * dt * tangent_stiffness_N_m /
-                            g.effective_mass_kg);
+  return gamma *
+         (1.0 + m.damping_step_correction * dt * dt * tangent_stiffness_N_m / g.effective_mass_kg);
 }
 [[gnu::always_inline]] inline NormalDashpot normal_dashpot(const ContactModel& m,
                                                            const ContactGeometry& g,
-                                                           const NormalSpring& spring,
-                                                           double dt) {
+                                                           const NormalSpring& spring, double dt) {
   const double gamma =
       m.normal_damping_factor * std::sqrt(g.effective_mass_kg * spring.tangent_stiffness_N_m);
   double force = -corrected_gamma(m, g, gamma, spring.tangent_stiffness_N_m, dt) *

@@ -65,9 +65,9 @@ double scheme_restitution_of(const ContactModel& model, double steps_per_contact
   m.normal_stiffness_N_m = 1.0;
   m.youngs_star_Pa = 1.0;
   const double mass_kg = 1.0, radius_m = 1.0, speed_m_s = 1.0;
-  const double duration_s =
-      Law == NormalLaw::linear ? linear_contact_duration_s(1.0, mass_kg, m.restitution)
-                               : hertz_contact_duration_s(1.0, radius_m, mass_kg, speed_m_s);
+  const double duration_s = Law == NormalLaw::linear
+                                ? linear_contact_duration_s(1.0, mass_kg, m.restitution)
+                                : hertz_contact_duration_s(1.0, radius_m, mass_kg, speed_m_s);
   const double dt = duration_s / steps_per_contact;
   // The engine's sequence (velocity_verlet.cpp): the force at x_k from the drift velocity
   // v_{k-1/2} and the predicted v_{k-1/2} + a_{k-1} dt/2, then v_{k+1/2} = v_{k-1/2} + a_k dt.
@@ -107,7 +107,8 @@ double scheme_restitution(const ContactModel& model, double steps_per_contact, d
 double scheme_restitution(const ContactModel& model, double steps_per_contact) {
   constexpr int phases = 16;
   double sum = 0.0;
-  for (int p = 0; p < phases; ++p) sum += scheme_restitution(model, steps_per_contact, (p + 0.5) / phases);
+  for (int p = 0; p < phases; ++p)
+    sum += scheme_restitution(model, steps_per_contact, (p + 0.5) / phases);
   return sum / phases;
 }
 

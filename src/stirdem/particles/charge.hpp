@@ -37,6 +37,9 @@ struct Species {
   SizeDistribution sizes;
   double mass_kg = 0.0;  // 0 when given by count
   long long count = 0;
+  // The solid fraction of the species' bed (its bulk density over its density), for a charge
+  // given as a filling degree and for the filling degree `check` reports.
+  double bulk_solid_fraction = 0.6;
 };
 
 // The diameters of one species' particles: listed sizes in numbers that give each its mass
