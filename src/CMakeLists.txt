@@ -44,6 +44,7 @@ stirdem_layer(model
 stirdem_layer(case
   SOURCES stirdem/case/option_table.cpp stirdem/case/case_schema.cpp stirdem/case/case_reader.cpp
           stirdem/case/scene_case.cpp stirdem/case/mill_case.cpp stirdem/case/legacy_input.cpp
+          stirdem/case/overrides.cpp
   LINKS stirdem::model PUBLIC_DEPS tomlplusplus::tomlplusplus)
 stirdem_layer(lab
   SOURCES stirdem/lab/table.cpp stirdem/lab/fit.cpp stirdem/lab/mill_log.cpp stirdem/lab/sieve.cpp

@@ -8,6 +8,7 @@
 #include "stirdem/app/scene_job.hpp"
 #include "stirdem/case/case_reader.hpp"
 #include "stirdem/case/mill_case.hpp"
+#include "stirdem/case/overrides.hpp"
 #include "stirdem/case/scene_case.hpp"
 
 namespace stirdem::cli {
@@ -53,11 +54,14 @@ std::string cost_report(const MillCase& c, const MillCost& cost) {
 void add_check_command(CLI::App& app, int& exit_status) {
   auto* cmd = app.add_subcommand("check", "validate a case and print it resolved (nothing runs)");
   auto path = std::make_shared<std::string>();
+  auto sets = std::make_shared<std::vector<std::string>>();
   cmd->add_option("case", *path, "case file (TOML)")->required();
-  cmd->callback([path, &exit_status] {
-    const std::string text = read_file_text(*path, "case file");
-    if (is_mill_case(text, *path)) {
-      const MillCase c = parse_mill_case(text, *path);
+  add_set_option(*cmd, *sets);
+  cmd->callback([path, sets, &exit_status] {
+    const OverriddenCase given = apply_overrides(read_file_text(*path, "case file"), *path, *sets);
+    const std::string& text = given.text;
+    if (is_mill_case(text, given.source)) {
+      const MillCase c = parse_mill_case(text, given.source);
       const MillCost cost = check_mill_cost(c);
       fmt::print("{}\n", resolved_case_toml(c));
       std::string report = describe_mill_case(c) + cost_report(c, cost);
@@ -68,7 +72,7 @@ void add_check_command(CLI::App& app, int& exit_status) {
       exit_status = 0;
       return;
     }
-    const SceneCase c = parse_scene_case(text, *path);
+    const SceneCase c = parse_scene_case(text, given.source);
     build_scene(c);
     fmt::print("{}", resolved_case_toml(c));
     fmt::print("\n# {} particles, {} shapes, {} groups\n", c.particles.size(),

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace stirdem::cli {
 
@@ -27,6 +28,15 @@ inline CLI::Validator finite_positive() {
                    : "expected a finite number > 0, got " + text;
       },
       "NUMBER > 0");
+}
+
+// `--set KEY=VALUE`, repeated: an option of the case changed for this run (case/overrides.hpp).
+inline CLI::Option* add_set_option(CLI::App& cmd, std::vector<std::string>& sets) {
+  return cmd
+      .add_option("--set", sets,
+                  "change an option of the case, KEY=VALUE with the key dotted as in the file "
+                  "(contact.sliding_friction=0.3, species.0.mass_kg=5); repeat for more")
+      ->allow_extra_args(false);
 }
 
 // Each subcommand registers its options on the app and returns the exit status when run.

@@ -13,6 +13,7 @@
 #include "stirdem/app/watchdog.hpp"
 #include "stirdem/case/case_reader.hpp"
 #include "stirdem/case/mill_case.hpp"
+#include "stirdem/case/overrides.hpp"
 #include "stirdem/case/scene_case.hpp"
 #include "stirdem/core/byte_stream.hpp"
 #include "stirdem/core/error.hpp"
@@ -39,6 +40,7 @@ struct RunOptions {
   double extend_s = 0.0;
   std::string from;
   std::string from_stage = "stirred";
+  std::vector<std::string> sets;
 };
 
 // "normal_damping 1.2, tangential_damping 0.3, ..." for the loss channels.
@@ -248,6 +250,7 @@ void add_run_command(CLI::App& app, int& exit_status) {
   cmd->add_option("--threads", opt->threads, "OpenMP threads (overrides the case)")
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--overwrite", opt->overwrite, "replace an existing run directory");
+  add_set_option(*cmd, opt->sets);
   cmd->add_option("--resume", opt->resume,
                   "go on with a stopped or killed mill run from its last checkpoint (its case "
                   "comes from the checkpoint)")
@@ -268,16 +271,19 @@ void add_run_command(CLI::App& app, int& exit_status) {
     std::signal(SIGTERM, request_stop);
     if (opt->extend_s > 0.0 && opt->resume.empty()) std::swap(opt->resume, opt->case_path);
     if (!opt->resume.empty()) {
-      if (!opt->from.empty())
-        throw InputError("--resume goes on with a run's own state: no --from");
+      if (!opt->from.empty() || !opt->sets.empty())
+        throw InputError("--resume goes on with a run's own state and case: no --from or --set");
       if (!opt->out_dir.empty() || opt->overwrite)
         throw InputError("--resume goes on in the run directory it names: no --out or --overwrite");
       resume_mill_run(*opt, exit_status);
       return;
     }
-    const std::string source = opt->case_path.empty() ? "<default lab mill case>" : opt->case_path;
-    const std::string text = opt->case_path.empty() ? std::string(default_case_toml)
-                                                    : read_file_text(opt->case_path, "case file");
+    const OverriddenCase given = apply_overrides(
+        opt->case_path.empty() ? std::string(default_case_toml)
+                               : read_file_text(opt->case_path, "case file"),
+        opt->case_path.empty() ? "<default lab mill case>" : opt->case_path, opt->sets);
+    const std::string& text = given.text;
+    const std::string& source = given.source;
     if (is_mill_case(text, source)) {
       run_mill_case(parse_mill_case(text, source), text, *opt, exit_status);
     } else {

@@ -248,6 +248,22 @@ TEST(MillCli, CheckPrintsTheResolvedCase) {
   EXPECT_EQ(r.output.find("WARNING"), std::string::npos);
 }
 
+TEST(MillCli, SetChangesOptionsAsTheFileWould) {
+  // Overrides land in the resolved case, named in its header; an array of tables' element by
+  // its index (or without one when there is one element); a bare word is a string.
+  const auto r = test::run_stirdem("check " + test::example("08_small_pin_mill") +
+                                   " --set contact.sliding_friction=0.25 --set species.0.count=300"
+                                   " --set run.mode=actual --set stirrer.speed_rpm=450");
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  EXPECT_NE(r.output.find("--set contact.sliding_friction=0.25 --set species.0.count=300"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("\nsliding_friction = 0.25\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\nmode = 'actual'\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("# particles: 300\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(450 rpm"), std::string::npos) << r.output;
+}
+
 // The charge's mass as `check` prints it ("beads (media): N particles, M kg").
 double printed_mass_kg(const std::string& output) {
   const auto at = output.find(" particles, ");

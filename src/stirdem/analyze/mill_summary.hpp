@@ -55,6 +55,9 @@ struct MillRunSummary {
   // Over the sampling window:
   SeriesStatistics power;  // of the intervals' power
   double torque_mean_N_m = 0.0;
+  // Standard errors of the normal and shear shares of the dissipation, from the sampled series.
+  double normal_share_sem = 0.0;
+  double shear_share_sem = 0.0;
   ChannelEnergies channel_W;  // every channel's mean rate
   std::array<ChannelEnergies, kContactKindCount> kind_channel_W{};
   std::vector<SurfaceFlow> surfaces;  // work and channels of each surface, J

@@ -38,6 +38,18 @@ SeriesStatistics series_statistics(const std::vector<double>& values) {
   return s;
 }
 
+double ratio_standard_error(const std::vector<double>& num, const std::vector<double>& den) {
+  const std::size_t n = std::min(num.size(), den.size());
+  if (n == 0) return 0.0;
+  double sum_num = 0.0, sum_den = 0.0;
+  for (std::size_t i = 0; i < n; ++i) sum_num += num[i], sum_den += den[i];
+  if (sum_den == 0.0) return 0.0;
+  const double ratio = sum_num / sum_den;
+  std::vector<double> linear(n);
+  for (std::size_t i = 0; i < n; ++i) linear[i] = num[i] - ratio * den[i];
+  return series_statistics(linear).standard_error / (sum_den / static_cast<double>(n));
+}
+
 std::optional<std::size_t> mser_truncation(const std::vector<double>& values, std::size_t batch,
                                            std::size_t min_batches) {
   const std::size_t k = values.size() / batch;

@@ -21,6 +21,10 @@ struct SeriesStatistics {
 // estimate over the levels is taken (the plateau, or the best lower bound when there is none).
 SeriesStatistics series_statistics(const std::vector<double>& values);
 
+// The standard error of the ratio mean(num) / mean(den) of two series sampled together, by the
+// delta method: the block-averaged error of the mean of num - ratio * den, over mean(den).
+double ratio_standard_error(const std::vector<double>& num, const std::vector<double>& den);
+
 // Where the start-up transient of a series ends, by MSER-m (White 1997, Simulation 69:323;
 // MSER-5: batches of m = 5): the batch means Y_1..Y_k, and the d that minimises
 // sum_{j>d} (Y_j - mean_{j>d})^2 / (k - d)^2, over tails of at least a quarter of the batches.

@@ -149,6 +149,11 @@ OptionValue convert(const toml::node& n, const OptionSpec& o, const std::string&
 
 }  // namespace
 
+OptionValue convert_option_value(const toml::node& node, const OptionSpec& o,
+                                 const std::string& prefix) {
+  return convert(node, o, prefix);
+}
+
 std::string nearest_key(const std::string& key, const std::vector<std::string>& known) {
   // Levenshtein distance; suggest when at most a third of the letters differ.
   auto distance = [](const std::string& a, const std::string& b) {

@@ -16,8 +16,9 @@
 
 namespace toml {
 inline namespace v3 {
+class node;
 class table;
-}
+}  // namespace v3
 }  // namespace toml
 
 namespace stirdem {
@@ -89,6 +90,11 @@ class OptionValues {
 // required key present, defaults filled. Throws InputError naming file, line and key.
 OptionValues read_options(const toml::table& table, const TableSpec& spec, const std::string& file,
                           const std::string& path_for_messages);
+
+// One value against its option: its type and range, as read_options checks it (an error starts
+// with `prefix`).
+OptionValue convert_option_value(const toml::node& node, const OptionSpec& o,
+                                 const std::string& prefix);
 
 // The known key nearest to `key` (for "did you mean ...?"), or empty when none is close.
 std::string nearest_key(const std::string& key, const std::vector<std::string>& known);

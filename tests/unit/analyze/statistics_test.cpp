@@ -26,6 +26,37 @@ TEST(Statistics, IndependentSamples) {
 
 // An exponential start-up transient over noise: MSER-5 cuts where the transient has fallen
 // into the noise, and not while the series still drifts.
+TEST(Statistics, RatioStandardErrorMatchesTheSpreadOfRepeatedRatios) {
+  // The share n/d of two noisy, correlated rates: the delta-method error of one series against
+  // the spread of the ratio over 400 independent series. Block averaging takes the largest
+  // estimate over its levels, which reads high for independent samples; the ratio's error reads
+  // high by as much as the plain mean's does (within 0.1). An exact ratio has none.
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::vector<double> n(1024), d(1024), ratios, means;
+  double ratio_error = 0.0, mean_error = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    double sn = 0.0, sd = 0.0;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const double common = noise(rng);
+      d[i] = 10.0 + 2.0 * common + noise(rng);
+      n[i] = 3.0 + 0.5 * common + 0.5 * noise(rng);
+      sn += n[i], sd += d[i];
+    }
+    ratios.push_back(sn / sd);
+    means.push_back(sd / static_cast<double>(d.size()));
+    ratio_error += ratio_standard_error(n, d) / 400.0;
+    mean_error += series_statistics(d).standard_error / 400.0;
+  }
+  const double ratio_reads = ratio_error / series_statistics(ratios).standard_deviation;
+  const double mean_reads = mean_error / series_statistics(means).standard_deviation;
+  EXPECT_NEAR(ratio_reads, mean_reads, 0.1);
+  EXPECT_NEAR(ratio_reads, 1.0, 0.3);
+  std::vector<double> exact(d.size());
+  for (std::size_t i = 0; i < d.size(); ++i) exact[i] = 0.3 * d[i];
+  EXPECT_NEAR(ratio_standard_error(exact, d), 0.0, 1e-12);
+}
+
 TEST(Statistics, MserCutsTheTransient) {
   std::mt19937_64 rng(11);
   std::normal_distribution<double> noise(0.0, 1.0);
