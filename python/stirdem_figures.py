@@ -35,7 +35,11 @@ def draw(spec, stem):
         for series in panel["series"]:
             style = series.get("style", "line")
             kwargs = {"label": series.get("label") or None}
-            if style == "points":
+            if series.get("y_error"):
+                ax.errorbar(series["x"], series["y"], yerr=series["y_error"],
+                            fmt="o" if style == "points" else "o-", markersize=4, capsize=3,
+                            linewidth=1.2, **kwargs)
+            elif style == "points":
                 ax.plot(series["x"], series["y"], "o", markersize=4, **kwargs)
             elif style == "line_points":
                 ax.plot(series["x"], series["y"], "o-", markersize=4, linewidth=1.2, **kwargs)

@@ -24,7 +24,8 @@ void draw_figure(const Figure& figure, const std::filesystem::path& stem) {
   for (const FigurePanel& p : figure.panels) {
     json series = json::array();
     for (const FigureSeries& s : p.series)
-      series.push_back({{"label", s.label}, {"x", s.x}, {"y", s.y}, {"style", s.style}});
+      series.push_back(
+          {{"label", s.label}, {"x", s.x}, {"y", s.y}, {"style", s.style}, {"y_error", s.y_error}});
     json panel{
         {"x_label", p.x_label}, {"y_label", p.y_label}, {"log_x", p.log_x}, {"series", series}};
     if (p.map)

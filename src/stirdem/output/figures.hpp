@@ -12,7 +12,8 @@ struct FigureSeries {
   std::string label;
   std::vector<double> x;
   std::vector<double> y;
-  std::string style = "line";  // line, points, line_points
+  std::string style = "line";        // line, points, line_points
+  std::vector<double> y_error = {};  // error bars (+-), one a point, or none
 };
 
 // A map: values on a grid of cells, x_edges.size() - 1 by y_edges.size() - 1, x fastest.
