@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(STIRDEM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STIRDEM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(STIRDEM_BUILD_FUZZ "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
+option(STIRDEM_MPI "Share a sweep's points out over MPI ranks when MPI is found (Open MPI)" ON)
 
 # Every dependency is a Debian package (scripts/install-deps.sh); nothing is downloaded.
 find_package(OpenMP REQUIRED)
@@ -19,6 +20,10 @@ find_package(fmt REQUIRED)
 find_package(ZLIB REQUIRED)
 # Python 3 runs the layer check (scripts/check_layers.py) and draws the figures.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# MPI is optional: without it `stirdem sweep` runs its points as local processes only.
+if(STIRDEM_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
 # libcsv (Debian libcsv-dev) ships no CMake package.
 find_path(CSV_INCLUDE_DIR csv.h REQUIRED)
 find_library(CSV_LIBRARY csv REQUIRED)

@@ -8,5 +8,6 @@ cmake --preset sanitize >/dev/null
 cmake --build --preset sanitize
 # (The end-to-end resume runs, 2 minutes each under the sanitizers, run in the release suite;
 # here only the one that reads damaged checkpoints.)
-ctest --preset sanitize -E 'Resume\.(AKilled|AnInterrupted|AFinished|ACaseStarts)|Threads/Resume'
+ctest --preset sanitize \
+  -E 'Resume\.(AKilled|AnInterrupted|AFinished|ACaseStarts)|Threads/Resume|Sweep\.(ThreePoints|Zipped)'
 bash scripts/fuzz.sh "${1:-50000}"

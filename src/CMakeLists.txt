@@ -109,3 +109,7 @@ add_executable(stirdem cli/main.cpp cli/run_command.cpp cli/check_command.cpp
                ${CMAKE_CURRENT_BINARY_DIR}/default_case.cpp)
 target_include_directories(stirdem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stirdem PRIVATE stirdem::app CLI11::CLI11 stirdem_warnings)
+if(MPI_CXX_FOUND)
+  target_link_libraries(stirdem PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(stirdem PRIVATE STIRDEM_HAVE_MPI)
+endif()

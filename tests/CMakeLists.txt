@@ -9,7 +9,9 @@ function(stirdem_add_test source)
   target_compile_definitions(${name} PRIVATE
     STIRDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     STIRDEM_EXECUTABLE="$<TARGET_FILE:stirdem>"
-    STIRDEM_VERSION_TEXT="${PROJECT_VERSION}")
+    STIRDEM_VERSION_TEXT="${PROJECT_VERSION}"
+    STIRDEM_HAVE_MPI=$<BOOL:${MPI_CXX_FOUND}>
+    STIRDEM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   # A test that runs two OpenMP threads takes both cores, so that `ctest -j 2` never puts
   # four threads on two cores (spinning OpenMP barriers then wait for descheduled threads).
   set(processors 1)

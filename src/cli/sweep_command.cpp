@@ -13,8 +13,14 @@
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <map>
+#include <optional>
 #include <thread>
+
+#ifdef STIRDEM_HAVE_MPI
+#include <mpi.h>
+#endif
 
 #include "cli/commands.hpp"
 #include "stirdem/app/sweep.hpp"
@@ -59,16 +65,24 @@ std::vector<std::string> split_keys(const std::string& text) {
   }
 }
 
-// A run of more than one process under mpirun or srun, which this build cannot share out.
-void refuse_mpi_launch() {
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"}) {
-    const char* v = std::getenv(name);
-    if (v != nullptr && std::atoi(v) > 1)
-      throw InputError(fmt::format(
-          "this stirdem is built without MPI ({}={}): run the points with --jobs N, or one "
-          "point a process with --point K and then stirdem sweep --collect DIR",
-          name, v));
-  }
+// What the environment says of an MPI launch (mpirun, srun): the ranks, and those on this
+// machine.
+struct MpiLaunch {
+  int ranks = 1;
+  int local_ranks = 1;
+  std::string variable;  // the variable that said so
+};
+MpiLaunch mpi_launch() {
+  MpiLaunch m;
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"})
+    if (const char* v = std::getenv(name); v != nullptr && std::atoi(v) > 1) {
+      m.ranks = std::atoi(v);
+      m.variable = name;
+      break;
+    }
+  if (const char* v = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE"); v != nullptr && std::atoi(v) > 0)
+    m.local_ranks = std::atoi(v);
+  return m;
 }
 
 // The child's arguments: a point run fresh, or resumed from its checkpoint.
@@ -109,29 +123,37 @@ struct Outcome {
   int failures = 0;
   int first_failure_status = 0;
   bool stopped = false;
+  // The sweep's exit status: a failed point's, else 130 when stopped, else 0.
+  int status() const { return failures > 0 ? first_failure_status : stopped ? 130 : 0; }
 };
 
-Outcome run_points(const fs::path& dir, const SweepPlan& plan, std::vector<SweepPoint> todo,
-                   int jobs, int threads) {
+// Runs the points `next` gives (none left: empty), `jobs` at a time, until it gives none or a
+// signal stops the sweep.
+Outcome run_points(const fs::path& dir, const SweepPlan& plan,
+                   const std::function<std::optional<SweepPoint>()>& next, int jobs, int threads,
+                   const std::string& who) {
   struct sigaction action {};
   action.sa_handler = note_stop;  // no SA_RESTART: waitpid returns on a signal
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
   Outcome out;
   std::map<pid_t, SweepPoint> running;
-  std::size_t next = 0;
+  bool more = true;
   int forwarded = 0;
-  while (running.size() > 0 || (next < todo.size() && stop_signal.load() == 0)) {
-    while (stop_signal.load() == 0 && next < todo.size() &&
-           running.size() < static_cast<std::size_t>(jobs)) {
-      const SweepPoint& point = todo[next++];
-      const PointState state = point_state(dir, point);
-      const pid_t pid = launch(point_arguments(dir, plan, point, state, threads),
-                               dir / (point.directory + ".log"));
-      fmt::print("{} {}: {}\n", point.directory, fmt::join(point.sets, " "),
-                 state == PointState::stopped ? "resumed" : "started");
+  while (!running.empty() || (more && stop_signal.load() == 0)) {
+    while (more && stop_signal.load() == 0 && running.size() < static_cast<std::size_t>(jobs)) {
+      const std::optional<SweepPoint> point = next();
+      if (!point) {
+        more = false;
+        break;
+      }
+      const PointState state = point_state(dir, *point);
+      const pid_t pid = launch(point_arguments(dir, plan, *point, state, threads),
+                               dir / (point->directory + ".log"));
+      fmt::print("{} {}: {}{}\n", point->directory, fmt::join(point->sets, " "),
+                 state == PointState::stopped ? "resumed" : "started", who);
       std::fflush(stdout);
-      running.emplace(pid, point);
+      running.emplace(pid, *point);
     }
     if (const int s = stop_signal.load(); s != 0 && forwarded != s) {
       // A signal to the sweep is one to its points: they checkpoint and stop.
@@ -149,8 +171,8 @@ Outcome run_points(const fs::path& dir, const SweepPlan& plan, std::vector<Sweep
     if (it == running.end()) continue;
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     const char* said = code == 0 ? "done" : code == 130 ? "stopped (resumable)" : "FAILED";
-    fmt::print("{} {}: {} (exit {}; its output in {}.log)\n", it->second.directory,
-               fmt::join(it->second.sets, " "), said, code, it->second.directory);
+    fmt::print("{} {}: {} (exit {}; its output in {}.log){}\n", it->second.directory,
+               fmt::join(it->second.sets, " "), said, code, it->second.directory, who);
     std::fflush(stdout);
     if (code != 0 && code != 130 && out.failures++ == 0) out.first_failure_status = code;
     if (code == 130) out.stopped = true;
@@ -158,6 +180,124 @@ Outcome run_points(const fs::path& dir, const SweepPlan& plan, std::vector<Sweep
   }
   return out;
 }
+
+void print_table(const fs::path& dir, const SweepPlan& plan);
+
+int cores() {
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+// The sweep as the command line gives it: the plan checked, the directory.
+struct Prepared {
+  SweepPlan plan;
+  fs::path dir;
+  std::vector<SweepPoint> points;
+  // The points still to run (all, or only `only` when >= 0).
+  std::vector<SweepPoint> todo(int only) const {
+    std::vector<SweepPoint> out;
+    for (const SweepPoint& p : points)
+      if ((only < 0 || p.index == static_cast<std::size_t>(only)) &&
+          point_state(dir, p) != PointState::complete)
+        out.push_back(p);
+    return out;
+  }
+};
+
+Prepared prepare(const SweepOptions& opt, bool make_directory) {
+  Prepared p;
+  p.plan.case_text = read_file_text(opt.case_path, "case file");
+  p.plan.case_source = opt.case_path;
+  for (const std::string& s : opt.sets) p.plan.parameters.push_back(parse_sweep_parameter(s));
+  p.plan.zip = opt.zip;
+  p.plan.from = opt.from.empty() ? "" : fs::absolute(opt.from).lexically_normal().string();
+  p.plan.from_stage = opt.from_stage;
+  p.plan.keys = split_keys(opt.keys);
+  check_sweep_plan(p.plan);
+  p.points = p.plan.points();
+  if (opt.point >= static_cast<int>(p.points.size()))
+    throw InputError(
+        fmt::format("--point {}: the sweep has {} points (from 0)", opt.point, p.points.size()));
+  p.dir = opt.out;
+  if (p.dir.empty()) {
+    const fs::path c(opt.case_path);
+    std::string stem = c.stem().string();
+    if (stem == "case" && c.has_parent_path()) stem = c.parent_path().filename().string();
+    p.dir = fs::path("sweeps") / stem;
+  }
+  if (make_directory) prepare_sweep_directory(p.dir, p.plan);
+  return p;
+}
+
+#ifdef STIRDEM_HAVE_MPI
+// Under mpirun: rank 0 checks the sweep and makes its directory (its verdict goes to all), then
+// every rank takes the next point to run from one counter on rank 0 (an atomic fetch-and-add,
+// MPI-3 one-sided), runs it as a local sweep would, and takes the next; rank 0 writes the table.
+int sweep_over_mpi(const SweepOptions& opt) {
+  MPI_Init(nullptr, nullptr);
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  std::string error;
+  Prepared p;
+  try {
+    if (opt.point >= 0)
+      throw InputError("--point runs one point by itself; under mpirun the ranks share them all");
+    p = prepare(opt, rank == 0);
+  } catch (const InputError& e) {
+    error = e.what();
+  }
+  int length = rank == 0 ? static_cast<int>(error.size()) : 0;
+  MPI_Bcast(&length, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  error.resize(static_cast<std::size_t>(length));
+  MPI_Bcast(error.data(), length, MPI_CHAR, 0, MPI_COMM_WORLD);
+  if (!error.empty()) {
+    MPI_Finalize();
+    if (rank == 0) throw InputError(error);
+    return 2;
+  }
+  const std::vector<SweepPoint> todo = p.todo(-1);
+  const MpiLaunch launch_info = mpi_launch();
+  const int threads =
+      opt.threads > 0 ? opt.threads : std::max(1, cores() / launch_info.local_ranks);
+  if (rank == 0) {
+    fmt::print(
+        "sweep of {} points in {}: {} complete already, {} to run over {} MPI ranks on {} "
+        "thread(s) each\n",
+        p.points.size(), p.dir.string(), p.points.size() - todo.size(), todo.size(), size, threads);
+    std::fflush(stdout);
+  }
+  long* counter = nullptr;
+  MPI_Win window;
+  MPI_Win_allocate(rank == 0 ? sizeof(long) : 0, sizeof(long), MPI_INFO_NULL, MPI_COMM_WORLD,
+                   &counter, &window);
+  if (rank == 0) *counter = 0;
+  MPI_Barrier(MPI_COMM_WORLD);  // every rank has its list before any point starts
+  MPI_Win_lock_all(0, window);
+  const Outcome out = run_points(
+      p.dir, p.plan,
+      [&]() -> std::optional<SweepPoint> {
+        const long one = 1;
+        long taken = 0;
+        MPI_Fetch_and_op(&one, &taken, MPI_LONG, 0, 0, MPI_SUM, window);
+        MPI_Win_flush(0, window);
+        if (taken >= static_cast<long>(todo.size())) return std::nullopt;
+        return todo[static_cast<std::size_t>(taken)];
+      },
+      1, threads, fmt::format(" (rank {})", rank));
+  MPI_Win_unlock_all(window);
+  MPI_Win_free(&window);
+  int mine[2] = {out.status() == 130 ? 130 : 0, out.failures > 0 ? out.first_failure_status : 0};
+  int all[2] = {0, 0};
+  MPI_Reduce(mine, all, 2, MPI_INT, MPI_MAX, 0, MPI_COMM_WORLD);
+  int status = 0;
+  if (rank == 0) {
+    print_table(p.dir, p.plan);
+    status = all[1] != 0 ? all[1] : all[0];
+  }
+  MPI_Finalize();
+  return status;
+}
+#endif
 
 void print_table(const fs::path& dir, const SweepPlan& plan) {
   const SweepTable t = write_sweep_table(dir, plan);
@@ -205,55 +345,43 @@ void add_sweep_command(CLI::App& app, int& exit_status) {
       return;
     }
     if (opt->case_path.empty()) throw InputError("sweep: give the case file (or --collect DIR)");
-    refuse_mpi_launch();
-    SweepPlan plan;
-    plan.case_text = read_file_text(opt->case_path, "case file");
-    plan.case_source = opt->case_path;
-    for (const std::string& s : opt->sets) plan.parameters.push_back(parse_sweep_parameter(s));
-    plan.zip = opt->zip;
-    plan.from = opt->from.empty() ? "" : fs::absolute(opt->from).lexically_normal().string();
-    plan.from_stage = opt->from_stage;
-    plan.keys = split_keys(opt->keys);
-    check_sweep_plan(plan);
-    const std::vector<SweepPoint> points = plan.points();
-    if (opt->point >= static_cast<int>(points.size()))
-      throw InputError(
-          fmt::format("--point {}: the sweep has {} points (from 0)", opt->point, points.size()));
-    fs::path dir = opt->out;
-    if (dir.empty()) {
-      const fs::path p(opt->case_path);
-      std::string stem = p.stem().string();
-      if (stem == "case" && p.has_parent_path()) stem = p.parent_path().filename().string();
-      dir = fs::path("sweeps") / stem;
+    if (const MpiLaunch mpi = mpi_launch(); mpi.ranks > 1) {
+#ifdef STIRDEM_HAVE_MPI
+      exit_status = sweep_over_mpi(*opt);
+      return;
+#else
+      throw InputError(fmt::format(
+          "this stirdem is built without MPI ({}={}): run the points with --jobs N, or one "
+          "point a process with --point K and then stirdem sweep --collect DIR",
+          mpi.variable, mpi.ranks));
+#endif
     }
-    prepare_sweep_directory(dir, plan);
-
-    std::vector<SweepPoint> todo;
-    std::size_t done_before = 0;
-    for (const SweepPoint& p : points) {
-      if (opt->point >= 0 && p.index != static_cast<std::size_t>(opt->point)) continue;
-      if (point_state(dir, p) == PointState::complete)
-        ++done_before;
-      else
-        todo.push_back(p);
-    }
-    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    Prepared p = prepare(*opt, true);
+    const std::vector<SweepPoint> todo = p.todo(opt->point);
     const int jobs =
         std::min<int>(opt->jobs, static_cast<int>(std::max<std::size_t>(1, todo.size())));
-    const int threads = opt->threads > 0 ? opt->threads : std::max(1, cores / jobs);
+    const int threads = opt->threads > 0 ? opt->threads : std::max(1, cores() / jobs);
     fmt::print(
         "sweep of {} points in {}: {} complete already, {} to run, {} at a time on {} "
         "thread(s) each\n",
-        points.size(), dir.string(), done_before, todo.size(), jobs, threads);
+        p.points.size(), p.dir.string(), p.points.size() - p.todo(-1).size(), todo.size(), jobs,
+        threads);
     std::fflush(stdout);
-    const Outcome out = run_points(dir, plan, todo, jobs, threads);
+    std::size_t taken = 0;
+    const Outcome out = run_points(
+        p.dir, p.plan,
+        [&]() -> std::optional<SweepPoint> {
+          if (taken == todo.size()) return std::nullopt;
+          return todo[taken++];
+        },
+        jobs, threads, "");
     if (opt->point < 0)
-      print_table(dir, plan);
+      print_table(p.dir, p.plan);
     else
       fmt::print("point {} in {}; the table: stirdem sweep --collect {}\n", opt->point,
-                 (dir / points[static_cast<std::size_t>(opt->point)].directory).string(),
-                 dir.string());
-    exit_status = out.failures > 0 ? out.first_failure_status : out.stopped ? 130 : 0;
+                 (p.dir / p.points[static_cast<std::size_t>(opt->point)].directory).string(),
+                 p.dir.string());
+    exit_status = out.status();
   });
 }
 

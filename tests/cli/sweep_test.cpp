@@ -68,6 +68,20 @@ TEST(Sweep, ThreePointsOnTwoJobsEqualEachPointRunAlone) {
   EXPECT_EQ(by_point_rows[2].at("power_mean_W"), rows[2].at("power_mean_W"));
   EXPECT_EQ(by_point_rows[0].at("complete"), "false");
 
+  // Under mpirun, two ranks sharing the points out: the same points again.
+  if (STIRDEM_HAVE_MPI) {
+    const auto mpi = test::run_stirdem(
+        "sweep " + small + kSweep + " --out over_mpi", dir,
+        "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " STIRDEM_MPIEXEC
+        " -np 2 --oversubscribe ");
+    ASSERT_EQ(mpi.exit_status, 0) << mpi.output;
+    EXPECT_NE(mpi.output.find("over 2 MPI ranks"), std::string::npos) << mpi.output;
+    for (const char* point : {"point-000", "point-001", "point-002"})
+      EXPECT_TRUE(
+          same_bytes(dir / "over_mpi" / point / "power.csv", dir / "swept" / point / "power.csv"))
+          << point;
+  }
+
   // Run again: nothing to do. Another sweep into the same directory: refused.
   const auto again = test::run_stirdem("sweep " + small + kSweep + " --out swept", dir);
   ASSERT_EQ(again.exit_status, 0) << again.output;
@@ -122,10 +136,13 @@ TEST(Sweep, BadInputIsOneLineAndStatusTwo) {
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
     EXPECT_FALSE(fs::exists(dir / "refused"));
   }
-  const auto mpi = test::run_stirdem("sweep " + small + " --set contact.restitution=0.3,0.5", dir,
-                                     "OMPI_COMM_WORLD_SIZE=2 ");
-  EXPECT_EQ(mpi.exit_status, 2) << mpi.output;
-  EXPECT_NE(mpi.output.find("built without MPI"), std::string::npos) << mpi.output;
+  if (!STIRDEM_HAVE_MPI) {
+    // Started by mpirun, a build without MPI says so.
+    const auto mpi = test::run_stirdem("sweep " + small + " --set contact.restitution=0.3,0.5", dir,
+                                       "OMPI_COMM_WORLD_SIZE=2 ");
+    EXPECT_EQ(mpi.exit_status, 2) << mpi.output;
+    EXPECT_NE(mpi.output.find("built without MPI"), std::string::npos) << mpi.output;
+  }
 }
 
 }  // namespace
