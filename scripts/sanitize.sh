@@ -9,5 +9,5 @@ cmake --build --preset sanitize
 # (The end-to-end resume runs, 2 minutes each under the sanitizers, run in the release suite;
 # here only the one that reads damaged checkpoints.)
 ctest --preset sanitize \
-  -E 'Resume\.(AKilled|AnInterrupted|AFinished|ACaseStarts)|Threads/Resume|Sweep\.(ThreePoints|Zipped)'
+  -E 'Resume\.(AKilled|AnInterrupted|AFinished|ACaseStarts)|Threads/Resume|Sweep\.(ThreePoints|Zipped)|Calibrate\.Recovers'
 bash scripts/fuzz.sh "${1:-50000}"

@@ -74,7 +74,7 @@ target_compile_definitions(stirdem_output
           STIRDEM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(stirdem_output PRIVATE ZLIB::ZLIB)
 stirdem_layer(app SOURCES stirdem/app/scene_job.cpp stirdem/app/mill_job.cpp stirdem/app/lab_jobs.cpp
-              stirdem/app/wear_jobs.cpp stirdem/app/sweep.cpp
+              stirdem/app/wear_jobs.cpp stirdem/app/sweep.cpp stirdem/app/calibration.cpp
               LINKS stirdem::output stirdem::lab)
 
 # The build fails on an include that goes up (or across) the layers.
@@ -105,7 +105,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 
 add_executable(stirdem cli/main.cpp cli/run_command.cpp cli/check_command.cpp
                cli/convert_command.cpp cli/lab_command.cpp cli/compare_command.cpp cli/keys_command.cpp
-               cli/wear_command.cpp cli/sweep_command.cpp
+               cli/wear_command.cpp cli/sweep_command.cpp cli/point_runs.cpp
+               cli/calibrate_command.cpp
                ${CMAKE_CURRENT_BINARY_DIR}/default_case.cpp)
 target_include_directories(stirdem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stirdem PRIVATE stirdem::app CLI11::CLI11 stirdem_warnings)

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   stirdem::cli::add_keys_command(app, exit_status);
   stirdem::cli::add_wear_command(app, exit_status);
   stirdem::cli::add_sweep_command(app, exit_status);
+  stirdem::cli::add_calibrate_command(app, exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -89,7 +89,7 @@ TEST(Sweep, ThreePointsOnTwoJobsEqualEachPointRunAlone) {
   const auto other =
       test::run_stirdem("sweep " + small + " --set contact.restitution=0.5,0.6 --out swept", dir);
   EXPECT_EQ(other.exit_status, 2);
-  EXPECT_NE(other.output.find("holds a sweep of another case or of other points"),
+  EXPECT_NE(other.output.find("holds a sweep (or calibration) of another case or of other points"),
             std::string::npos)
       << other.output;
 }

@@ -167,6 +167,11 @@ bool SweepPlan::same_points(const SweepPlan& other) const {
                     other.parameters.end(), same_parameters);
 }
 
+std::string standard_error_key(const std::string& key) {
+  const auto it = standard_errors().find(key);
+  return it == standard_errors().end() ? std::string() : it->second;
+}
+
 SweepParameter parse_sweep_parameter(const std::string& arg) {
   const auto eq = arg.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == arg.size())
@@ -198,15 +203,16 @@ SweepParameter parse_sweep_parameter(const std::string& arg) {
   return p;
 }
 
-void check_summary_keys(const std::vector<std::string>& keys) {
+void check_summary_keys(const std::vector<std::string>& keys, const std::string& option) {
   const json summary = json::parse(mill_summary_json(MillRunSummary{}));
   std::vector<std::string> known;
   numeric_keys(summary, "", known);
   for (const std::string& k : keys)
     if (std::find(known.begin(), known.end(), k) == known.end()) {
       const std::string near = nearest_key(k, known);
-      throw InputError(fmt::format("--keys: \"{}\" is not a number of a mill run's summary.json{}",
-                                   k, near.empty() ? "" : " (did you mean \"" + near + "\"?)"));
+      throw InputError(fmt::format("{}: \"{}\" is not a number of a mill run's summary.json{}",
+                                   option, k,
+                                   near.empty() ? "" : " (did you mean \"" + near + "\"?)"));
     }
 }
 
@@ -237,8 +243,8 @@ void prepare_sweep_directory(const fs::path& dir, const SweepPlan& plan) {
     const SweepPlan there = read_sweep_directory(dir);
     if (!there.same_points(plan))
       throw InputError(dir.string() +
-                       ": holds a sweep of another case or of other points (its sweep.json); "
-                       "give another --out, or go on with it as it was");
+                       ": holds a sweep (or calibration) of another case or of other points (its "
+                       "sweep.json); give another --out, or go on with it as it was");
     write_whole(plan_file, plan.to_json());  // the keys may differ
     return;
   }

@@ -43,9 +43,12 @@ struct SweepPlan {
 // "KEY=V1,V2,..." (commas inside [...] or quotes belong to the value).
 SweepParameter parse_sweep_parameter(const std::string& arg);
 
+// The summary key that holds `key`'s standard error (power_mean_W: power_sem_W), or empty.
+std::string standard_error_key(const std::string& key);
+
 // The keys a sweep can tabulate: every number in a mill run's summary.json. Throws InputError
 // naming one that is not there.
-void check_summary_keys(const std::vector<std::string>& keys);
+void check_summary_keys(const std::vector<std::string>& keys, const std::string& option = "--keys");
 
 // Checks the plan before anything runs: the lists (equal lengths when zipped, no repeated key),
 // every point's case as `run` would read it (so a bad value fails now, not at point 7).

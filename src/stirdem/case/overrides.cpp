@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <cctype>
+#include <cmath>
 #include <sstream>
 
 #include "stirdem/case/case_reader.hpp"
@@ -119,6 +120,75 @@ Target find_target(toml::table& root, CaseKind kind, const std::string& key,
   return target;
 }
 
+// TOML text of a value: numbers in the shortest form that reads back to the same double (a float
+// keeps a point or an exponent, so it stays a float).
+std::string value_text(const toml::node& n) {
+  if (const auto* s = n.as_string()) {
+    std::string out = "\"";
+    for (const char ch : s->get()) {
+      if (ch == '"' || ch == '\\')
+        out += std::string("\\") + ch;
+      else if (static_cast<unsigned char>(ch) < 0x20)
+        out += fmt::format("\\u{:04x}", static_cast<int>(static_cast<unsigned char>(ch)));
+      else
+        out += ch;
+    }
+    return out + "\"";
+  }
+  if (const auto* d = n.as_floating_point()) {
+    const double v = d->get();
+    if (std::isnan(v)) return "nan";
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    std::string t = fmt::format("{}", v);
+    if (t.find_first_of(".eE") == std::string::npos) t += ".0";
+    return t;
+  }
+  if (const auto* i = n.as_integer()) return fmt::format("{}", i->get());
+  if (const auto* b = n.as_boolean()) return b->get() ? "true" : "false";
+  if (const auto* a = n.as_array()) {
+    std::string out = "[";
+    for (std::size_t k = 0; k < a->size(); ++k) out += (k ? ", " : "") + value_text((*a)[k]);
+    return out + "]";
+  }
+  if (const auto* t = n.as_table()) {
+    std::string out = "{";
+    bool first = true;
+    for (const auto& [key, v] : *t) {
+      out += (first ? "" : ", ") + std::string(key.str()) + " = " + value_text(v);
+      first = false;
+    }
+    return out + "}";
+  }
+  std::ostringstream other;  // dates and times, as toml++ writes them
+  n.visit([&](const auto& v) { other << toml::toml_formatter(v); });
+  return other.str();
+}
+
+bool is_array_of_tables(const toml::node& n) {
+  const auto* a = n.as_array();
+  return a != nullptr && !a->empty() && a->is_array_of_tables();
+}
+
+// A table as TOML: its values, then its tables ([path]) and arrays of tables ([[path]]).
+void table_text(const toml::table& t, const std::string& path, std::string& out) {
+  for (const auto& [key, v] : t)
+    if (!v.is_table() && !is_array_of_tables(v))
+      out += std::string(key.str()) + " = " + value_text(v) + "\n";
+  for (const auto& [key, v] : t) {
+    const std::string name =
+        path.empty() ? std::string(key.str()) : path + "." + std::string(key.str());
+    if (const auto* sub = v.as_table()) {
+      out += "\n[" + name + "]\n";
+      table_text(*sub, name, out);
+    } else if (is_array_of_tables(v)) {
+      for (const auto& element : *v.as_array()) {
+        out += "\n[[" + name + "]]\n";
+        table_text(*element.as_table(), name, out);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 OverriddenCase apply_overrides(std::string_view text, const std::string& source,
@@ -144,9 +214,9 @@ OverriddenCase apply_overrides(std::string_view text, const std::string& source,
     target.table->insert_or_assign(target.option->key, v);
     named += " --set " + set;
   }
-  std::ostringstream out;
-  out << "# " << named << "\n" << toml::toml_formatter(root) << "\n";
-  return {out.str(), named};
+  std::string out = "# " + named + "\n";
+  table_text(root, "", out);
+  return {out, named};
 }
 
 }  // namespace stirdem
