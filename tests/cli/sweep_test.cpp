@@ -44,6 +44,19 @@ TEST(Sweep, ThreePointsOnTwoJobsEqualEachPointRunAlone) {
   // More friction, more power, over the sweep's range.
   EXPECT_LT(std::stod(rows[0].at("power_mean_W")), std::stod(rows[2].at("power_mean_W")));
 
+  // The measured power between the first and the last point: compare finds the friction.
+  const double p0 = std::stod(rows[0].at("power_mean_W")),
+               p2 = std::stod(rows[2].at("power_mean_W"));
+  const auto compared = test::run_stirdem(
+      "compare --sweep swept --measured-W " + std::to_string(0.5 * (p0 + p2)), dir);
+  ASSERT_EQ(compared.exit_status, 0) << compared.output;
+  const auto at = compared.output.find("is met at contact.sliding_friction = ");
+  ASSERT_NE(at, std::string::npos) << compared.output;
+  const double friction = std::stod(compared.output.substr(at + 37));
+  EXPECT_GT(friction, 0.2);
+  EXPECT_LT(friction, 0.4);
+  EXPECT_TRUE(fs::exists(dir / "swept" / "compare_power.png"));
+
   // The middle point alone, on two threads: bitwise the same series, spectra and summary.
   const auto alone = test::run_stirdem(
       "run " + small + " --set contact.sliding_friction=0.3 --threads 2 --out alone", dir);

@@ -7,6 +7,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "stirdem/app/sweep.hpp"
 #include "stirdem/core/error.hpp"
 #include "stirdem/core/text_file.hpp"
 #include "stirdem/lab/table.hpp"
@@ -236,8 +237,11 @@ JobReport stress_energy_job(const std::vector<double>& diameters_mm,
   return {j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", table, {}};
 }
 
-JobReport compare_job(const std::vector<std::string>& runs, const std::string& measured_W,
-                      const std::string& log) {
+namespace {
+
+// The measured power(s): --measured-W's list, or a mill log's steady mean.
+std::pair<std::vector<double>, std::string> measured_power(const std::string& measured_W,
+                                                           const std::string& log) {
   std::vector<double> exp;
   std::string exp_source;
   if (!log.empty()) {
@@ -254,6 +258,78 @@ JobReport compare_job(const std::vector<std::string>& runs, const std::string& m
     if (!(e > 0.0) || !std::isfinite(e))
       throw InputError(fmt::format("{}: a measured power of {:g} W; expected a finite power > 0",
                                    exp_source, e));
+  return {exp, exp_source};
+}
+
+}  // namespace
+
+JobReport compare_sweep_job(const std::filesystem::path& sweep_dir, const std::string& measured_W,
+                            const std::string& log) {
+  const auto [exp, exp_source] = measured_power(measured_W, log);
+  if (exp.size() != 1)
+    throw InputError(
+        fmt::format("--measured-W: {} values; a sweep is compared with one", exp.size()));
+  const double measured = exp[0];
+  const SweepPlan plan = read_sweep_directory(sweep_dir);
+  const SweepCurve c = sweep_curve(sweep_dir, plan, "power_mean_W");
+  if (c.x.size() < 2)
+    throw InputError(sweep_dir.string() + ": fewer than two finished points to draw a curve from");
+  std::string table =
+      fmt::format("{:>24} {:>18} {:>12}\n", c.parameter, "simulated W", "deviation %");
+  nlohmann::json points = nlohmann::json::array();
+  for (std::size_t i = 0; i < c.x.size(); ++i) {
+    table += fmt::format("{:>24.6g} {:>10.4g} +- {:<5.2g} {:>12.1f}\n", c.x[i], c.y[i],
+                         c.standard_error[i], (measured - c.y[i]) / measured * 100.0);
+    points.push_back(
+        {{c.parameter, c.x[i]}, {"simulated_W", c.y[i]}, {"simulated_sem_W", c.standard_error[i]}});
+  }
+  const std::vector<SweepCrossing> at = sweep_crossings(c, measured, 0.0);
+  nlohmann::json matches = nlohmann::json::array();
+  if (at.empty())
+    table += fmt::format(
+        "the measured {:.4g} W ({}) is outside the sweep's {:.4g} to {:.4g} W: "
+        "widen the sweep\n",
+        measured, exp_source, *std::min_element(c.y.begin(), c.y.end()),
+        *std::max_element(c.y.begin(), c.y.end()));
+  for (const SweepCrossing& m : at) {
+    table += fmt::format(
+        "the measured {:.4g} W ({}) is met at {} = {:.4g} +- {:.2g} (between {:g} "
+        "and {:g}, interpolated; the error from the two points' standard errors)\n",
+        measured, exp_source, c.parameter, m.x, m.standard_error, m.x_below, m.x_above);
+    matches.push_back({{c.parameter, m.x}, {"sem", m.standard_error}});
+  }
+  Figure f{"simulated against measured power",
+           {{c.parameter,
+             "power (W)",
+             false,
+             {{"sweep", c.x, c.y, "line_points", c.standard_error},
+              {fmt::format("measured {:.4g} W", measured),
+               {c.x.front(), c.x.back()},
+               {measured, measured},
+               "line"}}}}};
+  for (const SweepCrossing& m : at)
+    f.panels[0].series.push_back(
+        {fmt::format("{} = {:.4g}", c.parameter, m.x), {m.x}, {measured}, "points"});
+  std::string figure_note;
+  try {
+    const std::filesystem::path stem = sweep_dir / "compare_power";
+    draw_figure(f, stem);
+    figure_note = (stem.string() + ".png");
+  } catch (const std::exception& e) {
+    figure_note = std::string("not drawn: ") + e.what();
+  }
+  table += "figure: " + figure_note + "\n";
+  const nlohmann::json j = {{"measured_W", measured},
+                            {"measured_from", exp_source},
+                            {"parameter", c.parameter},
+                            {"points", points},
+                            {"matches", matches}};
+  return {j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", table, {}};
+}
+
+JobReport compare_job(const std::vector<std::string>& runs, const std::string& measured_W,
+                      const std::string& log) {
+  const auto [exp, exp_source] = measured_power(measured_W, log);
   if (exp.size() != 1 && exp.size() != runs.size())
     throw InputError(fmt::format("--measured-W: {} values for {} runs; give one, or one per run",
                                  exp.size(), runs.size()));

@@ -38,5 +38,9 @@ JobReport stress_energy_job(const std::vector<double>& diameters_mm,
 // measured power (one for all runs, or one per run) or, with `log`, a mill log's steady mean.
 JobReport compare_job(const std::vector<std::string>& runs, const std::string& measured_W,
                       const std::string& log);
+// A sweep's power curve against the measured power: the parameter value that meets it,
+// interpolated with its standard error, and the figure compare_power.png in the sweep directory.
+JobReport compare_sweep_job(const std::filesystem::path& sweep_dir, const std::string& measured_W,
+                            const std::string& log);
 
 }  // namespace stirdem

@@ -275,6 +275,60 @@ PointState point_state(const fs::path& sweep_dir, const SweepPoint& point) {
   return RunDirectory::resumable(run) ? PointState::stopped : PointState::not_started;
 }
 
+SweepCurve sweep_curve(const fs::path& dir, const SweepPlan& plan, const std::string& key) {
+  std::optional<std::size_t> axis;
+  for (std::size_t q = 0; q < plan.parameters.size() && !axis; ++q)
+    if (std::all_of(plan.parameters[q].values.begin(), plan.parameters[q].values.end(),
+                    [](const std::string& v) { return as_number(v).has_value(); }))
+      axis = q;
+  if (!axis || (!plan.zip && plan.parameters.size() != 1))
+    throw InputError(dir.string() +
+                     ": a curve needs a sweep over one numeric option (one --set list, or "
+                     "zipped lists)");
+  SweepCurve c;
+  c.parameter = plan.parameters[*axis].key;
+  std::vector<std::size_t> order;
+  std::vector<double> x, y, e;
+  for (const SweepPoint& point : plan.points()) {
+    if (point_state(dir, point) != PointState::complete) continue;
+    const json summary =
+        json::parse(read_file_text((dir / point.directory / "summary.json").string(), "summary"),
+                    nullptr, false);
+    const double v = number_at(summary, key);
+    if (std::isnan(v)) continue;
+    const std::string sem_key = standard_error_key(key);
+    const double err = sem_key.empty() ? 0.0 : number_at(summary, sem_key);
+    const std::string& set = point.sets[*axis];
+    order.push_back(order.size());
+    x.push_back(*as_number(set.substr(set.find('=') + 1)));
+    y.push_back(v);
+    e.push_back(std::isnan(err) ? 0.0 : err);
+  }
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
+  for (std::size_t i : order) {
+    c.x.push_back(x[i]);
+    c.y.push_back(y[i]);
+    c.standard_error.push_back(e[i]);
+  }
+  return c;
+}
+
+std::vector<SweepCrossing> sweep_crossings(const SweepCurve& c, double value, double value_error) {
+  std::vector<SweepCrossing> out;
+  for (std::size_t i = 0; i + 1 < c.x.size(); ++i) {
+    const double a = c.y[i] - value, b = c.y[i + 1] - value;
+    if (a * b > 0.0 || (a == 0.0 && b == 0.0)) continue;
+    if (b == 0.0 && i + 2 < c.x.size()) continue;  // counted at the next interval's start
+    const double w = a / (a - b);                  // from point i
+    const double slope = (c.y[i + 1] - c.y[i]) / (c.x[i + 1] - c.x[i]);
+    const double value_sd =
+        std::hypot((1.0 - w) * c.standard_error[i], w * c.standard_error[i + 1], value_error);
+    out.push_back(
+        {c.x[i] + w * (c.x[i + 1] - c.x[i]), value_sd / std::abs(slope), c.x[i], c.x[i + 1]});
+  }
+  return out;
+}
+
 SweepTable write_sweep_table(const fs::path& dir, const SweepPlan& plan) {
   const std::vector<SweepPoint> points = plan.points();
   SweepTable table;

@@ -74,4 +74,24 @@ struct SweepTable {
 // against each numeric parameter, with error bars), each whole or not at all.
 SweepTable write_sweep_table(const std::filesystem::path& dir, const SweepPlan& plan);
 
+// A key over the sweep's one numeric parameter (a sweep of one --set list, or zipped lists with
+// the first numeric): the complete points, sorted by the parameter.
+struct SweepCurve {
+  std::string parameter;
+  std::vector<double> x, y, standard_error;
+};
+SweepCurve sweep_curve(const std::filesystem::path& dir, const SweepPlan& plan,
+                       const std::string& key);
+
+// Where the curve crosses `value`, by linear interpolation between the two points around it,
+// and the standard error of that parameter value: the two points' errors and the value's own,
+// over the slope between them.
+struct SweepCrossing {
+  double x = 0.0;
+  double standard_error = 0.0;
+  double x_below = 0.0, x_above = 0.0;  // the points around it
+};
+std::vector<SweepCrossing> sweep_crossings(const SweepCurve& curve, double value,
+                                           double value_error);
+
 }  // namespace stirdem
