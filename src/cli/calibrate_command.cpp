@@ -32,8 +32,8 @@ using nlohmann::json;
 
 struct CalibrateOptions {
   std::string case_path;
-  std::string vary;
-  std::string target;
+  std::vector<std::string> vary;
+  std::vector<std::string> target;
   std::string from;
   std::string from_stage = "stirred";
   int most_runs = 8;
@@ -64,23 +64,34 @@ double summary_number(const fs::path& summary, const std::string& dotted) {
                                                                  : std::nan("");
 }
 
-// The figure: each evaluation's value (with its standard error) over the option, the target.
-void draw_calibration(const fs::path& dir, const CalibrationRange& range,
-                      const CalibrationTarget& target, const CalibrationResult& r) {
-  FigureSeries runs{"runs", {}, {}, "points", {}};
-  for (const Evaluation& e : r.evaluations)
-    if (e.complete) {
-      runs.x.push_back(e.x);
-      runs.y.push_back(e.value);
-      runs.y_error.push_back(e.standard_error);
+// The figure: each target's value at each run (with its standard error) and the target; with
+// one option, over the option.
+void draw_calibration(const fs::path& dir, const std::vector<CalibrationRange>& ranges,
+                      const std::vector<CalibrationTarget>& targets, const CalibrationResult& r) {
+  Figure figure{
+      "calibration of " + ranges[0].key + (ranges.size() > 1 ? " and " + ranges[1].key : ""), {}};
+  const bool over_option = ranges.size() == 1;
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    FigureSeries runs{"runs", {}, {}, over_option ? "points" : "line_points", {}};
+    for (std::size_t k = 0; k < r.evaluations.size(); ++k) {
+      const Evaluation& e = r.evaluations[k];
+      if (!e.complete) continue;
+      runs.x.push_back(over_option ? e.x[0] : static_cast<double>(k));
+      runs.y.push_back(e.value[t]);
+      runs.y_error.push_back(e.standard_error[t]);
     }
-  const FigureSeries goal{fmt::format("target {:.6g} +- {:.3g}", target.value, target.tolerance),
-                          {range.low, range.high},
-                          {target.value, target.value},
-                          "line",
-                          {}};
-  draw_figure({"calibration of " + range.key, {{range.key, target.key, false, {runs, goal}}}},
-              dir / "calibration");
+    const double x0 = over_option ? ranges[0].low : 0.0;
+    const double x1 = over_option ? ranges[0].high : static_cast<double>(r.evaluations.size() - 1);
+    const FigureSeries goal{
+        fmt::format("target {:.6g} +- {:.3g}", targets[t].value, targets[t].tolerance),
+        {x0, x1},
+        {targets[t].value, targets[t].value},
+        "line",
+        {}};
+    figure.panels.push_back(
+        {over_option ? ranges[0].key : "run", targets[t].key, false, {runs, goal}});
+  }
+  draw_figure(figure, dir / "calibration");
 }
 
 }  // namespace
@@ -91,11 +102,16 @@ void add_calibrate_command(CLI::App& app, int& exit_status) {
       "find the value of one case option whose run gives a summary key its measured value");
   auto opt = std::make_shared<CalibrateOptions>();
   cmd->add_option("case", opt->case_path, "the mill case (TOML)")->required();
-  cmd->add_option("--vary", opt->vary, "the option and its range, KEY=LO:HI")->required();
+  cmd->add_option("--vary", opt->vary,
+                  "the option and its range, KEY=LO:HI; twice with two --target (a least-squares "
+                  "iteration)")
+      ->required()
+      ->allow_extra_args(false);
   cmd->add_option("--target", opt->target,
                   "the summary.json key and its measured value, KEY=VALUE[+-TOL] (TOL absolute, "
                   "or P%; default 2 %)")
-      ->required();
+      ->required()
+      ->allow_extra_args(false);
   cmd->add_option("--from", opt->from, "start every run from this run's state (run --from)");
   cmd->add_option("--stage", opt->from_stage, "which state of --from: settled or stirred")
       ->check(CLI::IsMember({"settled", "stirred"}));
@@ -105,21 +121,32 @@ void add_calibrate_command(CLI::App& app, int& exit_status) {
       ->check(CLI::Range(1, 256));
   cmd->add_option("--out", opt->out, "the calibration's directory (default: calibrations/<case>)");
   cmd->callback([opt, &exit_status] {
-    const CalibrationRange range = parse_calibration_range(opt->vary);
-    const CalibrationTarget target = parse_calibration_target(opt->target);
-    check_summary_keys({target.key}, "--target");
-    // The runs' standard error a third of the tolerance, where the case's sampling may stop on
-    // it (a case with fixed sampling keeps its own).
-    const double sem_rel = std::clamp(target.tolerance / 3.0 / std::abs(target.value), 0.001, 0.02);
+    std::vector<CalibrationRange> ranges;
+    std::vector<CalibrationTarget> targets;
+    for (const std::string& v : opt->vary) ranges.push_back(parse_calibration_range(v));
+    for (const std::string& t : opt->target) targets.push_back(parse_calibration_target(t));
+    if (!((ranges.size() == 1 && targets.size() == 1) ||
+          (ranges.size() == 2 && targets.size() == 2)))
+      throw InputError("calibrate: give one --vary and one --target, or two of each");
+    std::vector<std::string> keys;
+    for (const CalibrationTarget& t : targets) keys.push_back(t.key);
+    check_summary_keys(keys, "--target");
+    // The runs' standard error a third of the tightest tolerance, where the case's sampling may
+    // stop on it (a case with fixed sampling keeps its own).
+    double sem_rel = 0.02;
+    for (const CalibrationTarget& t : targets)
+      sem_rel = std::min(sem_rel, t.tolerance / 3.0 / std::abs(t.value));
+    sem_rel = std::max(sem_rel, 0.001);
     SweepPlan plan;
     plan.case_text = read_file_text(opt->case_path, "case file");
     plan.case_source = opt->case_path;
-    plan.parameters = {{range.key, {value_text(range.low), value_text(range.high)}},
-                       {"run.target_sem_rel", {value_text(sem_rel)}}};
+    for (const CalibrationRange& range : ranges)
+      plan.parameters.push_back({range.key, {value_text(range.low), value_text(range.high)}});
+    plan.parameters.push_back({"run.target_sem_rel", {value_text(sem_rel)}});
     plan.from = opt->from.empty() ? "" : fs::absolute(opt->from).lexically_normal().string();
     plan.from_stage = opt->from_stage;
-    plan.keys = {target.key};
-    check_sweep_plan(plan);  // the case, the option at both ends of its range
+    plan.keys = keys;
+    check_sweep_plan(plan);  // the case, the options at the corners of their ranges
     fs::path dir = opt->out;
     if (dir.empty()) {
       const fs::path c(opt->case_path);
@@ -131,29 +158,34 @@ void add_calibrate_command(CLI::App& app, int& exit_status) {
     const int threads = opt->threads > 0
                             ? opt->threads
                             : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    fmt::print("calibrating {} in [{}, {}] for {} = {} +- {} in {}, at most {} runs\n", range.key,
-               range.low, range.high, target.key, target.value, target.tolerance, dir.string(),
-               opt->most_runs);
+    for (std::size_t q = 0; q < ranges.size(); ++q)
+      fmt::print("calibrating {} in [{}, {}] for {} = {} +- {}\n", ranges[q].key, ranges[q].low,
+                 ranges[q].high, targets[q].key, targets[q].value, targets[q].tolerance);
+    fmt::print("in {}, at most {} runs\n", dir.string(), opt->most_runs);
     std::fflush(stdout);
 
     bool interrupted = false;
     int failed = 0;
-    const CalibrationResult result =
-        calibrate(range, target, opt->most_runs, [&](double x, std::size_t k) -> Evaluation {
+    const CalibrationResult result = calibrate(
+        ranges, targets, opt->most_runs,
+        [&](const std::vector<double>& x, std::size_t k) -> Evaluation {
           Evaluation e;
-          e.x = std::stod(value_text(x));
+          SweepPoint point{k, {}, fmt::format("eval-{:03d}", k)};
+          for (std::size_t q = 0; q < x.size(); ++q) {
+            e.x.push_back(std::stod(value_text(x[q])));
+            point.sets.push_back(ranges[q].key + "=" + value_text(x[q]));
+          }
+          point.sets.push_back("run.target_sem_rel=" + value_text(sem_rel));
+          const std::string where = fmt::format(
+              "{} {}", point.directory, fmt::join(point.sets.begin(), point.sets.end() - 1, " "));
           if (interrupted || failed != 0) return e;
-          SweepPoint point{
-              k,
-              {range.key + "=" + value_text(x), "run.target_sem_rel=" + value_text(sem_rel)},
-              fmt::format("eval-{:03d}", k)};
-          // A run at another value in this place (an earlier, different search) goes.
+          // A run at other values in this place (an earlier, different search) goes.
           const fs::path sets_file = dir / (point.directory + ".set");
           const std::string sets = fmt::format("{}\n", fmt::join(point.sets, "\n"));
           const bool same =
               fs::exists(sets_file) && read_file_text(sets_file.string(), "evaluation") == sets;
           if (same && point_state(dir, point) == PointState::complete) {
-            fmt::print("{} {}: done before\n", point.directory, point.sets[0]);
+            fmt::print("{}: done before\n", where);
           } else {
             if (!same) {
               fs::remove_all(dir / point.directory);
@@ -171,39 +203,49 @@ void add_calibrate_command(CLI::App& app, int& exit_status) {
             interrupted = runs.stopped;
             failed = runs.failures > 0 ? runs.first_failure_status : 0;
           }
-          const fs::path summary = dir / point.directory / "summary.json";
           if (point_state(dir, point) != PointState::complete) return e;
+          const fs::path summary = dir / point.directory / "summary.json";
           e.complete = true;
-          e.value = summary_number(summary, target.key);
-          const std::string sem_key = standard_error_key(target.key);
-          const double sem = sem_key.empty() ? std::nan("") : summary_number(summary, sem_key);
-          e.standard_error = std::isnan(sem) ? 0.0 : sem;
-          fmt::print("{} {}: {} = {:.6g} +- {:.2g}\n", point.directory, point.sets[0], target.key,
-                     e.value, e.standard_error);
+          std::string said;
+          for (const CalibrationTarget& t : targets) {
+            const std::string sem_key = standard_error_key(t.key);
+            const double sem = sem_key.empty() ? std::nan("") : summary_number(summary, sem_key);
+            e.value.push_back(summary_number(summary, t.key));
+            e.standard_error.push_back(std::isnan(sem) ? 0.0 : sem);
+            said += fmt::format("{}{} = {:.6g} +- {:.2g}", said.empty() ? "" : ", ", t.key,
+                                e.value.back(), e.standard_error.back());
+          }
+          fmt::print("{}: {}\n", where, said);
           std::fflush(stdout);
           return e;
         });
 
-    std::string csv = fmt::format("evaluation,{},{},{}_sem,complete,directory\n", range.key,
-                                  target.key, target.key);
+    std::string csv = "evaluation";
+    for (const CalibrationRange& range : ranges) csv += "," + range.key;
+    for (const CalibrationTarget& t : targets) csv += "," + t.key + "," + t.key + "_sem";
+    csv += ",complete,directory\n";
     for (std::size_t k = 0; k < result.evaluations.size(); ++k) {
       const Evaluation& e = result.evaluations[k];
-      csv += fmt::format(
-          "{},{},{},{},{},eval-{:03d}\n", k, e.x, e.complete ? fmt::format("{}", e.value) : "",
-          e.complete ? fmt::format("{}", e.standard_error) : "", e.complete ? "true" : "false", k);
+      csv += std::to_string(k);
+      for (double x : e.x) csv += fmt::format(",{}", x);
+      for (std::size_t t = 0; t < targets.size(); ++t)
+        csv += e.complete ? fmt::format(",{},{}", e.value[t], e.standard_error[t]) : ",,";
+      csv += fmt::format(",{},eval-{:03d}\n", e.complete ? "true" : "false", k);
     }
     write_text(dir / "calibration.csv", csv);
     try {
-      draw_calibration(dir, range, target, result);
+      draw_calibration(dir, ranges, targets, result);
     } catch (const std::exception& e) {
       fmt::print("figure not drawn: {}\n", e.what());
     }
     fmt::print("{}\n", result.ended_by);
     if (result.x) {
-      const OverriddenCase calibrated = apply_overrides(plan.case_text, plan.case_source,
-                                                        {range.key + "=" + value_text(*result.x)});
+      std::vector<std::string> sets;
+      for (std::size_t q = 0; q < ranges.size(); ++q)
+        sets.push_back(ranges[q].key + "=" + value_text((*result.x)[q]));
+      const OverriddenCase calibrated = apply_overrides(plan.case_text, plan.case_source, sets);
       write_text(dir / "calibrated.toml", calibrated.text);
-      fmt::print("{} = {}: the case with it in {}\n", range.key, value_text(*result.x),
+      fmt::print("{}: the case with it in {}\n", fmt::join(sets, ", "),
                  (dir / "calibrated.toml").string());
     }
     fmt::print("evaluations in {}\n", (dir / "calibration.csv").string());

@@ -61,6 +61,9 @@ TEST(Calibrate, BadInputIsOneLineAndStatusTwo) {
        "contact.restitution: expected a number in [0, 1], got 1.5"},
       {"--vary contact.sliding_friction=0.1:0.6 --target power_mean_W=1+-x",
        "expected a number for the tolerance"},
+      {"--vary contact.sliding_friction=0.1:0.6 --vary contact.restitution=0.2:0.8 --target "
+       "power_mean_W=1",
+       "give one --vary and one --target, or two of each"},
   };
   for (const auto& [arguments, message] : cases) {
     SCOPED_TRACE(arguments);

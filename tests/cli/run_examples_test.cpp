@@ -42,8 +42,8 @@ TEST(CliExamples, HelpListsTheSubcommands) {
     std::string first;
     if (words >> first) listed.insert(first);
   }
-  EXPECT_EQ(listed,
-            (std::set<std::string>{"run", "check", "convert", "lab", "compare", "keys", "wear"}));
+  EXPECT_EQ(listed, (std::set<std::string>{"run", "check", "convert", "lab", "compare", "keys",
+                                           "wear", "sweep", "calibrate"}));
 }
 
 TEST(CliExamples, KeysListEveryTableWithItsDefaults) {

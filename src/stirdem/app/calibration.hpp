@@ -7,6 +7,9 @@
 // with LO and HI, then takes regula falsi steps (the Illinois variant, Dowell & Jarratt 1971,
 // BIT 11:168) on the noisy means, and stops when a run lands within the tolerance, when the
 // bracket's two ends differ by less than their noise, or after the most runs allowed.
+// Two options against two targets: Newton steps on the targets' misfits in tolerances, with the
+// Jacobian from two runs a quarter of the ranges off the centre and Broyden's update after
+// (Broyden 1965, Math. Comp. 19:577), inside the ranges.
 
 #include <functional>
 #include <optional>
@@ -32,21 +35,24 @@ struct CalibrationRange {
 CalibrationRange parse_calibration_range(const std::string& arg);
 
 struct Evaluation {
-  double x = 0.0;      // the option's value
-  double value = 0.0;  // the summary key's
-  double standard_error = 0.0;
+  std::vector<double> x;               // the options' values
+  std::vector<double> value;           // the targets' keys'
+  std::vector<double> standard_error;  // of each value
   bool complete = false;
 };
 
 struct CalibrationResult {
   std::vector<Evaluation> evaluations;
-  std::optional<double> x;  // the calibrated value, when there is one
-  std::string ended_by;     // converged, ... in words
+  std::optional<std::vector<double>> x;  // the calibrated values, when there are
+  std::string ended_by;                  // converged, ... in words
 };
 
+using Evaluate = std::function<Evaluation(const std::vector<double>& x, std::size_t k)>;
+
 // The search; `evaluate(x, k)` runs evaluation k at x (an incomplete run stops the search).
-CalibrationResult calibrate(const CalibrationRange& range, const CalibrationTarget& target,
-                            int most_runs,
-                            const std::function<Evaluation(double x, std::size_t k)>& evaluate);
+// One range and one target, or two of each.
+CalibrationResult calibrate(const std::vector<CalibrationRange>& ranges,
+                            const std::vector<CalibrationTarget>& targets, int most_runs,
+                            const Evaluate& evaluate);
 
 }  // namespace stirdem
