@@ -3,6 +3,8 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <csignal>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -37,6 +39,25 @@ inline CLI::Option* add_set_option(CLI::App& cmd, std::vector<std::string>& sets
                   "change an option of the case, KEY=VALUE with the key dotted as in the file "
                   "(contact.sliding_friction=0.3, species.0.mass_kg=5); repeat for more")
       ->allow_extra_args(false);
+}
+
+// The lab and wear commands run for seconds and write a directory whole: Ctrl-C (SIGINT,
+// SIGTERM, SIGHUP) waits until it is written (or given up) and then ends the program, so that
+// no staging folder is left behind. The figures' Python inherits the blocked signals.
+inline void defer_stop_signals() {
+  sigset_t s;
+  sigemptyset(&s);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&s, sig);
+  sigprocmask(SIG_BLOCK, &s, nullptr);
+}
+// Delivers what defer_stop_signals held back (after flushing the output, which a signal's end
+// would lose).
+inline void deliver_deferred_signals() {
+  std::fflush(nullptr);
+  sigset_t s;
+  sigemptyset(&s);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&s, sig);
+  sigprocmask(SIG_UNBLOCK, &s, nullptr);
 }
 
 // Each subcommand registers its options on the app and returns the exit status when run.

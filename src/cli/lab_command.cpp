@@ -130,6 +130,7 @@ void add_lab_command(CLI::App& app, int& exit_status) {
   auto* lab =
       app.add_subcommand("lab", "lab data: mill logs, sieve analyses, bead wear, stress energy");
   lab->require_subcommand(1);
+  lab->preparse_callback([](std::size_t) { defer_stop_signals(); });
   log_command(*lab, exit_status);
   sieve_command(*lab, exit_status);
   wear_command(*lab, exit_status);

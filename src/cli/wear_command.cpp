@@ -78,6 +78,7 @@ void add_wear_command(CLI::App& app, int& exit_status) {
   CLI::App* wear = app.add_subcommand(
       "wear", "bead wear: calibrate a wear model on lab bead masses, predict grams per hour");
   wear->require_subcommand(1);
+  wear->preparse_callback([](std::size_t) { defer_stop_signals(); });
   calibrate_command(*wear, exit_status);
   predict_command(*wear, exit_status);
 }

@@ -43,6 +43,22 @@ TEST(LabCli, SieveOfTheSeedSieveAnalysis) {
     EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
 }
 
+TEST(LabCli, AStopSignalWaitsUntilTheDirectoryIsWhole) {
+  // SIGTERM a fraction of a second in, while the figures are drawn: the command finishes its
+  // directory (figures too), then ends by the signal; no staging folder is left.
+  const auto dir = test::scratch_dir("lab_signal");
+  const auto r = test::run_stirdem("lab sieve " + seed +
+                                       "sieve_analysis_tests1-6.tsv --out out & pid=$!; sleep 0.3; "
+                                       "kill -TERM $pid; wait $pid; echo status=$?; true",
+                                   dir);
+  EXPECT_NE(r.output.find("status=143"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("results in out"), std::string::npos) << r.output;
+  for (const char* f : {"sieve.csv", "summary.json", "passing.png", "fineness.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "out" / f)) << f;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(entry.path().filename().string().find(".out."), std::string::npos) << entry.path();
+}
+
 TEST(LabCli, WearStressEnergyAndCompare) {
   const auto dir = test::scratch_dir("lab_wear");
   auto r = test::run_stirdem("lab wear " + std::string(STIRDEM_SOURCE_DIR) +
