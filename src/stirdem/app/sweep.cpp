@@ -402,7 +402,8 @@ SweepTable write_sweep_table(const fs::path& dir, const SweepPlan& plan) {
           s.y.push_back(y);
           s.y_error.push_back(std::isnan(errors[k][point.index]) ? 0.0 : errors[k][point.index]);
         }
-        for (auto& [name, s] : lines) {
+        for (auto& entry : lines) {
+          const FigureSeries& s = entry.second;
           std::vector<std::size_t> order(s.x.size());
           for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
           std::sort(order.begin(), order.end(), [&](auto a, auto b) { return s.x[a] < s.x[b]; });
