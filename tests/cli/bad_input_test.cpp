@@ -57,6 +57,26 @@ TEST(BadInput, ABeadTooFastForTheTimeStepStopsTheRun) {
   EXPECT_NE(r.output.find("of its radius in a step (1e+08 m/s"), std::string::npos) << r.output;
 }
 
+TEST(BadInput, AParticleLeavingTheScenesBoundsStopsTheRun) {
+  // At 1 m/s along the floor, the bead leaves a box 1 cm either side of the start in 10 ms.
+  const auto dir = test::scratch_dir("out_of_bounds");
+  std::ofstream(dir / "case.toml")
+      << test::with(test::with(good_case, "duration_s = 1e-4",
+                               "duration_s = 0.05\nbounds_min_m = [-0.01, -0.01, -0.01]\n"
+                               "bounds_max_m = [0.01, 0.01, 0.02]"),
+                    "radius_m = 0.0025\nmaterial = \"bead\"",
+                    "radius_m = 0.0025\nmaterial = \"bead\"\nvelocity_m_s = [1, 0, 0]");
+  const auto r =
+      test::run_stirdem("run " + (dir / "case.toml").string() + " --out " + (dir / "run").string());
+  EXPECT_EQ(r.exit_status, 3) << r.output;
+  EXPECT_NE(r.output.find("particle 0 (bead) left the bounds (run.bounds_min_m, bounds_max_m), at "
+                          "(0.01"),
+            std::string::npos)
+      << r.output;
+  const auto summary = nlohmann::json::parse(test::read_text(dir / "run" / "summary.json"));
+  EXPECT_FALSE(summary["complete"].get<bool>());
+}
+
 TEST(BadInput, TheCaseNamesItsRunDirectory) {
   const auto dir = test::scratch_dir("case_directory");
   std::ofstream(dir / "case.toml")

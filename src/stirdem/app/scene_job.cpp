@@ -64,7 +64,9 @@ RunSummary run_scene(const SceneCase& c, RunDirectory& out, const std::atomic<bo
       break;
     }
     sim.step();
-    if (auto why = watchdog(sim); why || (why = balance.check(sim))) {
+    auto why = watchdog(sim);
+    if (!why && c.bounds_m) why = outside_bounds(sim, c.bounds_m->first, c.bounds_m->second);
+    if (why || (why = balance.check(sim))) {
       s.complete = false;
       s.stopped_by = "watchdog: " + *why;
       break;

@@ -141,6 +141,22 @@ class BalanceWatch {
   std::uint64_t from_step_;
 };
 
+// A scene's particles stay in the box of run.bounds_min_m and bounds_max_m, when given (checked
+// every kDeepCheckSteps steps).
+inline std::optional<std::string> outside_bounds(const Simulation& sim, const Vec3& lo,
+                                                 const Vec3& hi) {
+  if (sim.step_count() % kDeepCheckSteps != 0) return std::nullopt;
+  const ParticleStore& p = sim.particles();
+  const auto first =
+      first_by_id(p, [&](std::size_t i) { return !inside_box(p.position_m[i], lo, hi); });
+  if (!first) return std::nullopt;
+  const Vec3& x = p.position_m[*first];
+  return fmt::format(
+      "blew up at step {}, t = {:.6g} s: particle {} ({}) left the bounds (run.bounds_min_m, "
+      "bounds_max_m), at ({:.4g}, {:.4g}, {:.4g}) m",
+      sim.step_count(), sim.time_s(), p.id[*first], material_of(sim, p.id[*first]), x.x, x.y, x.z);
+}
+
 // What the watchdog checks after a step, the first problem it finds.
 inline std::optional<std::string> watchdog(const Simulation& sim) {
   if (auto why = blow_up(sim)) return why;

@@ -169,6 +169,11 @@ std::vector<TableSpec> scene_schema() {
                             "Verlet skin (default: 0.4 x the smallest radius)"),
                    positive("max_impact_speed_m_s", 10.0, "m/s",
                             "Hertz law: the largest impact speed expected, for the time step"),
+                   other("bounds_min_m", OptionType::vector3, std::nullopt, "m",
+                         "lower corner of the box the particles must stay in (with "
+                         "bounds_max_m; the watchdog stops a run whose particle leaves it)"),
+                   other("bounds_max_m", OptionType::vector3, std::nullopt, "m",
+                         "upper corner of that box"),
                },
                "how long and how finely to simulate"});
   s.push_back({"output",

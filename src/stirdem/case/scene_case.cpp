@@ -42,6 +42,7 @@ class SceneReader {
                        "a scene needs at least one [[particle]]");
 
     c.duration_s = run.real("duration_s");
+    read_bounds(c, run);
     c.settings.threads = static_cast<int>(run.integer("threads"));
     c.settings.gravity_m_s2 = run.vector3("gravity_m_s2");
     double r_min = 1e308;
@@ -114,6 +115,21 @@ class SceneReader {
       base_.tables().push_back(v);
       ++k;
     }
+  }
+
+  static void read_bounds(SceneCase& c, const OptionValues& run) {
+    if (run.has("bounds_min_m") != run.has("bounds_max_m"))
+      throw InputError(run.where(run.has("bounds_min_m") ? "bounds_min_m" : "bounds_max_m") +
+                       "give bounds_min_m and bounds_max_m together");
+    if (!run.has("bounds_min_m")) return;
+    const Vec3 lo = run.vector3("bounds_min_m"), hi = run.vector3("bounds_max_m");
+    if (!(lo.x < hi.x && lo.y < hi.y && lo.z < hi.z))
+      throw InputError(run.where("bounds_max_m") + "expected above bounds_min_m in x, y and z");
+    for (std::size_t k = 0; k < c.particles.size(); ++k)
+      if (!inside_box(c.particles[k].position_m, lo, hi))
+        throw InputError(run.where("bounds_min_m") +
+                         fmt::format("particle[{}] starts outside the bounds", k));
+    c.bounds_m = std::make_pair(lo, hi);
   }
 
   void read_particles(SceneCase& c) {

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "stirdem/case/option_table.hpp"
@@ -25,6 +27,8 @@ struct SceneCase {
   std::string output_directory;  // empty: the program chooses
   TimeStepLimit time_step_limit;
   double steps_per_contact = 0.0;
+  // The box the particles must stay in (run.bounds_min_m, bounds_max_m), when given.
+  std::optional<std::pair<Vec3, Vec3>> bounds_m;
   // The option tables as read (defaults filled), in file order, for the resolved case.
   std::vector<OptionValues> tables;
 };

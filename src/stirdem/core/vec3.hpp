@@ -79,4 +79,9 @@ inline Vec3 rotate_about(const Vec3& v, const Vec3& u, double angle_rad) {
   return rotate_about(v, u, std::cos(angle_rad), std::sin(angle_rad));
 }
 
+// Whether x lies in the box [lo, hi] (each component; a NaN lies in none).
+inline bool inside_box(const Vec3& x, const Vec3& lo, const Vec3& hi) {
+  return x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z && x.z <= hi.z;
+}
+
 }  // namespace stirdem
