@@ -109,11 +109,6 @@ void report_mill_run(const MillRunSummary& s, const RunDirectory& dir, int& exit
 void run_mill_case(MillCase c, const std::string& case_text, const RunOptions& opt,
                    int& exit_status) {
   if (opt.threads > 0) c.settings.threads = opt.threads;
-  RunDirectory dir(out_dir(opt, c.output_directory), opt.overwrite, {opt.case_path});
-  fmt::print(
-      "{}: {} particles, time step {:.4g} s ({:.4g} steps per contact), tip speed {:.3g} m/s\n",
-      c.source, c.particle_count(), c.settings.time_step_s, c.steps_per_contact,
-      c.mill.tip_speed_m_s());
   MillJobControl control{.stop = stop_requested,
                          .progress = print_progress,
                          .case_text = case_text,
@@ -131,6 +126,14 @@ void run_mill_case(MillCase c, const std::string& case_text, const RunOptions& o
     control.from_settled = settled;
     control.from_label = file.string();
   }
+  RunDirectory dir(out_dir(opt, c.output_directory), opt.overwrite, {opt.case_path});
+  control.started = [&c] {
+    fmt::print(
+        "{}: {} particles, time step {:.4g} s ({:.4g} steps per contact), tip speed {:.3g} m/s\n",
+        c.source, c.particle_count(), c.settings.time_step_s, c.steps_per_contact,
+        c.mill.tip_speed_m_s());
+    std::fflush(stdout);
+  };
   const MillRunSummary s = run_mill(c, dir, control);
   dir.commit();
   report_mill_run(s, dir, exit_status);

@@ -196,6 +196,7 @@ class MillJob {
       entered = !stage_done_;
     }
     if (!control_.from_payload.empty()) start_from(control_.from_payload, control_.from_settled);
+    if (control_.started) control_.started();
     while (running && !sampled_) {
       if (!entered) enter_stage();
       entered = false;

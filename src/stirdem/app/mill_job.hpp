@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -62,6 +63,9 @@ struct MillJobControl {
   std::string from_payload{};
   bool from_settled = false;
   std::string from_label{};
+  // Called once the run has taken up what it starts from (a checkpoint, another run's state)
+  // and is about to step: a refusal of those comes before it.
+  std::function<void()> started{};
 };
 
 // The settled bed of a run, beside its checkpoint.bin.

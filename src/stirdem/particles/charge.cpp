@@ -37,13 +37,14 @@ std::vector<double> draw_diameters(const Species& s, std::mt19937_64& rng) {
   if (s.sizes.listed) {
     const auto& d = s.sizes.diameters_m;
     if (s.count > 0) {
-      // By count: the numbers that give the mass fractions, scaled to the count.
-      double per_mass = 0.0;
+      // By count: the numbers that give the mass fractions, scaled to the count (a size's
+      // number goes with its mass fraction over d^3; the density cancels).
+      double weights = 0.0;
       for (std::size_t k = 0; k < d.size(); ++k)
-        per_mass += s.sizes.mass_fractions[k] / mass_of(d[k]);
+        weights += s.sizes.mass_fractions[k] / (d[k] * d[k] * d[k]);
       for (std::size_t k = 0; k < d.size(); ++k) {
         const auto n = static_cast<long long>(
-            std::llround(s.count * s.sizes.mass_fractions[k] / mass_of(d[k]) / per_mass));
+            std::llround(s.count * (s.sizes.mass_fractions[k] / (d[k] * d[k] * d[k])) / weights));
         out.insert(out.end(), static_cast<std::size_t>(n), d[k]);
       }
     } else {
