@@ -1,20 +1,11 @@
 // SPDX-License-Identifier: MIT
-// `stirdem sweep`: the points of a sweep (app/sweep.hpp), each run by a `stirdem run` child
-// process of this same executable (`--jobs` at a time), so that a point runs exactly as it
-// would alone; its output goes to point-NNN.log beside its run directory.
+// `stirdem sweep`: the points of a sweep (app/sweep.hpp), run as `stirdem run` processes
+// (cli/point_runs.hpp), `--jobs` at a time or shared out over MPI ranks.
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <atomic>
-#include <cerrno>
-#include <csignal>
 #include <cstdlib>
 #include <filesystem>
-#include <functional>
-#include <map>
 #include <optional>
 #include <thread>
 
