@@ -2,8 +2,8 @@
 """Draws stirdem's figures with matplotlib.
 
 stirdem writes a figure as JSON (title, panels, series) and runs
-    python3 stirdem_figures.py FIGURE.json OUT_STEM
-which writes OUT_STEM.png and OUT_STEM.svg. The one home of the plotting style.
+    python3 stirdem_figures.py FIGURE.json OUT_STEM [FIGURE.json OUT_STEM ...]
+which writes OUT_STEM.png and OUT_STEM.svg for each. The one home of the plotting style.
 """
 import json
 import sys
@@ -47,6 +47,8 @@ def draw(spec, stem):
                 ax.plot(series["x"], series["y"], "-", linewidth=1.2, **kwargs)
         if panel.get("log_x"):
             ax.set_xscale("log")
+        if panel.get("log_y"):
+            ax.set_yscale("log")
         ax.set_xlabel(panel.get("x_label", ""))
         ax.set_ylabel(panel.get("y_label", ""))
         if "map" not in panel:
@@ -61,7 +63,8 @@ def draw(spec, stem):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        sys.exit("usage: stirdem_figures.py FIGURE.json OUT_STEM")
-    with open(sys.argv[1], encoding="utf-8") as f:
-        draw(json.load(f), sys.argv[2])
+    if len(sys.argv) < 3 or len(sys.argv) % 2 != 1:
+        sys.exit("usage: stirdem_figures.py FIGURE.json OUT_STEM [FIGURE.json OUT_STEM ...]")
+    for spec, stem in zip(sys.argv[1::2], sys.argv[2::2]):
+        with open(spec, encoding="utf-8") as f:
+            draw(json.load(f), stem)

@@ -45,6 +45,17 @@ TEST(MillCli, RunWritesTheRunDirectory) {
         "dissipation_pct_of_power"})
     EXPECT_TRUE(summary.contains(key)) << key;
   EXPECT_EQ(summary["particles"].get<int>(), 400);
+  // The run's figures, drawn from the same numbers (their data beside them).
+  EXPECT_FALSE(summary.contains("figures_error")) << summary["figures_error"];
+  for (const char* figure : {"power", "spectra", "ledger"}) {
+    SCOPED_TRACE(figure);
+    EXPECT_GT(std::filesystem::file_size(out / (std::string(figure) + ".png")), 10000u);
+    const auto spec = nlohmann::json::parse(test::read_text(out / (std::string(figure) + ".json")));
+    EXPECT_FALSE(spec["panels"][0]["series"][0]["y"].empty());
+  }
+  const auto power_spec = nlohmann::json::parse(test::read_text(out / "power.json"));
+  EXPECT_DOUBLE_EQ(power_spec["panels"][0]["series"][1]["y"][0].get<double>(),
+                   summary["power_mean_W"].get<double>());
 
   // power.csv: the stirrer's power and where it went, per interval; losses are non-negative.
   const auto power = test::read_csv(out / "power.csv");

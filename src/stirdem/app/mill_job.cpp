@@ -518,6 +518,11 @@ class MillJob {
       }
     out_.write_text("legacy/detailed.txt", legacy_detailed_text(legacy, samples));
     write_recorded(out_, *sim_, c_, rec, s);
+    if (c_.figures) try {
+        draw_run_figures(out_.staged(""), samples, s.power, rec.spectra(), s.sampling_s);
+      } catch (const std::runtime_error& e) {
+        s.figures_error += (s.figures_error.empty() ? "" : "; ") + std::string(e.what());
+      }
     out_.write_text("summary.json", mill_summary_json(s));
   }
 

@@ -388,6 +388,9 @@ std::vector<TableSpec> mill_schema() {
                             "width of linear classes (the legacy energy scale)"),
                    positive("frame_interval_s", std::nullopt, "s",
                             "interval of the VTK frames (default: none)"),
+                   other("figures", OptionType::boolean, true, "",
+                         "draw power.png, spectra.png and ledger.png into the run directory "
+                         "(matplotlib)"),
                    real("checkpoint_interval_min", 10.0, "min", 0.0, 1e6,
                         "wall time between checkpoints (checkpoint.bin; also at each stage's "
                         "end and when stopped; 0: only then)"),

@@ -100,6 +100,7 @@ class MillReader {
     c.classes_per_decade = output.real("classes_per_decade");
     c.class_width_J = output.real("class_width_J");
     c.frame_interval_s = output.optional_real("frame_interval_s").value_or(0.0);
+    c.figures = output.boolean("figures");
     c.checkpoint_interval_s = 60.0 * output.real("checkpoint_interval_min");
     if (output.has("directory")) c.output_directory = output.text("directory");
     read_recorders(c, fields, wear);

@@ -78,6 +78,7 @@ struct MillCase {
   double classes_per_decade = 5.0;
   double class_width_J = 0.05;
   double frame_interval_s = 0.0;       // 0: no frames
+  bool figures = true;                 // power.png, spectra.png, ledger.png
   double checkpoint_interval_s = 0.0;  // wall time; 0: at stage ends and when stopped only
   FieldOptions fields;
   WearOptions wear;

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace stirdem {
@@ -31,6 +32,7 @@ struct FigurePanel {
   bool log_x = false;
   std::vector<FigureSeries> series;
   std::optional<FigureMap> map = std::nullopt;  // drawn under the series
+  bool log_y = false;
 };
 
 struct Figure {
@@ -42,5 +44,7 @@ struct Figure {
 // python/stirdem_figures.py run by Debian's python3 (STIRDEM_PYTHON and STIRDEM_FIGURES_SCRIPT
 // override the interpreter and the script). Throws when they cannot be drawn.
 void draw_figure(const Figure& figure, const std::filesystem::path& stem);
+// Several figures, each at its stem, with one run of Python.
+void draw_figures(const std::vector<std::pair<Figure, std::filesystem::path>>& figures);
 
 }  // namespace stirdem

@@ -5,11 +5,14 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "stirdem/output/csv_writer.hpp"
+#include "stirdem/output/figures.hpp"
 #include "stirdem/output/summary_json.hpp"
 
 namespace stirdem {
@@ -220,6 +223,87 @@ std::string mill_summary_json(const MillRunSummary& s) {
   if (s.wear_recorded) j["wear"] = wear_json(s);
   if (!s.figures_error.empty()) j["figures_error"] = s.figures_error;
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+void draw_run_figures(const std::filesystem::path& dir, const std::vector<PowerSample>& samples,
+                      const SeriesStatistics& power, const SpectrumAnalyzer& spectra,
+                      double window_s) {
+  if (samples.empty()) return;
+  std::vector<double> t, p, torque;
+  for (const PowerSample& s : samples) {
+    t.push_back(s.time_s);
+    p.push_back(s.power_W);
+    torque.push_back(s.torque_N_m);
+  }
+  const std::vector<double> ends{t.front(), t.back()};
+  const Figure power_figure{
+      fmt::format("stirrer power: {:.4g} +- {:.2g} W (mean +- standard error)", power.mean,
+                  power.standard_error),
+      {{"time (s)",
+        "power (W)",
+        false,
+        {{"power per interval", t, p, "line"},
+         {"mean", ends, {power.mean, power.mean}, "line"},
+         {"mean + standard error",
+          ends,
+          {power.mean + power.standard_error, power.mean + power.standard_error},
+          "line"},
+         {"mean - standard error",
+          ends,
+          {power.mean - power.standard_error, power.mean - power.standard_error},
+          "line"}}},
+       {"time (s)", "torque (N m)", false, {{"", t, torque, "line"}}}}};
+
+  // The spectra summed over the contact kinds, at each class's geometric centre.
+  FigurePanel events{"energy per event (J)", "events per second", true, {}};
+  FigurePanel energy{"energy per event (J)", "dissipation (W)", true, {}};
+  events.log_y = energy.log_y = true;
+  const EnergyClasses& classes = spectra.classes();
+  for (SpectrumMeasure m :
+       {SpectrumMeasure::normal, SpectrumMeasure::tangential, SpectrumMeasure::total}) {
+    std::map<int, SpectrumAnalyzer::Bin> sum;
+    spectra.for_each_row([&](const SpectrumAnalyzer::Key& key, const SpectrumAnalyzer::Row& row) {
+      if (key.measure != m || key.species >= 0) return;
+      row.for_each([&](int k, const SpectrumAnalyzer::Bin& bin) {
+        sum[k].events += bin.events;
+        sum[k].energy_J += bin.energy_J;
+      });
+    });
+    const std::string name = m == SpectrumMeasure::normal       ? "normal"
+                             : m == SpectrumMeasure::tangential ? "shear"
+                                                                : "total";
+    FigureSeries e{name, {}, {}, "line_points"}, w{name, {}, {}, "line_points"};
+    for (const auto& [k, bin] : sum) {
+      const double lo = classes.lower_J(k), hi = classes.upper_J(k);
+      if (!(lo > 0.0) || bin.events == 0 || !(window_s > 0.0)) continue;  // (log axes)
+      const double centre = std::sqrt(lo * hi);
+      e.x.push_back(centre);
+      e.y.push_back(static_cast<double>(bin.events) / window_s);
+      if (bin.energy_J > 0.0) {
+        w.x.push_back(centre);
+        w.y.push_back(bin.energy_J / window_s);
+      }
+    }
+    events.series.push_back(std::move(e));
+    energy.series.push_back(std::move(w));
+  }
+  const Figure spectra_figure{"collision energy spectra (all contact kinds)", {events, energy}};
+
+  FigurePanel ledger{"time (s)", "power (W)", false, {{"stirrer", t, p, "line"}}};
+  std::vector<double> stored;
+  for (const PowerSample& s : samples)
+    stored.push_back(s.kinetic_change_W + s.potential_change_W + s.elastic_change_W);
+  for (const ChannelInfo& c : kChannels) {
+    if (c.role != ChannelRole::loss) continue;
+    FigureSeries loss{std::string(c.name), t, {}, "line"};
+    for (const PowerSample& s : samples) loss.y.push_back(s.channel_W[c.channel]);
+    ledger.series.push_back(std::move(loss));
+  }
+  ledger.series.push_back({"change of stored energy", t, stored, "line"});
+  const Figure ledger_figure{"where the stirrer's power goes", {ledger}};
+  draw_figures({{power_figure, dir / "power"},
+                {spectra_figure, dir / "spectra"},
+                {ledger_figure, dir / "ledger"}});
 }
 
 }  // namespace stirdem

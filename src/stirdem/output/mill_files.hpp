@@ -37,4 +37,12 @@ std::string legacy_detailed_text(const LegacyReportHeader& h,
 
 std::string mill_summary_json(const MillRunSummary& s);
 
+// power.png (the power over the sampling window with its mean and standard error band, the
+// torque), spectra.png (events and dissipation per energy class, normal, shear and total, all
+// contact kinds) and ledger.png (the stirrer's power beside where it went: each loss channel
+// and the change of stored energy), with one run of Python.
+void draw_run_figures(const std::filesystem::path& dir, const std::vector<PowerSample>& samples,
+                      const SeriesStatistics& power, const SpectrumAnalyzer& spectra,
+                      double window_s);
+
 }  // namespace stirdem
