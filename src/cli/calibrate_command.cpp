@@ -9,8 +9,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "cli/commands.hpp"
@@ -28,7 +26,6 @@ namespace stirdem::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 
 struct CalibrateOptions {
   std::string case_path;
@@ -43,25 +40,6 @@ struct CalibrateOptions {
 
 std::string value_text(double x) {
   return fmt::format("{:.6g}", x);
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  const fs::path partial = path.string() + ".partial";
-  {
-    std::ofstream out(partial, std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + partial.string());
-  }
-  fs::rename(partial, path);
-}
-
-double summary_number(const fs::path& summary, const std::string& dotted) {
-  const json j = json::parse(read_file_text(summary.string(), "summary"), nullptr, false);
-  std::string p = "/" + dotted;
-  std::replace(p.begin(), p.end(), '.', '/');
-  const json::json_pointer at(p);
-  return j.is_object() && j.contains(at) && j.at(at).is_number() ? j.at(at).get<double>()
-                                                                 : std::nan("");
 }
 
 // The figure: each target's value at each run (with its standard error) and the target; with
@@ -189,7 +167,7 @@ void add_calibrate_command(CLI::App& app, int& exit_status) {
           } else {
             if (!same) {
               fs::remove_all(dir / point.directory);
-              write_text(sets_file, sets);
+              write_whole(sets_file, sets);
             }
             bool given = false;
             const PointRuns runs = run_points(
@@ -232,7 +210,7 @@ void add_calibrate_command(CLI::App& app, int& exit_status) {
         csv += e.complete ? fmt::format(",{},{}", e.value[t], e.standard_error[t]) : ",,";
       csv += fmt::format(",{},eval-{:03d}\n", e.complete ? "true" : "false", k);
     }
-    write_text(dir / "calibration.csv", csv);
+    write_whole(dir / "calibration.csv", csv);
     try {
       draw_calibration(dir, ranges, targets, result);
     } catch (const std::exception& e) {
@@ -244,7 +222,7 @@ void add_calibrate_command(CLI::App& app, int& exit_status) {
       for (std::size_t q = 0; q < ranges.size(); ++q)
         sets.push_back(ranges[q].key + "=" + value_text((*result.x)[q]));
       const OverriddenCase calibrated = apply_overrides(plan.case_text, plan.case_source, sets);
-      write_text(dir / "calibrated.toml", calibrated.text);
+      write_whole(dir / "calibrated.toml", calibrated.text);
       fmt::print("{}: the case with it in {}\n", fmt::join(sets, ", "),
                  (dir / "calibrated.toml").string());
     }

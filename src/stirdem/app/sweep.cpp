@@ -82,7 +82,15 @@ std::optional<double> as_number(const std::string& text) {
   return std::nullopt;
 }
 
-// A file written whole: a temporary name beside it, then renamed.
+std::string file_name_of(const std::string& key) {
+  std::string s = key;
+  for (char& ch : s)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_') ch = '_';
+  return s;
+}
+
+}  // namespace
+
 void write_whole(const fs::path& path, const std::string& text) {
   const fs::path partial = path.parent_path() / ("." + path.filename().string() + ".partial-" +
                                                  std::to_string(getpid()));
@@ -94,14 +102,11 @@ void write_whole(const fs::path& path, const std::string& text) {
   fs::rename(partial, path);
 }
 
-std::string file_name_of(const std::string& key) {
-  std::string s = key;
-  for (char& ch : s)
-    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_') ch = '_';
-  return s;
+double summary_number(const fs::path& summary_json, const std::string& dotted_key) {
+  if (!fs::exists(summary_json)) return std::nan("");
+  return number_at(json::parse(read_file_text(summary_json.string(), "summary"), nullptr, false),
+                   dotted_key);
 }
-
-}  // namespace
 
 std::vector<SweepPoint> SweepPlan::points() const {
   std::size_t count = parameters.empty() ? 0 : 1;
