@@ -125,13 +125,8 @@ void add_calibrate_command(CLI::App& app, int& exit_status) {
     plan.from_stage = opt->from_stage;
     plan.keys = keys;
     check_sweep_plan(plan);  // the case, the options at the corners of their ranges
-    fs::path dir = opt->out;
-    if (dir.empty()) {
-      const fs::path c(opt->case_path);
-      std::string stem = c.stem().string();
-      if (stem == "case" && c.has_parent_path()) stem = c.parent_path().filename().string();
-      dir = fs::path("calibrations") / stem;
-    }
+    const fs::path dir = opt->out.empty() ? fs::path("calibrations") / case_name(opt->case_path)
+                                          : fs::path(opt->out);
     prepare_sweep_directory(dir, plan);
     const int threads = opt->threads > 0
                             ? opt->threads

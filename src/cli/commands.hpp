@@ -5,6 +5,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,14 @@ inline CLI::Validator finite_positive() {
                    : "expected a finite number > 0, got " + text;
       },
       "NUMBER > 0");
+}
+
+// A case's name for the default output places (runs/<name>, sweeps/<name>): the file's stem, or
+// its folder's name for a case.toml.
+inline std::string case_name(const std::string& case_path) {
+  const std::filesystem::path p(case_path);
+  if (p.stem() == "case" && p.has_parent_path()) return p.parent_path().filename().string();
+  return p.stem().string();
 }
 
 // `--set KEY=VALUE`, repeated: an option of the case changed for this run (case/overrides.hpp).

@@ -68,10 +68,7 @@ std::filesystem::path out_dir(const RunOptions& opt, const std::string& case_dir
   if (!opt.out_dir.empty()) return opt.out_dir;
   if (!case_directory.empty()) return case_directory;
   if (opt.case_path.empty()) return std::filesystem::path("runs") / "lab_mill_demo";
-  const std::filesystem::path p(opt.case_path);
-  std::string stem = p.stem().string();
-  if (stem == "case" && p.has_parent_path()) stem = p.parent_path().filename().string();
-  return std::filesystem::path("runs") / stem;
+  return std::filesystem::path("runs") / case_name(opt.case_path);
 }
 
 void run_scene_case(SceneCase c, const RunOptions& opt, int& exit_status) {

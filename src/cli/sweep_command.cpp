@@ -107,13 +107,7 @@ Prepared prepare(const SweepOptions& opt, bool make_directory) {
   if (opt.point >= static_cast<int>(p.points.size()))
     throw InputError(
         fmt::format("--point {}: the sweep has {} points (from 0)", opt.point, p.points.size()));
-  p.dir = opt.out;
-  if (p.dir.empty()) {
-    const fs::path c(opt.case_path);
-    std::string stem = c.stem().string();
-    if (stem == "case" && c.has_parent_path()) stem = c.parent_path().filename().string();
-    p.dir = fs::path("sweeps") / stem;
-  }
+  p.dir = opt.out.empty() ? fs::path("sweeps") / case_name(opt.case_path) : fs::path(opt.out);
   if (make_directory) prepare_sweep_directory(p.dir, p.plan);
   return p;
 }
