@@ -39,12 +39,13 @@ stirdem_layer(model
           stirdem/contact/contact_model.cpp stirdem/contact/contact_law_registry.cpp
           stirdem/contact/state_io.cpp
           stirdem/neighbor/cell_grid.cpp stirdem/dynamics/time_step.cpp
-          stirdem/dynamics/velocity_verlet.cpp
+          stirdem/dynamics/velocity_verlet.cpp stirdem/dynamics/slurry.cpp
+          stirdem/dynamics/slurry_body.cpp
   LINKS stirdem::core)
 stirdem_layer(case
   SOURCES stirdem/case/option_table.cpp stirdem/case/case_schema.cpp stirdem/case/case_reader.cpp
           stirdem/case/scene_case.cpp stirdem/case/mill_case.cpp stirdem/case/legacy_input.cpp
-          stirdem/case/overrides.cpp
+          stirdem/case/overrides.cpp stirdem/case/slurry_options.cpp
   LINKS stirdem::model PUBLIC_DEPS tomlplusplus::tomlplusplus)
 stirdem_layer(lab
   SOURCES stirdem/lab/table.cpp stirdem/lab/fit.cpp stirdem/lab/mill_log.cpp stirdem/lab/sieve.cpp

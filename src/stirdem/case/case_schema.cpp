@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "stirdem/case/slurry_options.hpp"
 #include "stirdem/contact/contact_law_registry.hpp"
 
 namespace stirdem {
@@ -237,6 +238,7 @@ std::vector<TableSpec> scene_schema() {
                    other("material", OptionType::text, std::nullopt, "", "material name"),
                },
                "one sphere of a scene"});
+  s.push_back(slurry_table(CaseKind::scene));
   return s;
 }
 
@@ -441,6 +443,7 @@ std::vector<TableSpec> mill_schema() {
                 "model's sum"),
        },
        "bead wear sums and wear maps of the surfaces, over the sampling window"});
+  s.push_back(slurry_table(CaseKind::mill));
   return s;
 }
 

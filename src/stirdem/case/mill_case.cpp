@@ -10,6 +10,7 @@
 
 #include "stirdem/case/case_reader.hpp"
 #include "stirdem/case/scene_case.hpp"
+#include "stirdem/case/slurry_options.hpp"
 #include "stirdem/core/constants.hpp"
 #include "stirdem/particles/stress_energy.hpp"
 
@@ -86,7 +87,23 @@ class MillReader {
       }
     mean_bead_mass /= static_cast<double>(c.particle_count());
     c.settings.neighbor_skin_m = run.optional_real("neighbor_skin_m").value_or(0.2 * d_min);
+    std::optional<OptionValues> slurry;
+    if (base_.root().get("slurry") != nullptr) {
+      slurry = base_.single("slurry", true);
+      double d_max = 0.0;
+      for (const std::vector<double>& ds : c.diameters_m)
+        for (double d : ds) d_max = std::max(d_max, d);
+      c.slurry = read_slurry(*slurry, c.setup.groups, c.stirrer_group, 0.5 * d_min, 0.5 * d_max);
+      c.settings.slurry = c.slurry->settings;
+    }
     choose_time_step(c, run);
+    if (slurry) {
+      double least = 1e308;
+      for (std::size_t k = 0; k < c.species.size(); ++k)
+        for (double d : c.diameters_m[k])
+          least = std::min(least, c.species[k].density_kg_m3 * 0.5 * d);
+      check_film_step(*slurry, c.settings.slurry, c.settings.time_step_s, least);
+    }
 
     const double revolution_s = c.mill.speed_rpm > 0.0 ? 60.0 / c.mill.speed_rpm : 0.0;
     c.settle_kinetic_J =
@@ -112,6 +129,7 @@ class MillReader {
     c.tables.push_back(output);
     c.tables.push_back(fields);
     c.tables.push_back(wear);
+    if (slurry) c.tables.push_back(std::move(*slurry));
     return c;
   }
 
@@ -527,6 +545,25 @@ std::string describe_mill_case(const MillCase& c) {
                 : "to the most"),
       std::ceil((c.min_spin_up_s + c.min_sampling_s) / c.settings.time_step_s),
       std::ceil((c.spin_up_s + c.sampling_s) / c.settings.time_step_s));
+  if (c.slurry) {
+    out += describe_slurry(*c.slurry);
+    if (c.slurry->mixed) {
+      // The charge's bed holds solids / bulk fraction of volume, the rest between the beads.
+      double voids_m3 = 0.0;
+      for (const Species& s : c.species)
+        voids_m3 += s.mass_kg / s.density_kg_m3 * (1.0 / s.bulk_solid_fraction - 1.0);
+      const double v = c.slurry->mixed->volume_m3;
+      out += fmt::format(
+          "slurry level: {:.0f} cm3 of slurry, {:.0f} cm3 between the beads of the settled "
+          "bed: {}\n",
+          1e6 * v, 1e6 * voids_m3,
+          v >= voids_m3
+              ? fmt::format("the bed is under {:.3g} cm3 of clear slurry", 1e6 * (v - voids_m3))
+              : fmt::format("only {:.0f} % of the bed is wet; the model treats every "
+                            "bead as immersed",
+                            100.0 * v / voids_m3));
+    }
+  }
   return out;
 }
 

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "stirdem/case/option_table.hpp"
+#include "stirdem/case/slurry_options.hpp"
 #include "stirdem/dynamics/time_step.hpp"
 #include "stirdem/geometry/pin_mill.hpp"
 #include "stirdem/particles/charge.hpp"
@@ -82,7 +84,8 @@ struct MillCase {
   double checkpoint_interval_s = 0.0;  // wall time; 0: at stage ends and when stopped only
   FieldOptions fields;
   WearOptions wear;
-  std::string output_directory;  // empty: the program chooses
+  std::optional<CaseSlurry> slurry;  // [slurry]; none: dry
+  std::string output_directory;      // empty: the program chooses
   TimeStepLimit time_step_limit;
   double steps_per_contact = 0.0;
   std::vector<OptionValues> tables;

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "stirdem/case/case_reader.hpp"
+#include "stirdem/case/slurry_options.hpp"
 #include "stirdem/core/constants.hpp"
 
 namespace stirdem {
@@ -48,7 +49,23 @@ class SceneReader {
     double r_min = 1e308;
     for (const ParticleInit& p : c.particles) r_min = std::min(r_min, p.radius_m);
     c.settings.neighbor_skin_m = run.optional_real("neighbor_skin_m").value_or(0.4 * r_min);
+    std::optional<OptionValues> slurry;
+    if (base_.root().get("slurry") != nullptr) {
+      slurry = base_.single("slurry", true);
+      double r_max = 0.0;
+      for (const ParticleInit& p : c.particles) r_max = std::max(r_max, p.radius_m);
+      c.slurry = read_slurry(*slurry, c.setup.groups, -1, r_min, r_max);
+      c.settings.slurry = c.slurry->settings;
+    }
     choose_time_step(c, run);
+    if (slurry) {
+      double least = 1e308;
+      for (const ParticleInit& p : c.particles)
+        least =
+            std::min(least, c.setup.materials[static_cast<std::size_t>(p.material)].density_kg_m3 *
+                                p.radius_m);
+      check_film_step(*slurry, c.settings.slurry, c.settings.time_step_s, least);
+    }
     c.trajectory_interval_s =
         output.optional_real("trajectory_interval_s").value_or(c.duration_s / 100);
     c.energy_interval_s = output.optional_real("energy_interval_s").value_or(c.duration_s / 1000);
@@ -57,6 +74,7 @@ class SceneReader {
     c.tables.push_back(run);
     c.tables.push_back(output);
     for (OptionValues& t : base_.tables()) c.tables.push_back(std::move(t));
+    if (slurry) c.tables.push_back(std::move(*slurry));
     return c;
   }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "stirdem/case/option_table.hpp"
+#include "stirdem/case/slurry_options.hpp"
 #include "stirdem/dynamics/time_step.hpp"
 #include "stirdem/particles/particle_store.hpp"
 #include "stirdem/scene/scene.hpp"
@@ -29,6 +30,7 @@ struct SceneCase {
   double steps_per_contact = 0.0;
   // The box the particles must stay in (run.bounds_min_m, bounds_max_m), when given.
   std::optional<std::pair<Vec3, Vec3>> bounds_m;
+  std::optional<CaseSlurry> slurry;  // [slurry]; none: dry
   // The option tables as read (defaults filled), in file order, for the resolved case.
   std::vector<OptionValues> tables;
 };

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// The energy channels, declared once: every way the contact model takes mechanical energy from
-// the particles (a loss) or puts it in without a force doing work for it (model work). The
+// The energy channels, declared once: every way the contact model or the slurry takes
+// mechanical energy from the particles (a loss), puts it in without a force doing work for it
+// (model work), or the assumed flow of a slurry does work on them (work in). The
 // kernel's increments, the ledger, the event totals, the chunk merge, the power sampler and
 // every file and printout iterate this list. Energies are in J, their rates in W.
 //
@@ -23,11 +24,16 @@ enum class Channel : std::uint8_t {
   sliding,
   rolling,
   stiffness_work,
+  drag,
+  rotational_drag,
+  lubrication,
+  fluid_work,
 };
 
-enum class ChannelRole : std::uint8_t { loss, model_work };
-// Which part of the impact/shear split a loss belongs to (the wear models' input).
-enum class LossMode : std::uint8_t { normal, shear, rolling, none };
+enum class ChannelRole : std::uint8_t { loss, model_work, work_in };
+// Which part of the impact/shear split a loss belongs to (the wear models' input); the slurry's
+// losses are in none of the contacts' modes.
+enum class LossMode : std::uint8_t { normal, shear, rolling, fluid, none };
 
 struct ChannelInfo {
   Channel channel;
@@ -51,6 +57,15 @@ inline constexpr std::array kChannels{
                 false,
                 "energy put into the springs by a stiffness that varies with overlap (Mindlin "
                 "k_t, Hertz EPSD k_r); zero for the linear law"},
+    ChannelInfo{Channel::drag, "drag", ChannelRole::loss, LossMode::fluid, false,
+                "the slurry's drag on the beads, F_d . (u - v)"},
+    ChannelInfo{Channel::rotational_drag, "rotational_drag", ChannelRole::loss, LossMode::fluid,
+                false, "the slurry's torque on spinning beads"},
+    ChannelInfo{Channel::lubrication, "lubrication", ChannelRole::loss, LossMode::fluid, false,
+                "the squeeze films between approaching beads and between beads and surfaces"},
+    ChannelInfo{Channel::fluid_work, "fluid_work", ChannelRole::work_in, LossMode::none, false,
+                "work of the slurry's assumed flow on the beads (drag at the flow's velocity "
+                "and the pressure gradient that turns it); zero in fluid at rest"},
 };
 inline constexpr std::size_t kChannelCount = kChannels.size();
 

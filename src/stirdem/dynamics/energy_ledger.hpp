@@ -18,7 +18,7 @@ namespace stirdem {
 enum class Store : std::uint8_t {
   kinetic_translational,
   kinetic_rotational,
-  gravitational,  // -sum m g . x
+  gravitational,  // -sum (m - rho_f V) g . x (with the slurry's buoyancy)
   elastic_normal,
   elastic_tangential,
   elastic_rolling,
@@ -73,10 +73,12 @@ struct EnergyLedger {
   double stored_J() const { return kinetic_J() + potential_J() + elastic_J(); }
   double dissipated_J() const { return channel_J.losses(); }
   double model_work_J() const { return channel_J.sum(ChannelRole::model_work); }
+  double fluid_work_J() const { return channel_J.sum(ChannelRole::work_in); }
+  // The shape groups' work and the slurry flow's (channels of role work_in).
   double work_in_J() const {
     double w = 0.0;
     for (double g : group_work_J) w += g;
-    return w;
+    return w + channel_J.sum(ChannelRole::work_in);
   }
 };
 

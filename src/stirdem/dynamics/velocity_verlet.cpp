@@ -3,8 +3,11 @@
 
 namespace stirdem {
 
-KickSums kick_particles(std::size_t lo, std::size_t hi, double dt, bool drift_next,
-                        const BodyForces& body, double half_skin2, KickArrays a) {
+namespace {
+
+template <bool Wet>
+KickSums kick(std::size_t lo, std::size_t hi, double dt, bool drift_next, const BodyForces& body,
+              double half_skin2, KickArrays a, const SlurryKick* slurry) {
   Vec3* __restrict velocity = a.velocity;
   Vec3* __restrict angular_velocity = a.angular_velocity;
   const Vec3* __restrict position = a.position;
@@ -24,14 +27,22 @@ KickSums kick_particles(std::size_t lo, std::size_t hi, double dt, bool drift_ne
   const double half_dt = 0.5 * dt;
   double translational = 0.0, rotational = 0.0, gravitational = 0.0;
   bool far = false;
+  FluidSums fluid, fluid_next;
   for (std::size_t i = lo; i < hi; ++i) {
     const Vec3 v = velocity[i] + force[i] * (half_dt * inv_mass[i]);
     const Vec3 w = angular_velocity[i] + torque[i] * (half_dt * inv_inertia[i]);
+    if constexpr (Wet) {
+      slurry->closing->add_half_kick(fluid, position[i], a.radius[i], a.drag_force[i],
+                                     a.drag_torque[i], velocity[i], v, angular_velocity[i], w,
+                                     half_dt);
+      gravitational += slurry->closing->potential_J(mass[i], a.radius[i], position[i]);
+    } else {
+      gravitational += forces.gravity.potential_J(mass[i], position[i]);
+    }
     velocity[i] = v;
     angular_velocity[i] = w;
     translational += 0.5 * mass[i] * norm2(v);
     rotational += 0.5 * inertia[i] * norm2(w);
-    gravitational += forces.gravity.potential_J(mass[i], position[i]);
     if (drift_next) {
       const Drifted d =
           kick_and_drift(position[i], v, w, force[i], torque[i], inv_mass[i], inv_inertia[i], dt);
@@ -39,10 +50,28 @@ KickSums kick_particles(std::size_t lo, std::size_t hi, double dt, bool drift_ne
       next_angular_velocity[i] = d.angular_velocity_rad_s;
       next_position[i] = d.position_m;
       far = far || norm2(d.position_m - position_at_build[i]) > half_skin2;
-      forces.set(mass[i], last_force[i], last_torque[i]);
+      if constexpr (Wet) {
+        slurry->closing->add_half_kick(fluid_next, position[i], a.radius[i], a.drag_force[i],
+                                       a.drag_torque[i], v, d.velocity_m_s, w,
+                                       d.angular_velocity_rad_s, half_dt);
+        slurry->next->set(mass[i], a.radius[i], d.position_m, d.velocity_m_s,
+                          d.angular_velocity_rad_s, a.drag_coefficient[i], a.drag_force[i],
+                          a.drag_torque[i], last_force[i], last_torque[i]);
+      } else {
+        forces.set(mass[i], last_force[i], last_torque[i]);
+      }
     }
   }
-  return {translational, rotational, gravitational, far};
+  return {translational, rotational, gravitational, far, fluid, fluid_next};
+}
+
+}  // namespace
+
+KickSums kick_particles(std::size_t lo, std::size_t hi, double dt, bool drift_next,
+                        const BodyForces& body, double half_skin2, KickArrays a,
+                        const SlurryKick* slurry) {
+  if (slurry != nullptr) return kick<true>(lo, hi, dt, drift_next, body, half_skin2, a, slurry);
+  return kick<false>(lo, hi, dt, drift_next, body, half_skin2, a, nullptr);
 }
 
 }  // namespace stirdem

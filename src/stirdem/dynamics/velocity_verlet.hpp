@@ -8,6 +8,7 @@
 
 #include "stirdem/core/vec3.hpp"
 #include "stirdem/dynamics/body_forces.hpp"
+#include "stirdem/dynamics/slurry_body.hpp"
 
 namespace stirdem {
 
@@ -42,18 +43,32 @@ struct KickArrays {
   Vec3* __restrict next_angular_velocity;
   Vec3* __restrict last_force;
   Vec3* __restrict last_torque;
+  // With a slurry: the radii, each bead's drag coefficient, and its drag force and torque (the
+  // part of its forces that the slurry's energies need), set with its body force.
+  const double* __restrict radius = nullptr;
+  double* __restrict drag_coefficient = nullptr;
+  Vec3* __restrict drag_force = nullptr;
+  Vec3* __restrict drag_torque = nullptr;
 };
 struct KickSums {
   double translational_J = 0.0, rotational_J = 0.0, gravitational_J = 0.0;
   bool moved_far = false;
+  FluidSums fluid;       // the slurry's, of this step's closing half kick
+  FluidSums fluid_next;  // ... of the next step's opening one
 };
 
 // The fused pass over particles [lo, hi) once their forces are final: the closing half kick
 // with the new forces and the energies; then, with `drift_next`, the next step's half kick and
 // drift (kick_and_drift) into the next_* arrays, the displacement test against half the skin,
 // and the body forces set into the arrays of the last forces (read no more: the contacts that
-// read them are done).
+// read them are done). With `slurry`, the body forces are the slurry's (SlurryBody: `closing`
+// the one that set the forces being closed, `next` the one for the next step's).
+struct SlurryKick {
+  const SlurryBody* closing;
+  const SlurryBody* next;
+};
 KickSums kick_particles(std::size_t lo, std::size_t hi, double dt, bool drift_next,
-                        const BodyForces& body, double half_skin2, KickArrays a);
+                        const BodyForces& body, double half_skin2, KickArrays a,
+                        const SlurryKick* slurry = nullptr);
 
 }  // namespace stirdem

@@ -16,6 +16,7 @@
 
 #include "stirdem/contact/contact_kernel.hpp"
 #include "stirdem/dynamics/energy_ledger.hpp"
+#include "stirdem/dynamics/slurry_body.hpp"
 #include "stirdem/engine/chunk_schedule.hpp"
 #include "stirdem/engine/contact_pool.hpp"
 #include "stirdem/engine/neighbor_lists.hpp"
@@ -121,7 +122,8 @@ struct alignas(64) ChunkResults {  // a cache line of its own: chunks run side b
   std::vector<ContactIncrement> increments;  // only when they are recorded
   double pair_s = 0.0;                       // time spent on its pairs and shapes this step
   double wall_s = 0.0;
-  double cost_s = 0.0;  // all of its work this step, forces and kick (for the balance)
+  double cost_s = 0.0;   // all of its work this step, forces and kick (for the balance)
+  FluidSums fluid_next;  // the slurry's energies of the next step's opening half kick
 
   // Empties the results for a new pass, keeping their storage.
   void clear(std::size_t groups, std::size_t shapes);
@@ -140,9 +142,27 @@ struct ContactPassInputs {
   double dt = 0.0;
   double time_s = 0.0;
   bool compacting = false;
-  bool recording = false;  // the contacts' increments (ContactIncrement)
-  bool placing = false;    // this step places every open contact's energy
+  bool recording = false;              // the contacts' increments (ContactIncrement)
+  bool placing = false;                // this step places every open contact's energy
+  const Lubrication* films = nullptr;  // the slurry's squeeze films (null: none)
 };
+
+// The squeeze film across `gap_m` along the unit normal toward particle i, at the normal
+// velocity of i relative to its partner predicted at the force's time: its force on i, and
+// what it dissipates in the step (the force held for dt against that velocity).
+struct FilmOutcome {
+  Vec3 force_on_i_N;
+  double dissipated_J = 0.0;
+};
+[[gnu::always_inline]] inline FilmOutcome squeeze_film(const Lubrication& films,
+                                                       double effective_radius_m, double gap_m,
+                                                       const Vec3& normal,
+                                                       const Vec3& relative_velocity_m_s,
+                                                       double dt) {
+  const double c = films.coefficient_N_s_m(effective_radius_m, gap_m);
+  const double vn = dot(relative_velocity_m_s, normal);
+  return {normal * (-c * vn), c * vn * vn * dt};
+}
 
 // Who an event between particles i and j is about: kind, ids, materials and radii.
 inline void name_bead_pair(ContactEvent& ev, const ParticleStore& p, std::size_t i, std::size_t j) {
@@ -176,10 +196,11 @@ inline void add_step_energies(EnergyLedger& sums, const ContactOutcome& out) {
 // The pair pass's first loop: the entries of particles [lo, hi) that touch or have a contact
 // open, as (particle, entry), in a loop without branches (most entries are apart). Returns
 // their count. (Restrict pointers: nothing is reloaded for fear of the stores.)
+// With `film_m` > 0, also those whose gap is below it (the slurry's films).
 std::size_t gather_touching(std::size_t lo, std::size_t hi, const std::uint32_t* __restrict offset,
                             const std::uint32_t* __restrict partner,
                             const std::uint32_t* __restrict slot, const Vec3* __restrict position,
-                            const double* __restrict radius,
+                            const double* __restrict radius, double film_m,
                             std::pair<std::uint32_t, std::uint32_t>* __restrict out);
 
 // The rest of a touching pair's geometry, once its normal and overlap are known: the levers, the
@@ -265,9 +286,10 @@ void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
   // First the entries that touch or have a contact open, in a tight loop without branches
   // (most entries are apart); then their contacts.
   buf.candidates.resize(lists.pair_offset[hi] - lists.pair_offset[lo]);
-  const std::size_t candidates = gather_touching(
-      lo, hi, lists.pair_offset.data(), lists.pair_partner.data(), lists.pair_slot.data(),
-      p.position_m.data(), p.radius_m.data(), buf.candidates.data());
+  const std::size_t candidates =
+      gather_touching(lo, hi, lists.pair_offset.data(), lists.pair_partner.data(),
+                      lists.pair_slot.data(), p.position_m.data(), p.radius_m.data(),
+                      in.films ? in.films->outer_gap_m : 0.0, buf.candidates.data());
   const Vec3* position = p.position_m.data();
   const double* radius = p.radius_m.data();
   // The open contacts' states are where this loop waits on memory (nearly in order, but 192
@@ -296,6 +318,20 @@ void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
     ContactGeometry g;
     g.normal = r / dist;
     g.overlap_m = contact_dist - dist;
+    if (in.films != nullptr && !(g.overlap_m > 0.0)) {
+      // The film while apart; touching, the contact takes over.
+      const Vec3 vi = p.velocity_m_s[i] + p.force_N[i] * (half_dt * p.inv_mass_1_kg[i]);
+      const Vec3 vj = p.velocity_m_s[j] + p.force_N[j] * (half_dt * p.inv_mass_1_kg[j]);
+      const FilmOutcome film = squeeze_film(*in.films, ri * p.radius_m[j] / contact_dist,
+                                            -g.overlap_m, g.normal, vi - vj, in.dt);
+      buf.step.channel_J[Channel::lubrication] += film.dissipated_J;
+      force[i] += film.force_on_i_N;
+      if (j >= lo && j < hi)
+        force[j] -= film.force_on_i_N;
+      else
+        buf.spills[in.schedule.chunk_of_particle(j) - first_target].push_back(
+            {j, -film.force_on_i_N, Vec3{}});
+    }
     if (slot == kNoContact && !(g.overlap_m > 0.0)) continue;  // (a NaN distance too)
     const ContactModel& model = table.get(p.material[i], p.material[j]);
     pair_geometry<Law>(p, i, j, model, half_dt, g);
@@ -355,6 +391,31 @@ void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
   return contact_point;
 }
 
+// The film between particle i and shape s (at the surface point of `q`) while they are apart:
+// its force on both, what it dissipates, and the work of a moving surface through it.
+inline void wall_film(const ContactPassInputs& in, std::size_t i, std::uint16_t s,
+                      const SurfaceQuery& q, const ShapeGroup* group, ChunkResults& buf) {
+  const ParticleStore& p = in.particles;
+  const Vec3 point = p.position_m[i] - q.normal * q.distance_m;
+  const Vec3 wall_velocity =
+      group != nullptr && group->is_moving() ? group->surface_velocity_m_s(point) : Vec3{};
+  const Vec3 vi = p.velocity_m_s[i] + p.force_N[i] * (0.5 * in.dt * p.inv_mass_1_kg[i]);
+  const FilmOutcome film = squeeze_film(*in.films, p.radius_m[i], q.distance_m - p.radius_m[i],
+                                        q.normal, vi - wall_velocity, in.dt);
+  in.force[i] += film.force_on_i_N;
+  buf.step.channel_J[Channel::lubrication] += film.dissipated_J;
+  buf.step.surface_channel_J[s][Channel::lubrication] += film.dissipated_J;
+  buf.shape_force_N[s] += film.force_on_i_N;
+  if (group != nullptr) {
+    const double work_J = dot(film.force_on_i_N, wall_velocity) * in.dt;
+    const std::size_t gi = static_cast<std::size_t>(in.setup.shapes[s].group);
+    buf.loads[gi].torque_N_m +=
+        dot(group->axis, cross(point - group->axis_point_m, film.force_on_i_N));
+    buf.step.group_work_J[gi] += work_J;
+    buf.step.surface_work_J[s] += work_J;
+  }
+}
+
 template <NormalLaw Law>
 void wall_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf) {
   const ParticleStore& p = in.particles;
@@ -373,12 +434,15 @@ void wall_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
     const double ri = p.radius_m[i];
     const std::uint16_t s = lists.wall_shape[e];
     std::uint32_t& slot = lists.wall_slot[e];
-    if (slot == kNoContact && in.shapes[s].is_beyond(xi, ri)) continue;
+    const double film_m = in.films != nullptr ? in.films->outer_gap_m : 0.0;
+    if (slot == kNoContact && in.shapes[s].is_beyond(xi, ri + film_m)) continue;
     const SurfaceQuery q = in.shapes[s].query(xi);
-    if (slot == kNoContact && !(q.distance_m < ri)) continue;
-
     const Shape& shape = in.setup.shapes[s];
     const ShapeGroup* group = in.shapes[s].group();
+    if (in.films != nullptr && !(q.distance_m < ri) && q.distance_m < ri + film_m)
+      wall_film(in, i, s, q, group, buf);
+    if (slot == kNoContact && !(q.distance_m < ri)) continue;
+
     ContactGeometry g;
     const Vec3 contact_point = wall_geometry(p, i, q, group, half_dt, g);
     const ContactModel& model = in.setup.contacts.get(p.material[i], shape.material);

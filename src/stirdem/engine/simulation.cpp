@@ -52,7 +52,7 @@ std::size_t bytes_of(const std::vector<T>& v) {
 std::size_t gather_touching(std::size_t lo, std::size_t hi, const std::uint32_t* __restrict offset,
                             const std::uint32_t* __restrict partner,
                             const std::uint32_t* __restrict slot, const Vec3* __restrict position,
-                            const double* __restrict radius,
+                            const double* __restrict radius, double film_m,
                             std::pair<std::uint32_t, std::uint32_t>* __restrict out) {
   std::size_t count = 0;
   for (std::size_t i = lo; i < hi; ++i) {
@@ -62,7 +62,7 @@ std::size_t gather_touching(std::size_t lo, std::size_t hi, const std::uint32_t*
     for (std::uint32_t e = offset[i]; e < end; ++e) {
       const std::uint32_t j = partner[e];
       const double dx = xi - position[j].x, dy = yi - position[j].y, dz = zi - position[j].z;
-      const double reach = ri + radius[j];
+      const double reach = ri + radius[j] + film_m;
       out[count] = {static_cast<std::uint32_t>(i), e};
       count += (slot[e] != UINT32_MAX) | (dx * dx + dy * dy + dz * dz < reach * reach);
     }
@@ -72,6 +72,7 @@ std::size_t gather_touching(std::size_t lo, std::size_t hi, const std::uint32_t*
 
 void ChunkResults::clear(std::size_t groups, std::size_t shapes) {
   clear_sums(step, groups, shapes);
+  fluid_next = {};
   loads.assign(groups, GroupLoad{});
   shape_force_N.assign(shapes, Vec3{});
   events.clear();
@@ -105,6 +106,46 @@ Simulation::Simulation(SceneSetup setup, SimulationSettings settings)
   shape_force_N_.assign(setup_.shapes.size(), {});
   moved_far_.assign(static_cast<std::size_t>(settings_.threads), 0);
   thread_kick_s_.assign(static_cast<std::size_t>(settings_.threads), 0.0);
+  thread_fluid_.assign(static_cast<std::size_t>(settings_.threads), FluidSums{});
+  const SlurrySettings& slurry = settings_.slurry;
+  if (slurry.present && slurry.drag == DragLaw::di_felice) {
+    // The fluid's domain: out of every static shape (the stirrer's volume, which moves, is
+    // counted as fluid).
+    std::vector<PlacedShape> walls;
+    for (std::size_t k = 0; k < setup_.shapes.size(); ++k)
+      if (!placed_shapes_[k].moves()) walls.push_back(placed_shapes_[k]);
+    voidage_.emplace(slurry.voidage_cell_m, [walls = std::move(walls)](const Vec3& x) {
+      for (const PlacedShape& w : walls)
+        if (!(w.query(x).distance_m > 0.0)) return false;
+      return true;
+    });
+  }
+}
+
+double Simulation::flow_speed_rad_s() const {
+  const FluidFlow& flow = settings_.slurry.flow;
+  if (flow.kind != FluidFlow::Kind::solid_body) return 0.0;
+  return flow.speed_fraction *
+         setup_.groups.at(static_cast<std::size_t>(flow.group)).angular_speed_rad_s;
+}
+
+double Simulation::list_skin_m() const {
+  return settings_.slurry.lubricates()
+             ? settings_.neighbor_skin_m + settings_.slurry.lubrication.outer_gap_m
+             : settings_.neighbor_skin_m;
+}
+
+SlurryBody Simulation::slurry_body(bool refresh) {
+  SlurryBody b;
+  b.settings = &settings_.slurry;
+  b.gravity_m_s2 = settings_.gravity_m_s2;
+  b.flow_speed_rad_s = flow_speed_rad_s();
+  b.refresh = refresh;
+  if (refresh && voidage_) {
+    voidage_->build(particles_.position_m, particles_.radius_m);
+    b.voidage = &*voidage_;
+  }
+  return b;
 }
 
 std::uint32_t Simulation::add_particle(const ParticleInit& init) {
@@ -198,6 +239,15 @@ void Simulation::drift_and_kick(double dt) {
   const std::size_t n = p.size();
   const int threads = settings_.threads;
   const double half_skin2 = 0.25 * settings_.neighbor_skin_m * settings_.neighbor_skin_m;
+  // The slurry's energies of this half kick, under the drag in the forces (set at the flow's
+  // speed of then).
+  const bool wet = settings_.slurry.present;
+  SlurryBody closing;
+  if (wet) {
+    closing = slurry_body(false);
+    closing.flow_speed_rad_s = forces_flow_speed_rad_s_;
+  }
+  const std::size_t with_drag = std::min(n, drag_force_N_.size());
 #pragma omp parallel num_threads(threads)
   {
     const auto tid = static_cast<std::size_t>(omp_get_thread_num());
@@ -206,18 +256,26 @@ void Simulation::drift_and_kick(double dt) {
     const std::size_t hi =
         tid + 1 == moved_far_.size() ? n : schedule_.begin(schedule_.thread_end(tid));
     bool far = false;
+    FluidSums fluid;
     for (std::size_t i = lo; i < hi; ++i) {
       const Drifted d = kick_and_drift(p.position_m[i], p.velocity_m_s[i],
                                        p.angular_velocity_rad_s[i], p.force_N[i], p.torque_N_m[i],
                                        p.inv_mass_1_kg[i], p.inv_inertia_1_kg_m2[i], dt);
+      if (wet && i < with_drag)
+        closing.add_half_kick(fluid, p.position_m[i], p.radius_m[i], drag_force_N_[i],
+                              drag_torque_N_m_[i], p.velocity_m_s[i], d.velocity_m_s,
+                              p.angular_velocity_rad_s[i], d.angular_velocity_rad_s, 0.5 * dt);
       p.velocity_m_s[i] = d.velocity_m_s;
       p.angular_velocity_rad_s[i] = d.angular_velocity_rad_s;
       p.position_m[i] = d.position_m;
       far = far || norm2(d.position_m - position_at_build_m_[i]) > half_skin2;
     }
     moved_far_[tid] = far;
+    thread_fluid_[tid] = fluid;
   }
   for (char far : moved_far_) needs_rebuild_ = needs_rebuild_ || far;
+  if (wet)
+    for (const FluidSums& f : thread_fluid_) fluid_pending_ += f;
   phase_times_.integration_s += seconds_since(t0);
 }
 
@@ -225,7 +283,7 @@ void Simulation::rebuild_neighbors() {
   const auto t0 = Clock::now();
   ParticleStore& p = particles_;
   const std::size_t n = p.size();
-  const double skin = settings_.neighbor_skin_m;
+  const double skin = list_skin_m();
 
   // Keep the old lists (indexed by the old order) to carry the contact histories over.
   const std::vector<std::uint32_t> old_id = p.id;
@@ -349,19 +407,39 @@ template <NormalLaw Law>
 void Simulation::fused_pass(double dt, bool drift_next) {
   const int threads = settings_.threads;
   const std::uint64_t pass = ++pass_;
-  const ContactPassInputs in{particles_,
-                             lists_,
-                             pools_,
-                             schedule_,
-                             placed_shapes_,
-                             setup_,
-                             force_next_N_.data(),
-                             torque_next_N_m_.data(),
-                             dt,
-                             time_s_,
-                             pass % kCompactSteps == 0,
-                             pools_.beside().records,
-                             pools_.beside().records && (step_count_ + 1) % placement_steps_ == 0};
+  // The slurry's body forces: `next` sets this pass's new ones (afresh, after a rebuild, or the
+  // next step's), `closing` is the one that set the forces this pass closes.
+  const bool wet = settings_.slurry.present;
+  SlurryBody next_body, closing_body;
+  if (wet) {
+    const std::size_t n = particles_.size();
+    if (!forces_preset_) {
+      drag_coefficient_.resize(n);
+      drag_force_N_.resize(n);
+      drag_torque_N_m_.resize(n);
+    }
+    const auto every = static_cast<std::uint64_t>(std::max(settings_.slurry.drag_refresh_steps, 1));
+    next_body = slurry_body(!forces_preset_ || pass % every == 0);
+    closing_body = next_body;
+    if (forces_preset_) closing_body.flow_speed_rad_s = forces_flow_speed_rad_s_;
+  }
+  const SlurryKick slurry_kick{&closing_body, &next_body};
+  const SlurryKick* kick_slurry = wet ? &slurry_kick : nullptr;
+  const ContactPassInputs in{
+      particles_,
+      lists_,
+      pools_,
+      schedule_,
+      placed_shapes_,
+      setup_,
+      force_next_N_.data(),
+      torque_next_N_m_.data(),
+      dt,
+      time_s_,
+      pass % kCompactSteps == 0,
+      pools_.beside().records,
+      pools_.beside().records && (step_count_ + 1) % placement_steps_ == 0,
+      settings_.slurry.lubricates() ? &settings_.slurry.lubrication : nullptr};
 
 #pragma omp parallel num_threads(threads)
   {
@@ -374,9 +452,16 @@ void Simulation::fused_pass(double dt, bool drift_next) {
       const auto t_chunk = Clock::now();
       buf.clear(setup_.groups.size(), placed_shapes_.size());
       const auto t_pairs = Clock::now();
-      if (!forces_preset_)
+      if (!forces_preset_) {
+        const ParticleStore& p = particles_;
         for (std::size_t i = schedule_.begin(c); i < schedule_.end(c); ++i)
-          body_forces_.set(particles_.mass_kg[i], in.force[i], in.torque[i]);
+          if (wet)
+            next_body.set(p.mass_kg[i], p.radius_m[i], p.position_m[i], p.velocity_m_s[i],
+                          p.angular_velocity_rad_s[i], drag_coefficient_[i], drag_force_N_[i],
+                          drag_torque_N_m_[i], in.force[i], in.torque[i]);
+          else
+            body_forces_.set(p.mass_kg[i], in.force[i], in.torque[i]);
+      }
       pair_contacts<Law>(in, c, buf);
       buf.step.bead_bead_channel_J = buf.step.channel_J;  // (only pairs so far)
       const auto t_walls = Clock::now();
@@ -393,9 +478,11 @@ void Simulation::fused_pass(double dt, bool drift_next) {
     const auto kick_t0 = Clock::now();
     bool far = false;
     for (std::size_t c = own_begin; c < own_end; ++c)
-      if (schedule_.links(c).first_source >= own_begin) kick_chunk(c, pass, dt, drift_next, far);
+      if (schedule_.links(c).first_source >= own_begin)
+        kick_chunk(c, pass, dt, drift_next, kick_slurry, far);
     for (std::size_t c = own_begin; c < own_end; ++c)
-      if (schedule_.links(c).first_source < own_begin) kick_chunk(c, pass, dt, drift_next, far);
+      if (schedule_.links(c).first_source < own_begin)
+        kick_chunk(c, pass, dt, drift_next, kick_slurry, far);
     moved_far_[tid] = far;
     thread_kick_s_[tid] = seconds_since(kick_t0);
   }
@@ -403,6 +490,7 @@ void Simulation::fused_pass(double dt, bool drift_next) {
   particles_.torque_N_m.swap(torque_next_N_m_);
   next_ready_ = drift_next;
   forces_preset_ = drift_next;
+  if (wet) forces_flow_speed_rad_s_ = next_body.flow_speed_rad_s;
   // Chunk times are thread times: divided by the threads, they are shares of the wall clock.
   double pair_s = 0.0, wall_s = 0.0;
   for (std::size_t c = 0; c < chunks_.size(); ++c) {
@@ -418,7 +506,7 @@ void Simulation::fused_pass(double dt, bool drift_next) {
 // First the spills onto the chunk's particles (only touching pairs across a chunk boundary), in
 // the order of their chunks; then the closing half kick (and the next step's opening one).
 void Simulation::kick_chunk(std::size_t c, std::uint64_t pass, double dt, bool drift_next,
-                            bool& moved_far) {
+                            const SlurryKick* slurry, bool& moved_far) {
   schedule_.wait_for_sources(c, pass);
   const auto t0 = Clock::now();
   ParticleStore& p = particles_;
@@ -442,11 +530,19 @@ void Simulation::kick_chunk(std::size_t c, std::uint64_t pass, double dt, bool d
        p.mass_kg.data(), p.inertia_kg_m2.data(), p.inv_mass_1_kg.data(),
        p.inv_inertia_1_kg_m2.data(), position_at_build_m_.data(), next_position_m_.data(),
        next_velocity_m_s_.data(), next_angular_velocity_rad_s_.data(), p.force_N.data(),
-       p.torque_N_m.data()});
+       p.torque_N_m.data(), p.radius_m.data(), slurry ? drag_coefficient_.data() : nullptr,
+       slurry ? drag_force_N_.data() : nullptr, slurry ? drag_torque_N_m_.data() : nullptr},
+      slurry);
   moved_far = moved_far || sums.moved_far;
   buf.step[Store::kinetic_translational] = sums.translational_J;
   buf.step[Store::kinetic_rotational] = sums.rotational_J;
   buf.step[Store::gravitational] = sums.gravitational_J;
+  if (slurry != nullptr) {
+    buf.step.channel_J[Channel::drag] += sums.fluid.drag_J;
+    buf.step.channel_J[Channel::rotational_drag] += sums.fluid.rotational_drag_J;
+    buf.step.channel_J[Channel::fluid_work] += sums.fluid.fluid_work_J;
+    buf.fluid_next = sums.fluid_next;
+  }
   buf.cost_s += seconds_since(t0);
 }
 
@@ -455,6 +551,14 @@ void Simulation::merge_chunks() {
   ledger_.stored = {};
   for (GroupLoad& l : group_loads_) l = GroupLoad{};
   std::fill(shape_force_N_.begin(), shape_force_N_.end(), Vec3{});
+  if (settings_.slurry.present) {
+    // The opening half kick that the last pass (or this step's drift) made belongs here.
+    ledger_.channel_J[Channel::drag] += fluid_pending_.drag_J;
+    ledger_.channel_J[Channel::rotational_drag] += fluid_pending_.rotational_drag_J;
+    ledger_.channel_J[Channel::fluid_work] += fluid_pending_.fluid_work_J;
+    fluid_pending_ = {};
+    for (const ChunkResults& b : chunks_) fluid_pending_ += b.fluid_next;
+  }
   for (const ChunkResults& b : chunks_) {
     const EnergyLedger& s = b.step;
     ledger_.channel_J += s.channel_J;

@@ -10,6 +10,8 @@
 #include "stirdem/contact/contact_state.hpp"
 #include "stirdem/dynamics/body_forces.hpp"
 #include "stirdem/dynamics/energy_ledger.hpp"
+#include "stirdem/dynamics/slurry_body.hpp"
+#include "stirdem/dynamics/velocity_verlet.hpp"
 #include "stirdem/engine/chunk_schedule.hpp"
 #include "stirdem/engine/contact_pass.hpp"
 #include "stirdem/engine/contact_pool.hpp"
@@ -140,8 +142,15 @@ class Simulation {
   void forces_and_kick(double dt, bool drift_next);
   template <NormalLaw Law>
   void fused_pass(double dt, bool drift_next);
-  void kick_chunk(std::size_t c, std::uint64_t pass, double dt, bool drift_next, bool& moved_far);
+  void kick_chunk(std::size_t c, std::uint64_t pass, double dt, bool drift_next,
+                  const SlurryKick* slurry, bool& moved_far);
   void merge_chunks();  // the chunks' results, in chunk order: ledger, loads, events
+  // The slurry's body forces for this pass's forces (refreshing the drag coefficients, and the
+  // voidage they need, when `refresh`).
+  SlurryBody slurry_body(bool refresh);
+  double flow_speed_rad_s() const;
+  // The list's reach beyond contact: the skin, and a slurry's films.
+  double list_skin_m() const;
   // Event of a pair contact that is still open (its pair left the list, or the run ends).
   ContactEvent open_pair_event(const ContactState& st, std::size_t i, std::size_t j) const;
   // An increment's point and bodies for the contact of particles i and j, or of i and shape s,
@@ -183,6 +192,16 @@ class Simulation {
   bool needs_rebuild_ = true;
   std::vector<char> moved_far_;  // per thread, from the drift
   std::vector<double> thread_kick_s_;
+  // The slurry (settings_.slurry.present): each bead's drag coefficient, and the drag force and
+  // torque in its forces; the flow's speed that set the forces in the particles' arrays; the
+  // energies of an opening half kick made by the last pass, which belong to this step.
+  std::optional<VoidageGrid> voidage_;
+  std::vector<double> drag_coefficient_;
+  std::vector<Vec3> drag_force_N_;
+  std::vector<Vec3> drag_torque_N_m_;
+  double forces_flow_speed_rad_s_ = 0.0;
+  FluidSums fluid_pending_;
+  std::vector<FluidSums> thread_fluid_;
 
   double time_s_ = 0.0;
   std::vector<double> group_angle_rad_;

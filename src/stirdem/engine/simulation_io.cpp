@@ -64,6 +64,13 @@ void Simulation::save(ByteWriter& out) const {
       if (beside.records) put_record(out, pool.records[k]);
     }
   }
+  out.put_vector(drag_coefficient_);
+  out.put_vector(drag_force_N_);
+  out.put_vector(drag_torque_N_m_);
+  out.put(forces_flow_speed_rad_s_);
+  out.put(fluid_pending_.drag_J);
+  out.put(fluid_pending_.rotational_drag_J);
+  out.put(fluid_pending_.fluid_work_J);
   save_ledger(out, ledger_);
   for (const GroupLoad& g : group_loads_) out.put(g.torque_N_m), out.put(g.power_W);
   out.put_vector(shape_force_N_);
@@ -150,6 +157,16 @@ void Simulation::load(ByteReader& in) {
       if (slot != kNoContact && (chunk_of_slot(slot) >= pool_count ||
                                  index_of_slot(slot) >= pools_[chunk_of_slot(slot)].states.size()))
         in.fail("a contact slot past its pool");
+  in.get_vector(drag_coefficient_);
+  in.get_vector(drag_force_N_);
+  in.get_vector(drag_torque_N_m_);
+  if (settings_.slurry.present && initialized_ &&
+      (drag_coefficient_.size() != n || drag_force_N_.size() != n || drag_torque_N_m_.size() != n))
+    in.fail("slurry arrays of another length than the particles");
+  in.get(forces_flow_speed_rad_s_);
+  in.get(fluid_pending_.drag_J);
+  in.get(fluid_pending_.rotational_drag_J);
+  in.get(fluid_pending_.fluid_work_J);
   load_ledger(in, ledger_);
   for (GroupLoad& g : group_loads_) in.get(g.torque_N_m), in.get(g.power_W);
   in.get_vector(shape_force_N_);

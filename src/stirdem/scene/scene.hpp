@@ -8,6 +8,7 @@
 
 #include "stirdem/contact/contact_model.hpp"
 #include "stirdem/core/vec3.hpp"
+#include "stirdem/dynamics/slurry.hpp"
 #include "stirdem/geometry/shape.hpp"
 #include "stirdem/particles/material.hpp"
 
@@ -18,6 +19,7 @@ struct SimulationSettings {
   Vec3 gravity_m_s2{0.0, 0.0, -9.81};
   double neighbor_skin_m = 0.0;  // Verlet skin; rebuild when a particle moved half of it
   int threads = 1;
+  SlurrySettings slurry;  // dry unless present
 };
 
 // Everything the contacts and walls are made of; fixed for a run. Each shape is a surface with

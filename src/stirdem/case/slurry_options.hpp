@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The [slurry] table of scene and mill cases: what the slurry is (given, or mixed from its
+// recipe), how it is assumed to move, and which of its forces act.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "stirdem/case/case_schema.hpp"
+#include "stirdem/case/option_table.hpp"
+#include "stirdem/dynamics/slurry.hpp"
+#include "stirdem/geometry/shape.hpp"
+
+namespace stirdem {
+
+TableSpec slurry_table(CaseKind kind);
+
+// A case's slurry as read: the settings the engine takes and, where it was mixed, its recipe's
+// properties (for the check's report).
+struct CaseSlurry {
+  SlurrySettings settings;
+  std::optional<SlurryProperties> mixed;
+};
+
+// The slurry of `table` (read from [slurry]); `flow_group` is the group whose speed a turning
+// flow follows (a mill's stirrer; a scene names it), `r_min`/`r_max` the smallest and largest
+// particle radius (for the defaults of the films and the voidage cells).
+CaseSlurry read_slurry(const OptionValues& table, const std::vector<ShapeGroup>& groups,
+                       int flow_group, double r_min_m, double r_max_m);
+
+// Refuses films too stiff for the explicit step: against a wall (the stiffest case: R* = R,
+// m* = m), the film's c = 6 pi mu R^2 / h at the roughness gap must keep c dt / m <= 0.5 for
+// the bead of the least density x radius, `min_density_radius` (kg/m2).
+void check_film_step(const OptionValues& table, const SlurrySettings& s, double time_step_s,
+                     double min_density_radius_kg_m2);
+
+// The check's lines about it.
+std::string describe_slurry(const CaseSlurry& s);
+
+}  // namespace stirdem

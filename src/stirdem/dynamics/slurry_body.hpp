@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The slurry's forces on each bead apart from the films between surfaces: buoyancy (in the
+// potential energy: the bead's weight less the fluid's), drag against the assumed flow, the
+// pressure gradient that turns a rotating flow, and rotational drag. And the energy they move
+// in a half kick, split exactly: a force F held while the velocity goes from v_a to v_b does
+// the work F . (v_a + v_b)/2 h; of the drag's F_d . v, F_d . u is the flow's work on the bead
+// and F_d . (u - v) what the drag dissipates.
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <unordered_map>
+#include <vector>
+
+#include "stirdem/core/vec3.hpp"
+#include "stirdem/dynamics/slurry.hpp"
+
+namespace stirdem {
+
+// The fluid's share of the volume around each point: the beads' volumes (each wholly in the
+// cell of its centre) over the volume of the cell inside the fluid's domain, on a lattice of
+// cubic cells; at least 1 - 0.74 (the densest packing), so that a cell cut by a wall or holding
+// one bead of another cell's share cannot make the drag blow up.
+class VoidageGrid {
+ public:
+  static constexpr double kLeast = 0.26;
+  // `inside(x)`: whether the point is in the fluid's domain (out of every static wall); each
+  // cell's fluid volume is sampled at 4^3 points, once.
+  VoidageGrid(double cell_m, std::function<bool(const Vec3&)> inside);
+  void build(std::span<const Vec3> position_m, std::span<const double> radius_m);
+  double voidage_at(const Vec3& x) const;
+
+ private:
+  long long key(long long ix, long long iy, long long iz) const;
+  double fluid_fraction(long long ix, long long iy, long long iz);
+
+  double cell_m_ = 0.0;
+  std::function<bool(const Vec3&)> inside_;
+  long long lo_[3]{}, dims_[3]{};
+  std::vector<double> voidage_;  // by cell of the box around the beads
+  std::unordered_map<long long, double> fluid_fraction_;
+};
+
+// The slurry's sums of a half kick (or of many), in J.
+struct FluidSums {
+  double drag_J = 0.0;
+  double rotational_drag_J = 0.0;
+  double fluid_work_J = 0.0;
+  FluidSums& operator+=(const FluidSums& o) {
+    drag_J += o.drag_J;
+    rotational_drag_J += o.rotational_drag_J;
+    fluid_work_J += o.fluid_work_J;
+    return *this;
+  }
+};
+
+// The forces of one pass: the settings, the flow's angular speed and the voidage.
+struct SlurryBody {
+  const SlurrySettings* settings = nullptr;
+  Vec3 gravity_m_s2;
+  double flow_speed_rad_s = 0.0;  // the flow's angular speed (solid_body)
+  const VoidageGrid* voidage = nullptr;
+  bool refresh = false;  // new drag coefficients at this pass's forces
+
+  static double volume_m3(double radius_m) { return 4.0 / 3.0 * pi * radius_m * radius_m * radius_m; }
+  // The weight less the buoyancy, (m - rho_f V) g, and its potential energy.
+  Vec3 apparent_weight_N(double mass_kg, double radius_m) const {
+    return gravity_m_s2 * (mass_kg - settings->density_kg_m3 * volume_m3(radius_m));
+  }
+  double potential_J(double mass_kg, double radius_m, const Vec3& x) const {
+    return -((mass_kg - settings->density_kg_m3 * volume_m3(radius_m)) * dot(gravity_m_s2, x));
+  }
+  Vec3 flow_angular_velocity_rad_s() const {
+    return settings->flow.kind == FluidFlow::Kind::solid_body
+               ? settings->flow.axis * flow_speed_rad_s
+               : Vec3{};
+  }
+  // The flow's velocity at x.
+  Vec3 flow_velocity_m_s(const Vec3& x) const {
+    if (settings->flow.kind == FluidFlow::Kind::rest) return {};
+    return cross(flow_angular_velocity_rad_s(), x - settings->flow.axis_point_m);
+  }
+  // -V grad p less the hydrostatic part (in the apparent weight): the centripetal push
+  // -rho_f V Omega^2 r that a turning fluid exerts on what it holds.
+  Vec3 turning_pressure_N(double radius_m, const Vec3& x) const {
+    if (settings->flow.kind == FluidFlow::Kind::rest) return {};
+    const Vec3 d = x - settings->flow.axis_point_m;
+    const Vec3 radial = d - settings->flow.axis * dot(d, settings->flow.axis);
+    return radial * (-settings->density_kg_m3 * volume_m3(radius_m) * flow_speed_rad_s *
+                     flow_speed_rad_s);
+  }
+
+  // A bead's body force and torque at (x, v, w); its drag force and torque are kept apart too
+  // (for the energies of its kicks), its drag coefficient renewed when `refresh`.
+  void set(double mass_kg, double radius_m, const Vec3& x, const Vec3& v, const Vec3& w,
+           double& drag_coefficient, Vec3& drag_N, Vec3& drag_torque_N_m, Vec3& force_N,
+           Vec3& torque_N_m) const {
+    const Vec3 u = flow_velocity_m_s(x);
+    if (refresh)
+      drag_coefficient = drag_coefficient_N_s_m(
+          settings->drag, settings->density_kg_m3, settings->viscosity_Pa_s, radius_m,
+          norm(u - v), voidage != nullptr ? voidage->voidage_at(x) : 1.0);
+    drag_N = (u - v) * drag_coefficient;
+    drag_torque_N_m =
+        settings->rotational_drag
+            ? (flow_angular_velocity_rad_s() - w) *
+                  rotational_drag_coefficient_N_m_s(settings->viscosity_Pa_s, radius_m)
+            : Vec3{};
+    force_N = apparent_weight_N(mass_kg, radius_m) + turning_pressure_N(radius_m, x) + drag_N;
+    torque_N_m = drag_torque_N_m;
+  }
+
+  // The energy of a half kick of length h at x, from (v_a, w_a) to (v_b, w_b), under the drag
+  // force and torque set at x (with this body's flow speed).
+  void add_half_kick(FluidSums& s, const Vec3& x, double radius_m, const Vec3& drag_N,
+                     const Vec3& drag_torque_N_m, const Vec3& v_a, const Vec3& v_b,
+                     const Vec3& w_a, const Vec3& w_b, double h) const {
+    const Vec3 u = flow_velocity_m_s(x);
+    const Vec3 v_mean = (v_a + v_b) * 0.5;
+    s.drag_J += dot(drag_N, u - v_mean) * h;
+    s.fluid_work_J += (dot(drag_N, u) + dot(turning_pressure_N(radius_m, x), v_mean)) * h;
+    if (settings->rotational_drag) {
+      const Vec3 omega_f = flow_angular_velocity_rad_s();
+      s.rotational_drag_J += dot(drag_torque_N_m, omega_f - (w_a + w_b) * 0.5) * h;
+      s.fluid_work_J += dot(drag_torque_N_m, omega_f) * h;
+    }
+  }
+};
+
+}  // namespace stirdem

@@ -1,0 +1,199 @@
+// SPDX-License-Identifier: MIT
+// The slurry, through scene cases (issue 14's verification): a bead settling in a viscous
+// fluid reaches the Stokes and the Schiller-Naumann terminal velocity; a bead pressed onto a
+// wall through a squeeze film thins it as h0 exp(-F t / (6 pi mu R^2)); the ledger balances
+// with every fluid channel on, in a stirred box under a turning flow.
+
+#include <gtest/gtest.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "stirdem/case/scene_case.hpp"
+#include "stirdem/core/constants.hpp"
+#include "stirdem/engine/simulation.hpp"
+#include "support/scenes.hpp"
+
+namespace stirdem {
+namespace {
+
+// A scene of one bead of radius r and density rho_p at rest at height z0 (a floor at z = 0),
+// the given [slurry] table, run for `duration` s at `dt`.
+SceneCase one_bead(double r, double rho_p, double z0, double duration, double dt,
+                   const std::string& slurry) {
+  const std::string text = fmt::format(R"(
+[run]
+duration_s = {}
+time_step_s = {}
+
+[[material]]
+name = "bead"
+density_kg_m3 = {}
+
+[[material]]
+name = "steel"
+density_kg_m3 = 7800
+
+[contact]
+normal_stiffness_N_m = 1e2
+
+[[shape]]
+kind = "plane"
+point_m = [0, 0, 0]
+normal = [0, 0, 1]
+material = "steel"
+
+[[particle]]
+position_m = [0, 0, {}]
+radius_m = {}
+material = "bead"
+
+[slurry]
+{}
+)",
+                                       duration, dt, rho_p, z0, r, slurry);
+  return parse_scene_case(text, "slurry_scene.toml");
+}
+
+Simulation simulation_of(const SceneCase& c) {
+  Simulation sim(c.setup, c.settings);
+  for (const ParticleInit& p : c.particles) sim.add_particle(p);
+  sim.initialize();
+  return sim;
+}
+
+TEST(Slurry, ABeadSettlesAtTheStokesVelocity) {
+  // 1 mm glass in a viscous syrup: Re ~ 1e-8, so Schiller-Naumann is Stokes to 1e-6; the
+  // velocity relaxes in 2 rho_p R^2 / (9 mu) = 14 us, and 0.3 ms are 21 relaxation times.
+  const double r = 5e-4, rho_p = 2500, rho_f = 1400, mu = 10.0, g = 9.81;
+  const SceneCase c = one_bead(
+      r, rho_p, 0.05, 3e-4, 1e-7,
+      fmt::format("density_kg_m3 = {}\nviscosity_Pa_s = {}\ndrag = \"schiller_naumann\"\n"
+                  "closure = \"none\"",
+                  rho_f, mu));
+  Simulation sim = simulation_of(c);
+  const EnergyLedger start = sim.ledger();
+  while (sim.time_s() < c.duration_s) sim.step();
+  const double stokes = 2.0 * (rho_p - rho_f) * g * r * r / (9.0 * mu);  // Stokes 1851
+  EXPECT_NEAR(-sim.particles().velocity_m_s[0].z / stokes, 1.0, 1e-3);
+  // What the buoyant weight gave up went into the drag, to the integrator's error.
+  const BalanceTerms b = balance_terms(start, sim.ledger());
+  EXPECT_GT(b.dissipated_J, 0.0);
+  EXPECT_NEAR(sim.ledger().channel_J[Channel::drag], b.dissipated_J, 0.0);
+  EXPECT_LT(std::abs(b.residual_J), 1e-6 * b.dissipated_J);
+  EXPECT_EQ(sim.ledger().channel_J[Channel::fluid_work], 0.0);  // the fluid is at rest
+}
+
+// The terminal velocity where the buoyant weight meets Schiller and Naumann's drag,
+// (rho_p - rho_f) V g = 1/2 rho_f C_d pi R^2 v^2 with C_d = 24/Re (1 + 0.15 Re^0.687), by
+// bisection.
+double schiller_naumann_terminal(double r, double rho_p, double rho_f, double mu, double g) {
+  const double weight = (rho_p - rho_f) * 4.0 / 3.0 * pi * r * r * r * g;
+  double lo = 0.0, hi = 10.0;
+  for (int k = 0; k < 200; ++k) {
+    const double v = 0.5 * (lo + hi);
+    const double re = rho_f * 2 * r * v / mu;
+    const double drag = 0.5 * rho_f * 24.0 / re * (1 + 0.15 * std::pow(re, 0.687)) * pi * r * r * v * v;
+    (drag < weight ? lo : hi) = v;
+  }
+  return 0.5 * (lo + hi);
+}
+
+TEST(Slurry, ABeadSettlesAtTheSchillerNaumannVelocityNearRe100) {
+  // 1 mm glass in water: v_t ~ 0.15 m/s, Re ~ 150, where the Stokes velocity (0.82 m/s) is
+  // five times too fast.
+  const double r = 5e-4, rho_p = 2500, rho_f = 998.2, mu = 1.002e-3, g = 9.81;
+  const SceneCase c = one_bead(
+      r, rho_p, 1.0, 0.3, 1e-5,
+      fmt::format("density_kg_m3 = {}\nviscosity_Pa_s = {}\ndrag = \"schiller_naumann\"\n"
+                  "drag_refresh_steps = 1",
+                  rho_f, mu));
+  Simulation sim = simulation_of(c);
+  while (sim.time_s() < c.duration_s) sim.step();
+  const double v_t = schiller_naumann_terminal(r, rho_p, rho_f, mu, g);
+  const double re = rho_f * 2 * r * v_t / mu;
+  EXPECT_GT(re, 80.0);
+  EXPECT_LT(re, 200.0);
+  EXPECT_NEAR(-sim.particles().velocity_m_s[0].z / v_t, 1.0, 1e-3);
+}
+
+TEST(Slurry, ASqueezeFilmThinsExponentially) {
+  // A 2 mm steel bead on a steel floor under its buoyant weight F, through a film of an oil:
+  // 6 pi mu R^2 dh/dt = -F h, so h = h0 exp(-F t / (6 pi mu R^2)) (Reynolds' film; the bead's
+  // inertia, m h / (6 pi mu R^2) = 0.17 ms at h0, against 34 ms).
+  const double r = 1e-3, rho_p = 7800, rho_f = 960, mu = 0.5, g = 9.81, h0 = 5e-5;
+  const double duration = 0.1;
+  const SceneCase c = one_bead(
+      r, rho_p, r + h0, duration, 1e-6,
+      fmt::format("density_kg_m3 = {}\nviscosity_Pa_s = {}\ndrag = \"none\"\nfilm_gap_m = {}\n"
+                  "roughness_m = 1e-6",
+                  rho_f, mu, 2 * h0));
+  Simulation sim = simulation_of(c);
+  const double weight = (rho_p - rho_f) * 4.0 / 3.0 * pi * r * r * r * g;
+  const double rate = weight / (6 * pi * mu * r * r);
+  double worst = 0.0;
+  int checked = 0;
+  const EnergyLedger start = sim.ledger();
+  while (sim.time_s() < duration) {
+    sim.step();
+    if (sim.step_count() % 10000 == 0) {
+      const double h = sim.particles().position_m[0].z - r;
+      worst = std::max(worst, std::abs(h / (h0 * std::exp(-rate * sim.time_s())) - 1.0));
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 9);
+  EXPECT_GT(rate * duration, 2.5);  // the film thinned more than tenfold
+  EXPECT_LT(worst, 0.02);
+  EXPECT_TRUE(sim.touching_shapes().empty());
+  // The weight's work went into the film (and the floor's share of it is all of it).
+  const BalanceTerms b = balance_terms(start, sim.ledger());
+  EXPECT_NEAR(sim.ledger().channel_J[Channel::lubrication], b.dissipated_J, 0.0);
+  EXPECT_NEAR(sim.ledger().surface_channel_J[0][Channel::lubrication], b.dissipated_J,
+              1e-12 * b.dissipated_J);
+  EXPECT_LT(std::abs(b.residual_J), 1e-3 * b.dissipated_J);
+}
+
+TEST(Slurry, TheLedgerBalancesInAStirredBoxUnderATurningFlow) {
+  // Beads stirred by a paddle in a slurry that turns with it: drag (Di Felice, the voidage of
+  // cells), rotational drag, squeeze films, contacts with friction. Over windows of 2000
+  // steps, the stirrer's and the flow's work is the change of stored energy and the losses to
+  // 0.5 % of the work.
+  ContactSpec spec;
+  spec.restitution = 0.5;
+  spec.sliding_friction = 0.3;
+  spec.normal_stiffness_N_m = 2e4;
+  Simulation dry = test::stirred_box(300, spec, 2);
+  SimulationSettings s = dry.settings();
+  s.slurry.present = true;
+  s.slurry.density_kg_m3 = 1400;
+  s.slurry.viscosity_Pa_s = 0.05;
+  s.slurry.drag = DragLaw::di_felice;
+  s.slurry.voidage_cell_m = 0.008;
+  s.slurry.drag_refresh_steps = 10;
+  s.slurry.rotational_drag = true;
+  s.slurry.flow = {FluidFlow::Kind::solid_body, 0, 0.5, {0.0225, 0.0225, 0}, {0, 0, 1}};
+  s.slurry.lubrication = {s.slurry.viscosity_Pa_s, 1e-4, 1e-6};
+  Simulation sim(dry.setup(), s);
+  for (std::size_t i = 0; i < dry.particles().size(); ++i)
+    sim.add_particle({dry.particles().position_m[i], dry.particles().velocity_m_s[i], {},
+                      dry.particles().radius_m[i], dry.particles().material[i]});
+  sim.initialize();
+  for (int k = 0; k < 4000; ++k) sim.step();  // the flow and the beads get going
+  for (int window = 0; window < 5; ++window) {
+    const EnergyLedger a = sim.ledger();
+    for (int k = 0; k < 2000; ++k) sim.step();
+    const BalanceTerms b = balance_terms(a, sim.ledger());
+    const ChannelEnergies lost = sim.ledger().channel_J - a.channel_J;
+    EXPECT_GT(lost[Channel::drag], 0.0);
+    EXPECT_GT(lost[Channel::rotational_drag], 0.0);
+    EXPECT_GT(lost[Channel::lubrication], 0.0);
+    EXPECT_GT(lost[Channel::fluid_work], 0.0);
+    EXPECT_LT(std::abs(b.residual_J), 5e-3 * b.work_in_J) << "window " << window;
+  }
+}
+
+}  // namespace
+}  // namespace stirdem
