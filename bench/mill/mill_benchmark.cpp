@@ -70,7 +70,20 @@ struct Options {
       std::string(STIRDEM_SOURCE_DIR) + "/examples/06_lab_mill_real_beads/case.toml";
   bool json = false;
   std::string wear_recorders = "off";  // the fields and wear recorders: off, on, or both
+  std::string slurry = "off";          // the lab's slurry (examples/10): off, on, or both
 };
+
+// The slurry of the lab mill wet (examples/10_lab_mill_wet): the seed's 850 g of silica sand in
+// 850 g of water, turning with the stirrer at half its speed; drag, rotational drag and films.
+constexpr const char* kLabSlurry = R"(
+[slurry]
+solids_mass_kg = 0.85
+solids_density_kg_m3 = 2670
+water_mass_kg = 0.85
+flow = "solid_body"
+flow_speed_fraction = 0.5
+rotational_drag = true
+)";
 
 // The lab case text grown (or shrunk) to about `beads` beads: every length scaled, or, wide,
 // only the lengths across the axis.
@@ -144,6 +157,7 @@ void prepare(const MillCase& case_in, const fs::path& path, int threads) {
 struct Result {
   long beads = 0;
   bool wear_recorders = false;  // the fields and wear recorders on
+  bool slurry = false;          // the lab's slurry on
   std::string grow;
   long steps = 0;
   int threads = 0;
@@ -164,6 +178,7 @@ nlohmann::json to_json(const Result& r) {
   const double rest = std::max(0.0, wall - r.phases.total() - r.recorders_s);  // step bookkeeping
   return {{"beads", r.beads},
           {"fields_and_wear", r.wear_recorders},
+          {"slurry", r.slurry},
           {"grow", r.grow},
           {"steps", r.steps},
           {"threads", r.threads},
@@ -190,13 +205,13 @@ fs::path cache_path(const Options& o, long beads) {
          fmt::format("mill_{}{}.checkpoint", o.grow == "wide" ? "wide_" : "", beads);
 }
 
-MillCase grown_case(const Options& o, long beads) {
+MillCase grown_case(const Options& o, long beads, bool wet = false) {
   const std::string lab_text = [&] {
     std::ifstream f(o.lab_case);
     if (!f) throw std::runtime_error("cannot read " + o.lab_case);
     return std::string(std::istreambuf_iterator<char>(f), {});
   }();
-  return parse_mill_case(scaled_case(lab_text, beads, o.grow),
+  return parse_mill_case(scaled_case(lab_text, beads, o.grow) + (wet ? kLabSlurry : ""),
                          fmt::format("lab mill grown {} to {} beads", o.grow, beads));
 }
 
@@ -207,17 +222,17 @@ MillCase with_recorders(MillCase c, bool on) {
   return c;
 }
 
-// The recorder settings to time: off, on, or each (side by side).
-std::vector<bool> recorder_settings(const Options& o) {
-  if (o.wear_recorders == "both") return {false, true};
-  return {o.wear_recorders == "on"};
+// The settings to time of an off/on/both option: off, on, or each (side by side).
+std::vector<bool> settings_of(const std::string& option) {
+  if (option == "both") return {false, true};
+  return {option == "on"};
 }
 
 // A grown mill loaded from its cached state and warmed up, ready for timed windows.
 class TimedMill {
  public:
-  TimedMill(const Options& o, long beads, int threads, bool wear_recorders)
-      : case_(with_recorders(grown_case(o, beads), wear_recorders)), sim_(case_.setup, [&] {
+  TimedMill(const Options& o, long beads, int threads, bool wear_recorders, bool wet)
+      : case_(with_recorders(grown_case(o, beads, wet), wear_recorders)), sim_(case_.setup, [&] {
           SimulationSettings settings = case_.settings;
           settings.threads = threads;
           return settings;
@@ -232,6 +247,7 @@ class TimedMill {
     }
     result_.beads = static_cast<long>(sim_.particles().size());
     result_.wear_recorders = wear_recorders;
+    result_.slurry = wet;
     result_.grow = o.grow;
     result_.threads = threads;
   }
@@ -261,6 +277,7 @@ class TimedMill {
     } else if (r.steps == 0 || wall_s < r.wall_s) {
       r = Result{.beads = r.beads,
                  .wear_recorders = r.wear_recorders,
+                 .slurry = r.slurry,
                  .grow = r.grow,
                  .steps = steps,
                  .threads = r.threads,
@@ -293,8 +310,8 @@ long window_steps(const Options& o, long beads) {
 }
 
 // One measurement (in the child process).
-Result measure(const Options& o, long beads, int threads, bool wear_recorders) {
-  TimedMill mill(o, beads, threads, wear_recorders);
+Result measure(const Options& o, long beads, int threads, bool wear_recorders, bool wet) {
+  TimedMill mill(o, beads, threads, wear_recorders, wet);
   // The machine is shared (a virtual machine): the best of --repeat windows is the one least
   // disturbed.
   for (int k = 0; k < o.repeat; ++k) mill.window(window_steps(o, mill.beads()), false);
@@ -308,8 +325,9 @@ Result measure(const Options& o, long beads, int threads, bool wear_recorders) {
 std::vector<Result> measure_side_by_side(const Options& o, int threads) {
   std::vector<std::unique_ptr<TimedMill>> mills;
   for (long beads : o.sizes)
-    for (bool on : recorder_settings(o))
-      mills.push_back(std::make_unique<TimedMill>(o, beads, threads, on));
+    for (bool on : settings_of(o.wear_recorders))
+      for (bool wet : settings_of(o.slurry))
+        mills.push_back(std::make_unique<TimedMill>(o, beads, threads, on, wet));
   for (int round = 0; round < o.repeat; ++round)
     for (std::size_t k = 0; k < mills.size(); ++k) {
       TimedMill& m = *mills[round % 2 == 0 ? k : mills.size() - 1 - k];
@@ -324,6 +342,7 @@ Result from_json(const nlohmann::json& j) {
   Result r;
   r.beads = j["beads"];
   r.wear_recorders = j["fields_and_wear"];
+  r.slurry = j["slurry"];
   r.grow = j["grow"];
   r.steps = j["steps"];
   r.threads = j["threads"];
@@ -408,6 +427,11 @@ int run(int argc, char** argv) {
                  "the fields and wear recorders ([fields] and [wear] record = true, default "
                  "cells): off, on, or both (each timed; side by side, in alternating windows)")
       ->check(CLI::IsMember({"off", "on", "both"}));
+  app.add_option("--slurry", o.slurry,
+                 "the lab's slurry (examples/10_lab_mill_wet's [slurry]: drag, rotational drag, "
+                 "squeeze films): off, on, or both (each timed; side by side, in alternating "
+                 "windows)")
+      ->check(CLI::IsMember({"off", "on", "both"}));
   CLI11_PARSE(app, argc, argv);
 
   nlohmann::json all = nlohmann::json::array();
@@ -441,16 +465,17 @@ int run(int argc, char** argv) {
         r.peak_rss_bytes / 1048576.0, j["simulation_bytes_per_bead"].get<double>());
     std::printf(
         "%8s per bead: %.2f pair and %.2f shape list entries; a rebuild every %.0f steps (grown "
-        "%s)%s\n",
+        "%s)%s%s\n",
         "", r.pair_entries_per_bead, r.wall_entries_per_bead, r.steps_per_build, r.grow.c_str(),
-        r.wear_recorders ? "; fields and wear recorded" : "");
+        r.wear_recorders ? "; fields and wear recorded" : "", r.slurry ? "; wet" : "");
     std::fflush(stdout);
   };
   for (int threads : o.threads) {
     if (!side_by_side) {
       for (long beads : o.sizes)
-        for (bool on : recorder_settings(o))
-          report(in_child([&] { return std::vector{measure(o, beads, threads, on)}; })[0]);
+        for (bool on : settings_of(o.wear_recorders))
+          for (bool wet : settings_of(o.slurry))
+            report(in_child([&] { return std::vector{measure(o, beads, threads, on, wet)}; })[0]);
       continue;
     }
     const std::vector<Result> results = in_child([&] { return measure_side_by_side(o, threads); });

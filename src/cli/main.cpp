@@ -15,7 +15,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"stirdem: discrete element simulation of stirred media mills"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "stirdem 0.1.0");
+  app.set_version_flag("--version", "stirdem " STIRDEM_VERSION);
   // A command-line mistake is one line, as every other mistake is.
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
     return "stirdem: error: " + std::string(e.what()) + " (stirdem --help)\n";

@@ -48,6 +48,7 @@ std::string channel_list(const ChannelEnergies& values, double per, const char* 
   std::string text;
   for (const ChannelInfo& c : kChannels) {
     if (c.role != ChannelRole::loss) continue;
+    if (c.mode == LossMode::fluid && values[c.channel] == 0.0) continue;  // (dry)
     text += fmt::format("{}{} ", text.empty() ? "" : ", ", c.name);
     text += fmt::format(fmt::runtime(format), values[c.channel] / per);
   }
@@ -212,17 +213,25 @@ void report_mill_run(const MillRunSummary& s, const RunDirectory& dir, int& exit
       "media\n",
       s.power.mean, s.power.standard_error, s.torque_mean_N_m,
       s.media_mass_kg > 0 ? s.power.mean / s.media_mass_kg : 0.0);
-  fmt::print("dissipation: {:.4g} W = normal {:.1f} % + shear {:.1f} % + rolling {:.1f} % ({})\n",
+  if (s.wet)
+    fmt::print(
+        "with the slurry: the flow's work on the beads {:.4g} W; stirrer and flow {:.4g} +- "
+        "{:.2g} W\n",
+        s.channel_W[Channel::fluid_work], s.power_with_flow.mean, s.power_with_flow.standard_error);
+  fmt::print("dissipation: {:.4g} W = normal {:.1f} % + shear {:.1f} % + rolling {:.1f} %{} ({})\n",
              d, pct(s.channel_W.sum(LossMode::normal)), pct(s.channel_W.sum(LossMode::shear)),
-             pct(s.channel_W.sum(LossMode::rolling)), channel_list(s.channel_W, 1.0, "{:.4g} W"));
+             pct(s.channel_W.sum(LossMode::rolling)),
+             s.wet ? fmt::format(" + slurry {:.1f} %", pct(s.fluid_dissipation_W())) : "",
+             channel_list(s.channel_W, 1.0, "{:.4g} W"));
   const BalanceTerms& b = s.balance_J;
   fmt::print(
-      "balance over the sampling window: stirrer {:.4g} W = dissipation {:.4g} W + change of "
+      "balance over the sampling window: {} {:.4g} W = dissipation {:.4g} W + change of "
       "stored {:.3g} W (kinetic {:.3g}, potential {:.3g}, elastic {:.3g}) - stiffness work "
       "{:.3g} W + residual {:.3g} W ({:.2e} of the stirrer's work)\n",
-      s.rate_W(b.work_in_J), s.rate_W(b.dissipated_J), s.rate_W(b.stored_change_J),
-      s.rate_W(b.kinetic_change_J), s.rate_W(b.potential_change_J), s.rate_W(b.elastic_change_J),
-      s.rate_W(b.model_work_J), s.rate_W(b.residual_J), s.energy_balance_error_rel);
+      s.wet ? "stirrer and flow" : "stirrer", s.rate_W(b.work_in_J), s.rate_W(b.dissipated_J),
+      s.rate_W(b.stored_change_J), s.rate_W(b.kinetic_change_J), s.rate_W(b.potential_change_J),
+      s.rate_W(b.elastic_change_J), s.rate_W(b.model_work_J), s.rate_W(b.residual_J),
+      s.energy_balance_error_rel);
   std::string by_surface;
   for (const SurfaceFlow& f : s.surfaces)
     if (f.kind == ContactKind::bead_stirrer)

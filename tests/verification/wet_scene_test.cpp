@@ -4,8 +4,8 @@
 // wall through a squeeze film thins it as h0 exp(-F t / (6 pi mu R^2)); the ledger balances
 // with every fluid channel on, in a stirred box under a turning flow.
 
-#include <gtest/gtest.h>
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -68,11 +68,11 @@ TEST(Slurry, ABeadSettlesAtTheStokesVelocity) {
   // 1 mm glass in a viscous syrup: Re ~ 1e-8, so Schiller-Naumann is Stokes to 1e-6; the
   // velocity relaxes in 2 rho_p R^2 / (9 mu) = 14 us, and 0.3 ms are 21 relaxation times.
   const double r = 5e-4, rho_p = 2500, rho_f = 1400, mu = 10.0, g = 9.81;
-  const SceneCase c = one_bead(
-      r, rho_p, 0.05, 3e-4, 1e-7,
-      fmt::format("density_kg_m3 = {}\nviscosity_Pa_s = {}\ndrag = \"schiller_naumann\"\n"
-                  "closure = \"none\"",
-                  rho_f, mu));
+  const SceneCase c =
+      one_bead(r, rho_p, 0.05, 3e-4, 1e-7,
+               fmt::format("density_kg_m3 = {}\nviscosity_Pa_s = {}\ndrag = \"schiller_naumann\"\n"
+                           "closure = \"none\"",
+                           rho_f, mu));
   Simulation sim = simulation_of(c);
   const EnergyLedger start = sim.ledger();
   while (sim.time_s() < c.duration_s) sim.step();
@@ -95,7 +95,8 @@ double schiller_naumann_terminal(double r, double rho_p, double rho_f, double mu
   for (int k = 0; k < 200; ++k) {
     const double v = 0.5 * (lo + hi);
     const double re = rho_f * 2 * r * v / mu;
-    const double drag = 0.5 * rho_f * 24.0 / re * (1 + 0.15 * std::pow(re, 0.687)) * pi * r * r * v * v;
+    const double drag =
+        0.5 * rho_f * 24.0 / re * (1 + 0.15 * std::pow(re, 0.687)) * pi * r * r * v * v;
     (drag < weight ? lo : hi) = v;
   }
   return 0.5 * (lo + hi);
@@ -105,11 +106,11 @@ TEST(Slurry, ABeadSettlesAtTheSchillerNaumannVelocityNearRe100) {
   // 1 mm glass in water: v_t ~ 0.15 m/s, Re ~ 150, where the Stokes velocity (0.82 m/s) is
   // five times too fast.
   const double r = 5e-4, rho_p = 2500, rho_f = 998.2, mu = 1.002e-3, g = 9.81;
-  const SceneCase c = one_bead(
-      r, rho_p, 1.0, 0.3, 1e-5,
-      fmt::format("density_kg_m3 = {}\nviscosity_Pa_s = {}\ndrag = \"schiller_naumann\"\n"
-                  "drag_refresh_steps = 1",
-                  rho_f, mu));
+  const SceneCase c =
+      one_bead(r, rho_p, 1.0, 0.3, 1e-5,
+               fmt::format("density_kg_m3 = {}\nviscosity_Pa_s = {}\ndrag = \"schiller_naumann\"\n"
+                           "drag_refresh_steps = 1",
+                           rho_f, mu));
   Simulation sim = simulation_of(c);
   while (sim.time_s() < c.duration_s) sim.step();
   const double v_t = schiller_naumann_terminal(r, rho_p, rho_f, mu, g);
@@ -178,8 +179,11 @@ TEST(Slurry, TheLedgerBalancesInAStirredBoxUnderATurningFlow) {
   s.slurry.lubrication = {s.slurry.viscosity_Pa_s, 1e-4, 1e-6};
   Simulation sim(dry.setup(), s);
   for (std::size_t i = 0; i < dry.particles().size(); ++i)
-    sim.add_particle({dry.particles().position_m[i], dry.particles().velocity_m_s[i], {},
-                      dry.particles().radius_m[i], dry.particles().material[i]});
+    sim.add_particle({dry.particles().position_m[i],
+                      dry.particles().velocity_m_s[i],
+                      {},
+                      dry.particles().radius_m[i],
+                      dry.particles().material[i]});
   sim.initialize();
   for (int k = 0; k < 4000; ++k) sim.step();  // the flow and the beads get going
   for (int window = 0; window < 5; ++window) {

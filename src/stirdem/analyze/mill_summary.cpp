@@ -34,16 +34,18 @@ void summarize_sampling(MillRunSummary& s, const EnergyLedger& window_start,
     for (const ContactKindInfo& k : kContactKinds)
       s.events_per_s[index_of(k.kind)] = static_cast<double>(spectra.events(k.kind)) / window_s;
   }
-  std::vector<double> power, normal, shear, dissipation;
+  std::vector<double> power, with_flow, normal, shear, dissipation;
   double torque = 0.0;
   for (const PowerSample& p : samples) {
     power.push_back(p.power_W);
+    with_flow.push_back(p.power_W + p.channel_W[Channel::fluid_work]);
     torque += p.torque_N_m;
     normal.push_back(p.channel_W.sum(LossMode::normal));
     shear.push_back(p.channel_W.sum(LossMode::shear));
     dissipation.push_back(p.dissipation_W());
   }
   s.power = series_statistics(power);
+  s.power_with_flow = series_statistics(with_flow);
   s.normal_share_sem = ratio_standard_error(normal, dissipation);
   s.shear_share_sem = ratio_standard_error(shear, dissipation);
   s.torque_mean_N_m = samples.empty() ? 0.0 : torque / static_cast<double>(samples.size());

@@ -48,12 +48,16 @@ struct MillRunSummary {
   std::string started_from;  // another run's state it started from (empty: a fill)
   double speed_rpm = 0.0;
   double tip_speed_m_s = 0.0;
+  bool wet = false;  // with a slurry
   double wall_time_s = 0.0;
   double sampling_wall_time_s = 0.0;
   PhaseTimes phases;
 
   // Over the sampling window:
   SeriesStatistics power;  // of the intervals' power
+  // ... and of the stirrer's power with the work of the slurry's assumed flow on the beads
+  // (which the stirrer pays in the mill, through the fluid it drives).
+  SeriesStatistics power_with_flow;
   double torque_mean_N_m = 0.0;
   // Standard errors of the normal and shear shares of the dissipation, from the sampled series.
   double normal_share_sem = 0.0;
@@ -72,6 +76,7 @@ struct MillRunSummary {
   std::string figures_error;  // why the figures of the fields or maps were not drawn
 
   double dissipation_W() const { return channel_W.losses(); }
+  double fluid_dissipation_W() const { return channel_W.sum(LossMode::fluid); }
   // The balance as rates: stirrer power = dissipation + change of stored - model work +
   // residual.
   double rate_W(double energy_J) const { return sampling_s > 0.0 ? energy_J / sampling_s : 0.0; }

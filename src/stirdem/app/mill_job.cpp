@@ -164,6 +164,7 @@ class MillJob {
     s.steps_per_contact = c.steps_per_contact;
     s.speed_rpm = c.mill.speed_rpm;
     s.tip_speed_m_s = c.mill.tip_speed_m_s();
+    s.wet = c.slurry.has_value();
     s.soft_stiffness_factor = c.preparation.soft ? c.preparation.stiffness_factor : 1.0;
   }
 

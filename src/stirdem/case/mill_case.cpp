@@ -97,13 +97,6 @@ class MillReader {
       c.settings.slurry = c.slurry->settings;
     }
     choose_time_step(c, run);
-    if (slurry) {
-      double least = 1e308;
-      for (std::size_t k = 0; k < c.species.size(); ++k)
-        for (double d : c.diameters_m[k])
-          least = std::min(least, c.species[k].density_kg_m3 * 0.5 * d);
-      check_film_step(*slurry, c.settings.slurry, c.settings.time_step_s, least);
-    }
 
     const double revolution_s = c.mill.speed_rpm > 0.0 ? 60.0 / c.mill.speed_rpm : 0.0;
     c.settle_kinetic_J =
@@ -112,6 +105,15 @@ class MillReader {
     c.power_interval_s = output.optional_real("power_interval_s")
                              .value_or(revolution_s > 0.0 ? revolution_s / 32.0 : 0.01);
     read_stages(c, run, revolution_s, d_min);
+    if (slurry) {
+      // (At the longest step of the run: the soft preparation's, where it has one.)
+      double least = 1e308;
+      for (std::size_t k = 0; k < c.species.size(); ++k)
+        for (double d : c.diameters_m[k])
+          least = std::min(least, c.species[k].density_kg_m3 * 0.5 * d);
+      check_film_step(*slurry, c.settings.slurry,
+                      std::max(c.settings.time_step_s, c.preparation.time_step_s), least);
+    }
     c.spectrum_classes =
         output.text("spectrum_classes") == "log" ? SpectrumClasses::log : SpectrumClasses::linear;
     c.classes_per_decade = output.real("classes_per_decade");

@@ -91,7 +91,7 @@ TableSpec slurry_table(CaseKind kind) {
       number("voidage_cell_m", std::nullopt, "m", 0.0, inf,
              "edge of the cubic cells the voidage is averaged over (default: 4 largest "
              "diameters)"),
-      count("drag_refresh_steps", 10, 1e6,
+      count("drag_refresh_steps", 50, 1e6,
             "steps between updates of each bead's drag coefficient (and of the voidage)"),
       flag("rotational_drag", false,
            "the torque 8 pi mu R^3 (Omega_fluid - omega) on spinning beads"),
@@ -118,13 +118,13 @@ TableSpec slurry_table(CaseKind kind) {
           "table the run is dry"};
 }
 
-CaseSlurry read_slurry(const OptionValues& t, const std::vector<ShapeGroup>& groups,
-                       int flow_group, double r_min_m, double r_max_m) {
+CaseSlurry read_slurry(const OptionValues& t, const std::vector<ShapeGroup>& groups, int flow_group,
+                       double r_min_m, double r_max_m) {
   CaseSlurry c;
   SlurrySettings& s = c.settings;
   s.present = true;
-  const bool recipe = t.has("solids_mass_kg") || t.has("solids_density_kg_m3") ||
-                      t.has("water_mass_kg");
+  const bool recipe =
+      t.has("solids_mass_kg") || t.has("solids_density_kg_m3") || t.has("water_mass_kg");
   if (recipe) {
     for (const char* key : {"solids_mass_kg", "solids_density_kg_m3", "water_mass_kg"})
       if (!t.has(key))
@@ -171,8 +171,9 @@ CaseSlurry read_slurry(const OptionValues& t, const std::vector<ShapeGroup>& gro
       if (g < 0) throw InputError(t.where("flow_group") + "no [[group]] named \"" + name + "\"");
     }
     if (g < 0 || g >= static_cast<int>(groups.size()))
-      throw InputError(t.where("flow") + "a solid_body flow needs flow_group, the [[group]] "
-                                         "whose axis and speed it follows");
+      throw InputError(t.where("flow") +
+                       "a solid_body flow needs flow_group, the [[group]] "
+                       "whose axis and speed it follows");
     s.flow.kind = FluidFlow::Kind::solid_body;
     s.flow.group = g;
     s.flow.speed_fraction = t.real("flow_speed_fraction");
@@ -205,7 +206,8 @@ void check_film_step(const OptionValues& t, const SlurrySettings& s, double dt,
   if (!s.lubricates()) return;
   // c / m = 6 pi mu R^2 / (h rho 4/3 pi R^3) = 4.5 mu / (h rho R).
   constexpr double kMost = 0.5;
-  const double number = 4.5 * s.viscosity_Pa_s * dt / (s.lubrication.inner_gap_m * min_density_radius);
+  const double number =
+      4.5 * s.viscosity_Pa_s * dt / (s.lubrication.inner_gap_m * min_density_radius);
   if (number > kMost)
     throw InputError(fmt::format(
         "{}the film at the roughness gap ({} m) is too stiff for the time step {} s (its "
@@ -217,8 +219,8 @@ void check_film_step(const OptionValues& t, const SlurrySettings& s, double dt,
 
 std::string describe_slurry(const CaseSlurry& c) {
   const SlurrySettings& s = c.settings;
-  std::string out = fmt::format("slurry: {:.0f} kg/m3, {:.3g} mPa s", s.density_kg_m3,
-                                1e3 * s.viscosity_Pa_s);
+  std::string out =
+      fmt::format("slurry: {:.0f} kg/m3, {:.3g} mPa s", s.density_kg_m3, 1e3 * s.viscosity_Pa_s);
   if (c.mixed)
     out += fmt::format(" (mixed: {:.0f} cm3, solids volume fraction {:.3f})",
                        1e6 * c.mixed->volume_m3, c.mixed->solids_volume_fraction);
@@ -228,7 +230,7 @@ std::string describe_slurry(const CaseSlurry& c) {
                                                            : "no";
   out += fmt::format("; {} drag", drag);
   if (s.flow.kind == FluidFlow::Kind::solid_body)
-    out += fmt::format(" against a flow turning at {} of the group's speed", s.flow.speed_fraction);
+    out += fmt::format(" against a flow turning at {} of its group's speed", s.flow.speed_fraction);
   else
     out += " in fluid at rest";
   if (s.rotational_drag) out += ", rotational drag";

@@ -36,9 +36,8 @@ double drag_coefficient_N_s_m(DragLaw law, double density_kg_m3, double viscosit
     }
     case DragLaw::di_felice: {
       const double eps = std::clamp(voidage, 0.05, 1.0);
-      const double re =
-          std::max(particle_reynolds(density_kg_m3, viscosity_Pa_s, d, eps * relative_speed_m_s),
-                   1e-12);
+      const double re = std::max(
+          particle_reynolds(density_kg_m3, viscosity_Pa_s, d, eps * relative_speed_m_s), 1e-12);
       // 1/2 rho C_d pi R^2 |u - v| = (0.63 sqrt(Re) + 4.8)^2 / 24 * 3 pi mu d / eps (C_d Re
       // written out, so that the coefficient stays finite as Re -> 0).
       const double a = 0.63 * std::sqrt(re) + 4.8;

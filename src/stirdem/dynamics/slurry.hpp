@@ -124,10 +124,10 @@ inline double wet_restitution_ratio(double stokes_number, double critical_stokes
 // shape group's angular speed (the stirrer's, in a mill).
 struct FluidFlow {
   enum class Kind : std::uint8_t { rest, solid_body } kind = Kind::rest;
-  int group = -1;                // whose angular speed (solid_body)
-  double speed_fraction = 0.0;   // of that speed
+  int group = -1;               // whose angular speed (solid_body)
+  double speed_fraction = 0.0;  // of that speed
   Vec3 axis_point_m;
-  Vec3 axis{0.0, 0.0, 1.0};      // unit
+  Vec3 axis{0.0, 0.0, 1.0};  // unit
 };
 
 // What a run's slurry is and which of its forces act. Absent (`present` false), the run is dry

@@ -64,68 +64,78 @@ struct SlurryBody {
   const VoidageGrid* voidage = nullptr;
   bool refresh = false;  // new drag coefficients at this pass's forces
 
-  static double volume_m3(double radius_m) { return 4.0 / 3.0 * pi * radius_m * radius_m * radius_m; }
-  // The weight less the buoyancy, (m - rho_f V) g, and its potential energy.
-  Vec3 apparent_weight_N(double mass_kg, double radius_m) const {
-    return gravity_m_s2 * (mass_kg - settings->density_kg_m3 * volume_m3(radius_m));
+  static double volume_m3(double radius_m) {
+    return 4.0 / 3.0 * pi * radius_m * radius_m * radius_m;
   }
-  double potential_J(double mass_kg, double radius_m, const Vec3& x) const {
-    return -((mass_kg - settings->density_kg_m3 * volume_m3(radius_m)) * dot(gravity_m_s2, x));
+
+  // The weight less the buoyancy, (m - rho_f V) g, and its potential energy.
+  Vec3 apparent_weight_N(double mass_kg, double volume_m3) const {
+    return gravity_m_s2 * (mass_kg - settings->density_kg_m3 * volume_m3);
+  }
+  double potential_J(double mass_kg, double volume_m3, const Vec3& x) const {
+    return -((mass_kg - settings->density_kg_m3 * volume_m3) * dot(gravity_m_s2, x));
   }
   Vec3 flow_angular_velocity_rad_s() const {
     return settings->flow.kind == FluidFlow::Kind::solid_body
                ? settings->flow.axis * flow_speed_rad_s
                : Vec3{};
   }
-  // The flow's velocity at x.
-  Vec3 flow_velocity_m_s(const Vec3& x) const {
-    if (settings->flow.kind == FluidFlow::Kind::rest) return {};
-    return cross(flow_angular_velocity_rad_s(), x - settings->flow.axis_point_m);
-  }
-  // -V grad p less the hydrostatic part (in the apparent weight): the centripetal push
-  // -rho_f V Omega^2 r that a turning fluid exerts on what it holds.
-  Vec3 turning_pressure_N(double radius_m, const Vec3& x) const {
+
+  // The flow where a bead of volume V is: its velocity, and -V grad p less the hydrostatic part
+  // (that is in the apparent weight): the centripetal push -rho_f V Omega^2 r that a turning
+  // fluid exerts on what it holds.
+  struct FlowAt {
+    Vec3 velocity_m_s;
+    Vec3 turning_N;
+  };
+  FlowAt flow_at(const Vec3& x, double volume_m3) const {
     if (settings->flow.kind == FluidFlow::Kind::rest) return {};
     const Vec3 d = x - settings->flow.axis_point_m;
     const Vec3 radial = d - settings->flow.axis * dot(d, settings->flow.axis);
-    return radial * (-settings->density_kg_m3 * volume_m3(radius_m) * flow_speed_rad_s *
-                     flow_speed_rad_s);
+    return {cross(flow_angular_velocity_rad_s(), radial),
+            radial * (-settings->density_kg_m3 * volume_m3 * flow_speed_rad_s * flow_speed_rad_s)};
   }
 
-  // A bead's body force and torque at (x, v, w); its drag force and torque are kept apart too
-  // (for the energies of its kicks), its drag coefficient renewed when `refresh`.
-  void set(double mass_kg, double radius_m, const Vec3& x, const Vec3& v, const Vec3& w,
-           double& drag_coefficient, Vec3& drag_N, Vec3& drag_torque_N_m, Vec3& force_N,
+  // The drag force and torque on a bead of drag coefficient beta at (v, w), the flow `at`.
+  Vec3 drag_N(double drag_coefficient, const FlowAt& at, const Vec3& v) const {
+    return (at.velocity_m_s - v) * drag_coefficient;
+  }
+  Vec3 drag_torque_N_m(double radius_m, const Vec3& w) const {
+    if (!settings->rotational_drag) return {};
+    return (flow_angular_velocity_rad_s() - w) *
+           rotational_drag_coefficient_N_m_s(settings->viscosity_Pa_s, radius_m);
+  }
+
+  // A bead's body force and torque at (x, v, w), the flow there `at`, its drag coefficient
+  // renewed first when `refresh`. (The kick that closes these forces computes the drag again
+  // from the same numbers, for its energy: nothing more is stored per bead.)
+  void set(double mass_kg, double radius_m, double volume_m3, const FlowAt& at, const Vec3& x,
+           const Vec3& v, const Vec3& w, double& drag_coefficient, Vec3& force_N,
            Vec3& torque_N_m) const {
-    const Vec3 u = flow_velocity_m_s(x);
     if (refresh)
       drag_coefficient = drag_coefficient_N_s_m(
           settings->drag, settings->density_kg_m3, settings->viscosity_Pa_s, radius_m,
-          norm(u - v), voidage != nullptr ? voidage->voidage_at(x) : 1.0);
-    drag_N = (u - v) * drag_coefficient;
-    drag_torque_N_m =
-        settings->rotational_drag
-            ? (flow_angular_velocity_rad_s() - w) *
-                  rotational_drag_coefficient_N_m_s(settings->viscosity_Pa_s, radius_m)
-            : Vec3{};
-    force_N = apparent_weight_N(mass_kg, radius_m) + turning_pressure_N(radius_m, x) + drag_N;
-    torque_N_m = drag_torque_N_m;
+          norm(at.velocity_m_s - v), voidage != nullptr ? voidage->voidage_at(x) : 1.0);
+    force_N =
+        apparent_weight_N(mass_kg, volume_m3) + at.turning_N + drag_N(drag_coefficient, at, v);
+    torque_N_m = drag_torque_N_m(radius_m, w);
   }
 
-  // The energy of a half kick of length h at x, from (v_a, w_a) to (v_b, w_b), under the drag
-  // force and torque set at x (with this body's flow speed).
-  void add_half_kick(FluidSums& s, const Vec3& x, double radius_m, const Vec3& drag_N,
-                     const Vec3& drag_torque_N_m, const Vec3& v_a, const Vec3& v_b,
-                     const Vec3& w_a, const Vec3& w_b, double h) const {
-    const Vec3 u = flow_velocity_m_s(x);
+  // The energy of a half kick of length h from (v_a, w_a) to (v_b, w_b), under the drag force
+  // and torque set where the flow is `at` (at this body's flow speed).
+  FluidSums half_kick(const FlowAt& at, const Vec3& drag_N, const Vec3& drag_torque_N_m,
+                      const Vec3& v_a, const Vec3& v_b, const Vec3& w_a, const Vec3& w_b,
+                      double h) const {
     const Vec3 v_mean = (v_a + v_b) * 0.5;
-    s.drag_J += dot(drag_N, u - v_mean) * h;
-    s.fluid_work_J += (dot(drag_N, u) + dot(turning_pressure_N(radius_m, x), v_mean)) * h;
+    FluidSums s;
+    s.drag_J = dot(drag_N, at.velocity_m_s - v_mean) * h;
+    s.fluid_work_J = (dot(drag_N, at.velocity_m_s) + dot(at.turning_N, v_mean)) * h;
     if (settings->rotational_drag) {
       const Vec3 omega_f = flow_angular_velocity_rad_s();
-      s.rotational_drag_J += dot(drag_torque_N_m, omega_f - (w_a + w_b) * 0.5) * h;
+      s.rotational_drag_J = dot(drag_torque_N_m, omega_f - (w_a + w_b) * 0.5) * h;
       s.fluid_work_J += dot(drag_torque_N_m, omega_f) * h;
     }
+    return s;
   }
 };
 

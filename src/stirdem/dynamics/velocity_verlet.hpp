@@ -43,12 +43,9 @@ struct KickArrays {
   Vec3* __restrict next_angular_velocity;
   Vec3* __restrict last_force;
   Vec3* __restrict last_torque;
-  // With a slurry: the radii, each bead's drag coefficient, and its drag force and torque (the
-  // part of its forces that the slurry's energies need), set with its body force.
+  // With a slurry: the radii and each bead's drag coefficient.
   const double* __restrict radius = nullptr;
   double* __restrict drag_coefficient = nullptr;
-  Vec3* __restrict drag_force = nullptr;
-  Vec3* __restrict drag_torque = nullptr;
 };
 struct KickSums {
   double translational_J = 0.0, rotational_J = 0.0, gravitational_J = 0.0;

@@ -196,11 +196,10 @@ inline void add_step_energies(EnergyLedger& sums, const ContactOutcome& out) {
 // The pair pass's first loop: the entries of particles [lo, hi) that touch or have a contact
 // open, as (particle, entry), in a loop without branches (most entries are apart). Returns
 // their count. (Restrict pointers: nothing is reloaded for fear of the stores.)
-// With `film_m` > 0, also those whose gap is below it (the slurry's films).
 std::size_t gather_touching(std::size_t lo, std::size_t hi, const std::uint32_t* __restrict offset,
                             const std::uint32_t* __restrict partner,
                             const std::uint32_t* __restrict slot, const Vec3* __restrict position,
-                            const double* __restrict radius, double film_m,
+                            const double* __restrict radius,
                             std::pair<std::uint32_t, std::uint32_t>* __restrict out);
 
 // The rest of a touching pair's geometry, once its normal and overlap are known: the levers, the
@@ -286,10 +285,9 @@ void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
   // First the entries that touch or have a contact open, in a tight loop without branches
   // (most entries are apart); then their contacts.
   buf.candidates.resize(lists.pair_offset[hi] - lists.pair_offset[lo]);
-  const std::size_t candidates =
-      gather_touching(lo, hi, lists.pair_offset.data(), lists.pair_partner.data(),
-                      lists.pair_slot.data(), p.position_m.data(), p.radius_m.data(),
-                      in.films ? in.films->outer_gap_m : 0.0, buf.candidates.data());
+  const std::size_t candidates = gather_touching(
+      lo, hi, lists.pair_offset.data(), lists.pair_partner.data(), lists.pair_slot.data(),
+      p.position_m.data(), p.radius_m.data(), buf.candidates.data());
   const Vec3* position = p.position_m.data();
   const double* radius = p.radius_m.data();
   // The open contacts' states are where this loop waits on memory (nearly in order, but 192
@@ -318,20 +316,6 @@ void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
     ContactGeometry g;
     g.normal = r / dist;
     g.overlap_m = contact_dist - dist;
-    if (in.films != nullptr && !(g.overlap_m > 0.0)) {
-      // The film while apart; touching, the contact takes over.
-      const Vec3 vi = p.velocity_m_s[i] + p.force_N[i] * (half_dt * p.inv_mass_1_kg[i]);
-      const Vec3 vj = p.velocity_m_s[j] + p.force_N[j] * (half_dt * p.inv_mass_1_kg[j]);
-      const FilmOutcome film = squeeze_film(*in.films, ri * p.radius_m[j] / contact_dist,
-                                            -g.overlap_m, g.normal, vi - vj, in.dt);
-      buf.step.channel_J[Channel::lubrication] += film.dissipated_J;
-      force[i] += film.force_on_i_N;
-      if (j >= lo && j < hi)
-        force[j] -= film.force_on_i_N;
-      else
-        buf.spills[in.schedule.chunk_of_particle(j) - first_target].push_back(
-            {j, -film.force_on_i_N, Vec3{}});
-    }
     if (slot == kNoContact && !(g.overlap_m > 0.0)) continue;  // (a NaN distance too)
     const ContactModel& model = table.get(p.material[i], p.material[j]);
     pair_geometry<Law>(p, i, j, model, half_dt, g);
@@ -353,6 +337,59 @@ void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
           {j, -out.force_on_i_N, -torque_j});
     }
   }
+}
+
+// The squeeze films of the chunk's pairs that are apart by less than the films' gap, in a loop
+// of their own over the pair list (the contact loop stays as dry).
+inline void pair_films(const ContactPassInputs& in, std::size_t c, ChunkResults& buf) {
+  const ParticleStore& p = in.particles;
+  const NeighborLists& lists = in.lists;
+  const Lubrication& films = *in.films;
+  const std::size_t lo = in.schedule.begin(c);
+  const std::size_t hi = in.schedule.end(c);
+  const std::size_t first_target = in.schedule.links(c).first_target;
+  const double half_dt = 0.5 * in.dt;
+  const Vec3* __restrict position = p.position_m.data();
+  const double* __restrict radius = p.radius_m.data();
+  const std::uint32_t* __restrict partner = lists.pair_partner.data();
+  // First the entries within the films' reach and apart, without branches (as the contacts'
+  // gather); then their films.
+  buf.candidates.resize(lists.pair_offset[hi] - lists.pair_offset[lo]);
+  std::pair<std::uint32_t, std::uint32_t>* __restrict out = buf.candidates.data();
+  std::size_t count = 0;
+  for (std::size_t i = lo; i < hi; ++i) {
+    const double xi = position[i].x, yi = position[i].y, zi = position[i].z;
+    const double ri = radius[i];
+    const std::uint32_t end = lists.pair_offset[i + 1];
+    for (std::uint32_t e = lists.pair_offset[i]; e < end; ++e) {
+      const std::uint32_t j = partner[e];
+      const double dx = xi - position[j].x, dy = yi - position[j].y, dz = zi - position[j].z;
+      const double touch = ri + radius[j];
+      const double reach = touch + films.outer_gap_m;
+      const double dist2 = dx * dx + dy * dy + dz * dz;
+      out[count] = {static_cast<std::uint32_t>(i), j};
+      count += (dist2 < reach * reach) & (dist2 > touch * touch);
+    }
+  }
+  double dissipated_J = 0.0;
+  for (std::size_t k = 0; k < count; ++k) {
+    const auto [i, j] = out[k];
+    const Vec3 r = position[i] - position[j];
+    const double touch = radius[i] + radius[j];
+    const double dist = std::sqrt(norm2(r));
+    const Vec3 vi = p.velocity_m_s[i] + p.force_N[i] * (half_dt * p.inv_mass_1_kg[i]);
+    const Vec3 vj = p.velocity_m_s[j] + p.force_N[j] * (half_dt * p.inv_mass_1_kg[j]);
+    const FilmOutcome film = squeeze_film(films, radius[i] * radius[j] / touch, dist - touch,
+                                          r * (1.0 / dist), vi - vj, in.dt);
+    dissipated_J += film.dissipated_J;
+    in.force[i] += film.force_on_i_N;
+    if (j >= lo && j < hi)
+      in.force[j] -= film.force_on_i_N;
+    else
+      buf.spills[in.schedule.chunk_of_particle(j) - first_target].push_back(
+          {j, -film.force_on_i_N, Vec3{}});
+  }
+  buf.step.channel_J[Channel::lubrication] += dissipated_J;
 }
 
 // A particle's geometry against a shape at the surface point `q`: the lever, its mass and

@@ -52,7 +52,7 @@ std::size_t bytes_of(const std::vector<T>& v) {
 std::size_t gather_touching(std::size_t lo, std::size_t hi, const std::uint32_t* __restrict offset,
                             const std::uint32_t* __restrict partner,
                             const std::uint32_t* __restrict slot, const Vec3* __restrict position,
-                            const double* __restrict radius, double film_m,
+                            const double* __restrict radius,
                             std::pair<std::uint32_t, std::uint32_t>* __restrict out) {
   std::size_t count = 0;
   for (std::size_t i = lo; i < hi; ++i) {
@@ -62,7 +62,7 @@ std::size_t gather_touching(std::size_t lo, std::size_t hi, const std::uint32_t*
     for (std::uint32_t e = offset[i]; e < end; ++e) {
       const std::uint32_t j = partner[e];
       const double dx = xi - position[j].x, dy = yi - position[j].y, dz = zi - position[j].z;
-      const double reach = ri + radius[j] + film_m;
+      const double reach = ri + radius[j];
       out[count] = {static_cast<std::uint32_t>(i), e};
       count += (slot[e] != UINT32_MAX) | (dx * dx + dy * dy + dz * dz < reach * reach);
     }
@@ -240,14 +240,15 @@ void Simulation::drift_and_kick(double dt) {
   const int threads = settings_.threads;
   const double half_skin2 = 0.25 * settings_.neighbor_skin_m * settings_.neighbor_skin_m;
   // The slurry's energies of this half kick, under the drag in the forces (set at the flow's
-  // speed of then).
+  // speed of then, and, but for beads added since, at the velocity they have now: the first
+  // step's forces, or a loaded state's).
   const bool wet = settings_.slurry.present;
   SlurryBody closing;
   if (wet) {
     closing = slurry_body(false);
     closing.flow_speed_rad_s = forces_flow_speed_rad_s_;
   }
-  const std::size_t with_drag = std::min(n, drag_force_N_.size());
+  const std::size_t with_drag = std::min(n, drag_coefficient_.size());
 #pragma omp parallel num_threads(threads)
   {
     const auto tid = static_cast<std::size_t>(omp_get_thread_num());
@@ -261,10 +262,14 @@ void Simulation::drift_and_kick(double dt) {
       const Drifted d = kick_and_drift(p.position_m[i], p.velocity_m_s[i],
                                        p.angular_velocity_rad_s[i], p.force_N[i], p.torque_N_m[i],
                                        p.inv_mass_1_kg[i], p.inv_inertia_1_kg_m2[i], dt);
-      if (wet && i < with_drag)
-        closing.add_half_kick(fluid, p.position_m[i], p.radius_m[i], drag_force_N_[i],
-                              drag_torque_N_m_[i], p.velocity_m_s[i], d.velocity_m_s,
-                              p.angular_velocity_rad_s[i], d.angular_velocity_rad_s, 0.5 * dt);
+      if (wet && i < with_drag) {
+        const SlurryBody::FlowAt at =
+            closing.flow_at(p.position_m[i], SlurryBody::volume_m3(p.radius_m[i]));
+        fluid += closing.half_kick(
+            at, closing.drag_N(drag_coefficient_[i], at, p.velocity_m_s[i]),
+            closing.drag_torque_N_m(p.radius_m[i], p.angular_velocity_rad_s[i]), p.velocity_m_s[i],
+            d.velocity_m_s, p.angular_velocity_rad_s[i], d.angular_velocity_rad_s, 0.5 * dt);
+      }
       p.velocity_m_s[i] = d.velocity_m_s;
       p.angular_velocity_rad_s[i] = d.angular_velocity_rad_s;
       p.position_m[i] = d.position_m;
@@ -415,8 +420,6 @@ void Simulation::fused_pass(double dt, bool drift_next) {
     const std::size_t n = particles_.size();
     if (!forces_preset_) {
       drag_coefficient_.resize(n);
-      drag_force_N_.resize(n);
-      drag_torque_N_m_.resize(n);
     }
     const auto every = static_cast<std::uint64_t>(std::max(settings_.slurry.drag_refresh_steps, 1));
     next_body = slurry_body(!forces_preset_ || pass % every == 0);
@@ -455,14 +458,18 @@ void Simulation::fused_pass(double dt, bool drift_next) {
       if (!forces_preset_) {
         const ParticleStore& p = particles_;
         for (std::size_t i = schedule_.begin(c); i < schedule_.end(c); ++i)
-          if (wet)
-            next_body.set(p.mass_kg[i], p.radius_m[i], p.position_m[i], p.velocity_m_s[i],
-                          p.angular_velocity_rad_s[i], drag_coefficient_[i], drag_force_N_[i],
-                          drag_torque_N_m_[i], in.force[i], in.torque[i]);
-          else
+          if (wet) {
+            const double volume = SlurryBody::volume_m3(p.radius_m[i]);
+            next_body.set(p.mass_kg[i], p.radius_m[i], volume,
+                          next_body.flow_at(p.position_m[i], volume), p.position_m[i],
+                          p.velocity_m_s[i], p.angular_velocity_rad_s[i], drag_coefficient_[i],
+                          in.force[i], in.torque[i]);
+          } else {
             body_forces_.set(p.mass_kg[i], in.force[i], in.torque[i]);
+          }
       }
       pair_contacts<Law>(in, c, buf);
+      if (in.films != nullptr) pair_films(in, c, buf);
       buf.step.bead_bead_channel_J = buf.step.channel_J;  // (only pairs so far)
       const auto t_walls = Clock::now();
       buf.pair_s = std::chrono::duration<double>(t_walls - t_pairs).count();
@@ -524,15 +531,28 @@ void Simulation::kick_chunk(std::size_t c, std::uint64_t pass, double dt, bool d
     }
   }
   const double half_skin2 = 0.25 * settings_.neighbor_skin_m * settings_.neighbor_skin_m;
-  const KickSums sums = kick_particles(
-      schedule_.begin(c), schedule_.end(c), dt, drift_next, body_forces_, half_skin2,
-      {p.velocity_m_s.data(), p.angular_velocity_rad_s.data(), p.position_m.data(), force, torque,
-       p.mass_kg.data(), p.inertia_kg_m2.data(), p.inv_mass_1_kg.data(),
-       p.inv_inertia_1_kg_m2.data(), position_at_build_m_.data(), next_position_m_.data(),
-       next_velocity_m_s_.data(), next_angular_velocity_rad_s_.data(), p.force_N.data(),
-       p.torque_N_m.data(), p.radius_m.data(), slurry ? drag_coefficient_.data() : nullptr,
-       slurry ? drag_force_N_.data() : nullptr, slurry ? drag_torque_N_m_.data() : nullptr},
-      slurry);
+  const KickSums sums =
+      kick_particles(schedule_.begin(c), schedule_.end(c), dt, drift_next, body_forces_, half_skin2,
+                     {
+                         p.velocity_m_s.data(),
+                         p.angular_velocity_rad_s.data(),
+                         p.position_m.data(),
+                         force,
+                         torque,
+                         p.mass_kg.data(),
+                         p.inertia_kg_m2.data(),
+                         p.inv_mass_1_kg.data(),
+                         p.inv_inertia_1_kg_m2.data(),
+                         position_at_build_m_.data(),
+                         next_position_m_.data(),
+                         next_velocity_m_s_.data(),
+                         next_angular_velocity_rad_s_.data(),
+                         p.force_N.data(),
+                         p.torque_N_m.data(),
+                         p.radius_m.data(),
+                         slurry ? drag_coefficient_.data() : nullptr,
+                     },
+                     slurry);
   moved_far = moved_far || sums.moved_far;
   buf.step[Store::kinetic_translational] = sums.translational_J;
   buf.step[Store::kinetic_rotational] = sums.rotational_J;

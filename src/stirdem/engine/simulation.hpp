@@ -192,13 +192,11 @@ class Simulation {
   bool needs_rebuild_ = true;
   std::vector<char> moved_far_;  // per thread, from the drift
   std::vector<double> thread_kick_s_;
-  // The slurry (settings_.slurry.present): each bead's drag coefficient, and the drag force and
-  // torque in its forces; the flow's speed that set the forces in the particles' arrays; the
-  // energies of an opening half kick made by the last pass, which belong to this step.
+  // The slurry (settings_.slurry.present): each bead's drag coefficient; the flow's speed that
+  // set the forces in the particles' arrays; the energies of an opening half kick made by the
+  // last pass, which belong to this step.
   std::optional<VoidageGrid> voidage_;
   std::vector<double> drag_coefficient_;
-  std::vector<Vec3> drag_force_N_;
-  std::vector<Vec3> drag_torque_N_m_;
   double forces_flow_speed_rad_s_ = 0.0;
   FluidSums fluid_pending_;
   std::vector<FluidSums> thread_fluid_;

@@ -65,8 +65,6 @@ void Simulation::save(ByteWriter& out) const {
     }
   }
   out.put_vector(drag_coefficient_);
-  out.put_vector(drag_force_N_);
-  out.put_vector(drag_torque_N_m_);
   out.put(forces_flow_speed_rad_s_);
   out.put(fluid_pending_.drag_J);
   out.put(fluid_pending_.rotational_drag_J);
@@ -158,11 +156,11 @@ void Simulation::load(ByteReader& in) {
                                  index_of_slot(slot) >= pools_[chunk_of_slot(slot)].states.size()))
         in.fail("a contact slot past its pool");
   in.get_vector(drag_coefficient_);
-  in.get_vector(drag_force_N_);
-  in.get_vector(drag_torque_N_m_);
-  if (settings_.slurry.present && initialized_ &&
-      (drag_coefficient_.size() != n || drag_force_N_.size() != n || drag_torque_N_m_.size() != n))
+  if (settings_.slurry.present && initialized_ && !drag_coefficient_.empty() &&
+      drag_coefficient_.size() != n)
     in.fail("slurry arrays of another length than the particles");
+  // A dry state taken into a slurry: its next forces are set afresh, with the slurry's.
+  if (settings_.slurry.present && drag_coefficient_.empty()) forces_preset_ = false;
   in.get(forces_flow_speed_rad_s_);
   in.get(fluid_pending_.drag_J);
   in.get(fluid_pending_.rotational_drag_J);

@@ -158,7 +158,7 @@ std::string mill_summary_json(const MillRunSummary& s) {
       pct[std::string(c.name)] = power != 0.0 ? 100.0 * s.channel_W[c.channel] / power : 0.0;
   const BalanceTerms& b = s.balance_J;
   const json balance = {
-      {"power", s.rate_W(b.work_in_J)},
+      {"power", s.rate_W(b.work_in_J)},  // the stirrer's and the slurry flow's work
       {"dissipation", s.rate_W(b.dissipated_J)},
       {"kinetic_change", s.rate_W(b.kinetic_change_J)},
       {"potential_change", s.rate_W(b.potential_change_J)},
@@ -199,6 +199,7 @@ std::string mill_summary_json(const MillRunSummary& s) {
       {"normal_share_sem", s.normal_share_sem},
       {"shear_share_of_dissipation", d > 0.0 ? s.channel_W.sum(LossMode::shear) / d : 0.0},
       {"shear_share_sem", s.shear_share_sem},
+      {"fluid_share_of_dissipation", d > 0.0 ? s.fluid_dissipation_W() / d : 0.0},
       {"stiffness_work_W", s.channel_W[Channel::stiffness_work]},
       {"energy_balance_W", balance},
       {"dissipation_by_kind_W", kinds_json(s.kind_channel_W, 1.0)},
@@ -221,6 +222,13 @@ std::string mill_summary_json(const MillRunSummary& s) {
                       {"time_step_s", st.time_step_s}});
   j["stages"] = stages;
   if (s.wear_recorded) j["wear"] = wear_json(s);
+  if (s.wet)
+    j["slurry"] = {
+        {"fluid_work_W", s.channel_W[Channel::fluid_work]},
+        {"fluid_dissipation_W", s.fluid_dissipation_W()},
+        {"power_with_flow_mean_W", s.power_with_flow.mean},
+        {"power_with_flow_sem_W", s.power_with_flow.standard_error},
+    };
   if (!s.figures_error.empty()) j["figures_error"] = s.figures_error;
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
