@@ -305,6 +305,18 @@ class TimedMill {
   Result result_;
 };
 
+// A cached state this build can read (one of another stirdem version, say, is prepared anew).
+bool cache_is_usable(const fs::path& path) {
+  if (!fs::exists(path)) return false;
+  try {
+    (void)read_checkpoint(path);
+    return true;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s; preparing it anew\n", e.what());
+    return false;
+  }
+}
+
 long window_steps(const Options& o, long beads) {
   return std::max(100L, static_cast<long>(o.particle_steps / static_cast<double>(beads)));
 }
@@ -441,7 +453,7 @@ int run(int argc, char** argv) {
                 "other", "contacts", "peak_MiB", "sim_B/bead");
   for (long beads : o.sizes) {
     // Prepared in a process of its own, so that the measurements' peak memory is theirs.
-    if (!fs::exists(cache_path(o, beads))) {
+    if (!cache_is_usable(cache_path(o, beads))) {
       const int threads = *std::max_element(o.threads.begin(), o.threads.end());
       in_child([&] {
         prepare(grown_case(o, beads), cache_path(o, beads), threads);

@@ -109,12 +109,9 @@ void expect_same_results(const fs::path& a, const fs::path& b,
   EXPECT_TRUE(sb["complete"].get<bool>());
 }
 
-class Resume : public testing::TestWithParam<int> {};
-
-TEST_P(Resume, AKilledRunResumedEndsAsOneNeverStopped) {
-  const int threads = GetParam();
-  const fs::path dir = test::scratch_dir("resume-" + std::to_string(threads));
-  std::ofstream(dir / "case.toml") << resumable_case();
+// Runs `text` whole, and again killed in its sampling and resumed; the two end the same.
+void expect_killed_and_resumed_as_whole(const fs::path& dir, const std::string& text, int threads) {
+  std::ofstream(dir / "case.toml") << text;
   const std::string t = std::to_string(threads);
   ASSERT_EQ(test::run_stirdem("run case.toml --out whole --threads " + t, dir).exit_status, 0);
 
@@ -136,7 +133,27 @@ TEST_P(Resume, AKilledRunResumedEndsAsOneNeverStopped) {
     EXPECT_NE(entry.path().filename().string()[0], '.') << entry.path();
 }
 
+class Resume : public testing::TestWithParam<int> {};
+
+TEST_P(Resume, AKilledRunResumedEndsAsOneNeverStopped) {
+  const int threads = GetParam();
+  expect_killed_and_resumed_as_whole(test::scratch_dir("resume-" + std::to_string(threads)),
+                                     resumable_case(), threads);
+}
+
 INSTANTIATE_TEST_SUITE_P(Threads, Resume, testing::Values(1, 2));
+
+TEST(Resume, AKilledWetRunResumedEndsAsOneNeverStopped) {
+  // Every slurry force on: the drag coefficients, the flow's speed of the forces and the
+  // energy of the half kick in flight are in the checkpoint.
+  expect_killed_and_resumed_as_whole(test::scratch_dir("resume-wet"),
+                                     resumable_case() +
+                                         "\n[slurry]\nsolids_mass_kg = 0.1\n"
+                                         "solids_density_kg_m3 = 2670\nwater_mass_kg = 0.1\n"
+                                         "flow = \"solid_body\"\nrotational_drag = true\n"
+                                         "drag_refresh_steps = 7\n",
+                                     2);
+}
 
 TEST(Resume, AnInterruptedRunKeepsWhatItHadAndGoesOn) {
   const fs::path dir = test::scratch_dir("resume-sigint");
