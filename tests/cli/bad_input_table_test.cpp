@@ -94,6 +94,25 @@ std::vector<Row> rows() {
       run_case("threads_zero", scene, "duration_s = 1e-4", "duration_s = 1e-4\nthreads = 0",
                "run.threads"),
       // Mill cases.
+      run_case("slurry_half_a_recipe", mill, "[run]", "[slurry]\nsolids_mass_kg = 0.1\n\n[run]",
+               "slurry.solids_density_kg_m3: a recipe needs solids_mass_kg, "
+               "solids_density_kg_m3 and water_mass_kg"),
+      run_case("slurry_recipe_and_density", mill, "[run]",
+               "[slurry]\nsolids_mass_kg = 0.1\nsolids_density_kg_m3 = 2670\nwater_mass_kg = 0.1\n"
+               "density_kg_m3 = 1400\n\n[run]",
+               "give the density or the recipe (solids and water masses), not both"),
+      run_case("slurry_without_viscosity", mill, "[run]", "[slurry]\ndensity_kg_m3 = 1400\n\n[run]",
+               "slurry.viscosity_Pa_s: expected the slurry's density_kg_m3 and viscosity_Pa_s"),
+      run_case("slurry_too_thick", mill, "[run]",
+               "[slurry]\nsolids_mass_kg = 10\nsolids_density_kg_m3 = 2670\nwater_mass_kg = 0.1\n\n"
+               "[run]",
+               "at or above max_packing (0.6): no Krieger-Dougherty viscosity"),
+      run_case("slurry_stiff_film", mill, "[run]",
+               "[slurry]\ndensity_kg_m3 = 1400\nviscosity_Pa_s = 100\nroughness_m = 1e-9\n\n[run]",
+               "is too stiff for the time step"),
+      run_case("slurry_unknown_drag", mill, "[run]",
+               "[slurry]\ndensity_kg_m3 = 1400\nviscosity_Pa_s = 0.01\ndrag = \"ergun\"\n\n[run]",
+               "slurry.drag"),
       run_case("mill_unknown_key", mill, "speed_rpm", "speed_rmp", "did you mean \"speed_rpm\""),
       run_case("mill_no_species", mill, "[[species]]", "[[specie]]", "specie"),
       run_case("mill_pins_longer_than_chamber", mill, "pin_length_m = ", "pin_length_m = 10 + 0 * ",

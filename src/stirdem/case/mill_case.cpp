@@ -549,6 +549,23 @@ std::string describe_mill_case(const MillCase& c) {
       std::ceil((c.spin_up_s + c.sampling_s) / c.settings.time_step_s));
   if (c.slurry) {
     out += describe_slurry(*c.slurry);
+    // How wet the impacts are: the Stokes number of the lightest bead meeting a wall at the tip
+    // speed, and the restitution it would keep by Legendre et al. (2006).
+    double m_min = 1e308, r_of_min = 0.0;
+    for (std::size_t k = 0; k < c.species.size(); ++k)
+      for (double d : c.diameters_m[k]) {
+        const double m = c.species[k].density_kg_m3 * pi / 6.0 * d * d * d;
+        if (m < m_min) m_min = m, r_of_min = 0.5 * d;
+      }
+    const double st = impact_stokes_number(m_min, c.mill.tip_speed_m_s(),
+                                           c.settings.slurry.viscosity_Pa_s, r_of_min);
+    out += fmt::format(
+        "slurry impacts: the lightest bead meeting a wall at the tip speed has St = {:.3g}, at a "
+        "tenth of it {:.3g} (e wet/dry about {:.3f} and {:.3f} by Legendre et al. 2006){}\n",
+        st, 0.1 * st, wet_restitution_ratio(st), wet_restitution_ratio(0.1 * st),
+        c.settings.slurry.lubricates() ? "; the squeeze films resolve them, at about the cost of "
+                                         "the dry step (docs/performance.md)"
+                                       : "");
     if (c.slurry->mixed) {
       // The charge's bed holds solids / bulk fraction of volume, the rest between the beads.
       double voids_m3 = 0.0;

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// The forces that act on every particle apart from its contacts. Gravity now; a fluid's drag
-// and buoyancy go here later, each a member with its force and its energy term, applied where
-// the integrator sets a particle's forces before its contacts add theirs.
+// The forces that act on every particle apart from its contacts, in a dry run: gravity, applied
+// where the integrator sets a particle's forces before its contacts add theirs. A slurry's
+// (buoyancy, drag, rotational drag) take its place in a wet run: slurry_body.hpp.
 
 #include "stirdem/core/vec3.hpp"
 
