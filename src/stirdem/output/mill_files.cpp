@@ -301,14 +301,31 @@ void draw_run_figures(const std::filesystem::path& dir, const std::vector<PowerS
   std::vector<double> stored;
   for (const PowerSample& s : samples)
     stored.push_back(s.kinetic_change_W + s.potential_change_W + s.elastic_change_W);
+  // Every loss, and the slurry flow's work (a second input); the slurry's channels only where
+  // the run has them.
+  bool wet = false;
   for (const ChannelInfo& c : kChannels) {
-    if (c.role != ChannelRole::loss) continue;
-    FigureSeries loss{std::string(c.name), t, {}, "line"};
-    for (const PowerSample& s : samples) loss.y.push_back(s.channel_W[c.channel]);
-    ledger.series.push_back(std::move(loss));
+    if (c.role == ChannelRole::model_work) continue;
+    FigureSeries series{
+        c.role == ChannelRole::work_in ? "the slurry flow's work" : std::string(c.name),
+        t,
+        {},
+        "line"};
+    bool any = false;
+    for (const PowerSample& s : samples) {
+      series.y.push_back(s.channel_W[c.channel]);
+      any = any || s.channel_W[c.channel] != 0.0;
+    }
+    if (c.mode == LossMode::fluid || c.role == ChannelRole::work_in) {
+      if (!any) continue;
+      wet = true;
+    }
+    ledger.series.push_back(std::move(series));
   }
   ledger.series.push_back({"change of stored energy", t, stored, "line"});
-  const Figure ledger_figure{"where the stirrer's power goes", {ledger}};
+  const Figure ledger_figure{wet ? "where the stirrer's and the slurry flow's power goes"
+                                 : "where the stirrer's power goes",
+                             {ledger}};
   draw_figures({{power_figure, dir / "power"},
                 {spectra_figure, dir / "spectra"},
                 {ledger_figure, dir / "ledger"}});
