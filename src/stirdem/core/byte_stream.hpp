@@ -103,6 +103,7 @@ class ByteReader {
  private:
   void take(void* to, std::size_t n) {
     if (n > in_.size() - at_) fail("the bytes end early");
+    if (n == 0) return;  // (an empty vector's data() may be null, which memcpy may not take)
     std::memcpy(to, in_.data() + at_, n);
     at_ += n;
   }
