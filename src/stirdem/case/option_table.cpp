@@ -271,6 +271,28 @@ std::string table_reference(const TableSpec& table) {
   return text;
 }
 
+std::string table_markdown(const TableSpec& table) {
+  auto cell = [](std::string text) {
+    for (std::size_t at = text.find('|'); at != std::string::npos; at = text.find('|', at + 2))
+      text.replace(at, 1, "\\|");
+    return text;
+  };
+  std::string text = fmt::format(
+      "### `{}{}{}`\n\n{}\n\n| key | default | type | unit | what |\n"
+      "|---|---|---|---|---|\n",
+      table.is_array ? "[[" : "[", table.name, table.is_array ? "]]" : "]", cell(table.help));
+  for (const OptionSpec& o : table.options) {
+    const std::string value = o.default_value ? "`" + format_option_value(*o.default_value) + "`"
+                              : o.optional    ? "(optional)"
+                                              : "(required)";
+    std::string what = type_words(o);
+    if (o.type == OptionType::real || o.type == OptionType::integer) what += range_words(o);
+    text += fmt::format("| `{}` | {} | {} | {} | {} |\n", o.key, cell(value), cell(what), o.unit,
+                        cell(o.help));
+  }
+  return text;
+}
+
 std::string format_option_value(const OptionValue& v) {
   struct Visitor {
     std::string operator()(double d) const { return fmt::format("{}", d); }

@@ -102,6 +102,9 @@ std::string nearest_key(const std::string& key, const std::vector<std::string>& 
 // The reference of a table's keys, as TOML comments and defaults: the table's help, then for
 // each key its default (or "required"/"optional"), type, range, unit and help.
 std::string table_reference(const TableSpec& table);
+// The same as a Markdown section: the table's name and help, then a row per key (default,
+// type and range, unit, help), for docs/case-reference.md.
+std::string table_markdown(const TableSpec& table);
 
 // TOML text of one value, as the resolved case writes it.
 std::string format_option_value(const OptionValue& v);
