@@ -3,7 +3,6 @@
 
 #include <stdexcept>
 
-#include "stirdem/case/slurry_options.hpp"
 #include "stirdem/contact/contact_law_registry.hpp"
 
 namespace stirdem {
@@ -153,6 +152,64 @@ OptionSpec threads_option() {
 OptionSpec gravity_option() {
   return other("gravity_m_s2", OptionType::vector3, Vec3{0, 0, -9.81}, "m/s2",
                "gravitational acceleration");
+}
+
+TableSpec slurry_table(CaseKind kind) {
+  const bool mill = kind == CaseKind::mill;
+  std::vector<OptionSpec> o{
+      positive("density_kg_m3", std::nullopt, "kg/m3",
+               "the slurry's density (or give its recipe: solids_mass_kg, solids_density_kg_m3, "
+               "water_mass_kg)"),
+      positive("viscosity_Pa_s", std::nullopt, "Pa s",
+               "the slurry's dynamic viscosity, if measured (default: Krieger-Dougherty from the "
+               "recipe)"),
+      positive("solids_mass_kg", std::nullopt, "kg", "recipe: mass of the solids"),
+      positive("solids_density_kg_m3", std::nullopt, "kg/m3",
+               "recipe: density of the solids (silica sand 2650-2670)"),
+      positive("water_mass_kg", std::nullopt, "kg", "recipe: mass of the water"),
+      positive("water_density_kg_m3", 998.2, "kg/m3", "recipe: water at 20 C"),
+      positive("water_viscosity_Pa_s", 1.002e-3, "Pa s", "recipe: water at 20 C"),
+      real("max_packing", 0.6, "", 0.0, 1.0,
+           "recipe: the solids' maximum volume fraction phi_max of Krieger-Dougherty", true),
+      positive("intrinsic_viscosity", 2.5, "",
+               "recipe: intrinsic viscosity [eta] of Krieger-Dougherty (2.5 for spheres)"),
+      other("flow", OptionType::choice, std::string("rest"), "",
+            "the assumed fluid motion: at rest, or turning as a solid body about the " +
+                std::string(mill ? "stirrer's axis" : "flow_group's axis") +
+                " at flow_speed_fraction of its angular speed",
+            {"rest", "solid_body"}),
+      real("flow_speed_fraction", 0.5, "", 0.0, 1.0,
+           "solid_body: the fluid's angular speed / the " +
+               std::string(mill ? "stirrer's" : "group's")),
+      other("drag", OptionType::choice, std::string("di_felice"), "",
+            "drag law: di_felice (Di Felice 1994, the local voidage from cells), "
+            "schiller_naumann (a single sphere), stokes (Re << 1) or none",
+            {"di_felice", "schiller_naumann", "stokes", "none"}),
+      positive("voidage_cell_m", std::nullopt, "m",
+               "edge of the cubic cells the voidage is averaged over (default: 4 largest "
+               "diameters)"),
+      integer("drag_refresh_steps", 50, 1, 1e6,
+              "steps between updates of each bead's drag coefficient (and of the voidage)"),
+      other("rotational_drag", OptionType::boolean, false, "",
+            "the torque 8 pi mu R^3 (Omega_fluid - omega) on spinning beads"),
+      other("closure", OptionType::choice, std::string("lubrication"), "",
+            "what the slurry does to impacts: lubrication (squeeze films between approaching "
+            "surfaces) or none",
+            {"lubrication", "none"}),
+      positive("film_gap_m", std::nullopt, "m",
+               "lubrication: the gap below which a film acts (default: 0.1 of the smallest "
+               "radius)"),
+      positive("roughness_m", std::nullopt, "m",
+               "lubrication: the gap the film force is held at below it, the surfaces' "
+               "roughness (default: 0.001 of the smallest radius)"),
+  };
+  if (!mill)
+    o.insert(o.begin() + 11,
+             other("flow_group", OptionType::text, std::nullopt, "",
+                   "solid_body: the [[group]] whose axis and speed the flow follows"));
+  return {"slurry", false, std::move(o),
+          "the fluid between the beads (one-way coupled: its motion is assumed); without this "
+          "table the run is dry"};
 }
 
 std::vector<TableSpec> scene_schema() {

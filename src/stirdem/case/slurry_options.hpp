@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// The [slurry] table of scene and mill cases: what the slurry is (given, or mixed from its
-// recipe), how it is assumed to move, and which of its forces act.
+// Reading the [slurry] table of scene and mill cases (its keys: case_schema.cpp): what the slurry
+// is (given, or mixed from its recipe), how it is assumed to move, and which of its forces act.
 
 #include <optional>
 #include <string>
@@ -14,8 +14,6 @@
 #include "stirdem/geometry/shape.hpp"
 
 namespace stirdem {
-
-TableSpec slurry_table(CaseKind kind);
 
 // A case's slurry as read: the settings the engine takes and, where it was mixed, its recipe's
 // properties (for the check's report).
