@@ -41,6 +41,7 @@ std::string cost_report(const MillCase& c, const MillCost& cost) {
                               : wall(st.least_wall_s) + " to " + wall(st.most_wall_s));
   out += fmt::format("wall time (estimated): {}; {} to {} in all\n", stages,
                      wall(cost.least_wall_s()), wall(cost.most_wall_s()));
+  out += frame_cost(c, cost.particles).report(c);
   if (cost.least_wall_s() > 86400.0)
     out += fmt::format(
         "WARNING: this run takes more than a day even at its shortest ({}): fewer or larger "

@@ -130,6 +130,9 @@ void run_mill_case(MillCase c, const std::string& case_text, const RunOptions& o
         "{}: {} particles, time step {:.4g} s ({:.4g} steps per contact), tip speed {:.3g} m/s\n",
         c.source, c.particle_count(), c.settings.time_step_s, c.steps_per_contact,
         c.mill.tip_speed_m_s());
+    if (const FrameCost frames = frame_cost(c, c.particle_count());
+        frames.bytes > c.frame_warning_bytes)
+      fmt::print("{}", frames.report(c));
     std::fflush(stdout);
   };
   const MillRunSummary s = run_mill(c, dir, control);
@@ -178,6 +181,7 @@ void resume_mill_run(const RunOptions& opt, int& exit_status) {
   } give_back{staged ? source_dir : std::filesystem::path{}, *from};
   RunDirectory dir(final, true);
   dir.copy_in(source_dir, "frames");
+  dir.copy_in(source_dir, "frames.pvd");
   dir.copy_in(source_dir, kSettledCheckpoint);
   fmt::print("{}: resuming from {}\n", final.string(),
              (*from / RunDirectory::kCheckpoint).string());

@@ -94,6 +94,14 @@ std::vector<Row> rows() {
       run_case("threads_zero", scene, "duration_s = 1e-4", "duration_s = 1e-4\nthreads = 0",
                "run.threads"),
       // Mill cases.
+      run_case("frame_stage_unknown", mill, "[run]",
+               "[output]\nframe_interval_s = 0.1\nframe_stages = [\"sampling\", \"spinup\"]\n\n"
+               "[run]",
+               "output.frame_stages: expected an array of strings, each one of \"settle\" "
+               "\"soft_spin_up\" \"rise\" \"spin_up\" \"sampling\", got \"spinup\" at position 2"),
+      run_case("frame_stage_twice", mill, "[run]",
+               "[output]\nframe_stages = [\"sampling\", \"sampling\"]\n\n[run]",
+               "output.frame_stages: \"sampling\" is given twice"),
       run_case("slurry_half_a_recipe", mill, "[run]", "[slurry]\nsolids_mass_kg = 0.1\n\n[run]",
                "slurry.solids_density_kg_m3: a recipe needs solids_mass_kg, "
                "solids_density_kg_m3 and water_mass_kg"),

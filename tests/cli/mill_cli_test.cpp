@@ -343,7 +343,7 @@ TEST(MillCli, ConvertWritesACaseThatRuns) {
   // 0.02 s in intervals of 0.005 s (each ends at the first step past its length, so the last
   // may fall short of one and is not recorded).
   EXPECT_GE(test::read_csv(dir / "run" / "power.csv").size(), 3u);
-  EXPECT_TRUE(std::filesystem::exists(dir / "run" / "frames" / "frame_000002.vtk"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "run" / "frames" / "beads_000002.vtu"));
   const std::string resolved = test::read_text(dir / "run" / "case.resolved.toml");
   EXPECT_NE(resolved.find("normal_stiffness_N_m = 10000000"), std::string::npos) << resolved;
   EXPECT_NE(resolved.find("restitution = 0.2"), std::string::npos);

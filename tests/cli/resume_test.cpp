@@ -59,7 +59,7 @@ fs::path staging_of(const fs::path& dir, pid_t pid, const std::string& name = "r
 int stop_in_sampling(const fs::path& dir, pid_t pid, int signal_number,
                      const std::string& name = "run") {
   const fs::path checkpoint = staging_of(dir, pid, name) / "checkpoint.bin";
-  const fs::path sampling_started = staging_of(dir, pid, name) / "frames" / "frame_000000.vtk";
+  const fs::path sampling_started = staging_of(dir, pid, name) / "frames" / "beads_000000.vtu";
   int seen = 0;
   fs::file_time_type last{};
   for (int k = 0; k < 20000 && seen < 3; ++k) {

@@ -22,6 +22,11 @@ std::vector<FieldFrame> mill_field_frames(const MillCase& c);
 // the shaft along their axes.
 std::vector<SurfaceMap> mill_surface_maps(const MillCase& c);
 
+// The steps between two placements of the open contacts' energy (fields.placement_interval_s).
+inline std::uint64_t placement_steps(const MillCase& c, double time_step_s) {
+  return std::max<std::uint64_t>(1, std::llround(c.fields.placement_interval_s / time_step_s));
+}
+
 // What the sampling stage of a mill run records after every step: the power intervals, the
 // energy spectra of the contact events, and the fields and the wear sums where the case asks
 // for them (they turn on the simulation's contact increments). `stirdem run` and the benchmark
@@ -40,9 +45,7 @@ class SamplingRecorders {
                       c.fields.gaussian_width_m);
     if (c.wear.record) wear_.emplace(sim, mill_surface_maps(c), c.wear.shear_impact_threshold_J);
     if (!resumed)
-      sim.record_contact_increments(
-          fields_ || wear_, std::max<std::uint64_t>(1, std::llround(c.fields.placement_interval_s /
-                                                                    c.settings.time_step_s)));
+      sim.record_contact_increments(fields_ || wear_, placement_steps(c, c.settings.time_step_s));
   }
   void save(ByteWriter& out) const {
     power_.save(out);

@@ -7,11 +7,13 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
 
+#include "stirdem/analyze/bead_losses.hpp"
 #include "stirdem/analyze/sampling_recorders.hpp"
 #include "stirdem/analyze/schedule.hpp"
 #include "stirdem/analyze/statistics.hpp"
@@ -69,6 +71,28 @@ struct StagePlan {
                            : static_cast<std::uint64_t>(std::ceil(duration_s / time_step_s - 1e-9));
   }
 };
+
+// The stage's name in output.frame_stages.
+const char* frame_stage_key(StageKind k) {
+  switch (k) {
+    case StageKind::settle:
+      return "settle";
+    case StageKind::stir:
+      return "soft_spin_up";
+    case StageKind::rise:
+      return "rise";
+    case StageKind::spin_up:
+      return "spin_up";
+    case StageKind::sampling:
+      return "sampling";
+  }
+  return "";
+}
+
+bool writes_frames(const MillCase& c, StageKind k) {
+  return c.frame_interval_s > 0.0 && std::find(c.frame_stages.begin(), c.frame_stages.end(),
+                                               frame_stage_key(k)) != c.frame_stages.end();
+}
 
 std::vector<StagePlan> stage_plan(const MillCase& c) {
   const Preparation& p = c.preparation;
@@ -166,6 +190,8 @@ class MillJob {
     s.tip_speed_m_s = c.mill.tip_speed_m_s();
     s.wet = c.slurry.has_value();
     s.soft_stiffness_factor = c.preparation.soft ? c.preparation.stiffness_factor : 1.0;
+    if (c.frame_interval_s > 0.0)
+      frames_.emplace(out_.staged(""), c.setup, pin_mill_tessellation(c.mill));
   }
 
   MillRunSummary run() {
@@ -254,16 +280,23 @@ class MillJob {
       case StageKind::sampling:
         recorders_.emplace(*sim_, c_);
         s_.sampling_end = c_.min_sampling_s == c_.sampling_s ? "fixed" : "most";
-        frame_schedule_ = Schedule(frame_interval());
-        frame_schedule_.due(sim_->time_s());
-        if (c_.frame_interval_s > 0.0) {
-          std::filesystem::create_directories(out_.staged("frames"));
-          write_frame();
-        }
         break;
     }
     sim_stiffness_ = st.stiffness_factor;
     stage_start_s_ = sim_->time_s();
+    bead_losses_.reset();
+    if (!writes_frames(c_, st.kind) && st.kind != StageKind::sampling &&
+        sim_->records_contact_increments())
+      sim_->record_contact_increments(false);
+    if (writes_frames(c_, st.kind)) {
+      // The beads' losses need the contacts' increments (the sampling may record them already).
+      if (!sim_->records_contact_increments())
+        sim_->record_contact_increments(true, placement_steps(c_, st.time_step_s));
+      bead_losses_.emplace(sim_->time_s());
+      frame_schedule_ = Schedule(c_.frame_interval_s);
+      frame_schedule_.due(sim_->time_s());
+      if (frames_->frames() == 0 || frames_->last_time_s() != sim_->time_s()) write_frame();
+    }
   }
 
   // Steps the stage on to its end; false when stopped (a signal, or the watchdog: then
@@ -297,7 +330,12 @@ class MillJob {
         running = false;
         break;
       }
-      if (!on_step()) break;
+      const bool go_on = on_step();
+      if (bead_losses_) {
+        bead_losses_->on_step(*sim_);
+        if (frame_schedule_.due(sim_->time_s())) write_frame();
+      }
+      if (!go_on) break;
       if (control_.progress && now - last_report > std::chrono::milliseconds(1000)) {
         const double rate = static_cast<double>(stage_steps_ - k0) / seconds_since(t0);
         control_.progress({st.name, static_cast<double>(stage_steps_) * st.time_step_s,
@@ -337,7 +375,6 @@ class MillJob {
       }
       case StageKind::sampling: {
         recorders_->on_step(*sim_);
-        if (c_.frame_interval_s > 0.0 && frame_schedule_.due(sim_->time_s())) write_frame();
         // With a target: at the first power interval after the least at which the standard
         // error of the mean power is at most the target (the blocking given at least 32
         // intervals).
@@ -380,9 +417,35 @@ class MillJob {
     return true;
   }
 
-  double frame_interval() const { return c_.frame_interval_s > 0.0 ? c_.frame_interval_s : 1e300; }
+  // A frame: the beads, the losses of each since the last frame, and, in a sampling that records
+  // the wear, each bead's wear rates so far.
   void write_frame() {
-    write_vtk_frame(out_.staged("frames") / fmt::format("frame_{:06d}.vtk", frame_++), *sim_);
+    if (frame_species_.names.empty()) {
+      for (const Species& sp : c_.species) frame_species_.names.push_back(sp.name);
+      for (const BeadIdentity& b : bead_identities(sim_->particles(), c_.species))
+        frame_species_.of_id.push_back(static_cast<std::int32_t>(b.species));
+    }
+    std::vector<BeadArray> extra;
+    extra.push_back({"dissipated_power_W", 1, bead_losses_->take_power_W(*sim_)});
+    if (stage().kind == StageKind::sampling && recorders_ && recorders_->wear()) {
+      const WearRecorder& wear = *recorders_->wear();
+      const ParticleStore& p = sim_->particles();
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      BeadArray normal{"wear_normal_W", 1, std::vector<double>(p.size(), nan)};
+      BeadArray shear{"wear_shear_W", 1, std::vector<double>(p.size(), nan)};
+      BeadArray archard{"wear_archard_N_m_s", 1, std::vector<double>(p.size(), nan)};
+      if (wear.window_s() > 0.0)
+        for (std::size_t i = 0; i < p.size(); ++i) {
+          const WearSums& w = wear.beads().at(p.id[i]);
+          normal.values[i] = w.normal_J() / wear.window_s();
+          shear.values[i] = w.shear_J() / wear.window_s();
+          archard.values[i] = w.archard_N_m / wear.window_s();
+        }
+      extra.push_back(std::move(normal));
+      extra.push_back(std::move(shear));
+      extra.push_back(std::move(archard));
+    }
+    frames_->write(*sim_, frame_species_, extra);
   }
 
   // The checkpoint: the case, where the job is, the summary so far, the simulation and what
@@ -401,6 +464,12 @@ class MillJob {
     w.put(wall_before_s_ + seconds_since(started_));
     put_summary_so_far(w, s_);
     sim_->save(w);
+    if (frames_) {
+      frames_->save(w);
+      w.put(frame_schedule_.next_s());
+      w.put(bead_losses_.has_value());
+      if (bead_losses_) bead_losses_->save(w);
+    }
     const StageKind kind = stage().kind;
     if (kind == StageKind::spin_up) {
       detector_->save(w);
@@ -408,8 +477,6 @@ class MillJob {
     }
     if (kind == StageKind::sampling) {
       recorders_->save(w);
-      w.put(frame_);
-      w.put(frame_schedule_.next_s());
       w.put(static_cast<std::uint64_t>(checked_));
     }
     write_checkpoint(out_.staged("checkpoint.bin"), w.bytes());
@@ -438,6 +505,12 @@ class MillJob {
     sim_ = mill_simulation(c_, st.stiffness_factor, st.time_step_s, nullptr);
     sim_->load(r);
     sim_stiffness_ = st.stiffness_factor;
+    if (frames_) {
+      frames_->load(r);
+      frame_schedule_ = Schedule(c_.frame_interval_s);
+      frame_schedule_.set_next_s(r.get<double>());
+      if (r.get<bool>()) bead_losses_.emplace(0.0).load(r);
+    }
     if (st.kind == StageKind::spin_up) {
       detector_.emplace(*sim_, c_.stirrer_group, kDetectorShare * c_.power_interval_s);
       detector_->load(r);
@@ -446,9 +519,6 @@ class MillJob {
     if (st.kind == StageKind::sampling) {
       recorders_.emplace(*sim_, c_, true);
       recorders_->load(r);
-      r.get(frame_);
-      frame_schedule_ = Schedule(frame_interval());
-      frame_schedule_.set_next_s(r.get<double>());
       checked_ = r.get<std::uint64_t>();
     }
     if (!r.at_end()) r.fail("bytes left after the last part");
@@ -559,8 +629,10 @@ class MillJob {
   std::optional<PowerSampler> detector_;
   std::vector<double> detector_W_;
   std::optional<SamplingRecorders> recorders_;
+  std::optional<FrameSeries> frames_;
+  FrameSpecies frame_species_;             // (from the first frame's beads)
+  std::optional<BeadLosses> bead_losses_;  // while a stage writes frames
   Schedule frame_schedule_{1e300};
-  int frame_ = 0;
   std::size_t checked_ = 0;
   Clock::time_point started_ = Clock::now();
   Clock::time_point last_checkpoint_ = Clock::now();
@@ -677,6 +749,33 @@ MillCost check_mill_cost(const MillCase& c) {
         {st.kind == StageKind::rise ? "rise" : st.name, least_s * per_s, st.duration_s * per_s});
   }
   return cost;
+}
+
+FrameCost frame_cost(const MillCase& c, std::size_t particles) {
+  FrameCost cost;
+  if (c.frame_interval_s <= 0.0) return cost;
+  for (const StagePlan& st : stage_plan(c))
+    if (writes_frames(c, st.kind))
+      cost.frames += 1 + static_cast<std::size_t>(st.duration_s / c.frame_interval_s);
+  const bool wear =
+      std::find(c.frame_stages.begin(), c.frame_stages.end(), "sampling") != c.frame_stages.end() &&
+      c.wear.record;
+  cost.bytes_per_frame = static_cast<double>(FrameSeries({}, c.setup, pin_mill_tessellation(c.mill))
+                                                 .bytes_per_frame(particles, wear ? 4 : 1));
+  cost.bytes = cost.bytes_per_frame * static_cast<double>(cost.frames);
+  return cost;
+}
+
+std::string FrameCost::report(const MillCase& c) const {
+  if (frames == 0) return {};
+  std::string line = fmt::format("frames: up to {} of {:.3g} MB, {:.3g} GB in all\n", frames,
+                                 bytes_per_frame / 1e6, bytes / 1e9);
+  if (bytes > c.frame_warning_bytes)
+    line += fmt::format(
+        "WARNING: the frames would take {:.3g} GB, more than output.frame_warning_GB = {:.3g}: a "
+        "longer output.frame_interval_s or fewer output.frame_stages\n",
+        bytes / 1e9, c.frame_warning_bytes / 1e9);
+  return line;
 }
 
 MillRunSummary run_mill(const MillCase& c, RunDirectory& out, const MillJobControl& control) {

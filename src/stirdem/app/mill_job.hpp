@@ -47,6 +47,17 @@ struct MillCost {
 };
 MillCost check_mill_cost(const MillCase& c);
 
+// How much the frames of a run of so many beads will take at most: every stage that writes them
+// at its longest, a frame at its start and one every output.frame_interval_s.
+struct FrameCost {
+  std::size_t frames = 0;
+  double bytes = 0.0;
+  double bytes_per_frame = 0.0;
+  // A line for `check`; with "WARNING" when over output.frame_warning_GB. Empty without frames.
+  std::string report(const MillCase& c) const;
+};
+FrameCost frame_cost(const MillCase& c, std::size_t particles);
+
 // What a run is given beside its case: when to stop (a signal), where to report progress,
 // checkpoints (the case's text, which the checkpoint keeps; the wall time between them, 0:
 // only at each stage's end and when stopped), a checkpoint's payload to go on from, and, for

@@ -446,7 +446,13 @@ std::vector<TableSpec> mill_schema() {
                    positive("class_width_J", 0.05, "J",
                             "width of linear classes (the legacy energy scale)"),
                    positive("frame_interval_s", std::nullopt, "s",
-                            "interval of the VTK frames (default: none)"),
+                            "interval of the ParaView frames, frames/*.vtu and the stirrer's "
+                            "and chamber's *.vtp in frames.pvd (default: none)"),
+                   other("frame_stages", OptionType::choice_list,
+                         std::vector<std::string>{"sampling"}, "", "the stages that write frames",
+                         {"settle", "soft_spin_up", "rise", "spin_up", "sampling"}),
+                   positive("frame_warning_GB", 2.0, "GB",
+                            "check and run warn when the frames would take more"),
                    other("figures", OptionType::boolean, true, "",
                          "draw power.png, spectra.png and ledger.png into the run directory "
                          "(matplotlib)"),

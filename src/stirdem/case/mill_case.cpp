@@ -119,6 +119,8 @@ class MillReader {
     c.classes_per_decade = output.real("classes_per_decade");
     c.class_width_J = output.real("class_width_J");
     c.frame_interval_s = output.optional_real("frame_interval_s").value_or(0.0);
+    c.frame_stages = output.choice_list("frame_stages");
+    c.frame_warning_bytes = 1e9 * output.real("frame_warning_GB");
     c.figures = output.boolean("figures");
     c.checkpoint_interval_s = 60.0 * output.real("checkpoint_interval_min");
     if (output.has("directory")) c.output_directory = output.text("directory");

@@ -79,7 +79,9 @@ struct MillCase {
   SpectrumClasses spectrum_classes = SpectrumClasses::log;
   double classes_per_decade = 5.0;
   double class_width_J = 0.05;
-  double frame_interval_s = 0.0;       // 0: no frames
+  double frame_interval_s = 0.0;          // 0: no frames
+  std::vector<std::string> frame_stages;  // stage keys (frame_stage_key)
+  double frame_warning_bytes = 0.0;
   bool figures = true;                 // power.png, spectra.png, ledger.png
   double checkpoint_interval_s = 0.0;  // wall time; 0: at stage ends and when stopped only
   FieldOptions fields;

@@ -42,6 +42,11 @@ std::string type_words(const OptionSpec& o) {
       return "an array of 2 strings";
     case OptionType::real_list:
       return fmt::format("an array of numbers{}", range_words(o));
+    case OptionType::choice_list: {
+      std::string s = "an array of strings, each one of";
+      for (const std::string& c : o.choices) s += " \"" + c + "\"";
+      return s;
+    }
     case OptionType::choice: {
       std::string s = "one of";
       for (const std::string& c : o.choices) s += " \"" + c + "\"";
@@ -143,6 +148,22 @@ OptionValue convert(const toml::node& n, const OptionSpec& o, const std::string&
       }
       return values;
     }
+    case OptionType::choice_list: {
+      const auto* a = n.as_array();
+      if (a == nullptr) throw fail();
+      std::vector<std::string> values;
+      for (const toml::node& element : *a) {
+        const auto* s = element.as_string();
+        if (s == nullptr ||
+            std::find(o.choices.begin(), o.choices.end(), s->get()) == o.choices.end())
+          throw InputError(fmt::format("{}expected {}, got {} at position {}", prefix,
+                                       type_words(o), describe(element), values.size() + 1));
+        if (std::find(values.begin(), values.end(), s->get()) != values.end())
+          throw InputError(fmt::format("{}\"{}\" is given twice", prefix, s->get()));
+        values.push_back(s->get());
+      }
+      return values;
+    }
   }
   throw fail();
 }
@@ -213,6 +234,9 @@ std::pair<std::string, std::string> OptionValues::text_pair(const std::string& k
 }
 const std::vector<double>& OptionValues::real_list(const std::string& key) const {
   return std::get<std::vector<double>>(get(key));
+}
+const std::vector<std::string>& OptionValues::choice_list(const std::string& key) const {
+  return std::get<std::vector<std::string>>(get(key));
 }
 std::optional<double> OptionValues::optional_real(const std::string& key) const {
   if (!has(key)) return std::nullopt;
@@ -308,6 +332,11 @@ std::string format_option_value(const OptionValue& v) {
     }
     std::string operator()(const std::vector<double>& list) const {
       return fmt::format("[{}]", fmt::join(list, ", "));
+    }
+    std::string operator()(const std::vector<std::string>& list) const {
+      std::string text;
+      for (const std::string& s : list) text += (text.empty() ? "" : ", ") + (*this)(s);
+      return "[" + text + "]";
     }
     std::string operator()(const std::pair<std::string, std::string>& p) const {
       return fmt::format("[{}, {}]", (*this)(p.first), (*this)(p.second));

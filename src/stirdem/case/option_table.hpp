@@ -23,10 +23,21 @@ class table;
 
 namespace stirdem {
 
-enum class OptionType { real, integer, boolean, text, vector3, choice, text_pair, real_list };
+enum class OptionType {
+  real,
+  integer,
+  boolean,
+  text,
+  vector3,
+  choice,
+  text_pair,
+  real_list,
+  choice_list
+};
 
-using OptionValue = std::variant<double, long long, bool, std::string, Vec3,
-                                 std::pair<std::string, std::string>, std::vector<double>>;
+using OptionValue =
+    std::variant<double, long long, bool, std::string, Vec3, std::pair<std::string, std::string>,
+                 std::vector<double>, std::vector<std::string>>;
 
 struct OptionSpec {
   std::string key;
@@ -68,6 +79,7 @@ class OptionValues {
   Vec3 vector3(const std::string& key) const;
   std::pair<std::string, std::string> text_pair(const std::string& key) const;
   const std::vector<double>& real_list(const std::string& key) const;
+  const std::vector<std::string>& choice_list(const std::string& key) const;
   std::optional<double> optional_real(const std::string& key) const;
 
   // "file:line:col: table.key: " for messages about this value (or the table).

@@ -129,6 +129,23 @@ double Simulation::flow_speed_rad_s() const {
          setup_.groups.at(static_cast<std::size_t>(flow.group)).angular_speed_rad_s;
 }
 
+Vec3 Simulation::body_force_N(std::size_t i) const {
+  const ParticleStore& p = particles_;
+  if (!settings_.slurry.present || i >= drag_coefficient_.size())
+    return body_forces_.gravity.force_N(p.mass_kg[i]);
+  SlurryBody b;
+  b.settings = &settings_.slurry;
+  b.gravity_m_s2 = settings_.gravity_m_s2;
+  b.flow_speed_rad_s = forces_flow_speed_rad_s_;
+  const double volume = SlurryBody::volume_m3(p.radius_m[i]);
+  const SlurryBody::FlowAt at = b.flow_at(p.position_m[i], volume);
+  // The drag was set at the half step's velocity, before the closing half kick.
+  const Vec3 v_half =
+      p.velocity_m_s[i] - p.force_N[i] * (0.5 * settings_.time_step_s * p.inv_mass_1_kg[i]);
+  return b.apparent_weight_N(p.mass_kg[i], volume) + at.turning_N +
+         b.drag_N(drag_coefficient_[i], at, v_half);
+}
+
 double Simulation::list_skin_m() const {
   return settings_.slurry.lubricates()
              ? settings_.neighbor_skin_m + settings_.slurry.lubrication.outer_gap_m

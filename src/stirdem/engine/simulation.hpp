@@ -77,6 +77,7 @@ class Simulation {
   // `placement_steps` steps, the energy of every open contact since it was last placed. Turned
   // on, the energy of the open contacts so far counts as placed. Empty unless recorded.
   void record_contact_increments(bool on, std::uint64_t placement_steps = 1);
+  bool records_contact_increments() const { return pools_.beside().records; }
   std::span<const ContactIncrement> step_increments() const { return step_increments_; }
   // The energy not yet placed of every open contact, now, as the increments (which replace
   // the last step's); close_open_contacts() does it too.
@@ -111,6 +112,10 @@ class Simulation {
     const char* what = "";
   };
   std::optional<BlowUp> find_non_finite() const;
+  // The force on particle i (by index) that is not its contacts' or films': gravity, or the
+  // slurry's apparent weight, turning push and drag (N), as the present forces hold it. (The
+  // drag is at the drag coefficient of now, which the step after a renewal no longer holds.)
+  Vec3 body_force_N(std::size_t i) const;
   // Changes the angular speed of a group from now on (spin-up, stops).
   void set_group_speed(int group, double angular_speed_rad_s);
   // Sets the clock and the angle each group has turned through, for a run that continues from

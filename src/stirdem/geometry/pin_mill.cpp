@@ -92,4 +92,12 @@ MillGeometry build_pin_mill(const PinMill& m) {
   return g;
 }
 
+Tessellation pin_mill_tessellation(const PinMill& mill) {
+  const double r = 0.5 * mill.chamber_diameter_m;
+  Tessellation t;
+  t.box = {{-r, -r, 0.0}, {r, r, mill.chamber_height_m}};
+  t.shells.push_back({{0.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, r});
+  return t;
+}
+
 }  // namespace stirdem

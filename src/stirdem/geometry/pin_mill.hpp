@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "stirdem/geometry/shape.hpp"
+#include "stirdem/geometry/surface_mesh.hpp"
 
 namespace stirdem {
 
@@ -49,5 +50,7 @@ struct MillGeometry {
   int stirrer_group = 0;
 };
 MillGeometry build_pin_mill(const PinMill& mill);
+// How the mill's surfaces are drawn: cut to the chamber (the floor and lid as its disc).
+Tessellation pin_mill_tessellation(const PinMill& mill);
 
 }  // namespace stirdem

@@ -8,13 +8,12 @@
 
 namespace stirdem {
 
-namespace {
-
-// Any unit vector perpendicular to the unit vector u.
 Vec3 any_perpendicular(const Vec3& u) {
   const Vec3 trial = std::abs(u.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
   return normalized(cross(u, trial));
 }
+
+namespace {
 
 bool parallel(const Vec3& a, const Vec3& b) {
   return norm(cross(a, b)) < 1e-12;

@@ -82,6 +82,9 @@ struct Shape {
   int group = -1;
 };
 
+// Any unit vector perpendicular to the unit vector u (the same one for the same u).
+Vec3 any_perpendicular(const Vec3& u);
+
 // True when the shape looks the same at every angle of its group (a coaxial shell, a coaxial
 // shaft, a plane normal to the axis): its geometry is then static although its surface moves.
 bool is_invariant_under(const ShapeGeometry& s, const ShapeGroup& group);
