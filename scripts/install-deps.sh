@@ -14,6 +14,8 @@ packages=(
   libopenmpi-dev openmpi-bin     # sweeps over MPI ranks (optional at build time)
   python3                        # the layer check (scripts/check_layers.py), scripts/*.py
   python3-matplotlib             # figures (python/stirdem_figures.py)
+  python3-pandas python3-pytest  # the Python reader (python/stirdem) and its tests
+  python3-vtk9                   # the frames read back by VTK's own readers (python/tests)
   libgtest-dev libgmock-dev      # tests
   libbenchmark-dev               # benchmarks
   clang-format                   # code formatting

@@ -55,3 +55,12 @@ add_test(NAME layers.upward_include_is_named
                  --links "${stirdem_links_arg}")
 set_tests_properties(layers.upward_include_is_named PROPERTIES
   PASS_REGULAR_EXPRESSION "upward.hpp:1: layer 'engine' includes stirdem/app/ of layer 'app'")
+
+# The Python reader (python/stirdem) and the frames as VTK reads them, with pytest, by Debian's
+# python3 (python3-pandas, python3-pytest, python3-vtk9); skipped, saying so, where it lacks them.
+add_test(NAME python.reader_and_frames
+         COMMAND sh -c "if ! /usr/bin/python3 -c 'import pandas, pytest' 2>/dev/null; then echo 'skipped: /usr/bin/python3 has no pandas or pytest (scripts/install-deps.sh installs them)'; exit 77; fi; exec /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(python.reader_and_frames PROPERTIES
+  ENVIRONMENT "STIRDEM_EXECUTABLE=$<TARGET_FILE:stirdem>;PYTHONDONTWRITEBYTECODE=1"
+  SKIP_RETURN_CODE 77 TIMEOUT 600 PROCESSORS 2 LABELS python)

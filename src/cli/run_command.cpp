@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <optional>
@@ -55,14 +56,25 @@ std::string channel_list(const ChannelEnergies& values, double per, const char* 
   return text;
 }
 
+// On a terminal one line, updated in place; elsewhere (a log, a sweep point's file, a pipe) a
+// line at each stage's start and then one every kLogEveryS of wall time.
+constexpr double kLogEveryS = 10.0;
 void print_progress(const RunProgress& p) {
+  using Clock = std::chrono::steady_clock;
+  static std::string stage;
+  static Clock::time_point last{};
   const std::string line =
       fmt::format("{}: {:.4g} of {:.4g} s simulated, {:.0f} steps/s, {:.0f} s left", p.stage,
                   p.time_s, p.end_time_s, p.steps_per_second, p.remaining_wall_s);
-  if (isatty(STDERR_FILENO) != 0)
+  if (isatty(STDERR_FILENO) != 0) {
     fmt::print(stderr, "\r{:<78}", line);
-  else
-    fmt::print(stderr, "{}\n", line);
+    return;
+  }
+  const auto now = Clock::now();
+  if (p.stage == stage && std::chrono::duration<double>(now - last).count() < kLogEveryS) return;
+  stage = p.stage;
+  last = now;
+  fmt::print(stderr, "{}\n", line);
 }
 
 std::filesystem::path out_dir(const RunOptions& opt, const std::string& case_directory) {

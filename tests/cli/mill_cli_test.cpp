@@ -36,8 +36,14 @@ TEST(MillCli, RunWritesTheRunDirectory) {
   EXPECT_NE(r.output.find("balance over the sampling window: stirrer "), std::string::npos);
   EXPECT_NE(r.output.find("stirrer power by surface (W): shaft "), std::string::npos);
   EXPECT_NE(r.output.find("results in " + out.string()), std::string::npos);
-
+  // Not on a terminal, progress is a line at each stage's start and one every 10 s of wall time.
   const auto summary = nlohmann::json::parse(test::read_text(out / "summary.json"));
+  std::size_t progress = 0;
+  for (std::size_t at = r.output.find(" s left\n"); at != std::string::npos;
+       at = r.output.find(" s left\n", at + 1))
+    ++progress;
+  EXPECT_GE(progress, summary["stages"].size());
+  EXPECT_LE(progress, summary["stages"].size() + summary["wall_time_s"].get<double>() / 10.0 + 1);
   for (const char* key :
        {"power_mean_W", "power_std_W", "power_sem_W", "power_max_W", "specific_power_W_kg",
         "energy_balance_error_rel", "particles", "time_step_s", "steps_per_contact", "steps",
