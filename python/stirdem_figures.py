@@ -26,14 +26,28 @@ def draw_map(fig, ax, m):
 def draw(spec, stem):
     panels = spec["panels"]
     has_map = any("map" in p for p in panels)
-    height = 4.2 if has_map else 2.6
+    height = 4.2 if has_map else 3.0 if any(p.get("categories") for p in panels) else 2.6
     fig, axes = plt.subplots(len(panels), 1, figsize=(7.0, height * len(panels) + 0.6),
                              squeeze=False)
     for ax, panel in zip(axes[:, 0], panels):
         if "map" in panel:
             draw_map(fig, ax, panel["map"])
+        categories = panel.get("categories") or []
+        bars = [s for s in panel["series"] if s.get("style") == "bars"]
+        for k, series in enumerate(bars):
+            width = 0.8 / len(bars)
+            x = [i - 0.4 + width * (k + 0.5) for i in range(len(categories))]
+            ax.bar(x, series["y"], width, yerr=series.get("y_error") or None, capsize=3,
+                   label=series.get("label") or None)
+        if categories:
+            ax.set_xticks(range(len(categories)))
+            ax.set_xticklabels(categories, rotation=30 if len(categories) > 4 else 0,
+                               ha="right" if len(categories) > 4 else "center", fontsize=8)
+            ax.axhline(0.0, color="k", linewidth=0.6)
         for series in panel["series"]:
             style = series.get("style", "line")
+            if style == "bars":
+                continue
             kwargs = {"label": series.get("label") or None}
             if series.get("y_error"):
                 ax.errorbar(series["x"], series["y"], yerr=series["y_error"],

@@ -16,6 +16,7 @@ packages=(
   python3-matplotlib             # figures (python/stirdem_figures.py)
   python3-pandas python3-pytest  # the Python reader (python/stirdem) and its tests
   python3-vtk9                   # the frames read back by VTK's own readers (python/tests)
+  chromium                       # the HTML report as a browser shows it (tests/cli/report_test)
   libgtest-dev libgmock-dev      # tests
   libbenchmark-dev               # benchmarks
   clang-format                   # code formatting

@@ -79,5 +79,6 @@ void add_keys_command(CLI::App& app, int& exit_status);
 void add_wear_command(CLI::App& app, int& exit_status);
 void add_sweep_command(CLI::App& app, int& exit_status);
 void add_calibrate_command(CLI::App& app, int& exit_status);
+void add_report_command(CLI::App& app, int& exit_status);
 
 }  // namespace stirdem::cli

@@ -23,13 +23,8 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-// Runs stirdem with `arguments` in `directory` (default: where the test runs), after the shell
-// commands of `before` (a limit, say).
-inline CommandResult run_stirdem(const std::string& arguments,
-                                 const std::filesystem::path& directory = {},
-                                 const std::string& before = "") {
-  const std::string command = (directory.empty() ? "" : "cd '" + directory.string() + "' && ") +
-                              before + std::string(STIRDEM_EXECUTABLE) + " " + arguments + " 2>&1";
+// Runs a shell command; its output is what it writes to stdout.
+inline CommandResult run_shell(const std::string& command) {
   CommandResult r;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return r;
@@ -38,6 +33,15 @@ inline CommandResult run_stirdem(const std::string& arguments,
   const int status = pclose(pipe);
   r.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// Runs stirdem with `arguments` in `directory` (default: where the test runs), after the shell
+// commands of `before` (a limit, say).
+inline CommandResult run_stirdem(const std::string& arguments,
+                                 const std::filesystem::path& directory = {},
+                                 const std::string& before = "") {
+  return run_shell((directory.empty() ? "" : "cd '" + directory.string() + "' && ") + before +
+                   std::string(STIRDEM_EXECUTABLE) + " " + arguments + " 2>&1");
 }
 
 // A fresh scratch folder for one test.

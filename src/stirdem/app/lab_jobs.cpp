@@ -354,8 +354,12 @@ JobReport compare_job(const std::vector<std::string>& runs, const std::string& m
                          ")");
       return s[key].get<double>();
     };
-    const double sim = number("power_mean_W");
-    const double sem = number("power_sem_W");
+    // A wet run whose slurry turns: the stirrer drives the beads and the flow.
+    const bool with_flow = s.contains("slurry") && s["slurry"].contains("power_with_flow_mean_W");
+    const double sim =
+        with_flow ? s["slurry"]["power_with_flow_mean_W"].get<double>() : number("power_mean_W");
+    const double sem =
+        with_flow ? s["slurry"].value("power_with_flow_sem_W", 0.0) : number("power_sem_W");
     const double e = exp.size() == 1 ? exp[0] : exp[k];
     const double deviation = (e - sim) / e * 100.0;
     const std::string label = path.parent_path().filename().string();
@@ -371,8 +375,8 @@ JobReport compare_job(const std::vector<std::string>& runs, const std::string& m
   table +=
       "deviation = (measured - simulated) / measured x 100; the power not explained by the "
       "contacts\n"
-      "is what the slurry takes when the simulation has none (stirdem does not simulate slurry "
-      "yet)\n";
+      "is what the slurry takes in a dry run (a wet run's simulated power is the stirrer's on the "
+      "beads\nand on the flow it drives: slurry.power_with_flow_mean_W)\n";
   const nlohmann::json j = {{"measured_from", exp_source}, {"comparisons", rows}};
   return {j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", table, {}};
 }

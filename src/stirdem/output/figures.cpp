@@ -28,11 +28,8 @@ void write_spec(const Figure& figure, const std::filesystem::path& spec) {
     for (const FigureSeries& s : p.series)
       series.push_back(
           {{"label", s.label}, {"x", s.x}, {"y", s.y}, {"style", s.style}, {"y_error", s.y_error}});
-    json panel{{"x_label", p.x_label},
-               {"y_label", p.y_label},
-               {"log_x", p.log_x},
-               {"log_y", p.log_y},
-               {"series", series}};
+    json panel{{"x_label", p.x_label}, {"y_label", p.y_label}, {"log_x", p.log_x},
+               {"log_y", p.log_y},     {"series", series},     {"categories", p.categories}};
     if (p.map)
       panel["map"] = {{"x_edges", p.map->x_edges},
                       {"y_edges", p.map->y_edges},

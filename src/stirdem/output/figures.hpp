@@ -13,7 +13,7 @@ struct FigureSeries {
   std::string label;
   std::vector<double> x;
   std::vector<double> y;
-  std::string style = "line";        // line, points, line_points
+  std::string style = "line";        // line, points, line_points, bars (over the categories)
   std::vector<double> y_error = {};  // error bars (+-), one a point, or none
 };
 
@@ -33,6 +33,9 @@ struct FigurePanel {
   std::vector<FigureSeries> series;
   std::optional<FigureMap> map = std::nullopt;  // drawn under the series
   bool log_y = false;
+  // Named places on the x axis, for bars: a bar series' y[k] stands over categories[k], the
+  // series side by side (its x is not read).
+  std::vector<std::string> categories = {};
 };
 
 struct Figure {
