@@ -30,16 +30,28 @@ spheres = Glyph(registrationName="spheres", Input=beads, GlyphType="Sphere")
 spheres.ScaleArray = ["POINTS", "radius_m"]
 spheres.ScaleFactor = 2.0
 spheres.GlyphMode = "All Points"
+spheres.GlyphType.ThetaResolution = 16
+spheres.GlyphType.PhiResolution = 12
 shown = Show(spheres, view)
 ColorBy(shown, ("POINTS", "speed_m_s"))
 shown.RescaleTransferFunctionToDataRange(True, False)
 shown.SetScalarBarVisibility(view, True)
 
+# The stirrer (moving) solid, the chamber a faint glass.
 walls = Show(surfaces, view)
 ColorBy(walls, ("CELLS", "moving"))
-walls.Opacity = 0.35
+walls.Opacity = 0.25
 
-GetAnimationScene().UpdateAnimationUsingDataTimeSteps()
+scene = GetAnimationScene()
+scene.UpdateAnimationUsingDataTimeSteps()
+scene.AnimationTime = beads.TimestepValues[-1] if beads.TimestepValues else 0.0
+# From the side and a little above, the whole chamber in view.
+x0, x1, y0, y1, z0, z1 = surfaces.GetDataInformation().GetBounds()
+centre = [(x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2]
+size = max(x1 - x0, y1 - y0, z1 - z0)
+view.CameraFocalPoint = centre
+view.CameraPosition = [centre[0], centre[1] - 2.2 * size, centre[2] + 1.1 * size]
+view.CameraViewUp = [0, 0, 1]
 view.ResetCamera()
 Render()
 if screenshot:

@@ -121,3 +121,24 @@ def test_the_example_draws_the_figures(mill_run, tmp_path):
     assert r.returncode == 0, r.stderr
     for name in ["power_from_python.png", "spectrum_from_python.png"]:
         assert (tmp_path / name).stat().st_size > 10000
+
+
+def test_paraview_opens_the_frames(mill_run, tmp_path):
+    import shutil
+    pvpython = shutil.which("pvpython")
+    if pvpython is None:
+        pytest.skip("no pvpython (Debian's python3-paraview)")
+    command = [pvpython, str(ROOT / "python" / "stirdem_paraview.py"), str(mill_run),
+               "--screenshot", str(tmp_path / "frames.png")]
+    if shutil.which("xvfb-run"):  # (off-screen: a virtual display)
+        command = ["xvfb-run", "-a", *command]
+    for _ in range(3):  # (a virtual display that was slow to start, on a busy machine)
+        r = subprocess.run(command, capture_output=True, text=True, timeout=300)
+        if "bad X server connection" not in r.stdout + r.stderr:
+            break
+    assert r.returncode == 0, r.stdout + r.stderr
+    matplotlib_image = pytest.importorskip("matplotlib.image")
+    pixels = matplotlib_image.imread(tmp_path / "frames.png")[:, :, :3]
+    background = pixels[0, 0]
+    # The beads and the stirrer cover a good part of the picture.
+    assert (abs(pixels - background).sum(axis=2) > 0.1).mean() > 0.1
