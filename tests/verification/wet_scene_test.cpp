@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The slurry, through scene cases (issue 14's verification): a bead settling in a viscous
 // fluid reaches the Stokes and the Schiller-Naumann terminal velocity; a bead pressed onto a
-// wall through a squeeze film thins it as h0 exp(-F t / (6 pi mu R^2)); the ledger balances
-// with every fluid channel on, in a stirred box under a turning flow.
+// wall through a squeeze film thins it as h0 exp(-F t / (6 pi mu R^2)); under the
+// wet-restitution closure a bead rebounds from a wall with e_dry exp(-St_c / St); the ledger
+// balances with every fluid channel on, in a stirred box under a turning flow.
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -196,6 +197,94 @@ TEST(Slurry, TheLedgerBalancesInAStirredBoxUnderATurningFlow) {
     EXPECT_GT(lost[Channel::lubrication], 0.0);
     EXPECT_GT(lost[Channel::fluid_work], 0.0);
     EXPECT_LT(std::abs(b.residual_J), 5e-3 * b.work_in_J) << "window " << window;
+  }
+}
+
+// A bead thrown at a wall (no gravity, no drag): its rebound speed over its impact speed.
+double rebound_ratio(double speed_m_s, double r, double rho_p, const std::string& law,
+                     double restitution, const std::string& slurry, EnergyLedger* start = nullptr,
+                     EnergyLedger* end = nullptr) {
+  const std::string text = fmt::format(R"(
+[run]
+duration_s = 1
+time_step_s = 1e-7
+gravity_m_s2 = [0, 0, 0]
+
+[[material]]
+name = "bead"
+density_kg_m3 = {}
+youngs_modulus_Pa = 2e11
+poisson_ratio = 0.3
+
+[contact]
+{}
+restitution = {}
+sliding_friction = 0
+
+[[shape]]
+kind = "plane"
+point_m = [0, 0, 0]
+normal = [0, 0, 1]
+material = "bead"
+
+[[particle]]
+position_m = [0, 0, {}]
+velocity_m_s = [0, 0, {}]
+radius_m = {}
+material = "bead"
+
+{}
+)",
+                                       rho_p, law, restitution, 1.001 * r, -speed_m_s, r, slurry);
+  const SceneCase c = parse_scene_case(text, "wet_impact.toml");
+  Simulation sim = simulation_of(c);
+  if (start) *start = sim.ledger();
+  for (int k = 0; k < 2000000 && !(sim.particles().velocity_m_s[0].z > 0.0 &&
+                                   sim.particles().position_m[0].z > 1.01 * r);
+       ++k)
+    sim.step();
+  if (end) *end = sim.ledger();
+  return sim.particles().velocity_m_s[0].z / speed_m_s;
+}
+
+TEST(Slurry, WetRestitutionFollowsTheStokesNumberOfEachImpact) {
+  // A 1 mm steel bead: St = m v / (6 pi mu R^2) = 2 rho_p R v / (9 mu).
+  const double r = 5e-4, rho_p = 7800, mu = 0.01;
+  for (const std::string law :
+       {"law = \"linear\"\nnormal_stiffness_N_m = 1e5", "law = \"hertz_mindlin\""}) {
+    SCOPED_TRACE(law);
+    for (const double st : {30.0, 100.0, 1000.0}) {
+      SCOPED_TRACE(st);
+      const double v = st * 9.0 * mu / (2.0 * rho_p * r);
+      const double dry = rebound_ratio(v, r, rho_p, law, 0.9, "");
+      EnergyLedger a, b;
+      const double wet = rebound_ratio(
+          v, r, rho_p, law, 0.9,
+          fmt::format("[slurry]\ndensity_kg_m3 = 1e-6\nviscosity_Pa_s = {}\ndrag = \"none\"\n"
+                      "closure = \"restitution\"",
+                      mu),
+          &a, &b);
+      EXPECT_NEAR(dry, 0.9, 0.02);  // (the scheme's own e at its steps per contact)
+      const double ratio = std::exp(-35.0 / st);
+      EXPECT_NEAR(wet / dry, ratio, 0.02 * ratio);
+      // The dashpot's loss split by its damping: the dry one's share in normal_damping, the
+      // rest the slurry's.
+      const BalanceTerms t = balance_terms(a, b);
+      const double lost_J =
+          b.channel_J[Channel::normal_damping] + b.channel_J[Channel::lubrication];
+      EXPECT_NEAR(lost_J / t.dissipated_J, 1.0, 1e-12);
+      EXPECT_NEAR(b.channel_J[Channel::normal_damping] / lost_J,
+                  damping_ratio_for_restitution(0.9) / damping_ratio_for_restitution(0.9 * ratio),
+                  1e-9);
+      // The balance closes as well as a dry impact's of the same restitution (the error of the
+      // first and last steps, which grows with the damping).
+      EnergyLedger dry_start, dry_end;
+      rebound_ratio(v, r, rho_p, law, 0.9 * ratio, "", &dry_start, &dry_end);
+      const double kinetic_J = 0.5 * rho_p * 4.0 / 3.0 * pi * r * r * r * v * v;
+      const double dry_error_J = std::abs(balance_terms(dry_start, dry_end).residual_J);
+      EXPECT_LT(dry_error_J, 2e-3 * kinetic_J);
+      EXPECT_LT(std::abs(t.residual_J), 1.5 * dry_error_J + 1e-6 * kinetic_J);
+    }
   }
 }
 

@@ -194,8 +194,12 @@ TableSpec slurry_table(CaseKind kind) {
             "the torque 8 pi mu R^3 (Omega_fluid - omega) on spinning beads"),
       other("closure", OptionType::choice, std::string("lubrication"), "",
             "what the slurry does to impacts: lubrication (squeeze films between approaching "
-            "surfaces) or none",
-            {"lubrication", "none"}),
+            "surfaces), restitution (each impact's normal dashpot set for e_dry exp(-St_c / St), "
+            "St = m* v / (6 pi mu R*^2) of its impact speed) or none",
+            {"lubrication", "restitution", "none"}),
+      positive("critical_stokes", 35.0, "",
+               "restitution: St_c, the Stokes number of e_wet / e_dry = 1/e (Legendre et al. "
+               "2006)"),
       positive("film_gap_m", std::nullopt, "m",
                "lubrication: the gap below which a film acts (default: 0.1 of the smallest "
                "radius)"),

@@ -95,6 +95,9 @@ class MillReader {
         for (double d : ds) d_max = std::max(d_max, d);
       c.slurry = read_slurry(*slurry, c.setup.groups, c.stirrer_group, 0.5 * d_min, 0.5 * d_max);
       c.settings.slurry = c.slurry->settings;
+      if (c.settings.slurry.wet_critical_stokes > 0.0)
+        c.setup.contacts = c.setup.contacts.with_wet_restitution(
+            c.settings.slurry.viscosity_Pa_s, c.settings.slurry.wet_critical_stokes);
     }
     choose_time_step(c, run);
 

@@ -78,6 +78,7 @@ CaseSlurry read_slurry(const OptionValues& t, const std::vector<ShapeGroup>& gro
   s.voidage_cell_m = t.optional_real("voidage_cell_m").value_or(8.0 * r_max_m);
   s.drag_refresh_steps = static_cast<int>(t.integer("drag_refresh_steps"));
   s.rotational_drag = t.boolean("rotational_drag");
+  if (t.text("closure") == "restitution") s.wet_critical_stokes = t.real("critical_stokes");
   if (t.text("closure") == "lubrication") {
     s.lubrication.viscosity_Pa_s = s.viscosity_Pa_s;
     s.lubrication.outer_gap_m = t.optional_real("film_gap_m").value_or(0.1 * r_min_m);
@@ -126,6 +127,9 @@ std::string describe_slurry(const CaseSlurry& c) {
   if (s.lubricates())
     out += fmt::format(", squeeze films below {:.3g} um (held at {:.3g} um)",
                        1e6 * s.lubrication.outer_gap_m, 1e6 * s.lubrication.inner_gap_m);
+  if (s.wet_critical_stokes > 0.0)
+    out += fmt::format(", wet restitution e_dry exp(-{:g} / St) at each impact",
+                       s.wet_critical_stokes);
   return out + "\n";
 }
 

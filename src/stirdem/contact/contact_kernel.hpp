@@ -28,6 +28,7 @@
 #include "stirdem/contact/contact_model.hpp"
 #include "stirdem/contact/contact_state.hpp"
 #include "stirdem/core/vec3.hpp"
+#include "stirdem/dynamics/slurry.hpp"
 
 namespace stirdem {
 
@@ -212,18 +213,40 @@ struct NormalDashpot {
   double gamma;
   double force_N;
 };
+// The damping factor of a contact that began at the normal speed `impact_speed_m_s`: the
+// model's, or, under the wet-restitution closure, that of the restitution e_dry (e_wet /
+// e_dry)(St), St = m* v / (6 pi mu R*^2) (Joseph et al. 2001, Legendre et al. 2006); a contact
+// that began at rest is critically damped.
+[[gnu::always_inline]] inline double damping_factor(const ContactModel& m, const ContactGeometry& g,
+                                                    double impact_speed_m_s) {
+  if (m.wet_viscosity_Pa_s == 0.0) return m.normal_damping_factor;
+  const double st = impact_stokes_number(g.effective_mass_kg, impact_speed_m_s,
+                                         m.wet_viscosity_Pa_s, g.effective_radius_m);
+  return m.damping_factor_per_ratio *
+         damping_ratio_for_restitution(m.restitution *
+                                       wet_restitution_ratio(st, m.wet_critical_stokes));
+}
+// The dry dashpot's share of a wet one's loss (the rest is the slurry's: Channel::lubrication).
+inline void split_wet_damping(const ContactModel& m, double factor, ChannelEnergies& energy_J) {
+  if (m.wet_viscosity_Pa_s == 0.0 || !(factor > 0.0)) return;
+  const double dry_J = energy_J[Channel::normal_damping] * (m.normal_damping_factor / factor);
+  energy_J[Channel::lubrication] += energy_J[Channel::normal_damping] - dry_J;
+  energy_J[Channel::normal_damping] = dry_J;
+}
 [[gnu::always_inline]] inline double corrected_gamma(const ContactModel& m,
                                                      const ContactGeometry& g, double gamma,
                                                      double tangent_stiffness_N_m, double dt) {
   return gamma *
          (1.0 + m.damping_step_correction * dt * dt * tangent_stiffness_N_m / g.effective_mass_kg);
 }
+// (`factor`: damping_factor; the tangential dashpot takes the dry gamma.)
 [[gnu::always_inline]] inline NormalDashpot normal_dashpot(const ContactModel& m,
                                                            const ContactGeometry& g,
-                                                           const NormalSpring& spring, double dt) {
-  const double gamma =
-      m.normal_damping_factor * std::sqrt(g.effective_mass_kg * spring.tangent_stiffness_N_m);
-  double force = -corrected_gamma(m, g, gamma, spring.tangent_stiffness_N_m, dt) *
+                                                           const NormalSpring& spring, double dt,
+                                                           double factor) {
+  const double root = std::sqrt(g.effective_mass_kg * spring.tangent_stiffness_N_m);
+  const double gamma = m.normal_damping_factor * root;
+  double force = -corrected_gamma(m, g, factor * root, spring.tangent_stiffness_N_m, dt) *
                  dot(g.predicted_relative_velocity_m_s, g.normal);
   if (m.limit_normal_force && spring.force_N + force < 0.0) force = -spring.force_N;
   return {gamma, force};
@@ -241,14 +264,14 @@ struct NormalImpulse {
 template <NormalLaw Law>
 inline NormalImpulse normal_impulse(const ContactModel& m, const ContactGeometry& g,
                                     double overlap_speed_m_s, double normal_velocity_m_s,
-                                    double covered_s, double dt) {
+                                    double covered_s, double dt, double factor) {
   constexpr double spring_exponent = Law == NormalLaw::linear ? 1.0 : 1.5;
   constexpr double dashpot_exponent = Law == NormalLaw::linear ? 0.0 : 0.25;  // sqrt(S_n)
   const NormalSpring peak =
       normal_spring<Law>(m, g.effective_radius_m, overlap_speed_m_s * covered_s);
-  const double gamma = corrected_gamma(
-      m, g, m.normal_damping_factor * std::sqrt(g.effective_mass_kg * peak.tangent_stiffness_N_m),
-      peak.tangent_stiffness_N_m, dt);
+  const double gamma =
+      corrected_gamma(m, g, factor * std::sqrt(g.effective_mass_kg * peak.tangent_stiffness_N_m),
+                      peak.tangent_stiffness_N_m, dt);
   NormalImpulse out{peak.force_N * covered_s / (spring_exponent + 1.0),
                     -gamma * normal_velocity_m_s * covered_s / (dashpot_exponent + 1.0)};
   if (m.limit_normal_force && out.elastic_N_s + out.damping_N_s < 0.0)
@@ -349,19 +372,21 @@ template <NormalLaw Law>
 
   // normal -> damping
   const NormalSpring spring = normal_spring<Law>(m, g.effective_radius_m, delta);
-  slot::NormalDashpot dashpot = slot::normal_dashpot(m, g, spring, dt);
+  const double factor = slot::damping_factor(m, g, out.started ? -v_n : ev.impact_speed_m_s);
+  slot::NormalDashpot dashpot = slot::normal_dashpot(m, g, spring, dt, factor);
   double elastic_force = spring.force_N;
   if (out.started && v_n < 0.0 && delta < -v_n * dt) {
     // The contact began delta / |v_n| ago: this step's impulse covers that and the half step
     // ahead.
     const double covered_s = delta / -v_n + 0.5 * dt;
     const slot::NormalImpulse first = slot::normal_impulse<Law>(
-        m, g, -v_n, dot(g.predicted_relative_velocity_m_s, n), covered_s, dt);
+        m, g, -v_n, dot(g.predicted_relative_velocity_m_s, n), covered_s, dt, factor);
     elastic_force = first.elastic_N_s / dt;
     dashpot.force_N = first.damping_N_s / dt;
   }
   const double normal_force = elastic_force + dashpot.force_N;
   out.energy_J[Channel::normal_damping] = -0.5 * dt * (h.normal_damping_N + dashpot.force_N) * v_n;
+  slot::split_wet_damping(m, factor, out.energy_J);
   out.stored_normal_J = spring.energy_J;
 
   // -> friction limit -> tangential
@@ -432,7 +457,8 @@ inline slot::NormalImpulse last_step_remainder(const ContactModel& m, const Cont
   if (!(v_k > 0.0)) v_k = v_n;
   if (!(v_k > 0.0)) return {};
   const double covered_s = std::min(h.overlap_m / v_k, dt) + 0.5 * dt;
-  const slot::NormalImpulse exact = slot::normal_impulse<Law>(m, g, v_k, v_k, covered_s, dt);
+  const slot::NormalImpulse exact = slot::normal_impulse<Law>(
+      m, g, v_k, v_k, covered_s, dt, slot::damping_factor(m, g, st.event.impact_speed_m_s));
   return {exact.elastic_N_s - h.normal_elastic_N * dt, exact.damping_N_s - h.normal_damping_N * dt};
 }
 }  // namespace detail
@@ -457,6 +483,7 @@ inline ContactOutcome finish_contact(const ContactModel& m, const ContactGeometr
   const slot::NormalImpulse last = last_step_remainder<Law>(m, g, st, dt, time_s);
   out.force_on_i_N = n * ((last.elastic_N_s + last.damping_N_s) / dt);
   out.energy_J[Channel::normal_damping] -= last.damping_N_s * v_n;
+  slot::split_wet_damping(m, slot::damping_factor(m, g, st.event.impact_speed_m_s), out.energy_J);
   out.energy_J[Channel::tangential_damping] = -0.5 * dt * dot(h.tangential_damping_N, v_t);
   const NormalSpring prev_spring = normal_spring<Law>(m, g.effective_radius_m, h.overlap_m);
   const double k_t_prev =

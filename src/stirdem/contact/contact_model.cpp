@@ -40,7 +40,8 @@ ContactModel resolve_contact(const ContactSpec& spec, const Material& a, const M
     m.normal_stiffness_N_m = spec.normal_stiffness_N_m;
     m.tangential_stiffness_N_m = spec.tangential_stiffness_N_m.value_or(
         spec.tangential_stiffness_ratio.value_or(2.0 / 7.0) * spec.normal_stiffness_N_m);
-    m.normal_damping_factor = 2.0 * zeta;  // gamma_n = 2 zeta sqrt(m* k_n)
+    m.damping_factor_per_ratio = 2.0;  // gamma_n = 2 zeta sqrt(m* k_n)
+    m.normal_damping_factor = m.damping_factor_per_ratio * zeta;
     m.tangential_damping = spec.tangential_damping.value_or(TangentialDamping::equal_normal);
   } else {
     m.youngs_star_Pa = effective_youngs_modulus_Pa(a, b);
@@ -49,7 +50,8 @@ ContactModel resolve_contact(const ContactSpec& spec, const Material& a, const M
     m.tangential_stiffness_ratio = spec.tangential_stiffness_ratio.value_or(0.0);
     // gamma_n = -2 sqrt(5/6) beta sqrt(S_n m*), beta = ln e / sqrt(ln^2 e + pi^2) = -zeta
     // (LIGGGHTS normal_model_hertz.h, EDEM Hertz-Mindlin).
-    m.normal_damping_factor = 2.0 * std::sqrt(5.0 / 6.0) * zeta;
+    m.damping_factor_per_ratio = 2.0 * std::sqrt(5.0 / 6.0);
+    m.normal_damping_factor = m.damping_factor_per_ratio * zeta;
     m.tangential_damping = spec.tangential_damping.value_or(TangentialDamping::from_stiffness);
   }
   m.damping_step_correction = damping_step_correction(m);
@@ -176,6 +178,16 @@ ContactTable ContactTable::with_stiffness_times(double factor) const {
     m.tangential_stiffness_N_m *= factor;
     m.youngs_star_Pa *= factor;
     m.shear_star_Pa *= factor;
+  }
+  return t;
+}
+
+ContactTable ContactTable::with_wet_restitution(double viscosity_Pa_s,
+                                                double critical_stokes) const {
+  ContactTable t = *this;
+  for (ContactModel& m : t.models_) {
+    m.wet_viscosity_Pa_s = viscosity_Pa_s;
+    m.wet_critical_stokes = critical_stokes;
   }
   return t;
 }

@@ -61,6 +61,12 @@ struct ContactModel {
   double rolling_friction = 0.0;
   double rolling_damping_ratio = 0.0;
   bool limit_normal_force = false;
+  // A slurry's wet-restitution closure: each contact's normal dashpot made for the restitution
+  // e_dry (e_wet / e_dry)(St) of its impact (contact_kernel.hpp); a viscosity of 0: dry.
+  double wet_viscosity_Pa_s = 0.0;
+  double wet_critical_stokes = 35.0;
+  // normal_damping_factor / zeta: 2 (linear), 2 sqrt(5/6) (Hertz).
+  double damping_factor_per_ratio = 2.0;
 };
 
 // Damping ratio zeta of a linear spring-dashpot that rebounds with restitution e:
@@ -107,6 +113,8 @@ class ContactTable {
   // The same contacts with every stiffness (linear k_n, k_t; Hertz E*, G*) times `factor`; the
   // restitution, so the damping factor, stays (a soft preparation).
   ContactTable with_stiffness_times(double factor) const;
+  // Every pair's impacts damped as in a fluid of this viscosity (the wet-restitution closure).
+  ContactTable with_wet_restitution(double viscosity_Pa_s, double critical_stokes) const;
   // How much longer every contact lasts at `factor` times the stiffness: linear t_c ~ k^-1/2,
   // Hertz t_c ~ E*^-2/5 (Johnson 1985, 11.4); the least over the pairs.
   double duration_factor(double stiffness_factor) const;

@@ -142,6 +142,9 @@ struct SlurrySettings {
   double voidage_cell_m = 0.0;  // edge of the cubic cells the voidage is averaged over
   int drag_refresh_steps = 1;   // steps between updates of each bead's drag coefficient
   Lubrication lubrication;      // off while its outer gap is 0
+  // The wet-restitution closure instead of the films (its damping is the contact models':
+  // ContactTable::with_wet_restitution), at this critical Stokes number; 0: not it.
+  double wet_critical_stokes = 0.0;
   bool lubricates() const { return present && lubrication.outer_gap_m > 0.0; }
 };
 
