@@ -122,6 +122,21 @@ TEST(Report, RunsSideBySide) {
       2);
 }
 
+TEST(Report, ASweepIsEveryPointByWhatItSet) {
+  const fs::path dir = test::scratch_dir("report_sweep");
+  fs::create_directories(dir / "sweep");
+  std::ofstream(dir / "sweep" / "sweep.csv") << "point\n0\n1\n";
+  fs::copy(runs_dir() / "mu_0.4", dir / "sweep" / "point-000", fs::copy_options::recursive);
+  fs::copy(runs_dir() / "mu_0.2", dir / "sweep" / "point-001", fs::copy_options::recursive);
+  const auto r = test::run_stirdem("report " + (dir / "sweep").string() + " --out " +
+                                   (dir / "report").string());
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  const std::string html = test::read_text(dir / "report" / "report.html");
+  EXPECT_NE(html.find("<th>point-001: run.spin_up_revolutions=1, run.sampling_revolutions=2, "
+                      "contact.sliding_friction=0.2</th>"),
+            std::string::npos);
+}
+
 TEST(Report, BadInputIsOneLine) {
   const fs::path dir = test::scratch_dir("report_bad");
   fs::create_directories(dir / "empty");
