@@ -227,8 +227,8 @@ JobReport report_job(const ReportOptions& o) {
     if (r.label.empty()) r.label = r.dir.parent_path().filename().string();
     // A sweep's point by what it set ("point-000: contact.sliding_friction=0.2").
     const std::string source = text_at(r.summary, "case");
-    if (const std::size_t at = source.find(" --set "); r.label.rfind("point-", 0) == 0 &&
-                                                       at != std::string::npos) {
+    if (const std::size_t at = source.find(" --set ");
+        r.label.rfind("point-", 0) == 0 && at != std::string::npos) {
       std::string sets = source.substr(at + 7);
       for (std::size_t k = sets.find(" --set "); k != std::string::npos; k = sets.find(" --set "))
         sets.replace(k, 7, ", ");
