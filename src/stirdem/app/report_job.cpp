@@ -236,8 +236,13 @@ JobReport report_job(const ReportOptions& o) {
     }
     if (seen[r.label]++ > 0) r.label += fmt::format(" ({})", seen[r.label]);
   }
+  // (By default under the first argument's name: a run's, or a sweep's.)
+  const fs::path first = fs::path(o.runs.front()).lexically_normal();
   const fs::path out =
-      o.out_dir.empty() ? fs::path("reports") / runs.front().label : fs::path(o.out_dir);
+      o.out_dir.empty()
+          ? fs::path("reports") /
+                (first.filename().empty() ? first.parent_path().filename() : first.filename())
+          : fs::path(o.out_dir);
   std::vector<fs::path> inputs(o.runs.begin(), o.runs.end());
   for (const std::string& f : {o.lab_log, o.lab_wear})
     if (!f.empty()) inputs.push_back(f);
