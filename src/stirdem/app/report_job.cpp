@@ -424,11 +424,11 @@ JobReport report_job(const ReportOptions& o) {
       for (std::size_t row = 0; row < r.spectra.rows.size(); ++row)
         if (r.spectra.text(row, sp) != "all")
           sizes.insert({r.spectra.text(row, sp), r.spectra.text(row, sz)});
-      for (const auto& [species_name, size_name] : sizes)
-        add_spectrum(size_events, size_power, prefix + species_name + " " + size_name,
+      for (const std::pair<std::string, std::string>& bead : sizes)
+        add_spectrum(size_events, size_power, prefix + bead.first + " " + bead.second,
                      spectrum(r.spectra, [&](const std::string& measure, const std::string&,
                                              const std::string& species, const std::string& size) {
-                       return measure == "total" && species == species_name && size == size_name;
+                       return measure == "total" && species == bead.first && size == bead.second;
                      }));
     }
     images.push_back(figure("spectra_by_kind",
