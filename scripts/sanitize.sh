@@ -6,8 +6,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --preset sanitize >/dev/null
 cmake --build --preset sanitize
-# (The end-to-end resume runs, 2 minutes each under the sanitizers, and the Python reader's
-# runs run in the release suite; here only the one that reads damaged checkpoints.)
+# (The end-to-end resume runs, 2 minutes each under the sanitizers, the Python reader's runs
+# and the report's but one (each makes its own two runs, 3 minutes) run in the release suite;
+# here only the resume test that reads damaged checkpoints.)
 ctest --preset sanitize \
-  -E 'Resume\.(AKilled|AnInterrupted|AFinished|ACaseStarts)|Threads/Resume|Sweep\.(ThreePoints|Zipped)|Calibrate\.Recovers|^python\.'
+  -E 'Resume\.(AKilled|AnInterrupted|AFinished|ACaseStarts)|Threads/Resume|Sweep\.(ThreePoints|Zipped)|Calibrate\.Recovers|^python\.|Report\.(RunsSide|ASweep|AsABrowser)'
 bash scripts/fuzz.sh "${1:-50000}"
