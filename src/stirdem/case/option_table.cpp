@@ -42,13 +42,9 @@ std::string type_words(const OptionSpec& o) {
       return "an array of 2 strings";
     case OptionType::real_list:
       return fmt::format("an array of numbers{}", range_words(o));
-    case OptionType::choice_list: {
-      std::string s = "an array of strings, each one of";
-      for (const std::string& c : o.choices) s += " \"" + c + "\"";
-      return s;
-    }
+    case OptionType::choice_list:
     case OptionType::choice: {
-      std::string s = "one of";
+      std::string s = o.type == OptionType::choice ? "one of" : "an array of strings, each one of";
       for (const std::string& c : o.choices) s += " \"" + c + "\"";
       return s;
     }
