@@ -7,32 +7,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "stirdem/output/file_text.hpp"
+
 namespace stirdem {
 
 namespace fs = std::filesystem;
-
-std::string html_escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::string base64(const std::string& bytes) {
   static constexpr char kDigits[] =
@@ -77,40 +56,34 @@ void write_html_report(const fs::path& path, const ReportPage& page) {
   std::string html = fmt::format(
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{}</title>\n"
       "<style>{}</style>\n</head>\n<body>\n<h1>{}</h1>\n<p class=\"subtitle\">{}</p>\n<nav>",
-      html_escaped(page.title), kStyle, html_escaped(page.title), html_escaped(page.subtitle));
+      xml_escaped(page.title), kStyle, xml_escaped(page.title), xml_escaped(page.subtitle));
   for (const ReportSection& s : page.sections)
-    html += fmt::format("<a href=\"#{}\">{}</a>", s.id, html_escaped(s.title));
+    html += fmt::format("<a href=\"#{}\">{}</a>", s.id, xml_escaped(s.title));
   html += "</nav>\n";
   for (const ReportSection& s : page.sections) {
-    html += fmt::format("<section id=\"{}\">\n<h2>{}</h2>\n", s.id, html_escaped(s.title));
-    for (const std::string& p : s.paragraphs) html += "<p>" + html_escaped(p) + "</p>\n";
+    html += fmt::format("<section id=\"{}\">\n<h2>{}</h2>\n", s.id, xml_escaped(s.title));
+    for (const std::string& p : s.paragraphs) html += "<p>" + xml_escaped(p) + "</p>\n";
     for (const ReportTable& t : s.tables) {
-      html += "<table>\n<caption>" + html_escaped(t.caption) + "</caption>\n<tr>";
-      for (const std::string& h : t.header) html += "<th>" + html_escaped(h) + "</th>";
+      html += "<table>\n<caption>" + xml_escaped(t.caption) + "</caption>\n<tr>";
+      for (const std::string& h : t.header) html += "<th>" + xml_escaped(h) + "</th>";
       html += "</tr>\n";
       for (const auto& row : t.rows) {
         html += "<tr>";
-        for (const std::string& cell : row) html += "<td>" + html_escaped(cell) + "</td>";
+        for (const std::string& cell : row) html += "<td>" + xml_escaped(cell) + "</td>";
         html += "</tr>\n";
       }
       html += "</table>\n";
     }
-    if (!s.preformatted.empty()) html += "<pre>" + html_escaped(s.preformatted) + "</pre>\n";
+    if (!s.preformatted.empty()) html += "<pre>" + xml_escaped(s.preformatted) + "</pre>\n";
     for (const ReportImage& image : s.images)
       html += fmt::format(
           "<figure><img alt=\"{0}\" src=\"data:image/svg+xml;base64,{1}\">"
           "<figcaption>{0}</figcaption></figure>\n",
-          html_escaped(image.caption), base64(read_bytes(image.svg)));
+          xml_escaped(image.caption), base64(read_bytes(image.svg)));
     html += "</section>\n";
   }
   html += "</body>\n</html>\n";
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << html;
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path);
+  write_whole_file(path, html);
 }
 
 }  // namespace stirdem

@@ -39,8 +39,6 @@ struct ReportPage {
 // Written whole (a temporary name, then renamed); throws when an image cannot be read.
 void write_html_report(const std::filesystem::path& path, const ReportPage& page);
 
-// Text as HTML shows it (& < > " escaped).
-std::string html_escaped(const std::string& text);
 // RFC 4648 base64.
 std::string base64(const std::string& bytes);
 

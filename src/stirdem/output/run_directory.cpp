@@ -11,6 +11,7 @@
 #include <string>
 
 #include "stirdem/core/error.hpp"
+#include "stirdem/output/file_text.hpp"
 
 namespace stirdem {
 
@@ -195,13 +196,7 @@ void RunDirectory::copy_in(const fs::path& from, const std::string& name) const 
 }
 
 void RunDirectory::write_text(const std::string& name, const std::string& text) const {
-  const fs::path tmp = staging_ / (name + ".tmp");
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, staging_ / name);
+  write_whole_file(staging_ / name, text);
 }
 
 void RunDirectory::commit() {

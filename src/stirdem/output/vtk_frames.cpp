@@ -5,8 +5,9 @@
 
 #include <bit>
 #include <cstring>
-#include <fstream>
 #include <stdexcept>
+
+#include "stirdem/output/file_text.hpp"
 
 namespace stirdem {
 
@@ -15,29 +16,6 @@ namespace fs = std::filesystem;
 namespace {
 
 static_assert(std::endian::native == std::endian::little, "the frames say LittleEndian");
-
-std::string xml_escaped(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 template <class T>
 constexpr const char* vtk_type() {
@@ -101,16 +79,6 @@ std::string field_data(double time_s, const std::string& names_key,
   return text + "</Array>\n    </FieldData>\n";
 }
 
-void write_whole(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path);
-}
-
 std::string frame_name(const char* what, std::size_t k, const char* ext) {
   return fmt::format("{}_{:06d}.{}", what, k, ext);
 }
@@ -160,7 +128,7 @@ void write_surfaces_vtp(const fs::path& path, const SceneSetup& setup,
   text += a.array("offsets", 1, offsets, "        ");
   text += "      </Polys>\n    </Piece>\n  </PolyData>\n";
   text += a.block() + "</VTKFile>\n";
-  write_whole(path, text);
+  write_whole_file(path, text);
 }
 
 FrameSeries::FrameSeries(fs::path run_dir, const SceneSetup& setup, const Tessellation& t)
@@ -230,7 +198,7 @@ void FrameSeries::write(const Simulation& sim, const FrameSpecies& species_of,
   text += a.array("types", 1, types, in);
   text += "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n";
   text += a.block() + "</VTKFile>\n";
-  write_whole(frames / frame_name("beads", k, "vtu"), text);
+  write_whole_file(frames / frame_name("beads", k, "vtu"), text);
   write_surfaces_vtp(frames / frame_name("surfaces", k, "vtp"), sim.setup(), body_meshes_,
                      sim.group_angles_rad(), sim.time_s());
 
@@ -250,9 +218,9 @@ void FrameSeries::write(const Simulation& sim, const FrameSpecies& species_of,
     beads += fmt::format("    <DataSet timestep=\"{}\" file=\"{}\"/>\n", times_s_[j], b);
     surfaces += fmt::format("    <DataSet timestep=\"{}\" file=\"{}\"/>\n", times_s_[j], s);
   }
-  write_whole(frames / "beads.pvd", beads + tail);
-  write_whole(frames / "surfaces.pvd", surfaces + tail);
-  write_whole(dir_ / "frames.pvd", both + tail);
+  write_whole_file(frames / "beads.pvd", beads + tail);
+  write_whole_file(frames / "surfaces.pvd", surfaces + tail);
+  write_whole_file(dir_ / "frames.pvd", both + tail);
 }
 
 }  // namespace stirdem
