@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(stirdem VERSION 0.3.0 LANGUAGES CXX)
+project(stirdem VERSION 0.4.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -18,6 +18,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(assimp REQUIRED)
 # Python 3 runs the layer check (scripts/check_layers.py) and draws the figures.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # MPI is optional: without it `stirdem sweep` runs its points as local processes only.

@@ -11,6 +11,7 @@ packages=(
   libfmt-dev                     # text formatting
   libcsv-dev                     # lab tables (CSV/TSV tokenising)
   zlib1g-dev                     # checkpoints (CRC-32)
+  libassimp-dev                  # triangle meshes (STL and the other formats Assimp reads)
   libopenmpi-dev openmpi-bin     # sweeps over MPI ranks (optional at build time)
   python3                        # the layer check (scripts/check_layers.py), scripts/*.py
   python3-matplotlib             # figures (python/stirdem_figures.py)

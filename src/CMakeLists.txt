@@ -36,7 +36,7 @@ stirdem_layer(core SOURCES stirdem/core/error.cpp stirdem/core/text_file.cpp
 stirdem_layer(model
   SOURCES stirdem/particles/charge.cpp stirdem/particles/particle_store.cpp
           stirdem/geometry/shape.cpp stirdem/geometry/pin_mill.cpp
-          stirdem/geometry/surface_mesh.cpp
+          stirdem/geometry/surface_mesh.cpp stirdem/geometry/contact_mesh.cpp
           stirdem/contact/contact_model.cpp stirdem/contact/contact_law_registry.cpp
           stirdem/contact/state_io.cpp
           stirdem/neighbor/cell_grid.cpp stirdem/dynamics/time_step.cpp
@@ -46,8 +46,9 @@ stirdem_layer(model
 stirdem_layer(case
   SOURCES stirdem/case/option_table.cpp stirdem/case/case_schema.cpp stirdem/case/case_reader.cpp
           stirdem/case/scene_case.cpp stirdem/case/mill_case.cpp stirdem/case/legacy_input.cpp
-          stirdem/case/overrides.cpp stirdem/case/slurry_options.cpp
+          stirdem/case/overrides.cpp stirdem/case/slurry_options.cpp stirdem/case/mesh_file.cpp
   LINKS stirdem::model PUBLIC_DEPS tomlplusplus::tomlplusplus)
+target_link_libraries(stirdem_case PRIVATE assimp::assimp)
 stirdem_layer(lab
   SOURCES stirdem/lab/table.cpp stirdem/lab/fit.cpp stirdem/lab/mill_log.cpp stirdem/lab/sieve.cpp
           stirdem/lab/wear.cpp

@@ -7,4 +7,4 @@ Every table is a pandas DataFrame whose column names carry their unit, as in the
 from .reader import Run, Sweep, load_run, load_sweep
 
 __all__ = ["Run", "Sweep", "load_run", "load_sweep"]
-__version__ = "0.3.0"
+__version__ = "0.4.0"

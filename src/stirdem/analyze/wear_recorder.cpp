@@ -53,6 +53,12 @@ SurfaceMap::SurfaceMap(std::size_t shape_index, const Shape& shape, const ShapeG
                         : g.point_m;
           nu_ = cells(extent_m);
           du_ = extent_m / static_cast<double>(nu_);
+        } else if constexpr (std::is_same_v<G, MeshShape>) {
+          layout_ = Layout::facets;
+          mesh_ = g.mesh.get();
+          axis_ = axis;
+          nu_ = mesh_->facets();
+          du_ = 1.0;
         } else if constexpr (std::is_same_v<G, CylinderShell>) {
           layout_ = Layout::wall;
           axis_ = g.axis;
@@ -77,6 +83,7 @@ SurfaceMap::SurfaceMap(std::size_t shape_index, const Shape& shape, const ShapeG
       },
       shape.geometry);
   e1_ = detail::unit_normal_to(axis_);
+  if (layout_ == Layout::facets) nv_ = 1;
   if (layout_ == Layout::along && group != nullptr && group->is_moving() &&
       norm(cross(group->axis, axis_)) > 1e-9) {
     // A pin: phi = 0 on the face that leads as the group turns.
@@ -102,6 +109,8 @@ Vec3 SurfaceMap::body_point(const Vec3& x, double cos_back, double sin_back) con
 }
 
 std::size_t SurfaceMap::cell_of(const Vec3& world_point_m, double cos_back, double sin_back) const {
+  if (layout_ == Layout::facets)
+    return mesh_->query(body_point(world_point_m, cos_back, sin_back)).facet;
   const Vec3 d = body_point(world_point_m, cos_back, sin_back) - origin_;
   const double along = dot(d, axis_);
   const Vec3 across = d - axis_ * along;
@@ -113,6 +122,8 @@ std::size_t SurfaceMap::cell_of(const Vec3& world_point_m, double cos_back, doub
       break;
     case Layout::wall:
       iu = detail::clamp_index(along / du_, nu_);
+      break;
+    case Layout::facets:
       break;
     case Layout::along:
       if (mirrored_half_ && along < s_axis_m_) v = pi - v;
@@ -133,6 +144,7 @@ std::size_t SurfaceMap::cell_of(const Vec3& world_point_m, double cos_back, doub
 
 std::string SurfaceMap::part(std::size_t cell) const {
   if (layout_ == Layout::polar) return "face";
+  if (layout_ == Layout::facets) return "facet";
   if (flat_ends_ && u_index(cell) == 0) return "start_face";
   if (flat_ends_ && u_index(cell) == nu_ - 1) return "end_face";
   return "side";
@@ -169,6 +181,11 @@ double SurfaceMap::area_m2(std::size_t cell) const {
       return radius_m_ * du_ * dv_;
     case Layout::along:
       return part(cell) == "side" ? radius_m_ * du_ * dv_ : 0.5 * radius_m_ * radius_m_ * dv_;
+    case Layout::facets: {
+      const auto& t = mesh_->triangles()[cell];
+      const std::vector<Vec3>& x = mesh_->vertices_m();
+      return 0.5 * norm(cross(x[t[1]] - x[t[0]], x[t[2]] - x[t[0]]));
+    }
   }
   return 0.0;
 }
@@ -180,6 +197,8 @@ Vec3 SurfaceMap::on_surface(double u, double v) const {
       return origin_ + radial * u;
     case Layout::wall:
       return origin_ + axis_ * u + radial * radius_m_;
+    case Layout::facets:
+      return origin_;
     case Layout::along: {
       const double w = mirrored_half_ && u < s_axis_m_ ? pi - v : v;
       const Vec3 r = e1_ * std::cos(w) + e2_ * std::sin(w);
@@ -193,6 +212,11 @@ Vec3 SurfaceMap::on_surface(double u, double v) const {
 }
 
 std::vector<Vec3> SurfaceMap::corners_m(std::size_t cell) const {
+  if (layout_ == Layout::facets) {
+    const auto& t = mesh_->triangles()[cell];
+    const std::vector<Vec3>& x = mesh_->vertices_m();
+    return {x[t[0]], x[t[1]], x[t[2]]};
+  }
   const double v0 = v_lo(cell), v1 = v_hi(cell);
   const std::string p = part(cell);
   if (p == "start_face" || p == "end_face") {

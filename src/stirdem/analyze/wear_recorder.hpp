@@ -49,7 +49,9 @@ struct WearSums {
 //     ends are one row each (first and last).
 class SurfaceMap {
  public:
-  enum class Layout { polar, wall, along };
+  // polar: a plane's rings and sectors; wall: a shell's rows and sectors; along: a pin's rows
+  // and sectors; facets: a mesh's triangles, one cell each.
+  enum class Layout { polar, wall, along, facets };
   // `axis_point_m`, `axis`: the mill's axis (a plane's map is polar about it); `extent_m`: how
   // far a plane's or a shell's map reaches (the chamber's radius, its height).
   SurfaceMap(std::size_t shape_index, const Shape& shape, const ShapeGroup* group,
@@ -95,6 +97,7 @@ class SurfaceMap {
   int material_ = 0;
   const ShapeGroup* group_;
   bool flat_ends_ = false;
+  const ContactMesh* mesh_ = nullptr;  // (a facets map's)
   bool leading_face_ = false;
   bool mirrored_half_ = false;    // a pin through the axis: its far half moves the other way
   double s_axis_m_ = 0.0;         // where along it the axis crosses

@@ -4,9 +4,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
+#include "stirdem/case/mesh_file.hpp"
 #include "stirdem/contact/contact_law_registry.hpp"
 
 namespace stirdem {
@@ -30,6 +33,27 @@ Vec3 unit_vector(const OptionValues& v, const std::string& key) {
   const Vec3 a = v.vector3(key);
   if (norm(a) == 0.0) throw InputError(v.where(key) + "expected a non-zero direction");
   return normalized(a);
+}
+
+MeshShape read_mesh_shape(const OptionValues& v, const std::string& case_path,
+                          const std::string& file_key, const std::string& prefix) {
+  const std::string& file = v.text(file_key);
+  const std::filesystem::path path =
+      std::filesystem::path(case_path).parent_path() / std::filesystem::path(file);
+  MeshPlacement how;
+  how.scale = metres_per_unit(v.text(prefix + "units"));
+  how.rotation_deg = v.vector3(prefix + "rotate_deg");
+  how.translation_m = v.vector3(prefix + "translate_m");
+  try {
+    SurfaceMesh mesh = placed(read_mesh_file(path.lexically_normal().string()), how);
+    const Vec3 lo = mesh.points_m.front();
+    double extent = 0.0;
+    for (const Vec3& x : mesh.points_m) extent = std::max(extent, norm(x - lo));
+    // (Vertices closer than a billionth of the mesh are one: a file's rounding.)
+    return MeshShape{std::make_shared<const ContactMesh>(mesh, 1e-9 * extent), file};
+  } catch (const InputError& e) {
+    throw InputError(v.where(file_key) + e.what());
+  }
 }
 
 namespace {

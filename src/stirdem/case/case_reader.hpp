@@ -14,6 +14,7 @@
 #include "stirdem/case/option_table.hpp"
 #include "stirdem/contact/contact_model.hpp"
 #include "stirdem/core/text_file.hpp"
+#include "stirdem/geometry/shape.hpp"
 #include "stirdem/particles/material.hpp"
 
 namespace stirdem {
@@ -21,6 +22,10 @@ namespace stirdem {
 SourceLocation location_of(const toml::node& node, const std::string& file);
 toml::table parse_toml(std::string_view text, const std::string& source);
 Vec3 unit_vector(const OptionValues& v, const std::string& key);
+// A meshed shape from a table's file (relative to the case file `case_path`), units,
+// rotate_deg and translate_m: an error in the file names the key's line and the file.
+MeshShape read_mesh_shape(const OptionValues& v, const std::string& case_path,
+                          const std::string& file_key = "file", const std::string& prefix = "");
 // A material's Archard constants (hardness_Pa, archard_coefficient), where given.
 void read_wear_properties(Material& m, const OptionValues& v);
 

@@ -271,8 +271,9 @@ std::vector<TableSpec> scene_schema() {
            other("name", OptionType::text, std::nullopt, "", "label in outputs"),
            other("kind", OptionType::choice, std::nullopt, "",
                  "plane (point_m, normal), cylinder_shell (inside of; axis_point_m, "
-                 "axis, radius_m), capsule or cylinder (start_m, end_m, radius_m)",
-                 {"plane", "cylinder_shell", "capsule", "cylinder"}),
+                 "axis, radius_m), capsule or cylinder (start_m, end_m, radius_m), mesh "
+                 "(file; particles on the side its normals point to)",
+                 {"plane", "cylinder_shell", "capsule", "cylinder", "mesh"}),
            other("material", OptionType::text, std::nullopt, "", "material name"),
            other("group", OptionType::text, std::nullopt, "",
                  "the group that moves it (default: static)"),
@@ -286,6 +287,14 @@ std::vector<TableSpec> scene_schema() {
            other("start_m", OptionType::vector3, std::nullopt, "m",
                  "capsule, cylinder: axis start"),
            other("end_m", OptionType::vector3, std::nullopt, "m", "capsule, cylinder: axis end"),
+           other("file", OptionType::text, std::nullopt, "",
+                 "mesh: STL (ASCII or binary) or another format Assimp reads; relative to the "
+                 "case file"),
+           other("units", OptionType::choice, std::string("m"), "",
+                 "mesh: the length unit of the file's coordinates", {"m", "mm", "cm", "in"}),
+           other("rotate_deg", OptionType::vector3, Vec3{}, "deg",
+                 "mesh: turned about x, then y, then z (after the units, before translate_m)"),
+           other("translate_m", OptionType::vector3, Vec3{}, "m", "mesh: then moved by"),
        },
        "a wall or a stirrer part"});
   s.push_back({"particle",

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "stirdem/case/case_reader.hpp"
+#include "stirdem/case/mesh_file.hpp"
 #include "stirdem/case/slurry_options.hpp"
 #include "stirdem/core/constants.hpp"
 
@@ -117,6 +118,9 @@ class SceneReader {
       if (kind == "plane") {
         need({"point_m", "normal"});
         s.geometry = Plane{v.vector3("point_m"), unit_vector(v, "normal")};
+      } else if (kind == "mesh") {
+        need({"file"});
+        s.geometry = read_mesh_shape(v, c.source);
       } else if (kind == "cylinder_shell") {
         need({"axis_point_m", "axis", "radius_m"});
         s.geometry =

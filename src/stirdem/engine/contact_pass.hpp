@@ -110,6 +110,13 @@ struct Spill {
 };
 
 // What one chunk's contacts produce in a pass; everything is its own, merged in chunk order.
+// A facet of a meshed shape near a particle, while its contacts are chosen.
+struct MeshHit {
+  std::uint32_t entry = 0;  // in the wall list
+  ContactMesh::FacetQuery query;
+  bool taken = false;
+};
+
 struct alignas(64) ChunkResults {  // a cache line of its own: chunks run side by side
   // Its forces on other chunks' particles, a list for each chunk it reaches: spills[b -
   // links.first_target] for chunk b. So a kick reads only the spills onto its own particles.
@@ -120,6 +127,7 @@ struct alignas(64) ChunkResults {  // a cache line of its own: chunks run side b
   std::vector<Vec3> shape_force_N;
   std::vector<ContactEvent> events;
   std::vector<ContactIncrement> increments;  // only when they are recorded
+  std::vector<MeshHit> mesh_hits;            // (scratch of mesh_contacts)
   double pair_s = 0.0;                       // time spent on its pairs and shapes this step
   double wall_s = 0.0;
   double cost_s = 0.0;   // all of its work this step, forces and kick (for the balance)
@@ -453,6 +461,105 @@ inline void wall_film(const ContactPassInputs& in, std::size_t i, std::uint16_t 
   }
 }
 
+// A particle's contact with shape s at the surface point of `q` (world frame) through its slot:
+// geometry, law, and the force, torques, energies and the group's load.
+template <NormalLaw Law>
+[[gnu::always_inline]] inline void wall_contact(const ContactPassInputs& in, StatePool& pool,
+                                                std::uint32_t chunk, ChunkResults& buf,
+                                                std::size_t i, std::uint16_t s,
+                                                const SurfaceQuery& q, std::uint32_t& slot) {
+  const ParticleStore& p = in.particles;
+  const Shape& shape = in.setup.shapes[s];
+  const ShapeGroup* group = in.shapes[s].group();
+  ContactGeometry g;
+  const Vec3 contact_point = wall_geometry(p, i, q, group, 0.5 * in.dt, g);
+  const ContactModel& model = in.setup.contacts.get(p.material[i], shape.material);
+  const ContactKind kind = g.partner_moves ? ContactKind::bead_stirrer : ContactKind::bead_wall;
+
+  const auto at = [&] { return increment_at(contact_point, p.id[i], s, kind); };
+  const ContactOutcome out = step_contact<Law>(
+      in, pool, chunk, slot, model, g, buf, at,
+      [&](ContactEvent& ev) { name_bead_shape(ev, p, i, s, kind, shape.material); });
+  add_step_energies(buf.step, out);
+  buf.step.surface_channel_J[s] += out.energy_J;
+  buf.step.surface_work_J[s] += out.work_by_partner_J;
+  const Vec3 torque_i =
+      out.rolling_torque_on_i_N_m - cross(g.normal, out.tangential_force_N) * g.lever_i_m;
+  in.force[i] += out.force_on_i_N;
+  in.torque[i] += torque_i;
+  buf.shape_force_N[s] += out.force_on_i_N;
+  if (group != nullptr) {
+    // The torque about the axis that drives the group against this contact.
+    const std::size_t gi = static_cast<std::size_t>(shape.group);
+    const double axis_torque =
+        dot(group->axis, cross(contact_point - group->axis_point_m, out.force_on_i_N) +
+                             out.rolling_torque_on_i_N_m);
+    buf.loads[gi].torque_N_m += axis_torque;
+    buf.step.group_work_J[gi] += out.work_by_partner_J;
+  }
+}
+
+// A particle's entries [e0, e1) with one meshed shape. One contact per convex region of the
+// mesh: the facets in reach are taken nearest first, and one whose nearest point lies on an
+// edge or a vertex of a nearer facet in reach (the same contact seen across the edge), or at
+// the point of a contact taken, is left out. A contact that moves to a facet sharing a vertex
+// (rolling across an edge) takes its state, and so its tangential history, along; one left
+// out otherwise ends.
+template <NormalLaw Law>
+void mesh_contacts(const ContactPassInputs& in, StatePool& pool, std::uint32_t chunk,
+                   ChunkResults& buf, std::uint32_t e0, std::uint32_t e1) {
+  NeighborLists& lists = in.lists;
+  const std::size_t i = lists.wall_particle[e0];
+  const std::uint16_t s = lists.wall_shape[e0];
+  const PlacedShape& placed = in.shapes[s];
+  const ContactMesh& mesh = *placed.mesh();
+  const double ri = in.particles.radius_m[i];
+  const double reach = ri + (in.films != nullptr ? in.films->outer_gap_m : 0.0);
+  const Vec3 body_x = placed.to_body(in.particles.position_m[i]);
+  std::vector<MeshHit>& hits = buf.mesh_hits;
+  hits.clear();
+  for (std::uint32_t e = e0; e < e1; ++e) {
+    const ContactMesh::FacetQuery q = mesh.query_facet(body_x, lists.wall_facet[e]);
+    if (q.distance_m < reach || lists.wall_slot[e] != kNoContact) hits.push_back({e, q, false});
+  }
+  if (hits.empty()) return;
+  std::stable_sort(hits.begin(), hits.end(), [](const MeshHit& a, const MeshHit& b) {
+    return a.query.distance_m < b.query.distance_m;
+  });
+  const double same_point2 = 1e-18 * ri * ri;
+  for (std::size_t k = 0; k < hits.size(); ++k) {
+    MeshHit& h = hits[k];
+    if (!(h.query.distance_m < reach)) break;  // (the rest are open contacts now out of reach)
+    const std::uint32_t f = lists.wall_facet[h.entry];
+    h.taken = true;
+    for (std::size_t m = 0; m < k && h.taken; ++m)
+      h.taken = !mesh.feature_on(f, h.query.feature, lists.wall_facet[hits[m].entry]) &&
+                !(hits[m].taken && norm2(hits[m].query.point_m - h.query.point_m) < same_point2);
+  }
+  for (MeshHit& from : hits) {
+    std::uint32_t& slot = lists.wall_slot[from.entry];
+    if (from.taken || slot == kNoContact) continue;
+    for (MeshHit& to : hits)
+      if (to.taken && to.query.distance_m < ri && lists.wall_slot[to.entry] == kNoContact &&
+          mesh.share_vertex(lists.wall_facet[from.entry], lists.wall_facet[to.entry])) {
+        std::swap(lists.wall_slot[to.entry], slot);
+        break;
+      }
+  }
+  for (const MeshHit& h : hits) {
+    std::uint32_t& slot = lists.wall_slot[h.entry];
+    SurfaceQuery q{h.query.distance_m, placed.to_world(h.query.normal)};
+    if (!h.taken) {
+      if (slot == kNoContact) continue;
+      q.distance_m = std::max(q.distance_m, ri);  // left out: the contact ends
+    } else if (in.films != nullptr && !(q.distance_m < ri) && q.distance_m < reach) {
+      wall_film(in, i, s, q, placed.group(), buf);
+    }
+    if (slot == kNoContact && !(q.distance_m < ri)) continue;
+    wall_contact<Law>(in, pool, chunk, buf, i, s, q, slot);
+  }
+}
+
 template <NormalLaw Law>
 void wall_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf) {
   const ParticleStore& p = in.particles;
@@ -461,51 +568,29 @@ void wall_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
   const auto chunk = static_cast<std::uint32_t>(c);
   const std::size_t lo = in.schedule.begin(c);
   const std::size_t hi = in.schedule.end(c);
-  const double half_dt = 0.5 * in.dt;
-  Vec3* force = in.force;
-  Vec3* torque = in.torque;
+  const double film_m = in.films != nullptr ? in.films->outer_gap_m : 0.0;
   // (The entries of the chunk's particles, which are few: no loop over every particle.)
-  for (std::uint32_t e = lists.wall_offset[lo]; e < lists.wall_offset[hi]; ++e) {
+  const std::uint32_t end = lists.wall_offset[hi];
+  for (std::uint32_t e = lists.wall_offset[lo]; e < end; ++e) {
     const std::size_t i = lists.wall_particle[e];
+    const std::uint16_t s = lists.wall_shape[e];
+    if (in.shapes[s].mesh() != nullptr) {
+      std::uint32_t run_end = e + 1;
+      while (run_end < end && lists.wall_shape[run_end] == s && lists.wall_particle[run_end] == i)
+        ++run_end;
+      mesh_contacts<Law>(in, pool, chunk, buf, e, run_end);
+      e = run_end - 1;
+      continue;
+    }
     const Vec3 xi = p.position_m[i];
     const double ri = p.radius_m[i];
-    const std::uint16_t s = lists.wall_shape[e];
     std::uint32_t& slot = lists.wall_slot[e];
-    const double film_m = in.films != nullptr ? in.films->outer_gap_m : 0.0;
     if (slot == kNoContact && in.shapes[s].is_beyond(xi, ri + film_m)) continue;
     const SurfaceQuery q = in.shapes[s].query(xi);
-    const Shape& shape = in.setup.shapes[s];
-    const ShapeGroup* group = in.shapes[s].group();
     if (in.films != nullptr && !(q.distance_m < ri) && q.distance_m < ri + film_m)
-      wall_film(in, i, s, q, group, buf);
+      wall_film(in, i, s, q, in.shapes[s].group(), buf);
     if (slot == kNoContact && !(q.distance_m < ri)) continue;
-
-    ContactGeometry g;
-    const Vec3 contact_point = wall_geometry(p, i, q, group, half_dt, g);
-    const ContactModel& model = in.setup.contacts.get(p.material[i], shape.material);
-    const ContactKind kind = g.partner_moves ? ContactKind::bead_stirrer : ContactKind::bead_wall;
-
-    const auto at = [&] { return increment_at(contact_point, p.id[i], s, kind); };
-    const ContactOutcome out = step_contact<Law>(
-        in, pool, chunk, slot, model, g, buf, at,
-        [&](ContactEvent& ev) { name_bead_shape(ev, p, i, s, kind, shape.material); });
-    add_step_energies(buf.step, out);
-    buf.step.surface_channel_J[s] += out.energy_J;
-    buf.step.surface_work_J[s] += out.work_by_partner_J;
-    const Vec3 torque_i =
-        out.rolling_torque_on_i_N_m - cross(g.normal, out.tangential_force_N) * g.lever_i_m;
-    force[i] += out.force_on_i_N;
-    torque[i] += torque_i;
-    buf.shape_force_N[s] += out.force_on_i_N;
-    if (group != nullptr) {
-      // The torque about the axis that drives the group against this contact.
-      const std::size_t gi = static_cast<std::size_t>(shape.group);
-      const double axis_torque =
-          dot(group->axis, cross(contact_point - group->axis_point_m, out.force_on_i_N) +
-                               out.rolling_torque_on_i_N_m);
-      buf.loads[gi].torque_N_m += axis_torque;
-      buf.step.group_work_J[gi] += out.work_by_partner_J;
-    }
+    wall_contact<Law>(in, pool, chunk, buf, i, s, q, slot);
   }
 }
 

@@ -24,7 +24,7 @@ std::size_t NeighborLists::open_contacts() const {
 
 std::size_t NeighborLists::memory_bytes() const {
   return bytes_of(pair_offset) + bytes_of(pair_partner) + bytes_of(pair_slot) +
-         bytes_of(wall_offset) + bytes_of(wall_shape) + bytes_of(wall_slot) +
+         bytes_of(wall_offset) + bytes_of(wall_shape) + bytes_of(wall_facet) + bytes_of(wall_slot) +
          bytes_of(wall_particle);
 }
 
@@ -35,7 +35,9 @@ void list_neighbors(NeighborLists& lists, const ParticleStore& p, const CellGrid
   struct ListPart {
     std::vector<std::uint32_t> partner;
     std::vector<std::uint16_t> shape;
+    std::vector<std::uint32_t> facet;
     std::vector<std::uint32_t> shape_particle;
+    std::vector<std::uint32_t> near;  // (scratch: a mesh's facets near one particle)
   };
   std::vector<ListPart> parts(threads);
   lists.pair_offset.assign(n + 1, 0);
@@ -60,10 +62,17 @@ void list_neighbors(NeighborLists& lists, const ParticleStore& p, const CellGrid
       });
       lists.pair_offset[i + 1] = static_cast<std::uint32_t>(part.partner.size());
       // Shape candidates: shapes within R_i + skin, turning shapes at their angle now.
+      const auto add = [&](std::size_t s, std::uint32_t facet) {
+        part.shape.push_back(static_cast<std::uint16_t>(s));
+        part.facet.push_back(facet);
+        part.shape_particle.push_back(static_cast<std::uint32_t>(i));
+      };
       for (std::size_t s = 0; s < shapes.size(); ++s) {
-        if (shapes[s].query(xi).distance_m < ri + skin) {
-          part.shape.push_back(static_cast<std::uint16_t>(s));
-          part.shape_particle.push_back(static_cast<std::uint32_t>(i));
+        if (const ContactMesh* mesh = shapes[s].mesh()) {
+          mesh->facets_within(shapes[s].to_body(xi), ri + skin, part.near);
+          for (std::uint32_t f : part.near) add(s, f);
+        } else if (shapes[s].query(xi).distance_m < ri + skin) {
+          add(s, 0);
         }
       }
       lists.wall_offset[i + 1] = static_cast<std::uint32_t>(part.shape.size());
@@ -79,6 +88,7 @@ void list_neighbors(NeighborLists& lists, const ParticleStore& p, const CellGrid
       lists.pair_partner.resize(pairs);
       lists.pair_slot.assign(pairs, kNoContact);
       lists.wall_shape.resize(walls);
+      lists.wall_facet.resize(walls);
       lists.wall_particle.resize(walls);
       lists.wall_slot.assign(walls, kNoContact);
     }  // (a barrier)
@@ -93,6 +103,7 @@ void list_neighbors(NeighborLists& lists, const ParticleStore& p, const CellGrid
     }
     std::copy(part.partner.begin(), part.partner.end(), lists.pair_partner.begin() + pair_base);
     std::copy(part.shape.begin(), part.shape.end(), lists.wall_shape.begin() + wall_base);
+    std::copy(part.facet.begin(), part.facet.end(), lists.wall_facet.begin() + wall_base);
     std::copy(part.shape_particle.begin(), part.shape_particle.end(),
               lists.wall_particle.begin() + wall_base);
   }
@@ -126,7 +137,8 @@ void carry_slots(NeighborLists& lists, const NeighborLists& old, const ParticleS
       if (old.wall_offset.empty()) continue;
       for (std::uint32_t e = lists.wall_offset[i]; e < lists.wall_offset[i + 1]; ++e)
         for (std::uint32_t oe = old.wall_offset[oi]; oe < old.wall_offset[oi + 1]; ++oe)
-          if (old.wall_shape[oe] == lists.wall_shape[e]) {
+          if (old.wall_shape[oe] == lists.wall_shape[e] &&
+              old.wall_facet[oe] == lists.wall_facet[e]) {
             lists.wall_slot[e] = old.wall_slot[oe];
             break;
           }

@@ -2,7 +2,8 @@
 #pragma once
 
 // The Verlet lists of a run: pairs within R_i + R_j + skin and, for each particle, the shapes
-// within R_i + skin, each entry with the slot of its contact state (kNoContact while apart).
+// within R_i + skin (of a meshed shape, each of its facets within reach: an entry per facet),
+// each entry with the slot of its contact state (kNoContact while apart).
 
 #include <cstdint>
 #include <span>
@@ -20,9 +21,11 @@ struct NeighborLists {
   std::vector<std::uint32_t> pair_offset;
   std::vector<std::uint32_t> pair_partner;
   std::vector<std::uint32_t> pair_slot;
-  // Wall candidates: the shapes near each particle, its index per entry, and the slots.
+  // Wall candidates: the shapes near each particle (ascending, a mesh's facets ascending), its
+  // index per entry, and the slots.
   std::vector<std::uint32_t> wall_offset;
   std::vector<std::uint16_t> wall_shape;
+  std::vector<std::uint32_t> wall_facet;  // a mesh's facet; 0 for an analytic shape
   std::vector<std::uint32_t> wall_particle;
   std::vector<std::uint32_t> wall_slot;
 
@@ -39,8 +42,8 @@ void list_neighbors(NeighborLists& lists, const ParticleStore& p, const CellGrid
                     std::span<const PlacedShape> shapes, double skin_m, int threads);
 
 // Gives each entry of `lists` the slot its contact had in `old` (same owner id, same partner id
-// or shape); `carried[oe]` marks the old pair entries that were carried. `old_index_of_id` maps
-// a stable id to its index in the old order.
+// or shape and facet); `carried[oe]` marks the old pair entries that were carried.
+// `old_index_of_id` maps a stable id to its index in the old order.
 void carry_slots(NeighborLists& lists, const NeighborLists& old, const ParticleStore& p,
                  std::span<const std::uint32_t> old_id,
                  std::span<const std::uint32_t> old_index_of_id, std::vector<char>& carried,

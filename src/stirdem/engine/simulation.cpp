@@ -632,9 +632,15 @@ ContactIncrement Simulation::pair_point(std::size_t i, std::size_t j) const {
                       p.id[j]);
 }
 
-ContactIncrement Simulation::wall_point(std::size_t i, std::uint16_t s) const {
+SurfaceQuery Simulation::wall_query(std::size_t i, std::uint32_t e) const {
+  return placed_shapes_[lists_.wall_shape[e]].query_facet(particles_.position_m[i],
+                                                          lists_.wall_facet[e]);
+}
+
+ContactIncrement Simulation::wall_point(std::size_t i, std::uint32_t e) const {
   const ParticleStore& p = particles_;
-  const SurfaceQuery q = placed_shapes_[s].query(p.position_m[i]);
+  const std::uint16_t s = lists_.wall_shape[e];
+  const SurfaceQuery q = wall_query(i, e);
   const double lever = p.radius_m[i] - 0.5 * (p.radius_m[i] - q.distance_m);
   return increment_at(
       p.position_m[i] - q.normal * lever, p.id[i], s,
@@ -647,7 +653,7 @@ void Simulation::for_each_open_contact(Pair&& pair, Wall&& wall) const {
     for (std::uint32_t e = lists_.pair_offset[i]; e < lists_.pair_offset[i + 1]; ++e)
       if (lists_.pair_slot[e] != kNoContact) pair(lists_.pair_slot[e], i, lists_.pair_partner[e]);
     for (std::uint32_t e = lists_.wall_offset[i]; e < lists_.wall_offset[i + 1]; ++e)
-      if (lists_.wall_slot[e] != kNoContact) wall(lists_.wall_slot[e], i, lists_.wall_shape[e]);
+      if (lists_.wall_slot[e] != kNoContact) wall(lists_.wall_slot[e], i, e);
   }
 }
 
@@ -660,7 +666,7 @@ void Simulation::place_open_contacts() {
   };
   for_each_open_contact(
       [&](std::uint32_t slot, std::size_t i, std::size_t j) { place(slot, pair_point(i, j)); },
-      [&](std::uint32_t slot, std::size_t i, std::uint16_t s) { place(slot, wall_point(i, s)); });
+      [&](std::uint32_t slot, std::size_t i, std::uint32_t e) { place(slot, wall_point(i, e)); });
 }
 
 void Simulation::close_open_contacts() {
@@ -670,7 +676,8 @@ void Simulation::close_open_contacts() {
       [&](std::uint32_t slot, std::size_t i, std::size_t j) {
         step_events_.push_back(open_pair_event(pools_.state(slot), i, j));
       },
-      [&](std::uint32_t slot, std::size_t i, std::uint16_t s) {
+      [&](std::uint32_t slot, std::size_t i, std::uint32_t e) {
+        const std::uint16_t s = lists_.wall_shape[e];
         ContactEvent ev;
         fill_open_event(pools_.state(slot), time_s_, ev);
         name_bead_shape(
@@ -719,7 +726,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> Simulation::touching_shapes
   const ParticleStore& p = particles_;
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::uint32_t e = lists_.wall_offset[i]; e < lists_.wall_offset[i + 1]; ++e)
-      if (placed_shapes_[lists_.wall_shape[e]].query(p.position_m[i]).distance_m < p.radius_m[i])
+      if (wall_query(i, e).distance_m < p.radius_m[i])
         touching.emplace_back(p.id[i], lists_.wall_shape[e]);
   std::sort(touching.begin(), touching.end());
   return touching;
@@ -756,8 +763,7 @@ Simulation::Overlap Simulation::deepest_overlap() const {
       if (fraction > worst.fraction) worst = {fraction, p.id[i], false, p.id[j]};
     }
     for (std::uint32_t e = lists_.wall_offset[i]; e < lists_.wall_offset[i + 1]; ++e) {
-      const double overlap =
-          p.radius_m[i] - placed_shapes_[lists_.wall_shape[e]].query(p.position_m[i]).distance_m;
+      const double overlap = p.radius_m[i] - wall_query(i, e).distance_m;
       const double fraction = overlap / p.radius_m[i];
       if (fraction > worst.fraction) worst = {fraction, p.id[i], true, lists_.wall_shape[e]};
     }

@@ -161,7 +161,9 @@ class Simulation {
   // An increment's point and bodies for the contact of particles i and j, or of i and shape s,
   // at the current positions.
   ContactIncrement pair_point(std::size_t i, std::size_t j) const;
-  ContactIncrement wall_point(std::size_t i, std::uint16_t s) const;
+  // Particle i against the shape (and facet) of wall entry e.
+  SurfaceQuery wall_query(std::size_t i, std::uint32_t e) const;
+  ContactIncrement wall_point(std::size_t i, std::uint32_t e) const;
   // pair(slot, i, j) for each open pair contact, wall(slot, i, shape) for each shape contact.
   template <class Pair, class Wall>
   void for_each_open_contact(Pair&& pair, Wall&& wall) const;

@@ -51,6 +51,7 @@ void Simulation::save(ByteWriter& out) const {
   out.put_vector(lists_.pair_slot);
   out.put_vector(lists_.wall_offset);
   out.put_vector(lists_.wall_shape);
+  out.put_vector(lists_.wall_facet);
   out.put_vector(lists_.wall_particle);
   out.put_vector(lists_.wall_slot);
   const Beside beside = pools_.beside();
@@ -106,6 +107,7 @@ void Simulation::load(ByteReader& in) {
   in.get_vector(lists_.pair_slot);
   in.get_vector(lists_.wall_offset);
   in.get_vector(lists_.wall_shape);
+  in.get_vector(lists_.wall_facet);
   in.get_vector(lists_.wall_particle);
   in.get_vector(lists_.wall_slot);
   const bool lists_ok =
@@ -114,6 +116,7 @@ void Simulation::load(ByteReader& in) {
                         lists_.pair_slot.size() == lists_.pair_partner.size() &&
                         lists_.wall_offset.back() == lists_.wall_shape.size() &&
                         lists_.wall_particle.size() == lists_.wall_shape.size() &&
+                        lists_.wall_facet.size() == lists_.wall_shape.size() &&
                         lists_.wall_slot.size() == lists_.wall_shape.size() &&
                         std::all_of(lists_.pair_partner.begin(), lists_.pair_partner.end(),
                                     [n](std::uint32_t j) { return j < n; }) &&
@@ -121,7 +124,12 @@ void Simulation::load(ByteReader& in) {
                                     [n](std::uint32_t i) { return i < n; }) &&
                         std::all_of(lists_.wall_shape.begin(), lists_.wall_shape.end(),
                                     [&](std::uint16_t s) { return s < placed_shapes_.size(); }));
-  if (!lists_ok) in.fail("neighbour lists that do not fit the particles");
+  bool facets_ok = true;
+  for (std::size_t e = 0; lists_ok && e < lists_.wall_facet.size(); ++e) {
+    const ContactMesh* mesh = placed_shapes_[lists_.wall_shape[e]].mesh();
+    facets_ok = facets_ok && lists_.wall_facet[e] < (mesh != nullptr ? mesh->facets() : 1);
+  }
+  if (!lists_ok || !facets_ok) in.fail("neighbour lists that do not fit the particles");
   Beside beside = pools_.beside();
   in.get(beside.records);
   pools_.keep_records(beside.records);

@@ -95,6 +95,11 @@ SurfaceQuery query_surface(const FiniteCylinder& s, const Vec3& x) {
   return flat_cylinder_query(s.start_m, u, length, s.radius_m, x);
 }
 
+SurfaceQuery query_surface(const MeshShape& s, const Vec3& x) {
+  const ContactMesh::FacetQuery q = s.mesh->query(x);
+  return {q.distance_m, q.normal};
+}
+
 SurfaceQuery query_surface(const ShapeGeometry& s, const Vec3& x) {
   return std::visit([&](const auto& shape) { return query_surface(shape, x); }, s);
 }
@@ -109,6 +114,7 @@ bool is_invariant_under(const ShapeGeometry& s, const ShapeGroup& group) {
     return on_line(p0, a, u) && on_line(p1, a, u);
   };
   if (const auto* c = std::get_if<Capsule>(&s)) return segment_on_axis(c->start_m, c->end_m);
+  if (std::holds_alternative<MeshShape>(s)) return false;
   const auto& f = std::get<FiniteCylinder>(s);
   return segment_on_axis(f.start_m, f.end_m);
 }
@@ -133,6 +139,9 @@ PlacedShape::PlacedShape(const Shape& shape, const ShapeGroup* group)
     radius_m_ = c->radius_m;
   } else if (const auto* k = std::get_if<Capsule>(&geometry_)) {
     segment(k->start_m, k->end_m, k->radius_m);
+  } else if (const auto* m = std::get_if<MeshShape>(&geometry_)) {
+    kind_ = Kind::mesh;
+    mesh_ = m->mesh.get();
   } else {
     const auto& f = std::get<FiniteCylinder>(geometry_);
     segment(f.start_m, f.end_m, f.radius_m);
@@ -146,11 +155,15 @@ PlacedShape::PlacedShape(const Shape& shape, const ShapeGroup* group)
       const Vec3 d = x - group_->axis_point_m;
       return norm(d - group_->axis * dot(d, group_->axis));
     };
-    sweep_radius_m_ = kind_ == Kind::segment
-                          ? std::max(from_axis(body_point_m_),
-                                     from_axis(body_point_m_ + body_direction_ * length_m_)) +
-                                radius_m_
-                          : std::numeric_limits<double>::infinity();  // a tilted plane or shell
+    if (kind_ == Kind::mesh) {
+      for (const Vec3& v : mesh_->vertices_m())
+        sweep_radius_m_ = std::max(sweep_radius_m_, from_axis(v));
+    } else
+      sweep_radius_m_ = kind_ == Kind::segment
+                            ? std::max(from_axis(body_point_m_),
+                                       from_axis(body_point_m_ + body_direction_ * length_m_)) +
+                                  radius_m_
+                            : std::numeric_limits<double>::infinity();  // a tilted plane or shell
   }
 }
 
@@ -177,6 +190,23 @@ SurfaceQuery PlacedShape::query(const Vec3& world_x) const {
   SurfaceQuery q = query_surface(geometry_, body_x);
   q.normal = rotate_about(q.normal, u, cos_angle_, sin_angle_);
   return q;
+}
+
+Vec3 PlacedShape::to_body(const Vec3& world_x) const {
+  if (!rotate_queries_) return world_x;
+  const Vec3& a = group_->axis_point_m;
+  return a + rotate_about(world_x - a, group_->axis, cos_angle_, -sin_angle_);
+}
+
+Vec3 PlacedShape::to_world(const Vec3& body_direction) const {
+  return rotate_queries_ ? rotate_about(body_direction, group_->axis, cos_angle_, sin_angle_)
+                         : body_direction;
+}
+
+SurfaceQuery PlacedShape::query_facet(const Vec3& world_x, std::uint32_t facet) const {
+  if (mesh_ == nullptr) return query(world_x);
+  const ContactMesh::FacetQuery q = mesh_->query_facet(to_body(world_x), facet);
+  return {q.distance_m, to_world(q.normal)};
 }
 
 }  // namespace stirdem

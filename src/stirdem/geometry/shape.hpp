@@ -3,11 +3,13 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include "stirdem/core/vec3.hpp"
+#include "stirdem/geometry/contact_mesh.hpp"
 
 namespace stirdem {
 
@@ -49,12 +51,20 @@ struct FiniteCylinder {
   double radius_m = 0.0;
 };
 
-using ShapeGeometry = std::variant<Plane, CylinderShell, Capsule, FiniteCylinder>;
+// A triangle mesh (a CAD stirrer, a liner): particles live on the side its normals point to.
+// Shared: shapes are copied, the mesh is not.
+struct MeshShape {
+  std::shared_ptr<const ContactMesh> mesh;
+  std::string source;  // where it came from (a file), for messages
+};
+
+using ShapeGeometry = std::variant<Plane, CylinderShell, Capsule, FiniteCylinder, MeshShape>;
 
 SurfaceQuery query_surface(const Plane& s, const Vec3& x);
 SurfaceQuery query_surface(const CylinderShell& s, const Vec3& x);
 SurfaceQuery query_surface(const Capsule& s, const Vec3& x);
 SurfaceQuery query_surface(const FiniteCylinder& s, const Vec3& x);
+SurfaceQuery query_surface(const MeshShape& s, const Vec3& x);
 SurfaceQuery query_surface(const ShapeGeometry& s, const Vec3& x);
 
 // Rigid motion of a group of shapes: rotation about an axis at a constant angular speed.
@@ -97,6 +107,13 @@ class PlacedShape {
   // Sets the angle (rad) its group has turned through since time zero.
   void set_angle(double angle_rad);
   SurfaceQuery query(const Vec3& world_x) const;
+  // A mesh's facet f against the point (an analytic shape has one facet: query()).
+  SurfaceQuery query_facet(const Vec3& world_x, std::uint32_t facet) const;
+  // The mesh of a meshed shape, or null; its queries take points in its frame (to_body) and
+  // answer directions in it (to_world).
+  const ContactMesh* mesh() const { return mesh_; }
+  Vec3 to_body(const Vec3& world_x) const;
+  Vec3 to_world(const Vec3& body_direction) const;
   // How far the surface moves when the group turns through one radian (m/rad): the largest
   // distance of the shape's points from the axis; 0 for a shape whose geometry does not change
   // as it turns (a coaxial shaft or shell). The neighbour lists use it: a moving shape's
@@ -114,6 +131,8 @@ class PlacedShape {
         const double inner = radius_m_ - reach_m;
         return inner > 0.0 && norm2(d - direction_ * dot(d, direction_)) <= inner * inner;
       }
+      case Kind::mesh:
+        return false;
       case Kind::segment: {
         // The capsule around the segment holds a flat-ended cylinder of the same radius.
         const Vec3 d = world_x - point_m_;
@@ -130,6 +149,7 @@ class PlacedShape {
  private:
   ShapeGeometry geometry_;
   const ShapeGroup* group_;
+  const ContactMesh* mesh_ = nullptr;
   bool rotate_queries_ = false;
   double sweep_radius_m_ = 0.0;
   double cos_angle_ = 1.0;  // of the group's angle, kept so that a query costs no trigonometry
@@ -137,7 +157,7 @@ class PlacedShape {
   // For is_beyond and the segment queries, in world coordinates at the current angle: a plane
   // (point, normal), a shell (axis point, axis, radius) or a segment (start, unit direction,
   // length, radius).
-  enum class Kind : std::uint8_t { plane, shell, segment };
+  enum class Kind : std::uint8_t { plane, shell, segment, mesh };
   Kind kind_ = Kind::plane;
   Vec3 point_m_;
   Vec3 direction_;

@@ -183,6 +183,8 @@ SurfaceMesh tessellate(const ShapeGeometry& shape, const Tessellation& t) {
         if constexpr (std::is_same_v<S, CylinderShell>) return shell_mesh(s, t);
         if constexpr (std::is_same_v<S, Capsule>) return capsule_mesh(s, t);
         if constexpr (std::is_same_v<S, FiniteCylinder>) return cylinder_mesh(s, t);
+        if constexpr (std::is_same_v<S, MeshShape>)
+          return SurfaceMesh{s.mesh->vertices_m(), s.mesh->triangles()};
       },
       shape);
 }

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// The shapes as triangles, to be looked at (ParaView frames, `stirdem geometry`): the contacts
-// never read them. The unbounded shapes (planes, shells) are cut to a view box and, a plane, to
-// the inside of every chamber shell (as polygons of the same segments), so that a mill's floor
-// is the chamber's disc and its wall the chamber's height.
+// The shapes as triangles, to be looked at (ParaView frames, `stirdem geometry`) or to be
+// written as a mesh file (the contacts read a mesh only as a ContactMesh). The unbounded shapes
+// (planes, shells) are cut to a view box and, a plane, to the inside of every chamber shell (as
+// polygons of the same segments), so that a mill's floor is the chamber's disc and its wall the
+// chamber's height.
 
 #include <array>
 #include <cstdint>
@@ -13,16 +14,9 @@
 
 #include "stirdem/core/vec3.hpp"
 #include "stirdem/geometry/shape.hpp"
+#include "stirdem/geometry/triangles.hpp"
 
 namespace stirdem {
-
-struct SurfaceMesh {
-  std::vector<Vec3> points_m;
-  // Counter-clockwise seen from the side the particles live on.
-  std::vector<std::array<std::uint32_t, 3>> triangles;
-
-  double area_m2() const;
-};
 
 struct ViewBox {
   Vec3 lo_m;

@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "stirdem/core/vec3.hpp"
+
+namespace stirdem {
+
+// Triangles over a list of points: a shape drawn (surface_mesh.hpp), a mesh read from a file.
+struct SurfaceMesh {
+  std::vector<Vec3> points_m;
+  // Counter-clockwise seen from the side the particles live on.
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+
+  double area_m2() const;
+};
+
+}  // namespace stirdem
