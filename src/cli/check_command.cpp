@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "cli/commands.hpp"
+#include "stirdem/app/geometry_job.hpp"
 #include "stirdem/app/mill_job.hpp"
 #include "stirdem/app/scene_job.hpp"
 #include "stirdem/case/case_reader.hpp"
@@ -65,7 +67,11 @@ void add_check_command(CLI::App& app, int& exit_status) {
       const MillCase c = parse_mill_case(text, given.source);
       const MillCost cost = check_mill_cost(c);
       fmt::print("{}\n", resolved_case_toml(c));
-      std::string report = describe_mill_case(c) + cost_report(c, cost);
+      double smallest_m = 1e300;
+      for (const auto& d : c.diameters_m)
+        for (double x : d) smallest_m = std::min(smallest_m, 0.5 * x);
+      std::string report =
+          describe_mill_case(c) + describe_meshes(c.setup, smallest_m) + cost_report(c, cost);
       for (std::size_t at = 0;
            (at = report.find('\n', at)) != std::string::npos && at + 1 < report.size(); at += 3)
         report.replace(at, 1, "\n# ");
@@ -76,6 +82,11 @@ void add_check_command(CLI::App& app, int& exit_status) {
     const SceneCase c = parse_scene_case(text, given.source);
     build_scene(c);
     fmt::print("{}", resolved_case_toml(c));
+    double smallest_m = 1e300;
+    for (const ParticleInit& p : c.particles) smallest_m = std::min(smallest_m, p.radius_m);
+    const std::string meshes = describe_meshes(c.setup, smallest_m);
+    for (std::size_t at = 0, end; (end = meshes.find('\n', at)) != std::string::npos; at = end + 1)
+      fmt::print("# {}\n", meshes.substr(at, end - at));
     fmt::print("\n# {} particles, {} shapes, {} groups\n", c.particles.size(),
                c.setup.shapes.size(), c.setup.groups.size());
     fmt::print("# time step {:.6g} s, {:.4g} steps per contact (shortest contact {:.6g} s: {})\n",

@@ -43,7 +43,7 @@ TEST(CliExamples, HelpListsTheSubcommands) {
     if (words >> first) listed.insert(first);
   }
   EXPECT_EQ(listed, (std::set<std::string>{"run", "check", "convert", "lab", "compare", "keys",
-                                           "wear", "sweep", "calibrate", "report"}));
+                                           "wear", "sweep", "calibrate", "report", "geometry"}));
 }
 
 TEST(CliExamples, KeysListEveryTableWithItsDefaults) {

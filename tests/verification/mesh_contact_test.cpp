@@ -11,6 +11,7 @@
 
 #include "stirdem/core/constants.hpp"
 #include "stirdem/geometry/contact_mesh.hpp"
+#include "stirdem/geometry/surface_mesh.hpp"
 #include "support/scenes.hpp"
 
 namespace stirdem {
@@ -142,5 +143,42 @@ TEST(MeshContact, CornerImpactIsTheSpherePointContact) {
   EXPECT_EQ(meshed.events, 1u);
 }
 
+}  // namespace
+}  // namespace stirdem
+
+namespace stirdem {
+namespace {
+TEST(MeshContact, TurningPinHitsAsTheAnalyticPin) {
+  // A pin turning about z at 40 rad/s sweeps into a resting bead: the 256-segment mesh of the
+  // pin (facets 0.002 % inside its circle) hits it as the analytic flat-ended cylinder does.
+  const double r = 0.002;
+  const FiniteCylinder pin{{-0.03, 0, 0.01}, {0.03, 0, 0.01}, 0.004};
+  Tessellation t;
+  t.segments = 256;
+  const SurfaceMesh m = tessellate(pin, t);
+  const ShapeGroup turning{"stirrer", {0, 0, 0}, {0, 0, 1}, 40.0};
+  auto run = [&](const ShapeGeometry& g) {
+    ContactSpec spec;
+    spec.law = NormalLaw::hertz;
+    spec.restitution = 0.5;
+    spec.sliding_friction = 0.3;
+    Simulation sim(test::setup_with({material("steel", 7800, 2e11, 0.3), test::rigid_wall()}, spec,
+                                    {turning}, {Shape{"pin", g, 1, 0}}),
+                   test::settings(2e-7, {}, 0.2 * r));
+    sim.add_particle({{0.02, 0.01, 0.01}, {}, {}, r, 0});
+    Path p;
+    for (int k = 0; k < 40000; ++k) {
+      sim.step();
+      p.at.push_back(sim.particles().position_m[0]);
+      p.events += sim.step_events().size();
+    }
+    return p;
+  };
+  const Path analytic = run(pin);
+  const Path meshed = run(MeshShape{std::make_shared<const ContactMesh>(m, 1e-12), "test"});
+  EXPECT_EQ(analytic.events, 1u);
+  EXPECT_EQ(meshed.events, analytic.events);
+  EXPECT_LT(largest_gap(analytic, meshed), 2e-6);
+}
 }  // namespace
 }  // namespace stirdem

@@ -161,7 +161,11 @@ std::string incompatibility(const MillCase& from, const MillCase& to) {
       a.shaft_length_m != b.shaft_length_m || a.pin_count != b.pin_count ||
       a.pin_diameter_m != b.pin_diameter_m || a.pin_length_m != b.pin_length_m ||
       a.first_pin_from_top_m != b.first_pin_from_top_m || a.pin_spacing_m != b.pin_spacing_m ||
-      a.pin_phase_rad != b.pin_phase_rad)
+      a.pin_phase_rad != b.pin_phase_rad ||
+      a.stirrer_mesh.has_value() != b.stirrer_mesh.has_value() ||
+      (a.stirrer_mesh &&
+       (a.stirrer_mesh->mesh->vertices_m() != b.stirrer_mesh->mesh->vertices_m() ||
+        a.stirrer_mesh->mesh->triangles() != b.stirrer_mesh->mesh->triangles())))
     return "another geometry ([mill] or [stirrer] dimensions)";
   if (from.seed != to.seed || from.diameters_m != to.diameters_m ||
       from.species.size() != to.species.size())

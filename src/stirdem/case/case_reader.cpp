@@ -35,11 +35,15 @@ Vec3 unit_vector(const OptionValues& v, const std::string& key) {
   return normalized(a);
 }
 
+std::filesystem::path case_directory(const std::string& source) {
+  // (A source with overrides reads "case.toml --set key=value ...".)
+  return std::filesystem::path(source.substr(0, source.find(" --set "))).parent_path();
+}
+
 MeshShape read_mesh_shape(const OptionValues& v, const std::string& case_path,
                           const std::string& file_key, const std::string& prefix) {
   const std::string& file = v.text(file_key);
-  const std::filesystem::path path =
-      std::filesystem::path(case_path).parent_path() / std::filesystem::path(file);
+  const std::filesystem::path path = case_directory(case_path) / std::filesystem::path(file);
   MeshPlacement how;
   how.scale = metres_per_unit(v.text(prefix + "units"));
   how.rotation_deg = v.vector3(prefix + "rotate_deg");

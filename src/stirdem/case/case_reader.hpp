@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include <filesystem>
 #include "stirdem/case/case_schema.hpp"
 #include "stirdem/case/option_table.hpp"
 #include "stirdem/contact/contact_model.hpp"
@@ -22,6 +23,8 @@ namespace stirdem {
 SourceLocation location_of(const toml::node& node, const std::string& file);
 toml::table parse_toml(std::string_view text, const std::string& source);
 Vec3 unit_vector(const OptionValues& v, const std::string& key);
+// The folder of the case file a source names: the files a case names are relative to it.
+std::filesystem::path case_directory(const std::string& source);
 // A meshed shape from a table's file (relative to the case file `case_path`), units,
 // rotate_deg and translate_m: an error in the file names the key's line and the file.
 MeshShape read_mesh_shape(const OptionValues& v, const std::string& case_path,

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <numeric>
 
@@ -161,13 +162,16 @@ class MillReader {
     }
     WearOptions& w = c.wear;
     w.record = wear.boolean("record");
-    w.surface_cell_m = wear.optional_real("surface_cell_m").value_or(0.5 * c.mill.pin_diameter_m);
+    // (A mesh's map has a cell per triangle; its walls' cells are then a fortieth of the chamber.)
+    const double feature_m =
+        c.mill.stirrer_mesh ? c.mill.chamber_diameter_m / 40.0 : c.mill.pin_diameter_m;
+    w.surface_cell_m = wear.optional_real("surface_cell_m").value_or(0.5 * feature_m);
     w.around_cells = static_cast<int>(wear.integer("around_cells"));
     w.shear_impact_threshold_J = wear.real("shear_impact_threshold_J");
     // Each contact's energy placed at most a twentieth of the finest cell from where it was
     // dissipated: the time in which the stirrer's tips move that far, 1 to 100 steps.
     const double finest_m = std::min(
-        {f.cell_r_m, f.cell_z_m, w.surface_cell_m, pi * c.mill.pin_diameter_m / w.around_cells,
+        {f.cell_r_m, f.cell_z_m, w.surface_cell_m, pi * feature_m / w.around_cells,
          2.0 * pi * c.mill.tip_radius_m() / std::max(f.theta_cells, f.stirrer_theta_cells)});
     const double dt = c.settings.time_step_s;
     f.placement_interval_s =
@@ -248,16 +252,30 @@ class MillReader {
     m.chamber_diameter_m = mill.real("diameter_m");
     m.chamber_height_m = mill.real("height_m");
     m.lid = mill.boolean("lid");
-    m.shaft_diameter_m = stirrer.real("shaft_diameter_m");
-    m.shaft_length_m = stirrer.real("shaft_length_m");
-    m.pin_count = static_cast<int>(stirrer.integer("pin_count"));
-    m.pin_diameter_m = stirrer.real("pin_diameter_m");
-    m.pin_length_m = stirrer.real("pin_length_m");
-    m.first_pin_from_top_m = stirrer.real("first_pin_from_top_m");
-    if (m.pin_count > 1 && !stirrer.has("pin_spacing_m"))
-      throw InputError(stirrer.where("pin_spacing_m") + "needed for 2 or more pins");
-    m.pin_spacing_m = stirrer.optional_real("pin_spacing_m").value_or(0.0);
-    m.pin_phase_rad = stirrer.real("pin_phase_deg") * pi / 180.0;
+    if (stirrer.text("kind") == "mesh") {
+      if (!stirrer.has("file"))
+        throw InputError(stirrer.where("kind") + "a mesh stirrer needs file");
+      m.stirrer_mesh = read_mesh_shape(stirrer, base_.source());
+      double reach = 0.0;
+      for (const Vec3& v : m.stirrer_mesh->mesh->vertices_m())
+        reach = std::max(reach, std::hypot(v.x, v.y));
+      m.pin_count = 0;
+      m.pin_length_m = 2.0 * reach;
+    } else {
+      for (const char* key : {"shaft_diameter_m", "shaft_length_m", "pin_diameter_m",
+                              "pin_length_m", "first_pin_from_top_m"})
+        if (!stirrer.has(key)) throw InputError(stirrer.where("") + "a pin stirrer needs " + key);
+      m.shaft_diameter_m = stirrer.real("shaft_diameter_m");
+      m.shaft_length_m = stirrer.real("shaft_length_m");
+      m.pin_count = static_cast<int>(stirrer.integer("pin_count"));
+      m.pin_diameter_m = stirrer.real("pin_diameter_m");
+      m.pin_length_m = stirrer.real("pin_length_m");
+      m.first_pin_from_top_m = stirrer.real("first_pin_from_top_m");
+      if (m.pin_count > 1 && !stirrer.has("pin_spacing_m"))
+        throw InputError(stirrer.where("pin_spacing_m") + "needed for 2 or more pins");
+      m.pin_spacing_m = stirrer.optional_real("pin_spacing_m").value_or(0.0);
+      m.pin_phase_rad = stirrer.real("pin_phase_deg") * pi / 180.0;
+    }
     m.speed_rpm = stirrer.real("speed_rpm");
     m.direction = stirrer.text("direction") == "counterclockwise" ? 1 : -1;
     const std::string wall = mill.text("wall_material");

@@ -161,7 +161,13 @@ void ContactMesh::build_topology() {
     if (faces.size() > 2) ++topology_.non_manifold_edges;
     if (faces.size() == 2 && faces[0].second == faces[1].second) ++topology_.flipped_edges;
   }
-  for (std::uint32_t f = 0; f < nt; ++f) topology_.components += root(f) == f;
+  std::vector<std::uint32_t> id(nt, UINT32_MAX);
+  component_.assign(nt, 0);
+  for (std::uint32_t f = 0; f < nt; ++f) {
+    const std::uint32_t r = root(f);
+    if (id[r] == UINT32_MAX) id[r] = static_cast<std::uint32_t>(topology_.components++);
+    component_[f] = id[r];
+  }
 }
 
 void ContactMesh::build_index() {
@@ -249,11 +255,22 @@ ContactMesh::FacetQuery ContactMesh::query_facet(const Vec3& x, std::uint32_t f)
 }
 
 ContactMesh::FacetQuery ContactMesh::query(const Vec3& x) const {
-  FacetQuery best;
-  best.distance_m = std::numeric_limits<double>::infinity();
+  // The nearest facet of each part (a stirrer's pins pass through its shaft, each a closed
+  // surface of its own); of those, the one that puts x deepest: inside any part is inside.
+  std::vector<FacetQuery> nearest(topology_.components);
+  std::vector<char> seen(topology_.components, 0);
   const auto consider = [&](std::uint32_t f) {
     const FacetQuery q = query_facet(x, f);
-    if (std::abs(q.distance_m) < std::abs(best.distance_m)) best = q;
+    const std::uint32_t c = component_[f];
+    if (!seen[c] || std::abs(q.distance_m) < std::abs(nearest[c].distance_m)) nearest[c] = q;
+    seen[c] = 1;
+  };
+  const auto best = [&] {
+    FacetQuery b;
+    b.distance_m = std::numeric_limits<double>::infinity();
+    for (std::size_t c = 0; c < nearest.size(); ++c)
+      if (seen[c] && nearest[c].distance_m < b.distance_m) b = nearest[c];
+    return b;
   };
   // Rings of growing reach: a facet nearer than the reach lies in the cells the reach covers.
   const Vec3 outside{std::max({lo_m_.x - x.x, 0.0, x.x - hi_m_.x}),
@@ -264,10 +281,11 @@ ContactMesh::FacetQuery ContactMesh::query(const Vec3& x) const {
        reach *= 2.0) {
     const Vec3 r{reach, reach, reach};
     for_each_cell_facet(x - r, x + r, consider);
-    if (std::abs(best.distance_m) < reach) return best;
+    const FacetQuery b = best();
+    if (std::abs(b.distance_m) < reach) return b;
   }
   for (std::uint32_t f = 0; f < facets(); ++f) consider(f);
-  return best;
+  return best();
 }
 
 void ContactMesh::facets_within(const Vec3& x, double reach_m,

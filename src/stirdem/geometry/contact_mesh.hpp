@@ -73,7 +73,8 @@ class ContactMesh {
     std::uint32_t facet = 0;
   };
   FacetQuery query_facet(const Vec3& x, std::uint32_t f) const;
-  // The nearest point of the whole mesh, as a shape answers.
+  // The nearest point of the whole mesh, as a shape answers; where parts overlap (a union of
+  // closed surfaces), a point inside any part is inside.
   FacetQuery query(const Vec3& x) const;
   // The facets whose nearest point is closer to x than `reach_m`, ascending; `out` is
   // cleared first.
@@ -93,6 +94,7 @@ class ContactMesh {
   std::vector<Vec3> normal_;                      // per facet, unit
   std::vector<std::array<Vec3, 3>> edge_normal_;  // per facet and edge: the sum over its faces
   std::vector<Vec3> vertex_normal_;               // angle-weighted
+  std::vector<std::uint32_t> component_;          // per facet: its part (facets joined by edges)
   MeshTopology topology_;
   Vec3 lo_m_, hi_m_;
   double shortest_edge_m_ = 0.0;

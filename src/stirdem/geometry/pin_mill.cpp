@@ -22,6 +22,7 @@ double PinMill::chamber_volume_m3() const {
 }
 
 double PinMill::stirrer_volume_m3() const {
+  if (stirrer_mesh) return std::max(0.0, stirrer_mesh->mesh->signed_volume_m3());
   const double shaft = pi * 0.25 * shaft_diameter_m * shaft_diameter_m * shaft_length_m;
   const double pin_outside_shaft =
       pi * 0.25 * pin_diameter_m * pin_diameter_m * std::max(0.0, pin_length_m - shaft_diameter_m);
@@ -30,6 +31,30 @@ double PinMill::stirrer_volume_m3() const {
 
 std::string pin_mill_problem(const PinMill& m) {
   const double chamber_radius = 0.5 * m.chamber_diameter_m;
+  if (m.stirrer_mesh) {
+    const ContactMesh& mesh = *m.stirrer_mesh->mesh;
+    if (m.tip_radius_m() >= chamber_radius)
+      return fmt::format(
+          "the mesh stirrer hits the chamber wall: it reaches {:.4g} m from the "
+          "axis, the chamber's radius is {:.4g} m",
+          m.tip_radius_m(), chamber_radius);
+    const double tol = 1e-6 * m.chamber_height_m;  // (an STL's coordinates are floats)
+    if (mesh.lo_m().z < -tol || mesh.hi_m().z > m.chamber_height_m + tol)
+      return fmt::format(
+          "the mesh stirrer spans z = {:.4g} to {:.4g} m, outside the chamber's "
+          "0 to {:.4g} m",
+          mesh.lo_m().z, mesh.hi_m().z, m.chamber_height_m);
+    if (!mesh.topology().closed() || mesh.topology().flipped_edges > 0)
+      return fmt::format(
+          "the mesh stirrer is not a closed surface ({} open edges, {} edges of "
+          "three or more triangles, {} edges whose triangles face opposite ways)",
+          mesh.topology().boundary_edges, mesh.topology().non_manifold_edges,
+          mesh.topology().flipped_edges);
+    if (!(mesh.signed_volume_m3() > 0.0))
+      return "the mesh stirrer's normals point into it (expected out, toward the beads): flip "
+             "its triangles";
+    return {};
+  }
   if (m.shaft_length_m > m.chamber_height_m)
     return fmt::format("the shaft ({:g} m) is longer than the chamber is high ({:g} m)",
                        m.shaft_length_m, m.chamber_height_m);
@@ -75,6 +100,10 @@ MillGeometry build_pin_mill(const PinMill& m) {
                            m.wall_material, -1});
   g.shapes.push_back(Shape{"floor", Plane{{0, 0, 0}, axis}, m.wall_material, -1});
   if (m.lid) g.shapes.push_back(Shape{"lid", Plane{{0, 0, top}, -axis}, m.wall_material, -1});
+  if (m.stirrer_mesh) {
+    g.shapes.push_back(Shape{"stirrer", *m.stirrer_mesh, m.stirrer_material, g.stirrer_group});
+    return g;
+  }
   g.shapes.push_back(
       Shape{"shaft",
             FiniteCylinder{{0, 0, top - m.shaft_length_m}, {0, 0, top}, 0.5 * m.shaft_diameter_m},

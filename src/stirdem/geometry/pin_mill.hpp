@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@ struct PinMill {
   int direction = 1;  // +1 counterclockwise seen from above (about +z), -1 clockwise
   int wall_material = 0;
   int stirrer_material = 0;
+  // A stirrer drawn as a mesh instead of the shaft and pins (then pin_count is 0, shaft_* are
+  // 0, and pin_length_m is twice the mesh's reach from the axis, so that the tip speed is its).
+  std::optional<MeshShape> stirrer_mesh;
 
   double angular_speed_rad_s() const;
   double tip_radius_m() const { return 0.5 * pin_length_m; }
@@ -43,7 +47,8 @@ struct PinMill {
 // empty when the mill can be built.
 std::string pin_mill_problem(const PinMill& mill);
 
-// Shapes: chamber wall, floor, lid (static) and shaft + pins (group 0, the stirrer).
+// Shapes: chamber wall, floor, lid (static) and shaft + pins, or the mesh (group 0, the
+// stirrer).
 struct MillGeometry {
   std::vector<ShapeGroup> groups;
   std::vector<Shape> shapes;

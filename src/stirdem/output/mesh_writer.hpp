@@ -1,0 +1,14 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <filesystem>
+
+#include "stirdem/geometry/triangles.hpp"
+
+namespace stirdem {
+
+// The triangles as a binary STL (through Assimp's exporter, the library that reads them back),
+// written whole.
+void write_stl(const std::filesystem::path& path, const SurfaceMesh& mesh);
+
+}  // namespace stirdem
