@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "stirdem/case/mesh_file.hpp"
 #include "stirdem/geometry/contact_mesh.hpp"
@@ -91,6 +92,28 @@ TEST(GeometryCli, MalformedStirrerFilesAreRefusedInOneLine) {
                                       "file = \"" + (dir / "geo" / "stirrer.stl").string() +
                                           "\"\nrotate_deg = [90, 0, 0]"),
                            "the mesh stirrer");
+}
+
+TEST(GeometryCli, MeshStirrerDrawsThePinsPower) {
+  // The same mill, charge and seed, once with the analytic pins and once with their
+  // 64-segment mesh (facets 0.12 % inside the circles): the powers agree within the runs'
+  // statistics, and the mesh run's ledger closes as the analytic one's does.
+  const auto dir = test::scratch_dir("mesh_power");
+  const auto pins = test::run_stirdem("run " + test::example("08_small_pin_mill") + " --out " +
+                                      (dir / "pins").string());
+  ASSERT_EQ(pins.exit_status, 0) << pins.output;
+  const auto mesh =
+      test::run_stirdem("run " + stl_mill(dir).string() + " --out " + (dir / "mesh").string());
+  ASSERT_EQ(mesh.exit_status, 0) << mesh.output;
+  const auto a = nlohmann::json::parse(test::read_text(dir / "pins" / "summary.json"));
+  const auto b = nlohmann::json::parse(test::read_text(dir / "mesh" / "summary.json"));
+  const double pa = a["power_mean_W"], pb = b["power_mean_W"];
+  const double sa = a["power_sem_W"], sb = b["power_sem_W"];
+  std::printf("[measured] small pin mill: pins %.4g +- %.2g W, mesh %.4g +- %.2g W\n", pa, sa, pb,
+              sb);
+  EXPECT_GT(pb, 0.5 * pa);  // (the mesh's pins take part)
+  EXPECT_LT(std::abs(pa - pb), 2.0 * std::hypot(sa, sb));
+  EXPECT_LT(std::abs(b["energy_balance_error_rel"].get<double>()), 0.01);
 }
 
 }  // namespace

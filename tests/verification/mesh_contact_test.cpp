@@ -157,7 +157,7 @@ TEST(MeshContact, TurningPinHitsAsTheAnalyticPin) {
   t.segments = 256;
   const SurfaceMesh m = tessellate(pin, t);
   const ShapeGroup turning{"stirrer", {0, 0, 0}, {0, 0, 1}, 40.0};
-  auto run = [&](const ShapeGeometry& g) {
+  auto run = [&](const ShapeGeometry& g, Vec3 start) {
     ContactSpec spec;
     spec.law = NormalLaw::hertz;
     spec.restitution = 0.5;
@@ -165,7 +165,7 @@ TEST(MeshContact, TurningPinHitsAsTheAnalyticPin) {
     Simulation sim(test::setup_with({material("steel", 7800, 2e11, 0.3), test::rigid_wall()}, spec,
                                     {turning}, {Shape{"pin", g, 1, 0}}),
                    test::settings(2e-7, {}, 0.2 * r));
-    sim.add_particle({{0.02, 0.01, 0.01}, {}, {}, r, 0});
+    sim.add_particle({start, {}, {}, r, 0});
     Path p;
     for (int k = 0; k < 40000; ++k) {
       sim.step();
@@ -174,11 +174,21 @@ TEST(MeshContact, TurningPinHitsAsTheAnalyticPin) {
     }
     return p;
   };
-  const Path analytic = run(pin);
-  const Path meshed = run(MeshShape{std::make_shared<const ContactMesh>(m, 1e-12), "test"});
-  EXPECT_EQ(analytic.events, 1u);
-  EXPECT_EQ(meshed.events, analytic.events);
-  EXPECT_LT(largest_gap(analytic, meshed), 2e-6);
+  const MeshShape meshed_pin{std::make_shared<const ContactMesh>(m, 1e-12), "test"};
+  // On its side; and on the rim of its end, where the bead sees the end's fan of triangles
+  // and few of the side's (a facet's own side of the surface is not the bead's: a contact
+  // signed by it once launched beads out of a mill), and where the 256-gon's edges turn the
+  // rebound by up to 0.7 degrees from the circle's: 5 % of the radius over the flight after.
+  const std::pair<Vec3, double> starts[] = {{{0.02, 0.01, 0.01}, 2e-6},
+                                            {{0.02934, 0.01, 0.0135}, 1e-4}};
+  for (const auto& [start, within_m] : starts) {
+    SCOPED_TRACE(start.x);
+    const Path analytic = run(pin, start);
+    const Path meshed = run(meshed_pin, start);
+    EXPECT_EQ(analytic.events, 1u);
+    EXPECT_EQ(meshed.events, analytic.events);
+    EXPECT_LT(largest_gap(analytic, meshed), within_m);
+  }
 }
 }  // namespace
 }  // namespace stirdem

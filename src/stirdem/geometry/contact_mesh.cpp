@@ -235,22 +235,27 @@ ContactMesh::FacetQuery ContactMesh::query_facet(const Vec3& x, std::uint32_t f)
   const auto& t = triangles_[f];
   const TrianglePoint tp =
       closest_on_triangle(x, vertices_m_[t[0]], vertices_m_[t[1]], vertices_m_[t[2]]);
-  const Vec3 pseudo = tp.feature == Feature::face    ? normal_[f]
-                      : tp.feature <= Feature::edge2 ? edge_normal_[f][edge_of(tp.feature)]
-                                                     : vertex_normal_[t[vertex_of(tp.feature)]];
   const Vec3 d = x - tp.point_m;
   const double dist = norm(d);
   FacetQuery q;
   q.feature = tp.feature;
   q.point_m = tp.point_m;
   q.facet = f;
-  if (dist == 0.0) {
-    q.normal = normal_[f];
-    return q;
+  q.distance_m = dist;
+  q.normal = dist > 0.0 ? d / dist : normal_[f];
+  return q;
+}
+
+ContactMesh::FacetQuery ContactMesh::signed_query(const Vec3& x, std::uint32_t f) const {
+  FacetQuery q = query_facet(x, f);
+  const auto& t = triangles_[f];
+  const Vec3 pseudo = q.feature == Feature::face    ? normal_[f]
+                      : q.feature <= Feature::edge2 ? edge_normal_[f][edge_of(q.feature)]
+                                                    : vertex_normal_[t[vertex_of(q.feature)]];
+  if (q.distance_m > 0.0 && dot(x - q.point_m, pseudo) < 0.0) {
+    q.distance_m = -q.distance_m;
+    q.normal = -q.normal;
   }
-  const bool outside = dot(d, pseudo) >= 0.0;
-  q.distance_m = outside ? dist : -dist;
-  q.normal = d * ((outside ? 1.0 : -1.0) / dist);
   return q;
 }
 
@@ -260,7 +265,7 @@ ContactMesh::FacetQuery ContactMesh::query(const Vec3& x) const {
   std::vector<FacetQuery> nearest(topology_.components);
   std::vector<char> seen(topology_.components, 0);
   const auto consider = [&](std::uint32_t f) {
-    const FacetQuery q = query_facet(x, f);
+    const FacetQuery q = signed_query(x, f);
     const std::uint32_t c = component_[f];
     if (!seen[c] || std::abs(q.distance_m) < std::abs(nearest[c].distance_m)) nearest[c] = q;
     seen[c] = 1;

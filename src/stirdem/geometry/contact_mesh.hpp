@@ -62,9 +62,10 @@ class ContactMesh {
   // point out of it (a solid stirrer), negative for one whose normals point in (a chamber).
   double signed_volume_m3() const;
 
-  // Facet f's nearest point to x: the signed distance (positive on the side the normals point
-  // to, by the pseudo-normal of the feature), the unit normal from the surface toward x, and
-  // the feature.
+  // Facet f's nearest point to x: its distance, the unit normal from that point toward x, and
+  // the feature it lies on. Unsigned: which side of the surface x is on follows only from the
+  // mesh's nearest facet (query), so that a contact pushes a bead back to the side it is on,
+  // as the established codes treat mesh walls.
   struct FacetQuery {
     double distance_m = 0.0;
     Vec3 normal;
@@ -73,7 +74,8 @@ class ContactMesh {
     std::uint32_t facet = 0;
   };
   FacetQuery query_facet(const Vec3& x, std::uint32_t f) const;
-  // The nearest point of the whole mesh, as a shape answers; where parts overlap (a union of
+  // The nearest point of the whole mesh, signed as a shape answers (positive on the side the
+  // normals point to, by the pseudo-normal of its feature); where parts overlap (a union of
   // closed surfaces), a point inside any part is inside.
   FacetQuery query(const Vec3& x) const;
   // The facets whose nearest point is closer to x than `reach_m`, ascending; `out` is
@@ -84,6 +86,9 @@ class ContactMesh {
   bool share_vertex(std::uint32_t f, std::uint32_t g) const;
 
  private:
+  // Facet f's query signed by the pseudo-normal of its feature: right for the mesh's nearest
+  // facet (Baerentzen and Aanaes 2005), not for any other.
+  FacetQuery signed_query(const Vec3& x, std::uint32_t f) const;
   void build_topology();
   void build_index();
   template <class Visit>
