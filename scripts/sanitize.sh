@@ -7,8 +7,9 @@ cd "$(dirname "$0")/.."
 cmake --preset sanitize >/dev/null
 cmake --build --preset sanitize
 # (The end-to-end resume runs, 2 minutes each under the sanitizers, the Python reader's runs
-# and the report's but one (each makes its own two runs, 3 minutes) run in the release suite;
-# here only the resume test that reads damaged checkpoints.)
+# the report's but one (each makes its own two runs, 3 minutes) and the mesh stirrer's power
+# against the pins' (two runs) run in the release suite; here only the resume test that reads
+# damaged checkpoints.)
 ctest --preset sanitize \
-  -E 'Resume\.(AKilled|AnInterrupted|AFinished|ACaseStarts)|Threads/Resume|Sweep\.(ThreePoints|Zipped)|Calibrate\.Recovers|^python\.|Report\.(RunsSide|ASweep|AsABrowser)'
+  -E 'Resume\.(AKilled|AnInterrupted|AFinished|ACaseStarts)|Threads/Resume|Sweep\.(ThreePoints|Zipped)|Calibrate\.Recovers|^python\.|Report\.(RunsSide|ASweep|AsABrowser)|GeometryCli\.MeshStirrerDraws'
 bash scripts/fuzz.sh "${1:-50000}"

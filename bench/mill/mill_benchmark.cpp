@@ -42,6 +42,8 @@
 #include "stirdem/core/byte_stream.hpp"
 #include "stirdem/core/constants.hpp"
 #include "stirdem/core/error.hpp"
+#include "stirdem/geometry/contact_mesh.hpp"
+#include "stirdem/geometry/surface_mesh.hpp"
 #include "stirdem/output/checkpoint_file.hpp"
 
 namespace stirdem {
@@ -71,6 +73,7 @@ struct Options {
   bool json = false;
   std::string wear_recorders = "off";  // the fields and wear recorders: off, on, or both
   std::string slurry = "off";          // the lab's slurry (examples/10): off, on, or both
+  std::string stirrer = "pins";        // the pins analytic, as a mesh, or both
 };
 
 // The slurry of the lab mill wet (examples/10_lab_mill_wet): the seed's 850 g of silica sand in
@@ -158,6 +161,7 @@ struct Result {
   long beads = 0;
   bool wear_recorders = false;  // the fields and wear recorders on
   bool slurry = false;          // the lab's slurry on
+  bool mesh = false;            // the stirrer as a triangle mesh of its own pins
   std::string grow;
   long steps = 0;
   int threads = 0;
@@ -179,6 +183,7 @@ nlohmann::json to_json(const Result& r) {
   return {{"beads", r.beads},
           {"fields_and_wear", r.wear_recorders},
           {"slurry", r.slurry},
+          {"mesh_stirrer", r.mesh},
           {"grow", r.grow},
           {"steps", r.steps},
           {"threads", r.threads},
@@ -215,6 +220,31 @@ MillCase grown_case(const Options& o, long beads, bool wet = false) {
                          fmt::format("lab mill grown {} to {} beads", o.grow, beads));
 }
 
+// The case with its stirrer's shapes (shaft and pins) drawn as one triangle mesh, 64 segments
+// around each, as `stirdem geometry` writes it: the mesh contacts' cost against the analytic.
+MillCase with_mesh_stirrer(MillCase c) {
+  Tessellation t = pin_mill_tessellation(c.mill);
+  t.segments = 64;
+  SurfaceMesh joined;
+  std::vector<Shape> shapes;
+  for (const Shape& s : c.setup.shapes) {
+    if (s.group != c.stirrer_group) {
+      shapes.push_back(s);
+      continue;
+    }
+    const SurfaceMesh m = tessellate(s.geometry, t);
+    const auto base = static_cast<std::uint32_t>(joined.points_m.size());
+    joined.points_m.insert(joined.points_m.end(), m.points_m.begin(), m.points_m.end());
+    for (auto tri : m.triangles)
+      joined.triangles.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
+  }
+  shapes.push_back(Shape{"stirrer",
+                         MeshShape{std::make_shared<const ContactMesh>(joined, 1e-12), "pins"},
+                         c.mill.stirrer_material, c.stirrer_group});
+  c.setup.shapes = shapes;
+  return c;
+}
+
 // The case with the fields and the wear recorders on (their default cells) or off.
 MillCase with_recorders(MillCase c, bool on) {
   c.fields.record = on;
@@ -228,18 +258,33 @@ std::vector<bool> settings_of(const std::string& option) {
   return {option == "on"};
 }
 
+std::vector<bool> stirrers_of(const std::string& option) {
+  return option == "both" ? std::vector<bool>{false, true} : std::vector<bool>{option == "mesh"};
+}
+
 // A grown mill loaded from its cached state and warmed up, ready for timed windows.
 class TimedMill {
  public:
-  TimedMill(const Options& o, long beads, int threads, bool wear_recorders, bool wet)
-      : case_(with_recorders(grown_case(o, beads, wet), wear_recorders)), sim_(case_.setup, [&] {
-          SimulationSettings settings = case_.settings;
-          settings.threads = threads;
-          return settings;
-        }()) {
+  TimedMill(const Options& o, long beads, int threads, bool wear_recorders, bool wet, bool mesh)
+      : case_(with_recorders(
+            mesh ? with_mesh_stirrer(grown_case(o, beads, wet)) : grown_case(o, beads, wet),
+            wear_recorders)),
+        sim_(case_.setup, settings(threads)) {
     const std::string state = read_checkpoint(cache_path(o, beads));
     ByteReader in(state, cache_path(o, beads).string());
-    sim_.load(in);
+    if (!mesh) {
+      sim_.load(in);
+    } else {
+      // The cached state is of the analytic stirrer: its beads go into the mesh's mill (their
+      // contacts start anew; the warm-up steps settle them).
+      const MillCase analytic = grown_case(o, beads, wet);
+      Simulation prepared(analytic.setup, settings(threads));
+      prepared.load(in);
+      const ParticleStore& p = prepared.particles();
+      for (std::size_t i = 0; i < p.size(); ++i)
+        sim_.add_particle({p.position_m[i], p.velocity_m_s[i], p.angular_velocity_rad_s[i],
+                           p.radius_m[i], p.material[i]});
+    }
     recorders_ = std::make_unique<SamplingRecorders>(sim_, case_);
     for (long k = 0; k < o.warmup_steps; ++k) {
       sim_.step();
@@ -248,6 +293,7 @@ class TimedMill {
     result_.beads = static_cast<long>(sim_.particles().size());
     result_.wear_recorders = wear_recorders;
     result_.slurry = wet;
+    result_.mesh = mesh;
     result_.grow = o.grow;
     result_.threads = threads;
   }
@@ -278,6 +324,7 @@ class TimedMill {
       r = Result{.beads = r.beads,
                  .wear_recorders = r.wear_recorders,
                  .slurry = r.slurry,
+                 .mesh = r.mesh,
                  .grow = r.grow,
                  .steps = steps,
                  .threads = r.threads,
@@ -299,6 +346,12 @@ class TimedMill {
   }
 
  private:
+  SimulationSettings settings(int threads) const {
+    SimulationSettings s = case_.settings;
+    s.threads = threads;
+    return s;
+  }
+
   MillCase case_;
   Simulation sim_;
   std::unique_ptr<SamplingRecorders> recorders_;
@@ -322,8 +375,9 @@ long window_steps(const Options& o, long beads) {
 }
 
 // One measurement (in the child process).
-Result measure(const Options& o, long beads, int threads, bool wear_recorders, bool wet) {
-  TimedMill mill(o, beads, threads, wear_recorders, wet);
+Result measure(const Options& o, long beads, int threads, bool wear_recorders, bool wet,
+               bool mesh) {
+  TimedMill mill(o, beads, threads, wear_recorders, wet, mesh);
   // The machine is shared (a virtual machine): the best of --repeat windows is the one least
   // disturbed.
   for (int k = 0; k < o.repeat; ++k) mill.window(window_steps(o, mill.beads()), false);
@@ -339,7 +393,8 @@ std::vector<Result> measure_side_by_side(const Options& o, int threads) {
   for (long beads : o.sizes)
     for (bool on : settings_of(o.wear_recorders))
       for (bool wet : settings_of(o.slurry))
-        mills.push_back(std::make_unique<TimedMill>(o, beads, threads, on, wet));
+        for (bool mesh : stirrers_of(o.stirrer))
+          mills.push_back(std::make_unique<TimedMill>(o, beads, threads, on, wet, mesh));
   for (int round = 0; round < o.repeat; ++round)
     for (std::size_t k = 0; k < mills.size(); ++k) {
       TimedMill& m = *mills[round % 2 == 0 ? k : mills.size() - 1 - k];
@@ -355,6 +410,7 @@ Result from_json(const nlohmann::json& j) {
   r.beads = j["beads"];
   r.wear_recorders = j["fields_and_wear"];
   r.slurry = j["slurry"];
+  r.mesh = j["mesh_stirrer"];
   r.grow = j["grow"];
   r.steps = j["steps"];
   r.threads = j["threads"];
@@ -444,6 +500,10 @@ int run(int argc, char** argv) {
                  "squeeze films): off, on, or both (each timed; side by side, in alternating "
                  "windows)")
       ->check(CLI::IsMember({"off", "on", "both"}));
+  app.add_option("--stirrer", o.stirrer,
+                 "the stirrer: pins (analytic), mesh (its shaft and pins as 64-segment "
+                 "triangle meshes, as `stirdem geometry` writes them), or both (side by side)")
+      ->check(CLI::IsMember({"pins", "mesh", "both"}));
   CLI11_PARSE(app, argc, argv);
 
   nlohmann::json all = nlohmann::json::array();
@@ -477,9 +537,10 @@ int run(int argc, char** argv) {
         r.peak_rss_bytes / 1048576.0, j["simulation_bytes_per_bead"].get<double>());
     std::printf(
         "%8s per bead: %.2f pair and %.2f shape list entries; a rebuild every %.0f steps (grown "
-        "%s)%s%s\n",
+        "%s)%s%s%s\n",
         "", r.pair_entries_per_bead, r.wall_entries_per_bead, r.steps_per_build, r.grow.c_str(),
-        r.wear_recorders ? "; fields and wear recorded" : "", r.slurry ? "; wet" : "");
+        r.wear_recorders ? "; fields and wear recorded" : "", r.slurry ? "; wet" : "",
+        r.mesh ? "; mesh stirrer" : "");
     std::fflush(stdout);
   };
   for (int threads : o.threads) {
@@ -487,7 +548,9 @@ int run(int argc, char** argv) {
       for (long beads : o.sizes)
         for (bool on : settings_of(o.wear_recorders))
           for (bool wet : settings_of(o.slurry))
-            report(in_child([&] { return std::vector{measure(o, beads, threads, on, wet)}; })[0]);
+            for (bool mesh : stirrers_of(o.stirrer))
+              report(in_child(
+                  [&] { return std::vector{measure(o, beads, threads, on, wet, mesh)}; })[0]);
       continue;
     }
     const std::vector<Result> results = in_child([&] { return measure_side_by_side(o, threads); });

@@ -161,7 +161,13 @@ std::string incompatibility(const MillCase& from, const MillCase& to) {
       a.shaft_length_m != b.shaft_length_m || a.pin_count != b.pin_count ||
       a.pin_diameter_m != b.pin_diameter_m || a.pin_length_m != b.pin_length_m ||
       a.first_pin_from_top_m != b.first_pin_from_top_m || a.pin_spacing_m != b.pin_spacing_m ||
-      a.pin_phase_rad != b.pin_phase_rad ||
+      a.pin_phase_rad != b.pin_phase_rad || a.counter_pin_rows != b.counter_pin_rows ||
+      a.counter_pins_per_row != b.counter_pins_per_row ||
+      a.counter_pin_diameter_m != b.counter_pin_diameter_m ||
+      a.counter_pin_length_m != b.counter_pin_length_m ||
+      a.counter_pin_first_from_top_m != b.counter_pin_first_from_top_m ||
+      a.counter_pin_spacing_m != b.counter_pin_spacing_m ||
+      a.counter_pin_phase_rad != b.counter_pin_phase_rad ||
       a.stirrer_mesh.has_value() != b.stirrer_mesh.has_value() ||
       (a.stirrer_mesh &&
        (a.stirrer_mesh->mesh->vertices_m() != b.stirrer_mesh->mesh->vertices_m() ||

@@ -314,17 +314,31 @@ std::vector<TableSpec> scene_schema() {
 
 std::vector<TableSpec> mill_schema() {
   std::vector<TableSpec> s;
-  s.push_back({"mill",
-               false,
-               {
-                   required(positive("diameter_m", std::nullopt, "m", "chamber inner diameter")),
-                   required(positive("height_m", std::nullopt, "m",
-                                     "chamber height (flat floor at z = 0)")),
-                   other("lid", OptionType::boolean, true, "", "a flat lid at the top"),
-                   other("wall_material", OptionType::text, std::string("steel"), "",
-                         "material of the chamber wall, floor and lid"),
-               },
-               "the chamber: a vertical cylinder, axis along z through x = y = 0"});
+  s.push_back(
+      {"mill",
+       false,
+       {
+           required(positive("diameter_m", std::nullopt, "m", "chamber inner diameter")),
+           required(
+               positive("height_m", std::nullopt, "m", "chamber height (flat floor at z = 0)")),
+           other("lid", OptionType::boolean, true, "", "a flat lid at the top"),
+           other("wall_material", OptionType::text, std::string("steel"), "",
+                 "material of the chamber wall, floor and lid"),
+           integer("counter_pin_rows", 0, 0, 1000,
+                   "rows of counter-pins: flat-ended pins fixed in the wall, pointing "
+                   "at the axis (wall material)"),
+           integer("counter_pins_per_row", 4, 1, 1000, "counter-pins in each row, evenly around"),
+           positive("counter_pin_diameter_m", std::nullopt, "m", "counter-pin diameter"),
+           positive("counter_pin_length_m", std::nullopt, "m",
+                    "how far a counter-pin reaches in from the wall"),
+           positive("counter_pin_first_from_top_m", std::nullopt, "m",
+                    "depth of the uppermost row's axis below the top"),
+           positive("counter_pin_spacing_m", std::nullopt, "m",
+                    "vertical distance between rows (needed for 2 or more)"),
+           real("counter_pin_phase_deg", 45.0, "deg", -360.0, 360.0,
+                "angle of each row's first counter-pin from +x about the axis"),
+       },
+       "the chamber: a vertical cylinder, axis along z through x = y = 0"});
   s.push_back(
       {"stirrer",
        false,

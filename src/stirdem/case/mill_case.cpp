@@ -53,7 +53,7 @@ class MillReader {
     for (std::size_t k = 0; k < c.species.size(); ++k)
       if (species_tables[k].has("filling")) {
         Species& s = c.species[k];
-        const double free_m3 = c.mill.chamber_volume_m3() - c.mill.stirrer_volume_m3();
+        const double free_m3 = c.mill.free_volume_m3();
         s.mass_kg =
             species_tables[k].real("filling") * free_m3 * s.bulk_solid_fraction * s.density_kg_m3;
         if (!(s.mass_kg > 0.0))
@@ -276,6 +276,22 @@ class MillReader {
       m.pin_spacing_m = stirrer.optional_real("pin_spacing_m").value_or(0.0);
       m.pin_phase_rad = stirrer.real("pin_phase_deg") * pi / 180.0;
     }
+    m.counter_pin_rows = static_cast<int>(mill.integer("counter_pin_rows"));
+    if (m.counter_pin_rows > 0) {
+      for (const char* key :
+           {"counter_pin_diameter_m", "counter_pin_length_m", "counter_pin_first_from_top_m"})
+        if (!mill.has(key))
+          throw InputError(mill.where("counter_pin_rows") + "counter-pins need " + key);
+      if (m.counter_pin_rows > 1 && !mill.has("counter_pin_spacing_m"))
+        throw InputError(mill.where("counter_pin_rows") +
+                         "counter-pins in 2 or more rows need counter_pin_spacing_m");
+      m.counter_pins_per_row = static_cast<int>(mill.integer("counter_pins_per_row"));
+      m.counter_pin_diameter_m = mill.real("counter_pin_diameter_m");
+      m.counter_pin_length_m = mill.real("counter_pin_length_m");
+      m.counter_pin_first_from_top_m = mill.real("counter_pin_first_from_top_m");
+      m.counter_pin_spacing_m = mill.optional_real("counter_pin_spacing_m").value_or(0.0);
+      m.counter_pin_phase_rad = mill.real("counter_pin_phase_deg") * pi / 180.0;
+    }
     m.speed_rpm = stirrer.real("speed_rpm");
     m.direction = stirrer.text("direction") == "counterclockwise" ? 1 : -1;
     const std::string wall = mill.text("wall_material");
@@ -292,7 +308,7 @@ class MillReader {
   // size, or the mass over the density), against the chamber's free volume in bulk. A charge of
   // 1e12 beads or 1e9 kg is refused here instead of by running out of memory.
   static void check_charge_can_fit(const MillCase& c, const std::vector<OptionValues>& tables) {
-    const double free_m3 = c.mill.chamber_volume_m3() - c.mill.stirrer_volume_m3();
+    const double free_m3 = c.mill.free_volume_m3();
     double solid_m3 = 0.0;
     // A bead wider than the gap between the shaft and the wall fits nowhere.
     const double gap_m = 0.5 * (c.mill.chamber_diameter_m - c.mill.shaft_diameter_m);
@@ -321,7 +337,7 @@ class MillReader {
     double solid_m3 = 0.0;
     for (const auto& ds : c.diameters_m)
       for (double d : ds) solid_m3 += pi / 6.0 * d * d * d;
-    const double free_m3 = c.mill.chamber_volume_m3() - c.mill.stirrer_volume_m3();
+    const double free_m3 = c.mill.free_volume_m3();
     if (solid_m3 / densest_bulk_fraction > free_m3)
       throw InputError(fmt::format(
           "{}the charge cannot fit: {} particles of {:.4g} cm3 need at least {:.4g} cm3 in bulk "
@@ -445,7 +461,7 @@ double MillCase::filling() const {
   for (std::size_t k = 0; k < species.size(); ++k)
     for (double d : diameters_m[k])
       bulk_m3 += pi / 6.0 * d * d * d / species[k].bulk_solid_fraction;
-  return bulk_m3 / (mill.chamber_volume_m3() - mill.stirrer_volume_m3());
+  return bulk_m3 / mill.free_volume_m3();
 }
 
 std::size_t MillCase::particle_count() const {

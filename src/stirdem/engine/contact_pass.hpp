@@ -109,7 +109,6 @@ struct Spill {
   Vec3 torque_N_m;
 };
 
-// What one chunk's contacts produce in a pass; everything is its own, merged in chunk order.
 // A facet of a meshed shape near a particle, while its contacts are chosen.
 struct MeshHit {
   std::uint32_t entry = 0;  // in the wall list
@@ -117,6 +116,7 @@ struct MeshHit {
   bool taken = false;
 };
 
+// What one chunk's contacts produce in a pass; everything is its own, merged in chunk order.
 struct alignas(64) ChunkResults {  // a cache line of its own: chunks run side by side
   // Its forces on other chunks' particles, a list for each chunk it reaches: spills[b -
   // links.first_target] for chunk b. So a kick reads only the spills onto its own particles.

@@ -29,7 +29,59 @@ double PinMill::stirrer_volume_m3() const {
   return shaft + pin_count * pin_outside_shaft;
 }
 
+double PinMill::counter_pin_volume_m3() const {
+  return counter_pin_rows * counter_pins_per_row * pi * 0.25 * counter_pin_diameter_m *
+         counter_pin_diameter_m * counter_pin_length_m;
+}
+
+namespace {
+
+// The first problem of the counter-pins: out of the chamber, or in the way of the stirrer
+// (where a row's height meets a stirrer pin's, it must end outside the pins' sweep; anywhere,
+// outside the shaft and a mesh stirrer's reach).
+std::string counter_pin_problem(const PinMill& m) {
+  const double chamber_radius = 0.5 * m.chamber_diameter_m;
+  const double inner = chamber_radius - m.counter_pin_length_m;
+  if (m.counter_pin_rows > 1 && m.counter_pin_spacing_m < m.counter_pin_diameter_m)
+    return fmt::format(
+        "the counter-pin rows hit each other: {:g} m between rows is less than "
+        "the counter-pin diameter {:g} m",
+        m.counter_pin_spacing_m, m.counter_pin_diameter_m);
+  if (m.counter_pins_per_row > 1 &&
+      2.0 * inner * std::sin(pi / m.counter_pins_per_row) < m.counter_pin_diameter_m)
+    return fmt::format("the {} counter-pins of a row hit each other at their inner ends",
+                       m.counter_pins_per_row);
+  if (inner <= 0.5 * m.shaft_diameter_m)
+    return fmt::format("the counter-pins ({:g} m long) reach the shaft", m.counter_pin_length_m);
+  const double sweep = std::hypot(m.tip_radius_m(), 0.5 * m.pin_diameter_m);
+  for (int row = 0; row < m.counter_pin_rows; ++row) {
+    const double depth = m.counter_pin_depth_m(row);
+    const double half = 0.5 * m.counter_pin_diameter_m;
+    if (depth - half < 0.0 || depth + half > m.chamber_height_m)
+      return fmt::format(
+          "counter-pin row {} (axis {:g} m below the top) is not within the "
+          "chamber's height",
+          row + 1, depth);
+    if (m.stirrer_mesh && inner <= m.tip_radius_m())
+      return fmt::format(
+          "counter-pin row {} reaches into the mesh stirrer's sweep ({:.4g} m "
+          "from the axis; it ends {:.4g} m from it)",
+          row + 1, m.tip_radius_m(), inner);
+    for (int k = 0; k < m.pin_count; ++k)
+      if (std::abs(m.pin_depth_m(k) - depth) < half + 0.5 * m.pin_diameter_m && inner <= sweep)
+        return fmt::format(
+            "counter-pin row {} hits stirrer pin {}: at the same height, it "
+            "ends {:.4g} m from the axis, inside the pins' sweep of {:.4g} m",
+            row + 1, k + 1, inner, sweep);
+  }
+  return {};
+}
+
+}  // namespace
+
 std::string pin_mill_problem(const PinMill& m) {
+  if (m.counter_pin_rows > 0)
+    if (std::string problem = counter_pin_problem(m); !problem.empty()) return problem;
   const double chamber_radius = 0.5 * m.chamber_diameter_m;
   if (m.stirrer_mesh) {
     const ContactMesh& mesh = *m.stirrer_mesh->mesh;
@@ -100,6 +152,19 @@ MillGeometry build_pin_mill(const PinMill& m) {
                            m.wall_material, -1});
   g.shapes.push_back(Shape{"floor", Plane{{0, 0, 0}, axis}, m.wall_material, -1});
   if (m.lid) g.shapes.push_back(Shape{"lid", Plane{{0, 0, top}, -axis}, m.wall_material, -1});
+  const double wall_r = 0.5 * m.chamber_diameter_m;
+  for (int row = 0; row < m.counter_pin_rows; ++row)
+    for (int k = 0; k < m.counter_pins_per_row; ++k) {
+      const double angle = m.counter_pin_phase_rad + 2.0 * pi * k / m.counter_pins_per_row;
+      const Vec3 out{std::cos(angle), std::sin(angle), 0.0};
+      const Vec3 at{0, 0, top - m.counter_pin_depth_m(row)};
+      // (From a little inside the wall's material, so that no gap opens at the root.)
+      g.shapes.push_back(Shape{fmt::format("counter_pin{}_{}", row + 1, k + 1),
+                               FiniteCylinder{at + out * (wall_r - m.counter_pin_length_m),
+                                              at + out * (wall_r + 0.5 * m.counter_pin_diameter_m),
+                                              0.5 * m.counter_pin_diameter_m},
+                               m.wall_material, -1});
+    }
   if (m.stirrer_mesh) {
     g.shapes.push_back(Shape{"stirrer", *m.stirrer_mesh, m.stirrer_material, g.stirrer_group});
     return g;

@@ -63,5 +63,46 @@ TEST(PinMill, ValidationNamesTheProblem) {
   EXPECT_NE(pin_mill_problem(m).find("pin 5"), std::string::npos);
 }
 
+TEST(PinMill, CounterPinsInTheWall) {
+  PinMill m = lab_mill();
+  m.counter_pin_rows = 3;
+  m.counter_pins_per_row = 4;
+  m.counter_pin_diameter_m = 0.006;
+  m.counter_pin_length_m = 0.025;
+  m.counter_pin_first_from_top_m = 0.0955;
+  m.counter_pin_spacing_m = 0.0245;
+  m.counter_pin_phase_rad = pi / 4;
+  EXPECT_EQ(pin_mill_problem(m), "");
+  const MillGeometry g = build_pin_mill(m);
+  ASSERT_EQ(g.shapes.size(), 3u + 12u + 1u + 4u);
+  // Row 2's third counter-pin: static, at 0.224 - 0.12 m, at 45 + 180 degrees, from 25 mm in
+  // front of the wall into it.
+  const Shape& cp = g.shapes[3 + 4 + 2];
+  EXPECT_EQ(cp.name, "counter_pin2_3");
+  EXPECT_EQ(cp.group, -1);
+  const auto& c = std::get<FiniteCylinder>(cp.geometry);
+  EXPECT_NEAR(c.start_m.z, 0.224 - 0.12, 1e-12);
+  EXPECT_NEAR(std::hypot(c.start_m.x, c.start_m.y), 0.09 - 0.025, 1e-12);
+  EXPECT_NEAR(std::atan2(c.start_m.y, c.start_m.x), -0.75 * pi, 1e-12);
+  EXPECT_NEAR(c.radius_m, 0.003, 1e-15);
+  EXPECT_NEAR(m.free_volume_m3(),
+              m.chamber_volume_m3() - m.stirrer_volume_m3() - 12 * pi * 0.003 * 0.003 * 0.025,
+              1e-15);
+  // At a stirrer pin's height, a counter-pin must end outside the pins' sweep.
+  PinMill clash = m;
+  clash.counter_pin_first_from_top_m = 0.08325;
+  clash.counter_pin_length_m = 0.035;  // (ends 55 mm from the axis)
+  EXPECT_NE(pin_mill_problem(clash).find("counter-pin row 1 hits stirrer pin 1"),
+            std::string::npos);
+  clash.counter_pin_length_m = 0.02;  // (ends 70 mm from the axis, outside the 60.6 mm sweep)
+  EXPECT_EQ(pin_mill_problem(clash), "");
+  PinMill crowded = m;
+  crowded.counter_pins_per_row = 80;  // (5.1 mm apart at their inner ends, 6 mm across)
+  EXPECT_NE(pin_mill_problem(crowded).find("hit each other"), std::string::npos);
+  PinMill deep = m;
+  deep.counter_pin_length_m = 0.08;
+  EXPECT_NE(pin_mill_problem(deep).find("reach the shaft"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace stirdem
