@@ -228,15 +228,10 @@ MillCase with_mesh_stirrer(MillCase c) {
   SurfaceMesh joined;
   std::vector<Shape> shapes;
   for (const Shape& s : c.setup.shapes) {
-    if (s.group != c.stirrer_group) {
+    if (s.group == c.stirrer_group)
+      joined.append(tessellate(s.geometry, t));
+    else
       shapes.push_back(s);
-      continue;
-    }
-    const SurfaceMesh m = tessellate(s.geometry, t);
-    const auto base = static_cast<std::uint32_t>(joined.points_m.size());
-    joined.points_m.insert(joined.points_m.end(), m.points_m.begin(), m.points_m.end());
-    for (auto tri : m.triangles)
-      joined.triangles.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
   }
   shapes.push_back(Shape{"stirrer",
                          MeshShape{std::make_shared<const ContactMesh>(joined, 1e-12), "pins"},

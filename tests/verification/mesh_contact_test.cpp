@@ -12,6 +12,7 @@
 #include "stirdem/core/constants.hpp"
 #include "stirdem/geometry/contact_mesh.hpp"
 #include "stirdem/geometry/surface_mesh.hpp"
+#include "support/meshes.hpp"
 #include "support/scenes.hpp"
 
 namespace stirdem {
@@ -36,16 +37,7 @@ SurfaceMesh grid_plane(double half, int n) {
 
 // The block [-a, a]^2 x [-2a, 0], facing out.
 SurfaceMesh block(double a) {
-  SurfaceMesh m;
-  for (int k = 0; k < 8; ++k)
-    m.points_m.push_back({(k & 1) ? a : -a, (k & 2) ? a : -a, (k & 4) ? 0.0 : -2.0 * a});
-  const std::uint32_t quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                                     {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    m.triangles.push_back({q[0], q[1], q[2]});
-    m.triangles.push_back({q[0], q[2], q[3]});
-  }
-  return m;
+  return test::box_mesh({-a, -a, -2.0 * a}, {a, a, 0.0});
 }
 
 Shape mesh_shape(const SurfaceMesh& m, int material) {
@@ -143,11 +135,6 @@ TEST(MeshContact, CornerImpactIsTheSpherePointContact) {
   EXPECT_EQ(meshed.events, 1u);
 }
 
-}  // namespace
-}  // namespace stirdem
-
-namespace stirdem {
-namespace {
 TEST(MeshContact, TurningPinHitsAsTheAnalyticPin) {
   // A pin turning about z at 40 rad/s sweeps into a resting bead: the 256-segment mesh of the
   // pin (facets 0.002 % inside its circle) hits it as the analytic flat-ended cylinder does.

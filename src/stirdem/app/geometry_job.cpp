@@ -93,14 +93,8 @@ JobReport geometry_job(const GeometryOptions& o) {
   std::string written = "surfaces.vtp";
   for (std::size_t g = 0; g < setup.groups.size(); ++g) {
     SurfaceMesh joined;
-    for (std::size_t s = 0; s < setup.shapes.size(); ++s) {
-      if (setup.shapes[s].group != static_cast<int>(g)) continue;
-      const auto base = static_cast<std::uint32_t>(joined.points_m.size());
-      joined.points_m.insert(joined.points_m.end(), meshes[s].points_m.begin(),
-                             meshes[s].points_m.end());
-      for (auto tri : meshes[s].triangles)
-        joined.triangles.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
-    }
+    for (std::size_t s = 0; s < setup.shapes.size(); ++s)
+      if (setup.shapes[s].group == static_cast<int>(g)) joined.append(meshes[s]);
     if (joined.triangles.empty()) continue;
     const std::string name = setup.groups[g].name + ".stl";
     write_stl(out.staged(name), joined);
@@ -110,7 +104,6 @@ JobReport geometry_job(const GeometryOptions& o) {
   JobReport r;
   r.directory = dir;
   r.table = table + fmt::format("wrote {} into {}/\n", written, dir.string());
-  r.json = fmt::format("{{\"directory\": \"{}\"}}\n", dir.string());
   return r;
 }
 

@@ -40,14 +40,13 @@ std::filesystem::path case_directory(const std::string& source) {
   return std::filesystem::path(source.substr(0, source.find(" --set "))).parent_path();
 }
 
-MeshShape read_mesh_shape(const OptionValues& v, const std::string& case_path,
-                          const std::string& file_key, const std::string& prefix) {
-  const std::string& file = v.text(file_key);
+MeshShape read_mesh_shape(const OptionValues& v, const std::string& case_path) {
+  const std::string& file = v.text("file");
   const std::filesystem::path path = case_directory(case_path) / std::filesystem::path(file);
   MeshPlacement how;
-  how.scale = metres_per_unit(v.text(prefix + "units"));
-  how.rotation_deg = v.vector3(prefix + "rotate_deg");
-  how.translation_m = v.vector3(prefix + "translate_m");
+  how.scale = metres_per_unit(v.text("units"));
+  how.rotation_deg = v.vector3("rotate_deg");
+  how.translation_m = v.vector3("translate_m");
   try {
     SurfaceMesh mesh = placed(read_mesh_file(path.lexically_normal().string()), how);
     const Vec3 lo = mesh.points_m.front();
@@ -56,7 +55,7 @@ MeshShape read_mesh_shape(const OptionValues& v, const std::string& case_path,
     // (Vertices closer than a billionth of the mesh are one: a file's rounding.)
     return MeshShape{std::make_shared<const ContactMesh>(mesh, 1e-9 * extent), file};
   } catch (const InputError& e) {
-    throw InputError(v.where(file_key) + e.what());
+    throw InputError(v.where("file") + e.what());
   }
 }
 

@@ -27,8 +27,7 @@ Vec3 unit_vector(const OptionValues& v, const std::string& key);
 std::filesystem::path case_directory(const std::string& source);
 // A meshed shape from a table's file (relative to the case file `case_path`), units,
 // rotate_deg and translate_m: an error in the file names the key's line and the file.
-MeshShape read_mesh_shape(const OptionValues& v, const std::string& case_path,
-                          const std::string& file_key = "file", const std::string& prefix = "");
+MeshShape read_mesh_shape(const OptionValues& v, const std::string& case_path);
 // A material's Archard constants (hardness_Pa, archard_coefficient), where given.
 void read_wear_properties(Material& m, const OptionValues& v);
 

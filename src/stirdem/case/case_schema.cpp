@@ -216,6 +216,18 @@ TableSpec slurry_table(CaseKind kind) {
           "table the run is dry"};
 }
 
+// A meshed surface's file and its placement (a scene's mesh shape, a mill's mesh stirrer).
+std::vector<OptionSpec> mesh_file_options(const std::string& file_help) {
+  return {other("file", OptionType::text, std::nullopt, "",
+                "mesh: STL (ASCII or binary) or another format Assimp reads" + file_help +
+                    "; relative to the case file"),
+          other("units", OptionType::choice, std::string("m"), "",
+                "mesh: the length unit of the file's coordinates", {"m", "mm", "cm", "in"}),
+          other("rotate_deg", OptionType::vector3, Vec3{}, "deg",
+                "mesh: turned about x, then y, then z (after the units, before translate_m)"),
+          other("translate_m", OptionType::vector3, Vec3{}, "m", "mesh: then moved by")};
+}
+
 std::vector<TableSpec> scene_schema() {
   std::vector<TableSpec> s;
   s.push_back({"run",
@@ -287,16 +299,9 @@ std::vector<TableSpec> scene_schema() {
            other("start_m", OptionType::vector3, std::nullopt, "m",
                  "capsule, cylinder: axis start"),
            other("end_m", OptionType::vector3, std::nullopt, "m", "capsule, cylinder: axis end"),
-           other("file", OptionType::text, std::nullopt, "",
-                 "mesh: STL (ASCII or binary) or another format Assimp reads; relative to the "
-                 "case file"),
-           other("units", OptionType::choice, std::string("m"), "",
-                 "mesh: the length unit of the file's coordinates", {"m", "mm", "cm", "in"}),
-           other("rotate_deg", OptionType::vector3, Vec3{}, "deg",
-                 "mesh: turned about x, then y, then z (after the units, before translate_m)"),
-           other("translate_m", OptionType::vector3, Vec3{}, "m", "mesh: then moved by"),
        },
        "a wall or a stirrer part"});
+  for (OptionSpec& o : mesh_file_options("")) s.back().options.push_back(std::move(o));
   s.push_back({"particle",
                true,
                {
@@ -365,16 +370,10 @@ std::vector<TableSpec> mill_schema() {
                  "sense of rotation seen from above", {"counterclockwise", "clockwise"}),
            other("material", OptionType::text, std::string("steel"), "",
                  "material of the shaft and pins (or of the mesh)"),
-           other("file", OptionType::text, std::nullopt, "",
-                 "mesh: STL (ASCII or binary) or another format Assimp reads, a closed surface "
-                 "with its normals out; relative to the case file"),
-           other("units", OptionType::choice, std::string("m"), "",
-                 "mesh: the length unit of the file's coordinates", {"m", "mm", "cm", "in"}),
-           other("rotate_deg", OptionType::vector3, Vec3{}, "deg",
-                 "mesh: turned about x, then y, then z (after the units, before translate_m)"),
-           other("translate_m", OptionType::vector3, Vec3{}, "m", "mesh: then moved by"),
        },
        "the stirrer: a shaft on the axis from the top with pins through it, or a mesh"});
+  for (OptionSpec& o : mesh_file_options(", a closed surface with its normals out"))
+    s.back().options.push_back(std::move(o));
   s.push_back(
       {"species",
        true,

@@ -15,6 +15,12 @@ double SurfaceMesh::area_m2() const {
   return a;
 }
 
+void SurfaceMesh::append(const SurfaceMesh& more) {
+  const auto base = static_cast<std::uint32_t>(points_m.size());
+  points_m.insert(points_m.end(), more.points_m.begin(), more.points_m.end());
+  for (const auto& t : more.triangles) triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+}
+
 namespace {
 
 // A point on the circle of radius r about `centre` in the plane of the unit vectors (u, w).

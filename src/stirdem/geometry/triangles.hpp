@@ -16,6 +16,8 @@ struct SurfaceMesh {
   std::vector<std::array<std::uint32_t, 3>> triangles;
 
   double area_m2() const;
+  // Adds another mesh's points and triangles (a group's shapes drawn as one).
+  void append(const SurfaceMesh& more);
 };
 
 }  // namespace stirdem

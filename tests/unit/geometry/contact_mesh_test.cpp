@@ -6,21 +6,14 @@
 #include <cmath>
 #include <random>
 
+#include "support/meshes.hpp"
+
 namespace stirdem {
 namespace {
 
-// The unit cube [0, 1]^3, faces out (each quad split along a diagonal).
+// The unit cube [0, 1]^3, faces out.
 SurfaceMesh cube() {
-  SurfaceMesh m;
-  for (int k = 0; k < 8; ++k)
-    m.points_m.push_back({double(k & 1), double((k >> 1) & 1), double((k >> 2) & 1)});
-  const std::uint32_t quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                                     {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    m.triangles.push_back({q[0], q[1], q[2]});
-    m.triangles.push_back({q[0], q[2], q[3]});
-  }
-  return m;
+  return test::box_mesh({0, 0, 0}, {1, 1, 1});
 }
 
 // The exact signed distance of the unit cube.
