@@ -6,10 +6,14 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --preset sanitize >/dev/null
 cmake --build --preset sanitize
-# (The end-to-end resume runs, 2 minutes each under the sanitizers, the Python reader's runs
-# the report's but one (each makes its own two runs, 3 minutes) and the mesh stirrer's power
-# against the pins' (two runs) run in the release suite; here only the resume test that reads
-# damaged checkpoints.)
-ctest --preset sanitize \
-  -E 'Resume\.(AKilled|AnInterrupted|AFinished|ACaseStarts)|Threads/Resume|Sweep\.(ThreePoints|Zipped)|Calibrate\.Recovers|^python\.|Report\.(RunsSide|ASweep|AsABrowser)|GeometryCli\.MeshStirrerDraws'
+# The tests that run whole mills run in the release suite; here one of each kind (a run
+# directory; a run with the fields and the wear recorded; the resume test that reads damaged
+# checkpoints): the others are the same code at ten times the cost under the sanitizers.
+skipped=(
+  'Resume\.(AKilled|AnInterrupted|AFinished|ACaseStarts)' 'ResumeOnTwoThreads'
+  'Sweep\.(ThreePoints|Zipped)' 'Calibrate\.Recovers' '^python\.'
+  'Report\.(OneRun|RunsSide|ASweep|AsABrowser)' 'GeometryCli\.MeshStirrerDraws'
+  'MillCli\.(PowerAddsUp|ConvertWrites)' 'WearCli\.(Predicting|BadWearInput)'
+)
+ctest --preset sanitize -E "$(IFS='|'; echo "${skipped[*]}")"
 bash scripts/fuzz.sh "${1:-50000}"

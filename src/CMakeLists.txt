@@ -35,8 +35,9 @@ stirdem_layer(core SOURCES stirdem/core/error.cpp stirdem/core/text_file.cpp
               PUBLIC_DEPS fmt::fmt)
 stirdem_layer(model
   SOURCES stirdem/particles/charge.cpp stirdem/particles/particle_store.cpp
-          stirdem/geometry/shape.cpp stirdem/geometry/pin_mill.cpp
-          stirdem/geometry/surface_mesh.cpp stirdem/geometry/contact_mesh.cpp
+          stirdem/geometry/shape.cpp stirdem/geometry/stirred_mill.cpp
+          stirdem/geometry/stirrer_parts.cpp stirdem/geometry/surface_mesh.cpp
+          stirdem/geometry/contact_mesh.cpp
           stirdem/contact/contact_model.cpp stirdem/contact/contact_law_registry.cpp
           stirdem/contact/state_io.cpp
           stirdem/neighbor/cell_grid.cpp stirdem/dynamics/time_step.cpp

@@ -27,7 +27,7 @@ endfunction()
 
 # The executables whose tests run simulations on two threads; every other test runs one.
 set(two_thread_tests threads_test run_examples_test increments_test regression_test sweep_test
-    calibrate_test)
+    calibrate_test resume_threads_test)
 
 # The folders whose tests are built: all of them, or fewer (the sanitizer build takes unit and
 # cli).

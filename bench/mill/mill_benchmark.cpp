@@ -223,7 +223,7 @@ MillCase grown_case(const Options& o, long beads, bool wet = false) {
 // The case with its stirrer's shapes (shaft and pins) drawn as one triangle mesh, 64 segments
 // around each, as `stirdem geometry` writes it: the mesh contacts' cost against the analytic.
 MillCase with_mesh_stirrer(MillCase c) {
-  Tessellation t = pin_mill_tessellation(c.mill);
+  Tessellation t = stirred_mill_tessellation(c.mill);
   t.segments = 64;
   SurfaceMesh joined;
   std::vector<Shape> shapes;

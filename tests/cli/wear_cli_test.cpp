@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "support/cli.hpp"
 
@@ -93,6 +94,49 @@ TEST(WearCli, FieldsMapsAndBeadsAddUpToTheSummary) {
   EXPECT_EQ(std::system(check.c_str()), 0) << check;
   ASSERT_EQ(summary["wear"]["classes"].size(), 1u);
   EXPECT_GT(summary["wear"]["wear_prone_zones"].size(), 0u);
+}
+
+TEST(WearCli, AMeshsMapHasACellPerTriangleAndAddsUp) {
+  // The slotted discs are meshes: each one's map is a cell per triangle (as `check` counts
+  // them), its areas the disc's surface, integrating to the disc's losses in the summary.
+  const auto dir = test::scratch_dir("wear_cli_mesh");
+  std::string text =
+      test::with(test::small_disc_mill(), "sampling_revolutions = 4", "sampling_revolutions = 1");
+  text += "\n[output]\nfigures = false\n\n[wear]\nrecord = true\n";
+  std::ofstream(dir / "case.toml") << text;
+  const auto checked = test::run_stirdem("check " + (dir / "case.toml").string());
+  ASSERT_EQ(checked.exit_status, 0) << checked.output;
+  const auto at = checked.output.find("# mesh disc1: ");
+  ASSERT_NE(at, std::string::npos) << checked.output;
+  const std::size_t triangles = std::stoul(checked.output.substr(at + 14));
+  const auto r =
+      test::run_stirdem("run " + (dir / "case.toml").string() + " --out " + (dir / "run").string());
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  const auto summary = nlohmann::json::parse(test::read_text(dir / "run" / "summary.json"));
+  const double dissipation = summary["dissipation_W"]["total"].get<double>();
+  int discs = 0;
+  for (const auto& s : summary["surfaces"]) {
+    const std::string name = s["name"].get<std::string>();
+    if (name.rfind("disc", 0) != 0) continue;
+    ++discs;
+    const auto csv = dir / "run" / "surfaces" / (name + ".csv");
+    const auto rows = test::read_csv(csv);
+    EXPECT_EQ(rows.size(), triangles) << name;
+    double area = 0.0;
+    for (const auto& row : rows) area += num(row, "area_m2");
+    // Faces 2 pi (R^2 - (r/2)^2) less 3 slots of 60 degrees between 8 and 18 mm, rims and
+    // slot walls 4 mm high; the polygons' chords 0.3 % inside the circles.
+    const double faces = 2 * (M_PI * (0.022 * 0.022 - 0.0025 * 0.0025) -
+                              3 * (M_PI / 6) * (0.018 * 0.018 - 0.008 * 0.008));
+    const double walls =
+        0.004 * (2 * M_PI * (0.022 + 0.0025) + 3 * ((M_PI / 3) * (0.018 + 0.008) + 2 * 0.010));
+    EXPECT_NEAR(area, faces + walls, 0.005 * (faces + walls)) << name;
+    EXPECT_NEAR(column_integral(csv, "dissipation_W_m2", "area_m2"),
+                s["dissipation_W"]["total"].get<double>(), 1e-6 * dissipation)
+        << name;
+    EXPECT_GT(s["dissipation_W"]["total"].get<double>(), 0.0) << name;
+  }
+  EXPECT_EQ(discs, 2);
 }
 
 TEST(WearCli, PredictingTheCalibrationGivesBackTheLabLoss) {

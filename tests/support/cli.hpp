@@ -124,6 +124,21 @@ inline std::string with(std::string text, const std::string& from, const std::st
   return text.replace(at, from.size(), to);
 }
 
+// The small mill's chamber and charge (examples/08_small_pin_mill) with two discs, three kidney
+// slots through each, instead of its pins.
+inline std::string small_disc_mill() {
+  const std::string small = read_text(example("08_small_pin_mill"));
+  const std::size_t from = small.find("[stirrer]");
+  const std::size_t to = small.find("[[species]]");
+  return small.substr(0, from) +
+         "[stirrer]\nkind = \"discs\"\nshaft_diameter_m = 0.010\nshaft_length_m = 0.055\n"
+         "disc_count = 2\ndisc_diameter_m = 0.044\ndisc_thickness_m = 0.004\n"
+         "first_disc_from_top_m = 0.024\ndisc_spacing_m = 0.018\ndisc_holes = 3\n"
+         "hole_inner_diameter_m = 0.016\nhole_outer_diameter_m = 0.036\nhole_angle_deg = 60\n"
+         "segments = 48\nspeed_rpm = 300\n\n" +
+         small.substr(to);
+}
+
 // Runs `stirdem run` on a case written from `text` and expects it refused: exit status 2, one
 // line of output holding `message`, and no run directory (nor a staging folder) left behind.
 inline void expect_run_refused(const std::string& name, const std::string& text,

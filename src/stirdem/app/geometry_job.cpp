@@ -53,7 +53,7 @@ JobReport geometry_job(const GeometryOptions& o) {
   if (is_mill_case(given.text, given.source)) {
     const MillCase c = parse_mill_case(given.text, given.source);
     setup = c.setup;
-    t = pin_mill_tessellation(c.mill);
+    t = stirred_mill_tessellation(c.mill);
   } else {
     const SceneCase c = parse_scene_case(given.text, given.source);
     setup = c.setup;

@@ -35,8 +35,9 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Writes the fields and the wear files of the sampling window; their figures where matplotlib
-// draws them (a run is not lost for a figure: the reason goes into the summary).
+// Writes the fields and the wear files of the sampling window; their figures, when the case
+// asks for figures, where matplotlib draws them (a run is not lost for a figure: the reason
+// goes into the summary).
 void write_recorded(RunDirectory& out, const Simulation& sim, const MillCase& c,
                     const SamplingRecorders& recorders, MillRunSummary& s) {
   const std::optional<FieldRecorder>& fields = recorders.fields();
@@ -49,12 +50,12 @@ void write_recorded(RunDirectory& out, const Simulation& sim, const MillCase& c,
     s.wear_zones = wear_prone_zones(*wear, 0.05);
   }
   if (fields) write_fields(out.staged("fields"), *fields);
-  try {
-    if (fields) draw_field_maps(out.staged("fields"), *fields);
-    if (wear) draw_surface_maps(out.staged("surfaces"), *wear);
-  } catch (const std::runtime_error& e) {
-    s.figures_error = e.what();
-  }
+  if (c.figures) try {
+      if (fields) draw_field_maps(out.staged("fields"), *fields);
+      if (wear) draw_surface_maps(out.staged("surfaces"), *wear);
+    } catch (const std::runtime_error& e) {
+      s.figures_error = e.what();
+    }
 }
 
 // The stages of a run, in order, from its case.
@@ -152,27 +153,18 @@ void get_summary_so_far(ByteReader& r, MillRunSummary& s) {
 }
 
 // What may change between a run and one started from its state, and what may not: the charge
-// (the drawn diameters, densities, the fill's seed) and the geometry. Empty when they agree.
+// (the drawn diameters, densities, the fill's seed) and the geometry (every surface where it
+// is; its material and the stirrer's speed may change). Empty when they agree.
 std::string incompatibility(const MillCase& from, const MillCase& to) {
-  const PinMill& a = from.mill;
-  const PinMill& b = to.mill;
-  if (a.chamber_diameter_m != b.chamber_diameter_m || a.chamber_height_m != b.chamber_height_m ||
-      a.lid != b.lid || a.shaft_diameter_m != b.shaft_diameter_m ||
-      a.shaft_length_m != b.shaft_length_m || a.pin_count != b.pin_count ||
-      a.pin_diameter_m != b.pin_diameter_m || a.pin_length_m != b.pin_length_m ||
-      a.first_pin_from_top_m != b.first_pin_from_top_m || a.pin_spacing_m != b.pin_spacing_m ||
-      a.pin_phase_rad != b.pin_phase_rad || a.counter_pin_rows != b.counter_pin_rows ||
-      a.counter_pins_per_row != b.counter_pins_per_row ||
-      a.counter_pin_diameter_m != b.counter_pin_diameter_m ||
-      a.counter_pin_length_m != b.counter_pin_length_m ||
-      a.counter_pin_first_from_top_m != b.counter_pin_first_from_top_m ||
-      a.counter_pin_spacing_m != b.counter_pin_spacing_m ||
-      a.counter_pin_phase_rad != b.counter_pin_phase_rad ||
-      a.stirrer_mesh.has_value() != b.stirrer_mesh.has_value() ||
-      (a.stirrer_mesh &&
-       (a.stirrer_mesh->mesh->vertices_m() != b.stirrer_mesh->mesh->vertices_m() ||
-        a.stirrer_mesh->mesh->triangles() != b.stirrer_mesh->mesh->triangles())))
-    return "another geometry ([mill] or [stirrer] dimensions)";
+  const std::vector<Shape>& a = from.setup.shapes;
+  const std::vector<Shape>& b = to.setup.shapes;
+  bool same = a.size() == b.size() && from.setup.groups.size() == to.setup.groups.size();
+  for (std::size_t k = 0; same && k < a.size(); ++k)
+    same = a[k].name == b[k].name && a[k].geometry == b[k].geometry;
+  for (std::size_t k = 0; same && k < from.setup.groups.size(); ++k)
+    same = from.setup.groups[k].axis_point_m == to.setup.groups[k].axis_point_m &&
+           from.setup.groups[k].axis == to.setup.groups[k].axis;
+  if (!same) return "another geometry ([mill] or [stirrer] dimensions)";
   if (from.seed != to.seed || from.diameters_m != to.diameters_m ||
       from.species.size() != to.species.size())
     return "another charge ([[species]] sizes, masses or counts, or run.seed)";
@@ -201,7 +193,7 @@ class MillJob {
     s.wet = c.slurry.has_value();
     s.soft_stiffness_factor = c.preparation.soft ? c.preparation.stiffness_factor : 1.0;
     if (c.frame_interval_s > 0.0)
-      frames_.emplace(out_.staged(""), c.setup, pin_mill_tessellation(c.mill));
+      frames_.emplace(out_.staged(""), c.setup, stirred_mill_tessellation(c.mill));
   }
 
   MillRunSummary run() {
@@ -690,8 +682,8 @@ void fill_mill(Simulation& sim, const MillCase& c) {
   for (const Shape& s : c.setup.shapes)
     shapes.emplace_back(
         s, s.group >= 0 ? &c.setup.groups[static_cast<std::size_t>(s.group)] : nullptr);
-  const std::vector<Vec3> sites = layered_packing(diameters, 0.5 * c.mill.chamber_diameter_m, 0.0,
-                                                  c.mill.chamber_height_m, shapes);
+  const ViewBox box = c.mill.chamber_box();
+  const std::vector<Vec3> sites = layered_packing(diameters, box.lo_m, box.hi_m, shapes);
   if (sites.size() < items.size())
     throw InputError(fmt::format(
         "{}: cannot place the charge: {} of its {} particles fit in the chamber, clear of the "
@@ -723,7 +715,8 @@ MillCost check_mill_cost(const MillCase& c) {
   const ParticleStore& p = sim->particles();
   cost.particles = p.size();
   for (std::size_t i = 0; i < p.size(); ++i)
-    cost.bed_height_m = std::max(cost.bed_height_m, p.position_m[i].z + p.radius_m[i]);
+    cost.bed_height_m = std::max(cost.bed_height_m,
+                                 p.position_m[i].z + p.radius_m[i] - c.mill.chamber_box().lo_m.z);
   // The probe: steps of the filled charge, about a second's worth (at least 20), whose layers
   // barely touch yet. A step of the stirred flow (about 0.3 open contacts a bead) costs 1.3
   // times a probe step, 1.45 with the fields and the wear recorded; one of a bed at rest (2-3
@@ -770,8 +763,9 @@ FrameCost frame_cost(const MillCase& c, std::size_t particles) {
   const bool wear =
       std::find(c.frame_stages.begin(), c.frame_stages.end(), "sampling") != c.frame_stages.end() &&
       c.wear.record;
-  cost.bytes_per_frame = static_cast<double>(FrameSeries({}, c.setup, pin_mill_tessellation(c.mill))
-                                                 .bytes_per_frame(particles, wear ? 4 : 1));
+  cost.bytes_per_frame =
+      static_cast<double>(FrameSeries({}, c.setup, stirred_mill_tessellation(c.mill))
+                              .bytes_per_frame(particles, wear ? 4 : 1));
   cost.bytes = cost.bytes_per_frame * static_cast<double>(cost.frames);
   return cost;
 }

@@ -32,7 +32,7 @@ std::unique_ptr<Simulation> mill_simulation(const MillCase& c, double factor, do
 // of the filled charge, from which what the run will cost.
 struct MillCost {
   std::size_t particles = 0;
-  double bed_height_m = 0.0;  // the top of the fill's loose layers
+  double bed_height_m = 0.0;  // the top of the fill's loose layers, above the chamber's bottom
   std::uint64_t probe_steps = 0;
   double probe_ns_per_particle_step = 0.0;
   std::size_t memory_bytes = 0;  // the simulation's

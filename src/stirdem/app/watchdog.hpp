@@ -10,7 +10,7 @@
 #include <string>
 
 #include "stirdem/engine/simulation.hpp"
-#include "stirdem/geometry/pin_mill.hpp"
+#include "stirdem/geometry/stirred_mill.hpp"
 
 namespace stirdem {
 
@@ -66,12 +66,12 @@ inline std::optional<std::string> too_deep(const Simulation& sim) {
 // A mill's particles stay in its chamber: within a radius of the wall, the floor and the lid
 // (a chamber without a lid: a chamber diameter above the top). Checked every kDeepCheckSteps
 // steps; a particle that passed through a wall in one step is caught here.
-inline std::optional<std::string> outside_chamber(const Simulation& sim, const PinMill& mill) {
+inline std::optional<std::string> outside_chamber(const Simulation& sim, const StirredMill& mill) {
   if (sim.step_count() % kDeepCheckSteps != 0) return std::nullopt;
   const ParticleStore& p = sim.particles();
   const double top_m = mill.chamber_height_m + (mill.lid ? 0.0 : mill.chamber_diameter_m);
   const auto first = first_by_id(p, [&](std::size_t i) {
-    const Vec3& x = p.position_m[i];
+    const Vec3 x = mill.to_mill(p.position_m[i]);
     const double r = p.radius_m[i];
     return !(std::hypot(x.x, x.y) <= 0.5 * mill.chamber_diameter_m + r && x.z >= -r &&
              x.z <= top_m + r);

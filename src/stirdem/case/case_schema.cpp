@@ -324,9 +324,17 @@ std::vector<TableSpec> mill_schema() {
        false,
        {
            required(positive("diameter_m", std::nullopt, "m", "chamber inner diameter")),
-           required(
-               positive("height_m", std::nullopt, "m", "chamber height (flat floor at z = 0)")),
-           other("lid", OptionType::boolean, true, "", "a flat lid at the top"),
+           required(positive("height_m", std::nullopt, "m",
+                             "chamber height: along the axis from the floor (a horizontal "
+                             "chamber's length)")),
+           other("axis", OptionType::choice, std::string("vertical"), "",
+                 "vertical (along z, the floor at z = 0) or horizontal (along x, the closed "
+                 "end at x = 0, the drive end, the top, at x = height_m; gravity stays along "
+                 "-z). The chamber's and stirrer's keys are in the chamber's frame: depths "
+                 "from the top, angles about the axis",
+                 {"vertical", "horizontal"}),
+           other("lid", OptionType::boolean, true, "",
+                 "a flat lid at the top (a horizontal chamber needs it)"),
            other("wall_material", OptionType::text, std::string("steel"), "",
                  "material of the chamber wall, floor and lid"),
            integer("counter_pin_rows", 0, 0, 1000,
@@ -339,22 +347,22 @@ std::vector<TableSpec> mill_schema() {
            positive("counter_pin_first_from_top_m", std::nullopt, "m",
                     "depth of the uppermost row's axis below the top"),
            positive("counter_pin_spacing_m", std::nullopt, "m",
-                    "vertical distance between rows (needed for 2 or more)"),
+                    "distance between rows along the axis (needed for 2 or more)"),
            real("counter_pin_phase_deg", 45.0, "deg", -360.0, 360.0,
                 "angle of each row's first counter-pin from +x about the axis"),
        },
-       "the chamber: a vertical cylinder, axis along z through x = y = 0"});
+       "the chamber: a cylinder, vertical or horizontal, its axis through the origin"});
   s.push_back(
       {"stirrer",
        false,
        {
            other("kind", OptionType::choice, std::string("pins"), "",
-                 "pins (the shaft and pin keys) or mesh (a stirrer drawn in CAD: file; it turns "
-                 "about the chamber's axis)",
-                 {"pins", "mesh"}),
-           positive("shaft_diameter_m", std::nullopt, "m", "pins: shaft diameter"),
+                 "pins, discs or screw on a shaft (the shaft_ keys and those of its parts), or "
+                 "mesh (a stirrer drawn in CAD: file; it turns about the chamber's axis)",
+                 {"pins", "discs", "screw", "mesh"}),
+           positive("shaft_diameter_m", std::nullopt, "m", "pins, discs, screw: shaft diameter"),
            positive("shaft_length_m", std::nullopt, "m",
-                    "pins: how far the shaft reaches down from the top"),
+                    "pins, discs, screw: how far the shaft reaches down from the top"),
            integer("pin_count", 4, 0, 1000, "pins: number of pins"),
            positive("pin_diameter_m", std::nullopt, "m", "pins: pin diameter"),
            positive("pin_length_m", std::nullopt, "m",
@@ -362,16 +370,50 @@ std::vector<TableSpec> mill_schema() {
            positive("first_pin_from_top_m", std::nullopt, "m",
                     "pins: depth of the uppermost pin's centre below the top"),
            positive("pin_spacing_m", std::nullopt, "m",
-                    "pins: vertical distance between pin centres (needed for 2 or more pins)"),
+                    "pins: distance between pin centres along the axis (needed for 2 or more)"),
            real("pin_phase_deg", 90.0, "deg", -360.0, 360.0,
-                "angle between successive pins about the axis"),
+                "pins: angle between successive pins about the axis"),
+           integer("disc_count", 1, 1, 1000, "discs: number of discs"),
+           positive("disc_diameter_m", std::nullopt, "m", "discs: disc diameter"),
+           positive("disc_thickness_m", std::nullopt, "m", "discs: disc thickness"),
+           positive("first_disc_from_top_m", std::nullopt, "m",
+                    "discs: depth of the uppermost disc's mid-plane below the top"),
+           positive("disc_spacing_m", std::nullopt, "m",
+                    "discs: distance between disc mid-planes (needed for 2 or more)"),
+           integer("disc_holes", 0, 0, 100,
+                   "discs: slots through each disc, evenly around (0: flat discs, analytic "
+                   "shapes; more: each disc a generated mesh)"),
+           positive("hole_inner_diameter_m", std::nullopt, "m",
+                    "discs: the slots reach from this diameter"),
+           positive("hole_outer_diameter_m", std::nullopt, "m", "discs: to this diameter"),
+           real("hole_angle_deg", std::nullopt, "deg", 0.0, 360.0,
+                "discs: how wide each slot is about the axis (an annular sector)", true),
+           real("hole_phase_deg", 0.0, "deg", -360.0, 360.0,
+                "discs: each disc's slots turned from the one above's; the first disc's first "
+                "slot is centred on +x"),
+           positive("flight_diameter_m", std::nullopt, "m", "screw: flight diameter"),
+           positive("flight_pitch_m", std::nullopt, "m",
+                    "screw: how far the flight descends per turn"),
+           positive("flight_turns", std::nullopt, "", "screw: turns of the flight"),
+           positive("flight_thickness_m", std::nullopt, "m",
+                    "screw: the flight's thickness along the axis"),
+           positive("first_flight_from_top_m", std::nullopt, "m",
+                    "screw: depth below the top where the flight's mid-surface starts (at +x)"),
+           other("flight_hand", OptionType::choice, std::string("right"), "",
+                 "screw: right-handed (rising, the flight winds counterclockwise seen from the "
+                 "top) or left-handed",
+                 {"right", "left"}),
+           integer("segments", 64, 8, 4096,
+                   "discs with slots, screw: segments around a circle (a turn) of their mesh"),
            required(real("speed_rpm", std::nullopt, "rpm", 0.0, 1e5, "stirrer speed")),
            other("direction", OptionType::choice, std::string("counterclockwise"), "",
-                 "sense of rotation seen from above", {"counterclockwise", "clockwise"}),
+                 "sense of rotation seen from the top (above; a horizontal mill's drive end)",
+                 {"counterclockwise", "clockwise"}),
            other("material", OptionType::text, std::string("steel"), "",
-                 "material of the shaft and pins (or of the mesh)"),
+                 "material of the shaft and its parts (or of the mesh)"),
        },
-       "the stirrer: a shaft on the axis from the top with pins through it, or a mesh"});
+       "the stirrer: a shaft on the axis from the top with pins, discs or a screw's flight on "
+       "it, or a mesh"});
   for (OptionSpec& o : mesh_file_options(", a closed surface with its normals out"))
     s.back().options.push_back(std::move(o));
   s.push_back(
@@ -491,8 +533,8 @@ std::vector<TableSpec> mill_schema() {
                    positive("frame_warning_GB", 2.0, "GB",
                             "check and run warn when the frames would take more"),
                    other("figures", OptionType::boolean, true, "",
-                         "draw power.png, spectra.png and ledger.png into the run directory "
-                         "(matplotlib)"),
+                         "draw the run's figures (power, spectra, ledger, the field and wear "
+                         "maps) as PNG and SVG beside their data (matplotlib)"),
                    real("checkpoint_interval_min", 10.0, "min", 0.0, 1e6,
                         "wall time between checkpoints (checkpoint.bin; also at each stage's "
                         "end and when stopped; 0: only then)"),

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <initializer_list>
 #include <map>
 #include <numeric>
 
@@ -49,7 +50,7 @@ class MillReader {
     const OptionValues wear = base_.single("wear", false);
     std::vector<OptionValues> species_tables = read_species(c);
     base_.read_materials();
-    c.mill = pin_mill(mill, stirrer);
+    c.mill = stirred_mill(mill, stirrer);
     for (std::size_t k = 0; k < c.species.size(); ++k)
       if (species_tables[k].has("filling")) {
         Species& s = c.species[k];
@@ -61,7 +62,7 @@ class MillReader {
       }
     c.setup.contacts = base_.read_contacts();
     c.setup.materials = base_.materials();
-    const MillGeometry geometry = build_pin_mill(c.mill);
+    const MillGeometry geometry = build_stirred_mill(c.mill);
     c.setup.groups = geometry.groups;
     c.setup.shapes = geometry.shapes;
     c.stirrer_group = geometry.stirrer_group;
@@ -163,8 +164,7 @@ class MillReader {
     WearOptions& w = c.wear;
     w.record = wear.boolean("record");
     // (A mesh's map has a cell per triangle; its walls' cells are then a fortieth of the chamber.)
-    const double feature_m =
-        c.mill.stirrer_mesh ? c.mill.chamber_diameter_m / 40.0 : c.mill.pin_diameter_m;
+    const double feature_m = c.mill.feature_m();
     w.surface_cell_m = wear.optional_real("surface_cell_m").value_or(0.5 * feature_m);
     w.around_cells = static_cast<int>(wear.integer("around_cells"));
     w.shear_impact_threshold_J = wear.real("shear_impact_threshold_J");
@@ -247,26 +247,32 @@ class MillReader {
     return d;
   }
 
-  PinMill pin_mill(const OptionValues& mill, const OptionValues& stirrer) {
-    PinMill m;
+  StirredMill stirred_mill(const OptionValues& mill, const OptionValues& stirrer) {
+    StirredMill m;
     m.chamber_diameter_m = mill.real("diameter_m");
     m.chamber_height_m = mill.real("height_m");
     m.lid = mill.boolean("lid");
-    if (stirrer.text("kind") == "mesh") {
-      if (!stirrer.has("file"))
-        throw InputError(stirrer.where("kind") + "a mesh stirrer needs file");
+    m.horizontal = mill.text("axis") == "horizontal";
+    const std::string kind = stirrer.text("kind");
+    // The keys a stirrer of this kind cannot do without.
+    const std::string noun = kind == "pins" ? "pin" : kind == "discs" ? "disc" : kind;
+    auto needs = [&](std::initializer_list<const char*> keys) {
+      for (const char* key : keys)
+        if (!stirrer.has(key))
+          throw InputError(stirrer.where("") + "a " + noun + " stirrer needs " + key);
+    };
+    if (kind == "mesh") {
+      m.stirrer = StirrerKind::mesh;
+      needs({"file"});
       m.stirrer_mesh = read_mesh_shape(stirrer, base_.source());
-      double reach = 0.0;
-      for (const Vec3& v : m.stirrer_mesh->mesh->vertices_m())
-        reach = std::max(reach, std::hypot(v.x, v.y));
-      m.pin_count = 0;
-      m.pin_length_m = 2.0 * reach;
     } else {
-      for (const char* key : {"shaft_diameter_m", "shaft_length_m", "pin_diameter_m",
-                              "pin_length_m", "first_pin_from_top_m"})
-        if (!stirrer.has(key)) throw InputError(stirrer.where("") + "a pin stirrer needs " + key);
+      needs({"shaft_diameter_m", "shaft_length_m"});
       m.shaft_diameter_m = stirrer.real("shaft_diameter_m");
       m.shaft_length_m = stirrer.real("shaft_length_m");
+      m.segments = static_cast<int>(stirrer.integer("segments"));
+    }
+    if (kind == "pins") {
+      needs({"pin_diameter_m", "pin_length_m", "first_pin_from_top_m"});
       m.pin_count = static_cast<int>(stirrer.integer("pin_count"));
       m.pin_diameter_m = stirrer.real("pin_diameter_m");
       m.pin_length_m = stirrer.real("pin_length_m");
@@ -275,6 +281,34 @@ class MillReader {
         throw InputError(stirrer.where("pin_spacing_m") + "needed for 2 or more pins");
       m.pin_spacing_m = stirrer.optional_real("pin_spacing_m").value_or(0.0);
       m.pin_phase_rad = stirrer.real("pin_phase_deg") * pi / 180.0;
+    } else if (kind == "discs") {
+      m.stirrer = StirrerKind::discs;
+      needs({"disc_diameter_m", "disc_thickness_m", "first_disc_from_top_m"});
+      m.disc_count = static_cast<int>(stirrer.integer("disc_count"));
+      m.disc_diameter_m = stirrer.real("disc_diameter_m");
+      m.disc_thickness_m = stirrer.real("disc_thickness_m");
+      m.first_disc_from_top_m = stirrer.real("first_disc_from_top_m");
+      if (m.disc_count > 1 && !stirrer.has("disc_spacing_m"))
+        throw InputError(stirrer.where("disc_spacing_m") + "needed for 2 or more discs");
+      m.disc_spacing_m = stirrer.optional_real("disc_spacing_m").value_or(0.0);
+      m.disc_holes = static_cast<int>(stirrer.integer("disc_holes"));
+      if (m.disc_holes > 0) {
+        needs({"hole_inner_diameter_m", "hole_outer_diameter_m", "hole_angle_deg"});
+        m.hole_inner_diameter_m = stirrer.real("hole_inner_diameter_m");
+        m.hole_outer_diameter_m = stirrer.real("hole_outer_diameter_m");
+        m.hole_angle_rad = stirrer.real("hole_angle_deg") * pi / 180.0;
+        m.hole_phase_rad = stirrer.real("hole_phase_deg") * pi / 180.0;
+      }
+    } else if (kind == "screw") {
+      m.stirrer = StirrerKind::screw;
+      needs({"flight_diameter_m", "flight_pitch_m", "flight_turns", "flight_thickness_m",
+             "first_flight_from_top_m"});
+      m.flight_diameter_m = stirrer.real("flight_diameter_m");
+      m.flight_pitch_m = stirrer.real("flight_pitch_m");
+      m.flight_turns = stirrer.real("flight_turns");
+      m.flight_thickness_m = stirrer.real("flight_thickness_m");
+      m.first_flight_from_top_m = stirrer.real("first_flight_from_top_m");
+      m.flight_hand = stirrer.text("flight_hand") == "right" ? 1 : -1;
     }
     m.counter_pin_rows = static_cast<int>(mill.integer("counter_pin_rows"));
     if (m.counter_pin_rows > 0) {
@@ -299,7 +333,7 @@ class MillReader {
     if (wall == "steel" || stirrer_material == "steel") base_.ensure_material(built_in_steel());
     m.wall_material = base_.material_index(mill, "wall_material", wall);
     m.stirrer_material = base_.material_index(stirrer, "material", stirrer_material);
-    const std::string problem = pin_mill_problem(m);
+    const std::string problem = stirred_mill_problem(m);
     if (!problem.empty()) throw InputError(stirrer.where("") + problem);
     return m;
   }

@@ -9,7 +9,7 @@
 #include "stirdem/case/option_table.hpp"
 #include "stirdem/case/slurry_options.hpp"
 #include "stirdem/dynamics/time_step.hpp"
-#include "stirdem/geometry/pin_mill.hpp"
+#include "stirdem/geometry/stirred_mill.hpp"
 #include "stirdem/particles/charge.hpp"
 #include "stirdem/scene/scene.hpp"
 
@@ -55,7 +55,7 @@ struct Preparation {
 // drawn (from the seed), so the particle count and the time step are known before a run.
 struct MillCase {
   std::string source;
-  PinMill mill;
+  StirredMill mill;
   SceneSetup setup;  // materials, contacts, and the mill's shapes
   int stirrer_group = 0;
   std::vector<Species> species;

@@ -28,6 +28,7 @@ struct SurfaceQuery {
 struct Plane {
   Vec3 point_m;
   Vec3 normal;  // unit
+  friend bool operator==(const Plane&, const Plane&) = default;
 };
 
 // The inside of an infinitely long cylinder shell (a chamber wall); particles live inside.
@@ -35,6 +36,7 @@ struct CylinderShell {
   Vec3 axis_point_m;
   Vec3 axis;  // unit
   double radius_m = 0.0;
+  friend bool operator==(const CylinderShell&, const CylinderShell&) = default;
 };
 
 // A solid capsule: all points within radius of the segment [start, end] (a rounded pin).
@@ -42,6 +44,7 @@ struct Capsule {
   Vec3 start_m;
   Vec3 end_m;
   double radius_m = 0.0;
+  friend bool operator==(const Capsule&, const Capsule&) = default;
 };
 
 // A solid cylinder with flat ends from start to end (a shaft or a flat-ended pin).
@@ -49,6 +52,7 @@ struct FiniteCylinder {
   Vec3 start_m;
   Vec3 end_m;
   double radius_m = 0.0;
+  friend bool operator==(const FiniteCylinder&, const FiniteCylinder&) = default;
 };
 
 // A triangle mesh (a CAD stirrer, a liner): particles live on the side its normals point to.
@@ -56,6 +60,11 @@ struct FiniteCylinder {
 struct MeshShape {
   std::shared_ptr<const ContactMesh> mesh;
   std::string source;  // where it came from (a file), for messages
+  // The same surface: the same vertices and triangles, wherever they came from.
+  friend bool operator==(const MeshShape& a, const MeshShape& b) {
+    return a.mesh == b.mesh || (a.mesh->vertices_m() == b.mesh->vertices_m() &&
+                                a.mesh->triangles() == b.mesh->triangles());
+  }
 };
 
 using ShapeGeometry = std::variant<Plane, CylinderShell, Capsule, FiniteCylinder, MeshShape>;

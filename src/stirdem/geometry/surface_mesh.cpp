@@ -21,6 +21,11 @@ void SurfaceMesh::append(const SurfaceMesh& more) {
   for (const auto& t : more.triangles) triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
 }
 
+void SurfaceMesh::add_facing(std::uint32_t a, std::uint32_t b, std::uint32_t c, const Vec3& out) {
+  if (dot(cross(points_m[b] - points_m[a], points_m[c] - points_m[a]), out) < 0.0) std::swap(b, c);
+  triangles.push_back({a, b, c});
+}
+
 namespace {
 
 // A point on the circle of radius r about `centre` in the plane of the unit vectors (u, w).
@@ -34,11 +39,8 @@ struct Builder {
     mesh.points_m.push_back(x);
     return static_cast<std::uint32_t>(mesh.points_m.size() - 1);
   }
-  // A triangle a b c, turned so that its normal points along `out`.
   void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c, const Vec3& out) {
-    const std::vector<Vec3>& p = mesh.points_m;
-    if (dot(cross(p[b] - p[a], p[c] - p[a]), out) < 0.0) std::swap(b, c);
-    mesh.triangles.push_back({a, b, c});
+    mesh.add_facing(a, b, c, out);
   }
   // Rings of points (each closed, as many around) joined by quads, each facing away from
   // `inside(its middle)`: a point within a convex solid, or, for a shell's inner face, a point

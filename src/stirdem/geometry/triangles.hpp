@@ -18,6 +18,8 @@ struct SurfaceMesh {
   double area_m2() const;
   // Adds another mesh's points and triangles (a group's shapes drawn as one).
   void append(const SurfaceMesh& more);
+  // Adds the triangle a b c, turned so that its normal points along `out`.
+  void add_facing(std::uint32_t a, std::uint32_t b, std::uint32_t c, const Vec3& out);
 };
 
 }  // namespace stirdem

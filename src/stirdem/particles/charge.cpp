@@ -76,20 +76,24 @@ std::vector<double> draw_diameters(const Species& s, std::mt19937_64& rng) {
 namespace {
 
 // The sites of one triangular layer at height z with spacing a, shifted by (sx, sy), whose
-// spheres of diameter a fit in the cylinder and clear the shapes.
-std::vector<Vec3> layer_sites(double z, double a, double sx, double sy, double radius_m,
-                              const std::vector<PlacedShape>& shapes) {
+// spheres of diameter a fit in the box's x and y and clear the shapes.
+std::vector<Vec3> layer_sites(double z, double a, double sx, double sy, const Vec3& lo,
+                              const Vec3& hi, const std::vector<PlacedShape>& shapes) {
   const double row = a * std::sqrt(3.0) / 2.0;
   const double half = 0.5 * a;
   std::vector<Vec3> sites;
-  const int rows = static_cast<int>(std::ceil(radius_m / row)) + 2;
-  const int cols = static_cast<int>(std::ceil(radius_m / a)) + 2;
-  for (int j = -rows; j <= rows; ++j) {
+  // (The lattice is anchored at the origin, on a vertical chamber's axis.)
+  const int j0 = static_cast<int>(std::floor(lo.y / row)) - 2;
+  const int j1 = static_cast<int>(std::ceil(hi.y / row)) + 2;
+  const int i0 = static_cast<int>(std::floor(lo.x / a)) - 2;
+  const int i1 = static_cast<int>(std::ceil(hi.x / a)) + 2;
+  for (int j = j0; j <= j1; ++j) {
     const double y = j * row + sy;
     const double offset = (j % 2 != 0 ? 0.5 * a : 0.0) + sx;
-    for (int i = -cols; i <= cols; ++i) {
+    for (int i = i0; i <= i1; ++i) {
       const Vec3 p{i * a + offset, y, z};
-      if (std::hypot(p.x, p.y) > radius_m - half) continue;
+      if (p.x - half < lo.x || p.x + half > hi.x || p.y - half < lo.y || p.y + half > hi.y)
+        continue;
       bool clear = true;
       for (const PlacedShape& s : shapes)
         if (s.query(p).distance_m < half) {
@@ -104,11 +108,10 @@ std::vector<Vec3> layer_sites(double z, double a, double sx, double sy, double r
 
 }  // namespace
 
-std::vector<Vec3> layered_packing(const std::vector<double>& diameters_m, double radius_m,
-                                  double z_min_m, double z_max_m,
-                                  const std::vector<PlacedShape>& shapes) {
+std::vector<Vec3> layered_packing(const std::vector<double>& diameters_m, const Vec3& lo_m,
+                                  const Vec3& hi_m, const std::vector<PlacedShape>& shapes) {
   std::vector<Vec3> out;
-  double z = z_min_m;
+  double z = lo_m.z;
   double previous_spacing = 0.0;
   int nested = 0;
   std::size_t next = 0;
@@ -119,11 +122,11 @@ std::vector<Vec3> layered_packing(const std::vector<double>& diameters_m, double
     const double centre = previous_spacing == 0.0 ? z + 0.5 * a
                           : nest                  ? z + a * std::sqrt(2.0 / 3.0)
                                                   : z + 0.5 * (previous_spacing + a);
-    if (centre + 0.5 * a > z_max_m) break;
+    if (centre + 0.5 * a > hi_m.z) break;
     nested = nest ? nested + 1 : 0;
     const double sx = (nested % 2) * 0.5 * a;
     const double sy = (nested % 2) * a * std::sqrt(3.0) / 6.0;
-    const std::vector<Vec3> sites = layer_sites(centre, a, sx, sy, radius_m, shapes);
+    const std::vector<Vec3> sites = layer_sites(centre, a, sx, sy, lo_m, hi_m, shapes);
     // Fill this layer with the next particles no larger than its spacing allows.
     for (const Vec3& site : sites) {
       if (next >= diameters_m.size() || 1.001 * diameters_m[next] > a) break;

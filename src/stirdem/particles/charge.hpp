@@ -47,13 +47,12 @@ struct Species {
 std::vector<double> draw_diameters(const Species& s, std::mt19937_64& rng);
 
 // Places spheres of the given diameters (largest first works best) without overlap, in
-// horizontal triangular layers from z_min up inside the cylinder r <= radius, z <= z_max,
-// clear of every shape. A layer's spacing is the largest diameter placed in it (times 1.001);
-// a layer of the same spacing as the one below nests into it (hexagonal close packing), one
-// of another spacing sits on top of it. Returns one position per diameter, or fewer when the
-// region is full.
-std::vector<Vec3> layered_packing(const std::vector<double>& diameters_m, double radius_m,
-                                  double z_min_m, double z_max_m,
-                                  const std::vector<PlacedShape>& shapes);
+// horizontal triangular layers from the box's bottom up, within the box and clear of every
+// shape (a chamber's wall, floor and lid among them). A layer's spacing is the largest diameter
+// placed in it (times 1.001); a layer of the same spacing as the one below nests into it
+// (hexagonal close packing), one of another spacing sits on top of it. Returns one position
+// per diameter, or fewer when the region is full.
+std::vector<Vec3> layered_packing(const std::vector<double>& diameters_m, const Vec3& lo_m,
+                                  const Vec3& hi_m, const std::vector<PlacedShape>& shapes);
 
 }  // namespace stirdem

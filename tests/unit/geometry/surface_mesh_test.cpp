@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "stirdem/core/constants.hpp"
-#include "stirdem/geometry/pin_mill.hpp"
+#include "stirdem/geometry/stirred_mill.hpp"
 #include "stirdem/geometry/surface_mesh.hpp"
 
 namespace stirdem {
@@ -34,7 +34,7 @@ Vec3 face_normal(const SurfaceMesh& m, const std::array<std::uint32_t, 3>& t) {
 }
 
 TEST(SurfaceMesh, VerticesLieOnTheTurnedShapeAtEveryAngle) {
-  PinMill mill;
+  StirredMill mill;
   mill.chamber_diameter_m = 0.1;
   mill.chamber_height_m = 0.12;
   mill.shaft_diameter_m = 0.02;
@@ -45,9 +45,9 @@ TEST(SurfaceMesh, VerticesLieOnTheTurnedShapeAtEveryAngle) {
   mill.first_pin_from_top_m = 0.03;
   mill.pin_spacing_m = 0.02;
   mill.speed_rpm = 300;
-  ASSERT_EQ(pin_mill_problem(mill), "");
-  const MillGeometry g = build_pin_mill(mill);
-  const Tessellation t = pin_mill_tessellation(mill);
+  ASSERT_EQ(stirred_mill_problem(mill), "");
+  const MillGeometry g = build_stirred_mill(mill);
+  const Tessellation t = stirred_mill_tessellation(mill);
   for (const double angle : {0.0, 0.7, 2.9}) {
     for (const Shape& s : g.shapes) {
       const ShapeGroup* group =

@@ -59,8 +59,9 @@ TEST(Charge, LayeredPackingHasNoOverlapsAndStaysInside) {
   for (double& x : d) x = u(rng);
   std::sort(d.begin(), d.end(), std::greater<>());
   const Shape shaft{"shaft", FiniteCylinder{{0, 0, 0.02}, {0, 0, 0.1}, 0.01}, 0, -1};
-  const std::vector<PlacedShape> shapes{PlacedShape(shaft, nullptr)};
-  const std::vector<Vec3> x = layered_packing(d, 0.05, 0.0, 0.1, shapes);
+  const Shape wall{"wall", CylinderShell{{0, 0, 0}, {0, 0, 1}, 0.05}, 0, -1};
+  const std::vector<PlacedShape> shapes{PlacedShape(shaft, nullptr), PlacedShape(wall, nullptr)};
+  const std::vector<Vec3> x = layered_packing(d, {-0.05, -0.05, 0.0}, {0.05, 0.05, 0.1}, shapes);
   ASSERT_EQ(x.size(), d.size());
   for (std::size_t i = 0; i < x.size(); ++i) {
     EXPECT_LE(std::hypot(x[i].x, x[i].y) + d[i] / 2, 0.05 + 1e-12);
