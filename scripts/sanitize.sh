@@ -6,14 +6,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --preset sanitize >/dev/null
 cmake --build --preset sanitize
-# The tests that run whole mills run in the release suite; here one of each kind (a run
-# directory; a run with the fields and the wear recorded; the resume test that reads damaged
-# checkpoints): the others are the same code at ten times the cost under the sanitizers.
+# The tests that run whole mills run in the release suite; here only the resume test that reads
+# damaged checkpoints, whose run goes through every stage into the sampling with the fields, wear
+# and frames recorded (the others are the same code at ten times the cost under the sanitizers;
+# the preset does not build the test executables that hold only such runs).
 skipped=(
-  'Resume\.(AKilled|AnInterrupted|AFinished|ACaseStarts)' 'ResumeOnTwoThreads'
-  'Sweep\.(ThreePoints|Zipped)' 'Calibrate\.Recovers' '^python\.'
-  'Report\.(OneRun|RunsSide|ASweep|AsABrowser)' 'GeometryCli\.MeshStirrerDraws'
-  'MillCli\.(PowerAddsUp|ConvertWrites)' 'WearCli\.(Predicting|BadWearInput)'
+  'Resume\.(AKilled|AnInterrupted|AFinished|ACaseStarts)' '^python\.'
+  'GeometryCli\.MeshStirrerDraws' 'MillCli\.(RunWrites|PowerAddsUp|ConvertWrites)'
 )
 ctest --preset sanitize -E "$(IFS='|'; echo "${skipped[*]}")"
 bash scripts/fuzz.sh "${1:-50000}"

@@ -2,13 +2,13 @@
 # layer's folders are listed once, in `stirdem_layers`; scripts/check_layers.py reads them from
 # here and fails the build on an include of a layer above (or beside) the includer's own.
 #
-#   core -> model -> case  -> engine -> analyze -> output -> app -> (cli)
-#                 -> lab ---------------------------------------^
+#   core -> model -> lab -> case -> engine -> analyze -> output -> app -> (cli)
+#   (lab: the lab tables, which a case's tables are read with too)
 set(stirdem_layers
   "core:core"
   "model:particles,geometry,contact,neighbor,dynamics,scene"
-  "case:case"
   "lab:lab"
+  "case:case"
   "engine:engine"
   "analyze:analyze"
   "output:output"
@@ -16,8 +16,8 @@ set(stirdem_layers
 # What each layer may include besides itself (the layers it links).
 set(stirdem_layer_links
   "model:core"
-  "case:core,model"
   "lab:core,model"
+  "case:core,model,lab"
   "engine:core,model"
   "analyze:core,model,case,engine"
   "output:core,model,case,engine,analyze"
@@ -42,20 +42,20 @@ stirdem_layer(model
           stirdem/contact/state_io.cpp
           stirdem/neighbor/cell_grid.cpp stirdem/dynamics/time_step.cpp
           stirdem/dynamics/velocity_verlet.cpp stirdem/dynamics/slurry.cpp
-          stirdem/dynamics/slurry_body.cpp
+          stirdem/dynamics/slurry_body.cpp stirdem/dynamics/swirl_table.cpp
   LINKS stirdem::core)
-stirdem_layer(case
-  SOURCES stirdem/case/option_table.cpp stirdem/case/case_schema.cpp stirdem/case/case_reader.cpp
-          stirdem/case/scene_case.cpp stirdem/case/mill_case.cpp stirdem/case/legacy_input.cpp
-          stirdem/case/overrides.cpp stirdem/case/slurry_options.cpp stirdem/case/mesh_file.cpp
-  LINKS stirdem::model PUBLIC_DEPS tomlplusplus::tomlplusplus)
-target_link_libraries(stirdem_case PRIVATE assimp::assimp)
 stirdem_layer(lab
   SOURCES stirdem/lab/table.cpp stirdem/lab/fit.cpp stirdem/lab/mill_log.cpp stirdem/lab/sieve.cpp
           stirdem/lab/wear.cpp
   LINKS stirdem::model)
 target_include_directories(stirdem_lab PRIVATE ${CSV_INCLUDE_DIR})
 target_link_libraries(stirdem_lab PRIVATE ${CSV_LIBRARY})
+stirdem_layer(case
+  SOURCES stirdem/case/option_table.cpp stirdem/case/case_schema.cpp stirdem/case/case_reader.cpp
+          stirdem/case/scene_case.cpp stirdem/case/mill_case.cpp stirdem/case/legacy_input.cpp
+          stirdem/case/overrides.cpp stirdem/case/slurry_options.cpp stirdem/case/mesh_file.cpp
+  LINKS stirdem::model stirdem::lab PUBLIC_DEPS tomlplusplus::tomlplusplus)
+target_link_libraries(stirdem_case PRIVATE assimp::assimp)
 stirdem_layer(engine
   SOURCES stirdem/engine/simulation.cpp stirdem/engine/simulation_io.cpp stirdem/engine/neighbor_lists.cpp
           stirdem/engine/chunk_schedule.cpp

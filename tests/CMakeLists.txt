@@ -32,10 +32,16 @@ set(two_thread_tests threads_test run_examples_test increments_test regression_t
 # The folders whose tests are built: all of them, or fewer (the sanitizer build takes unit and
 # cli).
 set(STIRDEM_TEST_FOLDERS "unit;cli;verification;regression" CACHE STRING "test folders to build")
+# Test executables left out of those folders (the sanitizer build leaves out those that only
+# repeat whole runs of the release suite).
+set(STIRDEM_TEST_SKIP "" CACHE STRING "test executables not built")
 foreach(folder ${STIRDEM_TEST_FOLDERS})
   file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
   foreach(source ${test_sources})
-    stirdem_add_test(${source})
+    get_filename_component(name ${source} NAME_WE)
+    if(NOT name IN_LIST STIRDEM_TEST_SKIP)
+      stirdem_add_test(${source})
+    endif()
   endforeach()
 endforeach()
 

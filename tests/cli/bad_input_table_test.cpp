@@ -118,6 +118,28 @@ std::vector<Row> rows() {
       run_case("slurry_stiff_film", mill, "[run]",
                "[slurry]\ndensity_kg_m3 = 1400\nviscosity_Pa_s = 100\nroughness_m = 1e-9\n\n[run]",
                "is too stiff for the time step"),
+      run_case("mill_key_of_another_stirrer", mill, "[stirrer]\n", "[stirrer]\nkind = \"discs\"\n",
+               "stirrer.pin_count: a key of kind = \"pins\", not of this stirrer's kind = "
+               "\"discs\""),
+      run_case("mill_horizontal_without_lid", mill, "lid = true",
+               "lid = false\naxis = \"horizontal\"",
+               "a horizontal chamber is closed at both ends: it needs its lid"),
+      run_case("slurry_table_without_file", mill, "[run]",
+               "[slurry]\ndensity_kg_m3 = 1400\nviscosity_Pa_s = 0.01\nflow = \"table\"\n\n[run]",
+               "slurry.flow: a table flow needs flow_file"),
+      run_case("slurry_table_missing", mill, "[run]",
+               "[slurry]\ndensity_kg_m3 = 1400\nviscosity_Pa_s = 0.01\nflow = \"table\"\n"
+               "flow_file = \"nowhere.csv\"\n\n[run]",
+               "nowhere.csv"),
+      {"slurry_table_with_a_hole",
+       {{"case.toml",
+         test::with(mill, "[run]",
+                    "[slurry]\ndensity_kg_m3 = 1400\nviscosity_Pa_s = 0.01\nflow = \"table\"\n"
+                    "flow_file = \"swirl.csv\"\n\n[run]")},
+        {"swirl.csv", "r_m,z_m,u_theta_m_s\n0,0,0\n0.03,0,0.5\n0,0.06,0\n"}},
+       "run case.toml --out run",
+       "swirl.csv: expected every radius with every height (a full grid); r = 0.03 m, z = 0.06 m "
+       "is missing"},
       run_case("slurry_unknown_drag", mill, "[run]",
                "[slurry]\ndensity_kg_m3 = 1400\nviscosity_Pa_s = 0.01\ndrag = \"ergun\"\n\n[run]",
                "slurry.drag"),

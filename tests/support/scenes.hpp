@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "stirdem/contact/contact_model.hpp"
+#include "stirdem/dynamics/slurry.hpp"
 #include "stirdem/dynamics/time_step.hpp"
 #include "stirdem/engine/simulation.hpp"
 
@@ -103,6 +104,18 @@ inline std::vector<ParticleInit> random_gas(int count, double r_min, double r_ma
 
 // A 45 mm box of `count` beads (1-1.5 mm) stirred by a paddle turning at 30 rad/s about the
 // vertical axis, under gravity: the engine's many-contact test scene.
+// A slurry's flow of the kind about the axis through the point, following group 0.
+inline FluidFlow flow_about(FluidFlow::Kind kind, double speed_fraction, Vec3 axis_point_m,
+                            Vec3 axis) {
+  FluidFlow f;
+  f.kind = kind;
+  f.group = 0;
+  f.speed_fraction = speed_fraction;
+  f.axis_point_m = axis_point_m;
+  f.axis = axis;
+  return f;
+}
+
 inline Simulation stirred_box(int count, const ContactSpec& spec, int threads) {
   const Material bead = material("bead", 4000, 5e8, 0.25);
   const double size = 0.045;

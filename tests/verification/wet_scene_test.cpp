@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "stirdem/case/scene_case.hpp"
@@ -158,11 +159,90 @@ TEST(Slurry, ASqueezeFilmThinsExponentially) {
   EXPECT_LT(std::abs(b.residual_J), 1e-3 * b.dissipated_J);
 }
 
-TEST(Slurry, TheLedgerBalancesInAStirredBoxUnderATurningFlow) {
-  // Beads stirred by a paddle in a slurry that turns with it: drag (Di Felice, the voidage of
-  // cells), rotational drag, squeeze films, contacts with friction. Over windows of 2000
-  // steps, the stirrer's and the flow's work is the change of stored energy and the losses to
-  // 0.5 % of the work.
+// A bead sliding at v0 along a floor at the gap h, no gravity (the squeeze film has nothing
+// to do), through a film with or without its shear part; simulated for `duration` s.
+SceneCase sliding_bead(double r, double h, double v0, double mu, double duration, bool shear) {
+  return parse_scene_case(fmt::format(R"(
+[run]
+duration_s = {}
+time_step_s = 1e-6
+gravity_m_s2 = [0, 0, 0]
+
+[[material]]
+name = "bead"
+density_kg_m3 = 4000
+
+[contact]
+normal_stiffness_N_m = 1e3
+
+[[shape]]
+kind = "plane"
+point_m = [0, 0, 0]
+normal = [0, 0, 1]
+material = "bead"
+
+[[particle]]
+position_m = [0, 0, {}]
+velocity_m_s = [{}, 0, 0]
+radius_m = {}
+material = "bead"
+
+[slurry]
+density_kg_m3 = 1000
+viscosity_Pa_s = {}
+drag = "none"
+film_gap_m = {}
+roughness_m = 1e-6
+tangential_films = {}
+)",
+                                      duration, r + h, v0, r, mu, 2 * h, shear),
+                          "sliding_bead.toml");
+}
+
+TEST(Slurry, AShearFilmBringsASlidingBeadToRolling) {
+  // The film's shear, -c s on the slip s = v - R w at the gap, and its torque R c s give
+  // ds/dt = -c (1/m + R^2/I) s = -3.5 (c/m) s: v = v0 (1 - (1 - exp(-k t)) / 3.5), k = 3.5 c/m,
+  // toward rolling at 5/7 v0, the film taking 2/7 of the kinetic energy, with
+  // c = 6 pi mu R (8/15) ln(R/h) (Goldman, Cox and Brenner 1967).
+  const double r = 2.5e-3, h = 5e-5, v0 = 0.2, mu = 0.1;
+  const double m = 4000 * 4.0 / 3.0 * pi * r * r * r;
+  const double c = 6 * pi * mu * r * 8.0 / 15.0 * std::log(r / h);
+  const double k = 3.5 * c / m;
+  const double duration = 8.0 / k;
+  Simulation sim = simulation_of(sliding_bead(r, h, v0, mu, duration, true));
+  const EnergyLedger start = sim.ledger();
+  double worst = 0.0;
+  while (sim.time_s() < duration) {
+    sim.step();
+    if (sim.step_count() % 2000 == 0) {
+      const double expected = v0 * (1.0 - (1.0 - std::exp(-k * sim.time_s())) / 3.5);
+      worst = std::max(worst, std::abs(sim.particles().velocity_m_s[0].x / expected - 1.0));
+    }
+  }
+  EXPECT_LT(worst, 1e-3);
+  const ParticleStore& p = sim.particles();
+  EXPECT_NEAR(p.velocity_m_s[0].x, 5.0 / 7.0 * v0, 1e-3 * v0);
+  EXPECT_NEAR(p.angular_velocity_rad_s[0].y * r, p.velocity_m_s[0].x, 1e-3 * v0);  // rolling
+  EXPECT_NEAR(p.position_m[0].z, r + h, 1e-12);                                    // the gap held
+  const double kinetic0 = 0.5 * m * v0 * v0;
+  const double lost = sim.ledger().channel_J[Channel::lubrication];
+  EXPECT_NEAR(lost / kinetic0, 2.0 / 7.0, 2e-3);
+  const BalanceTerms b = balance_terms(start, sim.ledger());
+  // (The film is held for each step against the velocity predicted for it: the ledger's error
+  // is of the order of k dt = 1.3e-4 of what it dissipates.)
+  EXPECT_LT(std::abs(b.residual_J), 1e-3 * lost);
+  // Without the shear part, nothing slows it.
+  Simulation squeeze = simulation_of(sliding_bead(r, h, v0, mu, 0.01, false));
+  while (squeeze.time_s() < 0.01) squeeze.step();
+  EXPECT_EQ(squeeze.particles().velocity_m_s[0].x, v0);
+  EXPECT_EQ(squeeze.ledger().channel_J[Channel::lubrication], 0.0);
+}
+
+// Beads stirred by a paddle in a slurry that moves with it: drag (Di Felice, the voidage of
+// cells), rotational drag, squeeze films, contacts with friction. Over windows of 2000 steps,
+// the stirrer's and the flow's work is the change of stored energy and the losses to 0.5 % of
+// the work.
+void expect_balanced_under(FluidFlow flow) {
   ContactSpec spec;
   spec.restitution = 0.5;
   spec.sliding_friction = 0.3;
@@ -176,7 +256,7 @@ TEST(Slurry, TheLedgerBalancesInAStirredBoxUnderATurningFlow) {
   s.slurry.voidage_cell_m = 0.008;
   s.slurry.drag_refresh_steps = 10;
   s.slurry.rotational_drag = true;
-  s.slurry.flow = {FluidFlow::Kind::solid_body, 0, 0.5, {0.0225, 0.0225, 0}, {0, 0, 1}};
+  s.slurry.flow = flow;
   s.slurry.lubrication = {s.slurry.viscosity_Pa_s, 1e-4, 1e-6};
   Simulation sim(dry.setup(), s);
   for (std::size_t i = 0; i < dry.particles().size(); ++i)
@@ -198,6 +278,25 @@ TEST(Slurry, TheLedgerBalancesInAStirredBoxUnderATurningFlow) {
     EXPECT_GT(lost[Channel::fluid_work], 0.0);
     EXPECT_LT(std::abs(b.residual_J), 5e-3 * b.work_in_J) << "window " << window;
   }
+}
+
+TEST(Slurry, TheLedgerBalancesInAStirredBoxUnderATurningFlow) {
+  expect_balanced_under(
+      test::flow_about(FluidFlow::Kind::solid_body, 0.5, {0.0225, 0.0225, 0}, {0, 0, 1}));
+}
+
+TEST(Slurry, TheLedgerBalancesInAStirredBoxUnderASwirlFromATable) {
+  // A swirl that no solid body has: fastest halfway out, still at the axis and at 45 mm, its
+  // rotation (half the vorticity), push and drag varying across the box.
+  FluidFlow flow = test::flow_about(FluidFlow::Kind::table, 1.0, {0.0225, 0.0225, 0}, {0, 0, 1});
+  const double omega0 = 30.0;  // (the stirred box's paddle, rad/s)
+  std::vector<double> rs, zs{0.0, 0.05}, u;
+  for (int i = 0; i <= 9; ++i) rs.push_back(0.005 * i);
+  for (double r : rs)
+    for (double z : zs) u.push_back(omega0 * r * (1.0 - r / 0.045) * (1.0 + 4.0 * z));
+  flow.swirl = std::make_shared<const SwirlTable>(rs, zs, u);
+  flow.reference_speed_rad_s = omega0;
+  expect_balanced_under(flow);
 }
 
 // A bead thrown at a wall (no gravity, no drag): its rebound speed over its impact speed.

@@ -174,13 +174,22 @@ TableSpec slurry_table(CaseKind kind) {
       positive("intrinsic_viscosity", 2.5, "",
                "recipe: intrinsic viscosity [eta] of Krieger-Dougherty (2.5 for spheres)"),
       other("flow", OptionType::choice, std::string("rest"), "",
-            "the assumed fluid motion: at rest, or turning as a solid body about the " +
+            "the assumed fluid motion: at rest, turning as a solid body about the " +
                 std::string(mill ? "stirrer's axis" : "flow_group's axis") +
-                " at flow_speed_fraction of its angular speed",
-            {"rest", "solid_body"}),
+                " at flow_speed_fraction of its angular speed, or swirling about it as "
+                "flow_file's table says",
+            {"rest", "solid_body", "table"}),
       real("flow_speed_fraction", 0.5, "", 0.0, 1.0,
            "solid_body: the fluid's angular speed / the " +
                std::string(mill ? "stirrer's" : "group's")),
+      other("flow_file", OptionType::text, std::nullopt, "",
+            "table: a CSV (or tab- or semicolon-separated) table with columns r_m, z_m, "
+            "u_theta_m_s on a full grid of r and z (a CFD result): the swirl at r from the axis "
+            "and z along it from " +
+                std::string(mill ? "the floor" : "the group's axis point") + ", in the sense the " +
+                std::string(mill ? "stirrer" : "group") +
+                " turns, at its speed in the case; scaled with that speed as it changes, "
+                "bilinear between nodes, held beyond them; relative to the case file"),
       other("drag", OptionType::choice, std::string("di_felice"), "",
             "drag law: di_felice (Di Felice 1994, the local voidage from cells), "
             "schiller_naumann (a single sphere), stokes (Re << 1) or none",
@@ -206,11 +215,14 @@ TableSpec slurry_table(CaseKind kind) {
       positive("roughness_m", std::nullopt, "m",
                "lubrication: the gap the film force is held at below it, the surfaces' "
                "roughness (default: 0.001 of the smallest radius)"),
+      other("tangential_films", OptionType::boolean, false, "",
+            "lubrication: the films' shear too, 6 pi mu R* (8/15) ln(R*/h) against the "
+            "surfaces' sliding past each other (spin included), with its torques"),
   };
   if (!mill)
     o.insert(o.begin() + 11,
              other("flow_group", OptionType::text, std::nullopt, "",
-                   "solid_body: the [[group]] whose axis and speed the flow follows"));
+                   "solid_body, table: the [[group]] whose axis and speed the flow follows"));
   return {"slurry", false, std::move(o),
           "the fluid between the beads (one-way coupled: its motion is assumed); without this "
           "table the run is dry"};

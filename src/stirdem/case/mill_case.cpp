@@ -95,7 +95,8 @@ class MillReader {
       double d_max = 0.0;
       for (const std::vector<double>& ds : c.diameters_m)
         for (double d : ds) d_max = std::max(d_max, d);
-      c.slurry = read_slurry(*slurry, c.setup.groups, c.stirrer_group, 0.5 * d_min, 0.5 * d_max);
+      c.slurry = read_slurry(*slurry, c.setup.groups, c.stirrer_group, 0.5 * d_min, 0.5 * d_max,
+                             base_.source());
       c.settings.slurry = c.slurry->settings;
       if (c.settings.slurry.wet_critical_stokes > 0.0)
         c.setup.contacts = c.setup.contacts.with_wet_restitution(
@@ -261,6 +262,35 @@ class MillReader {
         if (!stirrer.has(key))
           throw InputError(stirrer.where("") + "a " + noun + " stirrer needs " + key);
     };
+    // A key of another kind of stirrer is refused (a case that changed its kind and kept it),
+    // unless it holds its default (as a resolved case writes every key).
+    auto set_apart = [&](const char* key) {
+      const OptionSpec* o = stirrer.spec().find(key);
+      return stirrer.has(key) &&
+             !(o != nullptr && o->default_value && *o->default_value == stirrer.values().at(key));
+    };
+    const std::map<std::string, std::vector<const char*>> keys_of{
+        {"pins",
+         {"pin_count", "pin_diameter_m", "pin_length_m", "first_pin_from_top_m", "pin_spacing_m",
+          "pin_phase_deg"}},
+        {"discs",
+         {"disc_count", "disc_diameter_m", "disc_thickness_m", "first_disc_from_top_m",
+          "disc_spacing_m", "disc_holes", "hole_inner_diameter_m", "hole_outer_diameter_m",
+          "hole_angle_deg", "hole_phase_deg"}},
+        {"screw",
+         {"flight_diameter_m", "flight_pitch_m", "flight_turns", "flight_thickness_m",
+          "first_flight_from_top_m", "flight_hand"}},
+        {"mesh", {"file", "units", "rotate_deg", "translate_m"}}};
+    for (const auto& [other, keys] : keys_of)
+      for (const char* key : keys)
+        if (other != kind && set_apart(key))
+          throw InputError(stirrer.where(key) + "a key of kind = \"" + other +
+                           "\", not of this stirrer's kind = \"" + kind + "\"");
+    if (kind == "mesh")
+      for (const char* key : {"shaft_diameter_m", "shaft_length_m", "segments"})
+        if (set_apart(key))
+          throw InputError(stirrer.where(key) +
+                           "a mesh stirrer has no shaft: the mesh is all of it");
     if (kind == "mesh") {
       m.stirrer = StirrerKind::mesh;
       needs({"file"});

@@ -55,7 +55,7 @@ class SceneReader {
       slurry = base_.single("slurry", true);
       double r_max = 0.0;
       for (const ParticleInit& p : c.particles) r_max = std::max(r_max, p.radius_m);
-      c.slurry = read_slurry(*slurry, c.setup.groups, -1, r_min, r_max);
+      c.slurry = read_slurry(*slurry, c.setup.groups, -1, r_min, r_max, c.source);
       c.settings.slurry = c.slurry->settings;
       if (c.settings.slurry.wet_critical_stokes > 0.0)
         c.setup.contacts = c.setup.contacts.with_wet_restitution(

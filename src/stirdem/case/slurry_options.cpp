@@ -3,12 +3,83 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <memory>
+
+#include "stirdem/case/case_reader.hpp"
 #include "stirdem/core/error.hpp"
+#include "stirdem/lab/table.hpp"
 
 namespace stirdem {
 
+SwirlTable read_swirl_table(const std::string& path) {
+  const lab::Table t = lab::read_table(path);
+  const std::size_t h = t.find_header_row(
+      [](const std::string& cell) {
+        const std::string n = lab::normalized_name(cell);
+        return n == lab::normalized_name("r_m") || n == lab::normalized_name("z_m") ||
+               n == lab::normalized_name("u_theta_m_s");
+      },
+      3);
+  if (h == t.rows.size())
+    throw InputError(path + ": expected a header row with the columns r_m, z_m, u_theta_m_s");
+  const std::vector<std::string>& header = t.rows[h];
+  const int cols[3] = {lab::find_column(header, {"r_m"}), lab::find_column(header, {"z_m"}),
+                       lab::find_column(header, {"u_theta_m_s"})};
+  struct Node {
+    double r, z, u;
+    std::size_t row;
+  };
+  std::vector<Node> nodes;
+  std::vector<double> rs, zs;
+  for (std::size_t row = h + 1; row < t.rows.size(); ++row) {
+    Node n{lab::number_at(t, row, static_cast<std::size_t>(cols[0]), "r_m"),
+           lab::number_at(t, row, static_cast<std::size_t>(cols[1]), "z_m"),
+           lab::number_at(t, row, static_cast<std::size_t>(cols[2]), "u_theta_m_s"), row};
+    if (n.r < 0.0)
+      throw InputError(
+          fmt::format("{}expected a radius >= 0, got {}", lab::cell_where(t, row, "r_m"), n.r));
+    nodes.push_back(n);
+    rs.push_back(n.r);
+    zs.push_back(n.z);
+  }
+  for (std::vector<double>* v : {&rs, &zs}) {
+    std::sort(v->begin(), v->end());
+    v->erase(std::unique(v->begin(), v->end()), v->end());
+  }
+  if (rs.size() < 2 || zs.size() < 2)
+    throw InputError(
+        fmt::format("{}: expected a grid of at least two radii and two heights, got "
+                    "{} and {}",
+                    path, rs.size(), zs.size()));
+  // Every (r, z) of the grid once.
+  std::vector<double> u(rs.size() * zs.size(), 0.0);
+  std::vector<std::size_t> seen(u.size(), 0);
+  for (const Node& n : nodes) {
+    const auto i =
+        static_cast<std::size_t>(std::lower_bound(rs.begin(), rs.end(), n.r) - rs.begin());
+    const auto j =
+        static_cast<std::size_t>(std::lower_bound(zs.begin(), zs.end(), n.z) - zs.begin());
+    const std::size_t k = i * zs.size() + j;
+    if (seen[k] != 0)
+      throw InputError(fmt::format("{}r = {:g} m, z = {:g} m is given again (first on line {})",
+                                   lab::cell_where(t, n.row, "r_m"), n.r, n.z,
+                                   t.lines[seen[k] - 1]));
+    seen[k] = n.row + 1;
+    u[k] = n.u;
+  }
+  for (std::size_t k = 0; k < u.size(); ++k)
+    if (seen[k] == 0)
+      throw InputError(fmt::format(
+          "{}: expected every radius with every height (a full grid); r = {:g} m, z = {:g} m "
+          "is missing",
+          path, rs[k / zs.size()], zs[k % zs.size()]));
+  return SwirlTable(rs, zs, u);
+}
+
 CaseSlurry read_slurry(const OptionValues& t, const std::vector<ShapeGroup>& groups, int flow_group,
-                       double r_min_m, double r_max_m) {
+                       double r_min_m, double r_max_m, const std::string& case_source) {
   CaseSlurry c;
   SlurrySettings& s = c.settings;
   s.present = true;
@@ -50,7 +121,9 @@ CaseSlurry read_slurry(const OptionValues& t, const std::vector<ShapeGroup>& gro
   }
 
   const std::string& flow = t.text("flow");
-  if (flow == "solid_body") {
+  if (flow != "table" && t.has("flow_file"))
+    throw InputError(t.where("flow_file") + "goes with flow = \"table\"");
+  if (flow != "rest") {
     int g = flow_group;
     if (t.has("flow_group")) {
       const std::string& name = t.text("flow_group");
@@ -60,14 +133,30 @@ CaseSlurry read_slurry(const OptionValues& t, const std::vector<ShapeGroup>& gro
       if (g < 0) throw InputError(t.where("flow_group") + "no [[group]] named \"" + name + "\"");
     }
     if (g < 0 || g >= static_cast<int>(groups.size()))
-      throw InputError(t.where("flow") +
-                       "a solid_body flow needs flow_group, the [[group]] "
-                       "whose axis and speed it follows");
-    s.flow.kind = FluidFlow::Kind::solid_body;
+      throw InputError(t.where("flow") + "a " + flow +
+                       " flow needs flow_group, the [[group]] whose axis and speed it follows");
+    const ShapeGroup& group = groups[static_cast<std::size_t>(g)];
     s.flow.group = g;
-    s.flow.speed_fraction = t.real("flow_speed_fraction");
-    s.flow.axis_point_m = groups[static_cast<std::size_t>(g)].axis_point_m;
-    s.flow.axis = groups[static_cast<std::size_t>(g)].axis;
+    s.flow.axis_point_m = group.axis_point_m;
+    s.flow.axis = group.axis;
+    if (flow == "solid_body") {
+      s.flow.kind = FluidFlow::Kind::solid_body;
+      s.flow.speed_fraction = t.real("flow_speed_fraction");
+    } else {
+      if (!t.has("flow_file")) throw InputError(t.where("flow") + "a table flow needs flow_file");
+      if (group.angular_speed_rad_s == 0.0)
+        throw InputError(t.where("flow_file") +
+                         "the table is the swirl at its group's speed, and the group stands");
+      s.flow.kind = FluidFlow::Kind::table;
+      s.flow.speed_fraction = 1.0;
+      s.flow.reference_speed_rad_s = group.angular_speed_rad_s;
+      const std::filesystem::path file = case_directory(case_source) / t.text("flow_file");
+      try {
+        s.flow.swirl = std::make_shared<const SwirlTable>(read_swirl_table(file.string()));
+      } catch (const InputError& e) {
+        throw InputError(t.where("flow_file") + e.what());
+      }
+    }
   }
 
   const std::string& drag = t.text("drag");
@@ -87,6 +176,9 @@ CaseSlurry read_slurry(const OptionValues& t, const std::vector<ShapeGroup>& gro
       throw InputError(fmt::format("{}the roughness ({} m) must be below film_gap_m ({} m)",
                                    t.where("roughness_m"), s.lubrication.inner_gap_m,
                                    s.lubrication.outer_gap_m));
+    s.lubrication.tangential = t.boolean("tangential_films");
+  } else if (t.boolean("tangential_films")) {
+    throw InputError(t.where("tangential_films") + "goes with closure = \"lubrication\"");
   }
   return c;
 }
@@ -121,11 +213,15 @@ std::string describe_slurry(const CaseSlurry& c) {
   out += fmt::format("; {} drag", drag);
   if (s.flow.kind == FluidFlow::Kind::solid_body)
     out += fmt::format(" against a flow turning at {} of its group's speed", s.flow.speed_fraction);
+  if (s.flow.kind == FluidFlow::Kind::table)
+    out += fmt::format(" against a swirl from a table of {} radii x {} heights",
+                       s.flow.swirl->r_m().size(), s.flow.swirl->z_m().size());
   else
     out += " in fluid at rest";
   if (s.rotational_drag) out += ", rotational drag";
   if (s.lubricates())
-    out += fmt::format(", squeeze films below {:.3g} um (held at {:.3g} um)",
+    out += fmt::format(", {} films below {:.3g} um (held at {:.3g} um)",
+                       s.lubrication.tangential ? "squeeze and shear" : "squeeze",
                        1e6 * s.lubrication.outer_gap_m, 1e6 * s.lubrication.inner_gap_m);
   if (s.wet_critical_stokes > 0.0)
     out += fmt::format(", wet restitution e_dry exp(-{:g} / St) at each impact",

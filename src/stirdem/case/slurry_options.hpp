@@ -22,11 +22,17 @@ struct CaseSlurry {
   std::optional<SlurryProperties> mixed;
 };
 
+// A swirl table (flow = "table"): columns r_m, z_m, u_theta_m_s, every radius with every
+// height once; InputError naming the file and line otherwise.
+SwirlTable read_swirl_table(const std::string& path);
+
 // The slurry of `table` (read from [slurry]); `flow_group` is the group whose speed a turning
 // flow follows (a mill's stirrer; a scene names it), `r_min`/`r_max` the smallest and largest
-// particle radius (for the defaults of the films and the voidage cells).
+// particle radius (for the defaults of the films and the voidage cells), `case_source` the
+// case file (a flow table's path is relative to it).
 CaseSlurry read_slurry(const OptionValues& table, const std::vector<ShapeGroup>& groups,
-                       int flow_group, double r_min_m, double r_max_m);
+                       int flow_group, double r_min_m, double r_max_m,
+                       const std::string& case_source);
 
 // Refuses films too stiff for the explicit step: against a wall (the stiffest case: R* = R,
 // m* = m), the film's c = 6 pi mu R^2 / h at the roughness gap must keep c dt / m <= 0.5 for

@@ -9,9 +9,11 @@
 
 #include <cmath>
 #include <cstdint>
+#include <memory>
 
 #include "stirdem/core/constants.hpp"
 #include "stirdem/core/vec3.hpp"
+#include "stirdem/dynamics/swirl_table.hpp"
 
 namespace stirdem {
 
@@ -95,11 +97,23 @@ struct Lubrication {
   double viscosity_Pa_s = 0.0;
   double outer_gap_m = 0.0;  // no film force beyond this gap
   double inner_gap_m = 0.0;  // the gap the force is held at below it
+  bool tangential = false;   // the shear of the film too (tangential_coefficient_N_s_m)
 
   double coefficient_N_s_m(double effective_radius_m, double gap_m) const {
     if (!(gap_m < outer_gap_m)) return 0.0;
     const double h = gap_m > inner_gap_m ? gap_m : inner_gap_m;
     return 6.0 * pi * viscosity_Pa_s * effective_radius_m * effective_radius_m / h;
+  }
+  // The film's resistance to the surfaces' sliding past each other, the leading term of a
+  // sphere's translation along a wall: 6 pi mu R* (8/15) ln(R*/h) (Goldman, Cox and Brenner
+  // 1967), against the surfaces' relative velocity at the gap (spin included), as DEM codes
+  // take it for a pair with R* (Marshall 2011). Zero where the log is not positive.
+  double tangential_coefficient_N_s_m(double effective_radius_m, double gap_m) const {
+    if (!tangential || !(gap_m < outer_gap_m)) return 0.0;
+    const double h = gap_m > inner_gap_m ? gap_m : inner_gap_m;
+    const double log_term = std::log(effective_radius_m / h);
+    return log_term > 0.0 ? 6.0 * pi * viscosity_Pa_s * effective_radius_m * 8.0 / 15.0 * log_term
+                          : 0.0;
   }
 };
 
@@ -120,14 +134,18 @@ inline double wet_restitution_ratio(double stokes_number, double critical_stokes
 
 // --- The assumed fluid motion ------------------------------------------------------------
 
-// The fluid's velocity: at rest, or turning as a solid body about an axis at a fraction of a
-// shape group's angular speed (the stirrer's, in a mill).
+// The fluid's velocity: at rest, turning as a solid body about an axis at a fraction of a
+// shape group's angular speed (the stirrer's, in a mill), or swirling about it as a table
+// u_theta(r, z) says (a CFD result at the group's speed reference_speed_rad_s, in the sense the
+// group turns; scaled with the group's speed as it changes, so at rest while it stands).
 struct FluidFlow {
-  enum class Kind : std::uint8_t { rest, solid_body } kind = Kind::rest;
-  int group = -1;               // whose angular speed (solid_body)
-  double speed_fraction = 0.0;  // of that speed
-  Vec3 axis_point_m;
-  Vec3 axis{0.0, 0.0, 1.0};  // unit
+  enum class Kind : std::uint8_t { rest, solid_body, table } kind = Kind::rest;
+  int group = -1;                           // whose angular speed (solid_body, table)
+  double speed_fraction = 0.0;              // of that speed (solid_body; 1 for a table)
+  Vec3 axis_point_m;                        // z of a table is measured along the axis from here
+  Vec3 axis{0.0, 0.0, 1.0};                 // unit
+  std::shared_ptr<const SwirlTable> swirl;  // (table)
+  double reference_speed_rad_s = 0.0;       // (table)
 };
 
 // What a run's slurry is and which of its forces act. Absent (`present` false), the run is dry

@@ -60,7 +60,7 @@ struct FluidSums {
 struct SlurryBody {
   const SlurrySettings* settings = nullptr;
   Vec3 gravity_m_s2;
-  double flow_speed_rad_s = 0.0;  // the flow's angular speed (solid_body)
+  double flow_speed_rad_s = 0.0;  // the flow's group's angular speed times its fraction
   const VoidageGrid* voidage = nullptr;
   bool refresh = false;  // new drag coefficients at this pass's forces
 
@@ -75,34 +75,42 @@ struct SlurryBody {
   double potential_J(double mass_kg, double volume_m3, const Vec3& x) const {
     return -((mass_kg - settings->density_kg_m3 * volume_m3) * dot(gravity_m_s2, x));
   }
-  Vec3 flow_angular_velocity_rad_s() const {
-    return settings->flow.kind == FluidFlow::Kind::solid_body
-               ? settings->flow.axis * flow_speed_rad_s
-               : Vec3{};
-  }
-
-  // The flow where a bead of volume V is: its velocity, and -V grad p less the hydrostatic part
-  // (that is in the apparent weight): the centripetal push -rho_f V Omega^2 r that a turning
-  // fluid exerts on what it holds.
+  // The flow where a bead of volume V is: its velocity, its rotation (half its vorticity, what
+  // rotational drag acts against), and -V grad p less the hydrostatic part (that is in the
+  // apparent weight): the centripetal push -rho_f V u_theta^2 / r that a swirling fluid exerts
+  // on what it holds (-rho_f V Omega^2 r turning as a solid body).
   struct FlowAt {
     Vec3 velocity_m_s;
+    Vec3 angular_velocity_rad_s;
     Vec3 turning_N;
   };
   FlowAt flow_at(const Vec3& x, double volume_m3) const {
-    if (settings->flow.kind == FluidFlow::Kind::rest) return {};
-    const Vec3 d = x - settings->flow.axis_point_m;
-    const Vec3 radial = d - settings->flow.axis * dot(d, settings->flow.axis);
-    return {cross(flow_angular_velocity_rad_s(), radial),
-            radial * (-settings->density_kg_m3 * volume_m3 * flow_speed_rad_s * flow_speed_rad_s)};
+    const FluidFlow& flow = settings->flow;
+    if (flow.kind == FluidFlow::Kind::rest) return {};
+    const Vec3 d = x - flow.axis_point_m;
+    const Vec3 radial = d - flow.axis * dot(d, flow.axis);
+    const double rho_v = settings->density_kg_m3 * volume_m3;
+    if (flow.kind == FluidFlow::Kind::solid_body)
+      return {cross(flow.axis * flow_speed_rad_s, radial), flow.axis * flow_speed_rad_s,
+              radial * (-rho_v * flow_speed_rad_s * flow_speed_rad_s)};
+    // (The table's swirl is in the group's sense at its reference speed: signed, scaled.)
+    const double scale = flow_speed_rad_s / std::abs(flow.reference_speed_rad_s);
+    const double r = norm(radial);
+    if (!(r > 1e-12) || scale == 0.0) return {};
+    const SwirlTable::Sample s = flow.swirl->at(r, dot(d, flow.axis));
+    const double u = s.u_m_s * scale;
+    // The axial vorticity of a swirl is u / r + du/dr (2 Omega for a solid body).
+    return {cross(flow.axis, radial) * (u / r), flow.axis * (0.5 * (u / r + s.du_dr_1_s * scale)),
+            radial * (-rho_v * u * u / (r * r))};
   }
 
   // The drag force and torque on a bead of drag coefficient beta at (v, w), the flow `at`.
   Vec3 drag_N(double drag_coefficient, const FlowAt& at, const Vec3& v) const {
     return (at.velocity_m_s - v) * drag_coefficient;
   }
-  Vec3 drag_torque_N_m(double radius_m, const Vec3& w) const {
+  Vec3 drag_torque_N_m(double radius_m, const FlowAt& at, const Vec3& w) const {
     if (!settings->rotational_drag) return {};
-    return (flow_angular_velocity_rad_s() - w) *
+    return (at.angular_velocity_rad_s - w) *
            rotational_drag_coefficient_N_m_s(settings->viscosity_Pa_s, radius_m);
   }
 
@@ -118,7 +126,7 @@ struct SlurryBody {
           norm(at.velocity_m_s - v), voidage != nullptr ? voidage->voidage_at(x) : 1.0);
     force_N =
         apparent_weight_N(mass_kg, volume_m3) + at.turning_N + drag_N(drag_coefficient, at, v);
-    torque_N_m = drag_torque_N_m(radius_m, w);
+    torque_N_m = drag_torque_N_m(radius_m, at, w);
   }
 
   // The energy of a half kick of length h from (v_a, w_a) to (v_b, w_b), under the drag force
@@ -131,7 +139,7 @@ struct SlurryBody {
     s.drag_J = dot(drag_N, at.velocity_m_s - v_mean) * h;
     s.fluid_work_J = (dot(drag_N, at.velocity_m_s) + dot(at.turning_N, v_mean)) * h;
     if (settings->rotational_drag) {
-      const Vec3 omega_f = flow_angular_velocity_rad_s();
+      const Vec3& omega_f = at.angular_velocity_rad_s;
       s.rotational_drag_J = dot(drag_torque_N_m, omega_f - (w_a + w_b) * 0.5) * h;
       s.fluid_work_J += dot(drag_torque_N_m, omega_f) * h;
     }

@@ -88,7 +88,7 @@ KickSums dry_kick(std::size_t lo, std::size_t hi, double dt, bool drift_next,
     const double volume = SlurryBody::volume_m3(radius[i]);
     const SlurryBody::FlowAt here = closing.flow_at(position[i], volume);
     const Vec3 f_drag = closing.drag_N(drag_coefficient[i], here, v0);
-    const Vec3 t_drag = closing.drag_torque_N_m(radius[i], w0);
+    const Vec3 t_drag = closing.drag_torque_N_m(radius[i], here, w0);
     const FluidSums closed = closing.half_kick(here, f_drag, t_drag, v0, v, w0, w, half_dt);
     drag += closed.drag_J;
     rotational_drag += closed.rotational_drag_J;

@@ -155,21 +155,28 @@ struct ContactPassInputs {
   const Lubrication* films = nullptr;  // the slurry's squeeze films (null: none)
 };
 
-// The squeeze film across `gap_m` along the unit normal toward particle i, at the normal
-// velocity of i relative to its partner predicted at the force's time: its force on i, and
-// what it dissipates in the step (the force held for dt against that velocity).
+// The film across `gap_m` along the unit normal toward particle i, at the surfaces' relative
+// velocity predicted at the force's time (i's surface against its partner's, at the gap):
+// the squeeze force along the normal and, with tangential films, the shear force across it,
+// on i at the gap; what they dissipate in the step (held for dt against that velocity).
 struct FilmOutcome {
   Vec3 force_on_i_N;
   double dissipated_J = 0.0;
 };
-[[gnu::always_inline]] inline FilmOutcome squeeze_film(const Lubrication& films,
-                                                       double effective_radius_m, double gap_m,
-                                                       const Vec3& normal,
-                                                       const Vec3& relative_velocity_m_s,
-                                                       double dt) {
+[[gnu::always_inline]] inline FilmOutcome film_force(const Lubrication& films,
+                                                     double effective_radius_m, double gap_m,
+                                                     const Vec3& normal,
+                                                     const Vec3& relative_velocity_m_s, double dt) {
   const double c = films.coefficient_N_s_m(effective_radius_m, gap_m);
   const double vn = dot(relative_velocity_m_s, normal);
-  return {normal * (-c * vn), c * vn * vn * dt};
+  FilmOutcome out{normal * (-c * vn), c * vn * vn * dt};
+  if (films.tangential) {
+    const double ct = films.tangential_coefficient_N_s_m(effective_radius_m, gap_m);
+    const Vec3 vt = relative_velocity_m_s - normal * vn;
+    out.force_on_i_N -= vt * ct;
+    out.dissipated_J += ct * norm2(vt) * dt;
+  }
+  return out;
 }
 
 // Who an event between particles i and j is about: kind, ids, materials and radii.
@@ -385,17 +392,33 @@ inline void pair_films(const ContactPassInputs& in, std::size_t c, ChunkResults&
     const Vec3 r = position[i] - position[j];
     const double touch = radius[i] + radius[j];
     const double dist = std::sqrt(norm2(r));
+    const Vec3 n = r * (1.0 / dist);
     const Vec3 vi = p.velocity_m_s[i] + p.force_N[i] * (half_dt * p.inv_mass_1_kg[i]);
     const Vec3 vj = p.velocity_m_s[j] + p.force_N[j] * (half_dt * p.inv_mass_1_kg[j]);
-    const FilmOutcome film = squeeze_film(films, radius[i] * radius[j] / touch, dist - touch,
-                                          r * (1.0 / dist), vi - vj, in.dt);
+    Vec3 v = vi - vj;
+    if (films.tangential) {
+      // (The surfaces at the gap: i's at -R_i n from its centre, j's at +R_j n.)
+      const Vec3 wi =
+          p.angular_velocity_rad_s[i] + p.torque_N_m[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
+      const Vec3 wj =
+          p.angular_velocity_rad_s[j] + p.torque_N_m[j] * (half_dt * p.inv_inertia_1_kg_m2[j]);
+      v -= cross(wi * radius[i] + wj * radius[j], n);
+    }
+    const FilmOutcome film =
+        film_force(films, radius[i] * radius[j] / touch, dist - touch, n, v, in.dt);
+    // (The shear force's torques, at the gap; the squeeze force, along n, has none.)
+    const Vec3 ti = films.tangential ? cross(n * -radius[i], film.force_on_i_N) : Vec3{};
+    const Vec3 tj = films.tangential ? cross(n * -radius[j], film.force_on_i_N) : Vec3{};
     dissipated_J += film.dissipated_J;
     in.force[i] += film.force_on_i_N;
-    if (j >= lo && j < hi)
+    in.torque[i] += ti;
+    if (j >= lo && j < hi) {
       in.force[j] -= film.force_on_i_N;
-    else
+      in.torque[j] += tj;
+    } else {
       buf.spills[in.schedule.chunk_of_particle(j) - first_target].push_back(
-          {j, -film.force_on_i_N, Vec3{}});
+          {j, -film.force_on_i_N, tj});
+    }
   }
   buf.step.channel_J[Channel::lubrication] += dissipated_J;
 }
@@ -444,10 +467,16 @@ inline void wall_film(const ContactPassInputs& in, std::size_t i, std::uint16_t 
   const Vec3 point = p.position_m[i] - q.normal * q.distance_m;
   const Vec3 wall_velocity =
       group != nullptr && group->is_moving() ? group->surface_velocity_m_s(point) : Vec3{};
-  const Vec3 vi = p.velocity_m_s[i] + p.force_N[i] * (0.5 * in.dt * p.inv_mass_1_kg[i]);
-  const FilmOutcome film = squeeze_film(*in.films, p.radius_m[i], q.distance_m - p.radius_m[i],
-                                        q.normal, vi - wall_velocity, in.dt);
+  Vec3 v = p.velocity_m_s[i] + p.force_N[i] * (0.5 * in.dt * p.inv_mass_1_kg[i]) - wall_velocity;
+  if (in.films->tangential) {
+    const Vec3 wi =
+        p.angular_velocity_rad_s[i] + p.torque_N_m[i] * (0.5 * in.dt * p.inv_inertia_1_kg_m2[i]);
+    v -= cross(wi * p.radius_m[i], q.normal);
+  }
+  const FilmOutcome film =
+      film_force(*in.films, p.radius_m[i], q.distance_m - p.radius_m[i], q.normal, v, in.dt);
   in.force[i] += film.force_on_i_N;
+  if (in.films->tangential) in.torque[i] += cross(q.normal * -p.radius_m[i], film.force_on_i_N);
   buf.step.channel_J[Channel::lubrication] += film.dissipated_J;
   buf.step.surface_channel_J[s][Channel::lubrication] += film.dissipated_J;
   buf.shape_force_N[s] += film.force_on_i_N;

@@ -124,7 +124,7 @@ Simulation::Simulation(SceneSetup setup, SimulationSettings settings)
 
 double Simulation::flow_speed_rad_s() const {
   const FluidFlow& flow = settings_.slurry.flow;
-  if (flow.kind != FluidFlow::Kind::solid_body) return 0.0;
+  if (flow.kind == FluidFlow::Kind::rest) return 0.0;
   return flow.speed_fraction *
          setup_.groups.at(static_cast<std::size_t>(flow.group)).angular_speed_rad_s;
 }
@@ -284,8 +284,9 @@ void Simulation::drift_and_kick(double dt) {
             closing.flow_at(p.position_m[i], SlurryBody::volume_m3(p.radius_m[i]));
         fluid += closing.half_kick(
             at, closing.drag_N(drag_coefficient_[i], at, p.velocity_m_s[i]),
-            closing.drag_torque_N_m(p.radius_m[i], p.angular_velocity_rad_s[i]), p.velocity_m_s[i],
-            d.velocity_m_s, p.angular_velocity_rad_s[i], d.angular_velocity_rad_s, 0.5 * dt);
+            closing.drag_torque_N_m(p.radius_m[i], at, p.angular_velocity_rad_s[i]),
+            p.velocity_m_s[i], d.velocity_m_s, p.angular_velocity_rad_s[i],
+            d.angular_velocity_rad_s, 0.5 * dt);
       }
       p.velocity_m_s[i] = d.velocity_m_s;
       p.angular_velocity_rad_s[i] = d.angular_velocity_rad_s;

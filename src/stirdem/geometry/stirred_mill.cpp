@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <type_traits>
@@ -123,6 +124,22 @@ ViewBox StirredMill::chamber_box() const {
 }
 
 namespace {
+
+// Slotted disc k's mesh, or the flight's (k < 0), in the mill's frame; each from half the
+// shaft's radius, inside the shaft, so that no gap opens at the root.
+SurfaceMesh generated_mesh(const StirredMill& m, int k) {
+  const double rs = 0.5 * m.shaft_diameter_m;
+  const double top = m.chamber_height_m;
+  if (k < 0)
+    return flight_mesh(
+        {0.5 * rs, m.tip_radius_m(), m.flight_thickness_m, top - m.first_flight_from_top_m,
+         m.flight_pitch_m, m.flight_turns, m.flight_hand},
+        m.segments);
+  return disc_mesh({0.5 * rs, m.tip_radius_m(), m.disc_thickness_m, top - m.disc_depth_m(k),
+                    m.disc_holes, 0.5 * m.hole_inner_diameter_m, 0.5 * m.hole_outer_diameter_m,
+                    m.hole_angle_rad, k * m.hole_phase_rad},
+                   m.segments);
+}
 
 // The first problem of the counter-pins: out of the chamber, or in the way of the stirrer
 // (where a row's height meets a stirrer pin's, it must end outside the pins' sweep; anywhere,
@@ -271,6 +288,16 @@ std::string stirred_mill_problem(const StirredMill& m) {
   if (m.counter_pin_rows > 0)
     if (std::string problem = counter_pin_problem(m); !problem.empty()) return problem;
   if (m.stirrer == StirrerKind::mesh) return mesh_stirrer_problem(m);
+  // (About 20 triangles per sector of a generated part's grid: its faces, rims and walls.)
+  double triangles = 0.0;
+  if (m.disc_holes > 0)
+    triangles += 20.0 * m.disc_count * std::max<double>(m.segments, 6.0 * m.disc_holes);
+  if (m.stirrer == StirrerKind::screw) triangles += 20.0 * m.segments * m.flight_turns;
+  if (triangles > kMostGeneratedTriangles)
+    return fmt::format(
+        "the generated meshes would hold about {:.3g} triangles, more than {:g}: fewer "
+        "segments, slotted discs or turns",
+        triangles, kMostGeneratedTriangles);
   const double chamber_radius = 0.5 * m.chamber_diameter_m;
   if (m.shaft_length_m > m.chamber_height_m)
     return fmt::format("the shaft ({:g} m) is longer than the chamber is high ({:g} m)",
@@ -286,16 +313,17 @@ std::string stirred_mill_problem(const StirredMill& m) {
                                                          : "the flight hits",
                        m.stirrer == StirrerKind::screw ? "it sweeps" : "they sweep", sweep,
                        chamber_radius);
-  switch (m.stirrer) {
-    case StirrerKind::pins:
-      return pins_problem(m);
-    case StirrerKind::discs:
-      return discs_problem(m);
-    case StirrerKind::screw:
-      return screw_problem(m);
-    case StirrerKind::mesh:
-      break;
-  }
+  const std::string problem = m.stirrer == StirrerKind::pins    ? pins_problem(m)
+                              : m.stirrer == StirrerKind::discs ? discs_problem(m)
+                                                                : screw_problem(m);
+  if (!problem.empty()) return problem;
+  // (Parts too thin, or slots too narrow, for their triangles to have an area.)
+  if (m.disc_holes > 0)
+    if (const std::string p = mesh_problem(generated_mesh(m, 0)); !p.empty())
+      return "the slotted discs cannot be meshed (" + p + "): thicker discs, wider slots or lands";
+  if (m.stirrer == StirrerKind::screw)
+    if (const std::string p = mesh_problem(generated_mesh(m, -1)); !p.empty())
+      return "the flight cannot be meshed (" + p + "): a thicker or wider flight";
   return {};
 }
 
@@ -316,8 +344,8 @@ void add_stirrer(const StirredMill& m, MillGeometry& g) {
     part("stirrer", *m.stirrer_mesh);
     return;
   }
-  const double rs = 0.5 * m.shaft_diameter_m;
-  part("shaft", FiniteCylinder{{0, 0, top - m.shaft_length_m}, {0, 0, top}, rs});
+  part("shaft",
+       FiniteCylinder{{0, 0, top - m.shaft_length_m}, {0, 0, top}, 0.5 * m.shaft_diameter_m});
   for (int k = 0; k < m.pin_count; ++k) {
     const double angle = k * m.pin_phase_rad;
     const Vec3 along{std::cos(angle), std::sin(angle), 0.0};
@@ -334,24 +362,10 @@ void add_stirrer(const StirredMill& m, MillGeometry& g) {
       part(name, FiniteCylinder{{0, 0, z - half}, {0, 0, z + half}, m.tip_radius_m()});
       continue;
     }
-    // (From half the shaft's radius: the disc's bore is inside the shaft, no gap at the root.)
-    const DiscPart disc{0.5 * rs,
-                        m.tip_radius_m(),
-                        m.disc_thickness_m,
-                        z,
-                        m.disc_holes,
-                        0.5 * m.hole_inner_diameter_m,
-                        0.5 * m.hole_outer_diameter_m,
-                        m.hole_angle_rad,
-                        k * m.hole_phase_rad};
-    part(name, generated(disc_mesh(disc, m.segments), "the generated " + name));
+    part(name, generated(generated_mesh(m, k), "the generated " + name));
   }
-  if (m.stirrer == StirrerKind::screw) {
-    const FlightPart flight{
-        0.5 * rs,         m.tip_radius_m(), m.flight_thickness_m, top - m.first_flight_from_top_m,
-        m.flight_pitch_m, m.flight_turns,   m.flight_hand};
-    part("flight", generated(flight_mesh(flight, m.segments), "the generated flight"));
-  }
+  if (m.stirrer == StirrerKind::screw)
+    part("flight", generated(generated_mesh(m, -1), "the generated flight"));
 }
 
 // The shape turned from the mill's frame into the world.

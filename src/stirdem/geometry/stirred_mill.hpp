@@ -111,6 +111,10 @@ struct StirredMill {
   ViewBox chamber_box() const;
 };
 
+// The most triangles a mill's generated parts (slotted discs, a flight) may hold (about 200
+// MB of contact mesh): a case asking for more is refused before they are made.
+inline constexpr double kMostGeneratedTriangles = 1e6;
+
 // The first geometric problem found, in words ("pin 4 reaches below the floor ..."), or
 // empty when the mill can be built.
 std::string stirred_mill_problem(const StirredMill& mill);

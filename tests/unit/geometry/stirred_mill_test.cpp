@@ -237,6 +237,18 @@ TEST(StirredMill, ScrewFlightOnTheShaft) {
   tight.flight_pitch_m = 0.005;
   EXPECT_NE(stirred_mill_problem(tight).find("the flight's turns hit each other"),
             std::string::npos);
+  StirredMill foil = m;
+  foil.flight_thickness_m = 1e-300;
+  EXPECT_NE(stirred_mill_problem(foil).find("the flight cannot be meshed (triangle"),
+            std::string::npos)
+      << stirred_mill_problem(foil);
+  StirredMill endless = m;
+  endless.chamber_height_m = endless.shaft_length_m = 1e6;
+  endless.flight_turns = 1e9;
+  EXPECT_NE(stirred_mill_problem(endless).find("the generated meshes would hold about 1.28e+12 "
+                                               "triangles, more than 1e+06"),
+            std::string::npos)
+      << stirred_mill_problem(endless);
   StirredMill deep = m;
   deep.flight_turns = 5;  // (ends 0.4 m down)
   EXPECT_NE(
@@ -281,7 +293,8 @@ TEST(StirredMill, HorizontalIsTheVerticalTurned) {
   // The lab mill's first pin, along +x of the mill's frame, points down in the world.
   StirredMill h = lab_mill();
   h.horizontal = true;
-  const auto& pin = std::get<FiniteCylinder>(build_stirred_mill(h).shapes[4].geometry);
+  const MillGeometry turned = build_stirred_mill(h);
+  const auto& pin = std::get<FiniteCylinder>(turned.shapes[4].geometry);
   EXPECT_NEAR(pin.end_m.z - pin.start_m.z, -0.120, 1e-12);
   EXPECT_NEAR(pin.start_m.x, 0.224 - 0.08325, 1e-12);
 }
