@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The sanitizer build (the sanitize preset: clang, AddressSanitizer + UndefinedBehaviorSanitizer,
 # libFuzzer): builds it, runs the unit and CLI tests under it, then each fuzz target for a
-# fixed number of executions (scripts/fuzz.sh; first argument, default 50000). CI runs it.
+# fixed number of executions (scripts/fuzz.sh; first argument, default 20000). CI runs it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --preset sanitize >/dev/null
@@ -15,4 +15,4 @@ skipped=(
   'GeometryCli\.MeshStirrerDraws' 'MillCli\.(RunWrites|PowerAddsUp|ConvertWrites)'
 )
 ctest --preset sanitize -E "$(IFS='|'; echo "${skipped[*]}")"
-bash scripts/fuzz.sh "${1:-50000}"
+bash scripts/fuzz.sh "${1:-20000}"

@@ -6,6 +6,9 @@ function(stirdem_add_test source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE stirdem::app GTest::gtest_main stirdem_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # The tests' own code needs no -O3 (what they time and run is the library's): -O1 builds
+  # them in about half the time.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   target_compile_definitions(${name} PRIVATE
     STIRDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     STIRDEM_EXECUTABLE="$<TARGET_FILE:stirdem>"

@@ -21,14 +21,17 @@
 namespace stirdem {
 namespace {
 
-// A scene of one bead of radius r and density rho_p at rest at height z0 (a floor at z = 0),
-// the given [slurry] table, run for `duration` s at `dt`.
+// A scene of one bead of radius r and density rho_p at height z0 (a floor at z = 0), at rest or
+// moving along x at v0, under gravity or not, the given [slurry] table, run for `duration` s at
+// `dt`.
 SceneCase one_bead(double r, double rho_p, double z0, double duration, double dt,
-                   const std::string& slurry) {
-  const std::string text = fmt::format(R"(
+                   const std::string& slurry, double v0 = 0.0, bool gravity = true) {
+  const std::string text =
+      fmt::format(R"(
 [run]
 duration_s = {}
 time_step_s = {}
+gravity_m_s2 = [0, 0, {}]
 
 [[material]]
 name = "bead"
@@ -49,13 +52,14 @@ material = "steel"
 
 [[particle]]
 position_m = [0, 0, {}]
+velocity_m_s = [{}, 0, 0]
 radius_m = {}
 material = "bead"
 
 [slurry]
 {}
 )",
-                                       duration, dt, rho_p, z0, r, slurry);
+                  duration, dt, gravity ? -9.81 : 0.0, rho_p, z0, v0, r, slurry);
   return parse_scene_case(text, "slurry_scene.toml");
 }
 
@@ -160,43 +164,13 @@ TEST(Slurry, ASqueezeFilmThinsExponentially) {
 }
 
 // A bead sliding at v0 along a floor at the gap h, no gravity (the squeeze film has nothing
-// to do), through a film with or without its shear part; simulated for `duration` s.
+// to do), through a film with or without its shear part.
 SceneCase sliding_bead(double r, double h, double v0, double mu, double duration, bool shear) {
-  return parse_scene_case(fmt::format(R"(
-[run]
-duration_s = {}
-time_step_s = 1e-6
-gravity_m_s2 = [0, 0, 0]
-
-[[material]]
-name = "bead"
-density_kg_m3 = 4000
-
-[contact]
-normal_stiffness_N_m = 1e3
-
-[[shape]]
-kind = "plane"
-point_m = [0, 0, 0]
-normal = [0, 0, 1]
-material = "bead"
-
-[[particle]]
-position_m = [0, 0, {}]
-velocity_m_s = [{}, 0, 0]
-radius_m = {}
-material = "bead"
-
-[slurry]
-density_kg_m3 = 1000
-viscosity_Pa_s = {}
-drag = "none"
-film_gap_m = {}
-roughness_m = 1e-6
-tangential_films = {}
-)",
-                                      duration, r + h, v0, r, mu, 2 * h, shear),
-                          "sliding_bead.toml");
+  return one_bead(r, 4000, r + h, duration, 1e-6,
+                  fmt::format("density_kg_m3 = 1000\nviscosity_Pa_s = {}\ndrag = \"none\"\n"
+                              "film_gap_m = {}\nroughness_m = 1e-6\ntangential_films = {}",
+                              mu, 2 * h, shear),
+                  v0, false);
 }
 
 TEST(Slurry, AShearFilmBringsASlidingBeadToRolling) {

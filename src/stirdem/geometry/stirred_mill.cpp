@@ -141,9 +141,8 @@ SurfaceMesh generated_mesh(const StirredMill& m, int k) {
                    m.segments);
 }
 
-// The first problem of the counter-pins: out of the chamber, or in the way of the stirrer
-// (where a row's height meets a stirrer pin's, it must end outside the pins' sweep; anywhere,
-// outside the shaft and a mesh stirrer's reach).
+// The first problem of the counter-pins: out of the chamber, or in the way of the stirrer (a
+// row must end outside what the stirrer sweeps at its height, and outside the shaft).
 std::string counter_pin_problem(const StirredMill& m) {
   const double chamber_radius = 0.5 * m.chamber_diameter_m;
   const double inner = chamber_radius - m.counter_pin_length_m;
@@ -205,6 +204,22 @@ std::string mesh_stirrer_problem(const StirredMill& m) {
   return {};
 }
 
+// The first of `count` parts on the shaft (part k centred first + k spacing below the top,
+// `extent` along the axis) that is off the shaft's end or out of the top, in words.
+std::string along_shaft_problem(const StirredMill& m, const char* part, int count, double first,
+                                double spacing, double extent) {
+  for (int k = 0; k < count; ++k) {
+    const double depth = first + k * spacing;
+    if (depth + 0.5 * extent > m.shaft_length_m)
+      return fmt::format(
+          "{} {} (centre {:g} m below the top) is not on the shaft, which reaches {:g} m down",
+          part, k + 1, depth, m.shaft_length_m);
+    if (depth - 0.5 * extent < 0.0)
+      return fmt::format("{} {} sticks out of the top of the chamber", part, k + 1);
+  }
+  return {};
+}
+
 std::string pins_problem(const StirredMill& m) {
   if (m.pin_count > 0 && m.pin_length_m <= m.shaft_diameter_m)
     return fmt::format("the pins ({:g} m long) do not reach out of the shaft ({:g} m across)",
@@ -214,17 +229,8 @@ std::string pins_problem(const StirredMill& m) {
         "the pins hit each other: {:g} m between pin centres is less than the pin "
         "diameter {:g} m",
         m.pin_spacing_m, m.pin_diameter_m);
-  for (int k = 0; k < m.pin_count; ++k) {
-    const double depth = m.pin_depth_m(k);
-    if (depth + 0.5 * m.pin_diameter_m > m.shaft_length_m)
-      return fmt::format(
-          "pin {} (centre {:g} m below the top) is not on the shaft, which reaches "
-          "{:g} m down",
-          k + 1, depth, m.shaft_length_m);
-    if (depth - 0.5 * m.pin_diameter_m < 0.0)
-      return fmt::format("pin {} sticks out of the top of the chamber", k + 1);
-  }
-  return {};
+  return along_shaft_problem(m, "pin", m.pin_count, m.first_pin_from_top_m, m.pin_spacing_m,
+                             m.pin_diameter_m);
 }
 
 std::string discs_problem(const StirredMill& m) {
@@ -236,16 +242,10 @@ std::string discs_problem(const StirredMill& m) {
         "the discs hit each other: {:g} m between disc centres is not more than "
         "their thickness {:g} m",
         m.disc_spacing_m, m.disc_thickness_m);
-  for (int k = 0; k < m.disc_count; ++k) {
-    const double depth = m.disc_depth_m(k);
-    if (depth + 0.5 * m.disc_thickness_m > m.shaft_length_m)
-      return fmt::format(
-          "disc {} (centre {:g} m below the top) is not on the shaft, which reaches "
-          "{:g} m down",
-          k + 1, depth, m.shaft_length_m);
-    if (depth - 0.5 * m.disc_thickness_m < 0.0)
-      return fmt::format("disc {} sticks out of the top of the chamber", k + 1);
-  }
+  if (std::string p = along_shaft_problem(m, "disc", m.disc_count, m.first_disc_from_top_m,
+                                          m.disc_spacing_m, m.disc_thickness_m);
+      !p.empty())
+    return p;
   if (m.disc_holes == 0) return {};
   if (!(m.shaft_diameter_m < m.hole_inner_diameter_m &&
         m.hole_inner_diameter_m < m.hole_outer_diameter_m &&
