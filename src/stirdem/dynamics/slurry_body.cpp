@@ -89,4 +89,17 @@ double VoidageGrid::voidage_at(const Vec3& x) const {
   return voidage_[static_cast<std::size_t>((c[0] * dims_[1] + c[1]) * dims_[2] + c[2])];
 }
 
+SlurryBody::FlowAt SlurryBody::swirl_at(const Vec3& d, const Vec3& radial, double rho_v) const {
+  const FluidFlow& flow = settings->flow;
+  // (The table's swirl is in the group's sense at its reference speed: signed, scaled.)
+  const double scale = flow_speed_rad_s / std::abs(flow.reference_speed_rad_s);
+  const double r = norm(radial);
+  if (!(r > 1e-12) || scale == 0.0) return {};
+  const SwirlTable::Sample s = flow.swirl->at(r, dot(d, flow.axis));
+  const double u = s.u_m_s * scale;
+  // The axial vorticity of a swirl is u / r + du/dr (2 Omega for a solid body).
+  return {cross(flow.axis, radial) * (u / r), flow.axis * (0.5 * (u / r + s.du_dr_1_s * scale)),
+          radial * (-rho_v * u * u / (r * r))};
+}
+
 }  // namespace stirdem

@@ -93,16 +93,11 @@ struct SlurryBody {
     if (flow.kind == FluidFlow::Kind::solid_body)
       return {cross(flow.axis * flow_speed_rad_s, radial), flow.axis * flow_speed_rad_s,
               radial * (-rho_v * flow_speed_rad_s * flow_speed_rad_s)};
-    // (The table's swirl is in the group's sense at its reference speed: signed, scaled.)
-    const double scale = flow_speed_rad_s / std::abs(flow.reference_speed_rad_s);
-    const double r = norm(radial);
-    if (!(r > 1e-12) || scale == 0.0) return {};
-    const SwirlTable::Sample s = flow.swirl->at(r, dot(d, flow.axis));
-    const double u = s.u_m_s * scale;
-    // The axial vorticity of a swirl is u / r + du/dr (2 Omega for a solid body).
-    return {cross(flow.axis, radial) * (u / r), flow.axis * (0.5 * (u / r + s.du_dr_1_s * scale)),
-            radial * (-rho_v * u * u / (r * r))};
+    return swirl_at(d, radial, rho_v);
   }
+  // A table's swirl at d from the axis point, `radial` from the axis (out of line: the solid
+  // body's flow above stays small enough to inline in the kick).
+  FlowAt swirl_at(const Vec3& d, const Vec3& radial, double rho_v) const;
 
   // The drag force and torque on a bead of drag coefficient beta at (v, w), the flow `at`.
   Vec3 drag_N(double drag_coefficient, const FlowAt& at, const Vec3& v) const {

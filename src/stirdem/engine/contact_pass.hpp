@@ -406,15 +406,17 @@ inline void pair_films(const ContactPassInputs& in, std::size_t c, ChunkResults&
     }
     const FilmOutcome film =
         film_force(films, radius[i] * radius[j] / touch, dist - touch, n, v, in.dt);
-    // (The shear force's torques, at the gap; the squeeze force, along n, has none.)
-    const Vec3 ti = films.tangential ? cross(n * -radius[i], film.force_on_i_N) : Vec3{};
-    const Vec3 tj = films.tangential ? cross(n * -radius[j], film.force_on_i_N) : Vec3{};
     dissipated_J += film.dissipated_J;
     in.force[i] += film.force_on_i_N;
-    in.torque[i] += ti;
+    // (The shear force's torques, at the gap; the squeeze force, along n, has none.)
+    Vec3 tj{};
+    if (films.tangential) {
+      in.torque[i] += cross(n * -radius[i], film.force_on_i_N);
+      tj = cross(n * -radius[j], film.force_on_i_N);
+    }
     if (j >= lo && j < hi) {
       in.force[j] -= film.force_on_i_N;
-      in.torque[j] += tj;
+      if (films.tangential) in.torque[j] += tj;
     } else {
       buf.spills[in.schedule.chunk_of_particle(j) - first_target].push_back(
           {j, -film.force_on_i_N, tj});
