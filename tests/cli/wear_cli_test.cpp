@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "stirdem/core/constants.hpp"
 #include "support/cli.hpp"
 
 namespace stirdem {
@@ -126,10 +127,10 @@ TEST(WearCli, AMeshsMapHasACellPerTriangleAndAddsUp) {
     for (const auto& row : rows) area += num(row, "area_m2");
     // Faces 2 pi (R^2 - (r/2)^2) less 3 slots of 60 degrees between 8 and 18 mm, rims and
     // slot walls 4 mm high; the polygons' chords 0.3 % inside the circles.
-    const double faces = 2 * (M_PI * (0.022 * 0.022 - 0.0025 * 0.0025) -
-                              3 * (M_PI / 6) * (0.018 * 0.018 - 0.008 * 0.008));
+    const double faces = 2 * (pi * (0.022 * 0.022 - 0.0025 * 0.0025) -
+                              3 * (pi / 6) * (0.018 * 0.018 - 0.008 * 0.008));
     const double walls =
-        0.004 * (2 * M_PI * (0.022 + 0.0025) + 3 * ((M_PI / 3) * (0.018 + 0.008) + 2 * 0.010));
+        0.004 * (2 * pi * (0.022 + 0.0025) + 3 * ((pi / 3) * (0.018 + 0.008) + 2 * 0.010));
     EXPECT_NEAR(area, faces + walls, 0.005 * (faces + walls)) << name;
     EXPECT_NEAR(column_integral(csv, "dissipation_W_m2", "area_m2"),
                 s["dissipation_W"]["total"].get<double>(), 1e-6 * dissipation)
