@@ -13,6 +13,7 @@ packages=(
   zlib1g-dev                     # checkpoints (CRC-32)
   libassimp-dev                  # triangle meshes (STL and the other formats Assimp reads)
   libopenmpi-dev openmpi-bin     # sweeps over MPI ranks (optional at build time)
+  liggghts                       # cross-validation: the exported decks run (tests/cli/export_cli_test, validation/)
   python3                        # the layer check (scripts/check_layers.py), scripts/*.py
   python3-matplotlib             # figures (python/stirdem_figures.py)
   python3-pandas python3-pytest  # the Python reader (python/stirdem) and its tests

@@ -72,7 +72,7 @@ stirdem_layer(output
           stirdem/output/vtk_frames.cpp stirdem/output/html_report.cpp stirdem/output/figures.cpp stirdem/output/summary_json.cpp
           stirdem/output/scene_files.cpp stirdem/output/mill_files.cpp
           stirdem/output/field_files.cpp stirdem/output/checkpoint_file.cpp
-          stirdem/output/mesh_writer.cpp
+          stirdem/output/mesh_writer.cpp stirdem/output/liggghts_deck.cpp
   LINKS stirdem::analyze PUBLIC_DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(stirdem_output
   PRIVATE STIRDEM_FIGURES_SCRIPT="${PROJECT_SOURCE_DIR}/python/stirdem_figures.py"
@@ -80,7 +80,7 @@ target_compile_definitions(stirdem_output
 target_link_libraries(stirdem_output PRIVATE ZLIB::ZLIB assimp::assimp)
 stirdem_layer(app SOURCES stirdem/app/scene_job.cpp stirdem/app/mill_job.cpp stirdem/app/lab_jobs.cpp
               stirdem/app/wear_jobs.cpp stirdem/app/sweep.cpp stirdem/app/calibration.cpp
-              stirdem/app/report_job.cpp stirdem/app/geometry_job.cpp
+              stirdem/app/report_job.cpp stirdem/app/geometry_job.cpp stirdem/app/export_job.cpp
               LINKS stirdem::output stirdem::lab)
 
 # The build fails on an include that goes up (or across) the layers.
@@ -113,6 +113,7 @@ add_executable(stirdem cli/main.cpp cli/run_command.cpp cli/check_command.cpp
                cli/convert_command.cpp cli/lab_command.cpp cli/compare_command.cpp cli/keys_command.cpp
                cli/wear_command.cpp cli/sweep_command.cpp cli/point_runs.cpp
                cli/calibrate_command.cpp cli/report_command.cpp cli/geometry_command.cpp
+               cli/export_command.cpp
                ${CMAKE_CURRENT_BINARY_DIR}/default_case.cpp)
 target_include_directories(stirdem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stirdem PRIVATE stirdem::app CLI11::CLI11 stirdem_warnings)

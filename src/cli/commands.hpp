@@ -81,5 +81,6 @@ void add_sweep_command(CLI::App& app, int& exit_status);
 void add_calibrate_command(CLI::App& app, int& exit_status);
 void add_report_command(CLI::App& app, int& exit_status);
 void add_geometry_command(CLI::App& app, int& exit_status);
+void add_export_command(CLI::App& app, int& exit_status);
 
 }  // namespace stirdem::cli

@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   stirdem::cli::add_calibrate_command(app, exit_status);
   stirdem::cli::add_report_command(app, exit_status);
   stirdem::cli::add_geometry_command(app, exit_status);
+  stirdem::cli::add_export_command(app, exit_status);
   struct Deliver {
     ~Deliver() { stirdem::cli::deliver_deferred_signals(); }
   } deliver;  // on every way out

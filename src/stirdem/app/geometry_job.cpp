@@ -57,21 +57,7 @@ JobReport geometry_job(const GeometryOptions& o) {
   } else {
     const SceneCase c = parse_scene_case(given.text, given.source);
     setup = c.setup;
-    if (c.bounds_m) {
-      t.box = {c.bounds_m->first, c.bounds_m->second};
-    } else {
-      // Around the particles, ten of the largest radii beyond them.
-      Vec3 lo = c.particles.front().position_m, hi = lo;
-      double r = 0.0;
-      for (const ParticleInit& p : c.particles) {
-        lo = {std::min(lo.x, p.position_m.x), std::min(lo.y, p.position_m.y),
-              std::min(lo.z, p.position_m.z)};
-        hi = {std::max(hi.x, p.position_m.x), std::max(hi.y, p.position_m.y),
-              std::max(hi.z, p.position_m.z)};
-        r = std::max(r, p.radius_m);
-      }
-      t.box = {lo - Vec3{10 * r, 10 * r, 10 * r}, hi + Vec3{10 * r, 10 * r, 10 * r}};
-    }
+    t.box = scene_box(c);
   }
   t.segments = o.segments;
   const std::filesystem::path dir =

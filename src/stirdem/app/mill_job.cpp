@@ -662,7 +662,7 @@ std::unique_ptr<Simulation> mill_simulation(const MillCase& c, double factor, do
   return sim;
 }
 
-void fill_mill(Simulation& sim, const MillCase& c) {
+std::vector<ParticleInit> mill_fill(const MillCase& c) {
   struct Item {
     double diameter_m;
     int material;
@@ -689,8 +689,14 @@ void fill_mill(Simulation& sim, const MillCase& c) {
         "{}: cannot place the charge: {} of its {} particles fit in the chamber, clear of the "
         "stirrer, in loose layers (fewer or smaller particles, or a larger chamber)",
         c.source, sites.size(), items.size()));
+  std::vector<ParticleInit> out;
   for (std::size_t k = 0; k < items.size(); ++k)
-    sim.add_particle({sites[k], {}, {}, 0.5 * items[k].diameter_m, items[k].material});
+    out.push_back({sites[k], {}, {}, 0.5 * items[k].diameter_m, items[k].material});
+  return out;
+}
+
+void fill_mill(Simulation& sim, const MillCase& c) {
+  for (const ParticleInit& p : mill_fill(c)) sim.add_particle(p);
 }
 
 double MillCost::least_wall_s() const {

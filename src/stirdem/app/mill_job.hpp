@@ -19,6 +19,7 @@ namespace stirdem {
 // The stages of a mill run, each a plain function of the simulation.
 // Fill: the charge on a hexagonal close packing of the largest diameter, lowest sites first,
 // clear of the stirrer, in a random order of particles (from the case's seed).
+std::vector<ParticleInit> mill_fill(const MillCase& c);
 void fill_mill(Simulation& sim, const MillCase& c);
 
 // The simulation of a mill case at `factor` times its stiffness with the step `time_step_s`:

@@ -254,4 +254,18 @@ std::string resolved_case_toml(const SceneCase& c) {
                        {"output.energy_interval_s", fmt::format("{}", c.energy_interval_s)}});
 }
 
+ViewBox scene_box(const SceneCase& c) {
+  if (c.bounds_m) return {c.bounds_m->first, c.bounds_m->second};
+  Vec3 lo = c.particles.front().position_m, hi = lo;
+  double r = 0.0;
+  for (const ParticleInit& p : c.particles) {
+    lo = {std::min(lo.x, p.position_m.x), std::min(lo.y, p.position_m.y),
+          std::min(lo.z, p.position_m.z)};
+    hi = {std::max(hi.x, p.position_m.x), std::max(hi.y, p.position_m.y),
+          std::max(hi.z, p.position_m.z)};
+    r = std::max(r, p.radius_m);
+  }
+  return {lo - Vec3{10 * r, 10 * r, 10 * r}, hi + Vec3{10 * r, 10 * r, 10 * r}};
+}
+
 }  // namespace stirdem

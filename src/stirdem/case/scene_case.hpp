@@ -10,6 +10,7 @@
 #include "stirdem/case/option_table.hpp"
 #include "stirdem/case/slurry_options.hpp"
 #include "stirdem/dynamics/time_step.hpp"
+#include "stirdem/geometry/surface_mesh.hpp"
 #include "stirdem/particles/particle_store.hpp"
 #include "stirdem/scene/scene.hpp"
 
@@ -46,6 +47,10 @@ void check_step_count(double duration_s, double time_step_s, const OptionValues&
                       const std::string& key, bool at_least_one = false);
 
 SceneCase parse_scene_case(std::string_view toml_text, const std::string& source);
+
+// The box a scene is drawn or exported in: its bounds when given, else around the particles,
+// ten of the largest radii beyond them.
+ViewBox scene_box(const SceneCase& c);
 SceneCase read_scene_case(const std::string& path);
 
 // The case as TOML with every option as used (what `case.resolved.toml` holds).

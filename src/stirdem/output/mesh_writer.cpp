@@ -12,7 +12,11 @@
 
 namespace stirdem {
 
-void write_stl(const std::filesystem::path& path, const SurfaceMesh& mesh) {
+namespace {
+
+// Assimp's exporter in the format `format_id` ("stlb", "stl"); `what` names the output in an
+// error.
+std::string exported_stl(const SurfaceMesh& mesh, const char* format_id, const std::string& what) {
   // A scene of one mesh in one node with one material, as the exporter needs; the scene's
   // destructor frees what is given it (allocated with new, as Assimp's own importers do).
   aiScene scene;
@@ -39,11 +43,21 @@ void write_stl(const std::filesystem::path& path, const SurfaceMesh& mesh) {
         new unsigned[3]{mesh.triangles[f][0], mesh.triangles[f][1], mesh.triangles[f][2]};
   }
   Assimp::Exporter exporter;
-  const aiExportDataBlob* blob = exporter.ExportToBlob(&scene, "stlb");
+  const aiExportDataBlob* blob = exporter.ExportToBlob(&scene, format_id);
   if (blob == nullptr)
     throw std::runtime_error(
-        fmt::format("{}: the STL exporter failed ({})", path.string(), exporter.GetErrorString()));
-  write_whole_file(path, std::string_view(static_cast<const char*>(blob->data), blob->size));
+        fmt::format("{}: the STL exporter failed ({})", what, exporter.GetErrorString()));
+  return std::string(static_cast<const char*>(blob->data), blob->size);
+}
+
+}  // namespace
+
+void write_stl(const std::filesystem::path& path, const SurfaceMesh& mesh) {
+  write_whole_file(path, exported_stl(mesh, "stlb", path.string()));
+}
+
+std::string ascii_stl(const SurfaceMesh& mesh) {
+  return exported_stl(mesh, "stl", "ASCII STL");
 }
 
 }  // namespace stirdem

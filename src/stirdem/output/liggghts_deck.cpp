@@ -1,0 +1,435 @@
+// SPDX-License-Identifier: MIT
+#include "stirdem/output/liggghts_deck.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "stirdem/core/constants.hpp"
+#include "stirdem/core/error.hpp"
+#include "stirdem/output/mesh_writer.hpp"
+
+namespace stirdem {
+
+namespace {
+
+double mass_kg(const ParticleInit& p, const std::vector<Material>& materials) {
+  return materials[static_cast<std::size_t>(p.material)].density_kg_m3 * 4.0 / 3.0 * pi *
+         p.radius_m * p.radius_m * p.radius_m;
+}
+
+// An atom type: a material's particles of one mass bin, or a surfaces' material.
+struct AtomType {
+  int material = 0;
+  bool wall = false;
+  double mass_kg = 0.0;  // a particle type's mass for its dashpots (its bin's)
+  double radius_m = 0.0;
+};
+
+// The types of the particles (each material binned by sqrt(mass), which the linear dashpot
+// goes with) and the index of each particle's type.
+struct Typing {
+  std::vector<AtomType> types;
+  std::vector<int> particle_type;  // 0-based
+  double largest_error = 0.0;      // |sqrt(m / m_bin) - 1|, over the particles
+};
+
+bool any_linear(const ContactTable& t, int material) {
+  for (int k = 0; k < t.material_count(); ++k)
+    if (t.get(material, k).law == NormalLaw::linear) return true;
+  return false;
+}
+
+Typing particle_types(const LiggghtsDeckInput& in) {
+  Typing out;
+  out.particle_type.assign(in.particles.size(), -1);
+  const auto& mats = in.setup.materials;
+  for (int m = 0; m < static_cast<int>(mats.size()); ++m) {
+    std::vector<std::size_t> own;
+    for (std::size_t i = 0; i < in.particles.size(); ++i)
+      if (in.particles[i].material == m) own.push_back(i);
+    if (own.empty()) continue;
+    double lo = INFINITY, hi = 0.0;
+    for (std::size_t i : own) {
+      const double s = std::sqrt(mass_kg(in.particles[i], mats));
+      lo = std::min(lo, s);
+      hi = std::max(hi, s);
+    }
+    const int bins = any_linear(in.setup.contacts, m) && hi > lo ? std::max(1, in.size_bins) : 1;
+    std::vector<double> bin_lo(static_cast<std::size_t>(bins), INFINITY),
+        bin_hi(static_cast<std::size_t>(bins), 0.0);
+    std::vector<double> radius_sum(static_cast<std::size_t>(bins), 0.0);
+    std::vector<int> count(static_cast<std::size_t>(bins), 0);
+    std::vector<int> bin_of(own.size());
+    for (std::size_t k = 0; k < own.size(); ++k) {
+      const double s = std::sqrt(mass_kg(in.particles[own[k]], mats));
+      const int b = hi > lo ? std::min(bins - 1, static_cast<int>((s - lo) / (hi - lo) * bins)) : 0;
+      bin_of[k] = b;
+      const auto ub = static_cast<std::size_t>(b);
+      bin_lo[ub] = std::min(bin_lo[ub], s);
+      bin_hi[ub] = std::max(bin_hi[ub], s);
+      radius_sum[ub] += in.particles[own[k]].radius_m;
+      ++count[ub];
+    }
+    // Empty bins get no type; the others are numbered in order.
+    std::vector<int> type_of_bin(static_cast<std::size_t>(bins), -1);
+    for (int b = 0; b < bins; ++b) {
+      const auto ub = static_cast<std::size_t>(b);
+      if (count[ub] == 0) continue;
+      type_of_bin[ub] = static_cast<int>(out.types.size());
+      // The middle of the bin's sqrt(mass): the dashpot of every particle in it within half
+      // the bin's width of its own.
+      const double s = 0.5 * (bin_lo[ub] + bin_hi[ub]);
+      out.types.push_back({m, false, s * s, radius_sum[ub] / count[ub]});
+    }
+    for (std::size_t k = 0; k < own.size(); ++k) {
+      const int t = type_of_bin[static_cast<std::size_t>(bin_of[k])];
+      out.particle_type[own[k]] = t;
+      if (!any_linear(in.setup.contacts, m)) continue;  // Hertz's dashpot takes m* itself
+      const double s = std::sqrt(mass_kg(in.particles[own[k]], mats));
+      out.largest_error =
+          std::max(out.largest_error,
+                   std::abs(s / std::sqrt(out.types[static_cast<std::size_t>(t)].mass_kg) - 1.0));
+    }
+  }
+  return out;
+}
+
+bool axis_aligned(const Vec3& u, int& axis) {
+  const double c[3] = {u.x, u.y, u.z};
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(std::abs(c[k]) - 1.0) < 1e-12) {
+      axis = k;
+      return true;
+    }
+  return false;
+}
+
+double component(const Vec3& v, int axis) {
+  return axis == 0 ? v.x : axis == 1 ? v.y : v.z;
+}
+
+// A static plane or cylinder shell along a coordinate axis: a LIGGGHTS primitive wall's
+// arguments ("zplane 0.0"); empty when there is none for the shape.
+std::string primitive_wall(const Shape& s) {
+  static constexpr const char* names = "xyz";
+  if (s.group >= 0) return {};
+  int a = 0;
+  if (const auto* p = std::get_if<Plane>(&s.geometry); p != nullptr && axis_aligned(p->normal, a))
+    return fmt::format("{}plane {:.17g}", names[a], component(p->point_m, a));
+  if (const auto* c = std::get_if<CylinderShell>(&s.geometry);
+      c != nullptr && axis_aligned(c->axis, a)) {
+    const int u = (a + 1) % 3, v = (a + 2) % 3;
+    const int first = std::min(u, v), second = std::max(u, v);
+    return fmt::format("{}cylinder {:.17g} {:.17g} {:.17g}", names[a], c->radius_m,
+                       component(c->axis_point_m, first), component(c->axis_point_m, second));
+  }
+  return {};
+}
+
+// A (types x types) matrix, row by row, for `fix property/global ... peratomtypepair`.
+template <class F>
+std::string type_matrix(const std::string& fix, const std::string& property, int n, F value) {
+  std::string out =
+      fmt::format("fix {} all property/global {} peratomtypepair {}", fix, property, n);
+  for (int i = 0; i < n; ++i) {
+    out += " &\n   ";
+    for (int j = 0; j < n; ++j) out += fmt::format(" {:.10g}", value(i, j));
+  }
+  return out + "\n";
+}
+
+}  // namespace
+
+LiggghtsDeck liggghts_deck(const LiggghtsDeckInput& in) {
+  if (in.particles.empty()) throw InputError(in.source + ": a LIGGGHTS deck needs particles");
+  LiggghtsDeck deck;
+  const auto& mats = in.setup.materials;
+  const ContactTable& table = in.setup.contacts;
+  Typing typing = particle_types(in);
+  deck.damping_binning_error = typing.largest_error;
+  const int particle_types_n = static_cast<int>(typing.types.size());
+  // A wall type per material of a surface, in the order the surfaces name them.
+  std::map<int, int> wall_type_of_material;
+  for (const Shape& s : in.setup.shapes)
+    if (!wall_type_of_material.contains(s.material)) {
+      wall_type_of_material[s.material] = static_cast<int>(typing.types.size());
+      typing.types.push_back({s.material, true, 0.0, 0.0});
+    }
+  const std::vector<AtomType>& types = typing.types;
+  const int n = static_cast<int>(types.size());
+  deck.atom_types = n;
+
+  // The law's settings are one for all pairs in LIGGGHTS: those of the first particles' own.
+  const ContactModel& first = table.get(types[0].material, types[0].material);
+  const bool hertz = first.law == NormalLaw::hertz;
+  auto pair_model = [&](int i, int j) -> const ContactModel& {
+    return table.get(types[static_cast<std::size_t>(i)].material,
+                     types[static_cast<std::size_t>(j)].material);
+  };
+  bool mixed = false;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const ContactModel& m = pair_model(i, j);
+      mixed = mixed || m.law != first.law || m.limit_normal_force != first.limit_normal_force ||
+              m.rolling != first.rolling || m.tangential_damping != first.tangential_damping;
+    }
+  if (mixed)
+    deck.differences.push_back(
+        "pairs of materials differ in law, limit_normal_force, rolling model or tangential "
+        "damping; LIGGGHTS takes one for all: the deck has those of the first particles' own "
+        "pair");
+  // The pair's effective mass: a wall has none (m* = m_i); two walls never meet.
+  auto effective_mass = [&](int i, int j) {
+    const AtomType& a = types[static_cast<std::size_t>(i)];
+    const AtomType& b = types[static_cast<std::size_t>(j)];
+    if (a.wall && b.wall) return 1.0;
+    if (a.wall) return b.mass_kg;
+    if (b.wall) return a.mass_kg;
+    return a.mass_kg * b.mass_kg / (a.mass_kg + b.mass_kg);
+  };
+
+  std::string properties;
+  if (hertz) {
+    std::string e = "fix youngs all property/global youngsModulus peratomtype",
+                nu = "fix poisson all property/global poissonsRatio peratomtype";
+    for (const AtomType& t : types) {
+      e += fmt::format(" {:.10g}", mats[static_cast<std::size_t>(t.material)].youngs_modulus_Pa);
+      nu += fmt::format(" {:.10g}", mats[static_cast<std::size_t>(t.material)].poisson_ratio);
+    }
+    properties += e + "\n" + nu + "\n";
+    properties += type_matrix("restitution", "coefficientRestitution", n,
+                              [&](int i, int j) { return pair_model(i, j).restitution; });
+    if (first.tangential_damping == TangentialDamping::equal_normal ||
+        (first.tangential_damping == TangentialDamping::ratio &&
+         first.tangential_damping_ratio != 0.0))
+      deck.differences.push_back(
+          "LIGGGHTS's Hertz law damps the tangential spring as from_stiffness (or not at all): "
+          "the case's tangential_damping is not in the deck");
+    if (!first.mindlin)
+      deck.differences.push_back(
+          "LIGGGHTS's Hertz law has Mindlin's k_t = 8 G* a: the case's "
+          "tangential_stiffness_ratio is not in the deck");
+  } else {
+    // hooke/stiffness without absolute_damping takes gamma / m*: the dashpot per unit mass.
+    properties += type_matrix("kn", "kn", n,
+                              [&](int i, int j) { return pair_model(i, j).normal_stiffness_N_m; });
+    properties += type_matrix(
+        "kt", "kt", n, [&](int i, int j) { return pair_model(i, j).tangential_stiffness_N_m; });
+    auto gamma_n = [&](int i, int j) {
+      const ContactModel& m = pair_model(i, j);
+      const double meff = effective_mass(i, j);
+      return m.normal_damping_factor * std::sqrt(meff * m.normal_stiffness_N_m) / meff;
+    };
+    properties += type_matrix("gamman", "gamman", n, gamma_n);
+    properties += type_matrix("gammat", "gammat", n, [&](int i, int j) {
+      const ContactModel& m = pair_model(i, j);
+      switch (m.tangential_damping) {
+        case TangentialDamping::equal_normal:
+          return gamma_n(i, j);
+        case TangentialDamping::ratio:
+          return m.tangential_damping_ratio * gamma_n(i, j);
+        case TangentialDamping::from_stiffness:
+          break;
+      }
+      const double meff = effective_mass(i, j);
+      return m.normal_damping_factor * std::sqrt(meff * m.tangential_stiffness_N_m) / meff;
+    });
+  }
+  properties += type_matrix("friction", "coefficientFriction", n,
+                            [&](int i, int j) { return pair_model(i, j).sliding_friction; });
+  std::string model = hertz ? "hertz" : "hooke/stiffness";
+  std::string model_settings = " tangential history";
+  if (first.rolling != RollingModel::none) {
+    properties += type_matrix("rolling", "coefficientRollingFriction", n,
+                              [&](int i, int j) { return pair_model(i, j).rolling_friction; });
+    if (first.rolling == RollingModel::epsd) {
+      properties +=
+          type_matrix("rolling_damping", "coefficientRollingViscousDamping", n,
+                      [&](int i, int j) { return pair_model(i, j).rolling_damping_ratio; });
+      model_settings += " rolling_friction epsd";
+      deck.differences.push_back(
+          "LIGGGHTS's EPSD damps the rolling spring with 1.4 m_i R*^2 for the inertia, stirdem "
+          "with the pair's reduced I + m c^2");
+    } else {
+      model_settings += " rolling_friction cdt";
+    }
+  }
+  // The models' settings: after the model on pair_style, after the walls on wall/gran.
+  std::string settings;
+  if (first.limit_normal_force) settings += " limitForce on";
+  if (hertz && first.tangential_damping == TangentialDamping::ratio &&
+      first.tangential_damping_ratio == 0.0)
+    settings += " tangential_damping off";
+  const std::string gran = "model " + model + model_settings;
+
+  // The surfaces: primitive walls where LIGGGHTS has them, else an ASCII STL per group and
+  // material (a moving group's every shape is a mesh that LIGGGHTS moves).
+  std::string walls;
+  struct MeshFile {
+    std::string id;
+    int group = -1;
+    int material = 0;
+    SurfaceMesh mesh;
+  };
+  std::vector<MeshFile> meshes;
+  for (const Shape& s : in.setup.shapes) {
+    const int type = wall_type_of_material.at(s.material) + 1;
+    if (const std::string prim = primitive_wall(s); !prim.empty()) {
+      walls += fmt::format("fix wall_{} all wall/gran {} primitive type {} {}{}\n", s.name, gran,
+                           type, prim, settings);
+      continue;
+    }
+    const std::string owner =
+        s.group >= 0 ? in.setup.groups[static_cast<std::size_t>(s.group)].name : "static";
+    const std::string id =
+        fmt::format("{}_{}", owner, mats[static_cast<std::size_t>(s.material)].name);
+    auto it =
+        std::find_if(meshes.begin(), meshes.end(), [&](const MeshFile& m) { return m.id == id; });
+    if (it == meshes.end()) it = meshes.insert(meshes.end(), {id, s.group, s.material, {}});
+    it->mesh.append(tessellate(s.geometry, in.tessellation));
+  }
+  std::string mesh_ids;
+  for (const MeshFile& m : meshes) {
+    std::string ref;
+    if (m.group >= 0) {
+      const Vec3& o = in.setup.groups[static_cast<std::size_t>(m.group)].axis_point_m;
+      ref = fmt::format(" reference_point {:.17g} {:.17g} {:.17g}", o.x, o.y, o.z);
+    }
+    walls += fmt::format(
+        "fix mesh_{0} all mesh/surface/stress file {0}.stl type {1} curvature_tolerant yes{2}\n",
+        m.id, wall_type_of_material.at(m.material) + 1, ref);
+    mesh_ids += " mesh_" + m.id;
+    deck.files.emplace_back(m.id + ".stl", ascii_stl(m.mesh));
+  }
+  if (!meshes.empty())
+    walls += fmt::format("fix meshes all wall/gran {} mesh n_meshes {} meshes{}{}\n", gran,
+                         meshes.size(), mesh_ids, settings);
+
+  // particles.data
+  const ViewBox& b = in.box;
+  std::string data = fmt::format(
+      "LIGGGHTS data file written by stirdem from {}\n\n{} atoms\n{} atom types\n\n"
+      "{:.17g} {:.17g} xlo xhi\n{:.17g} {:.17g} ylo yhi\n{:.17g} {:.17g} zlo zhi\n\nAtoms\n\n",
+      in.source, in.particles.size(), n, b.lo_m.x, b.hi_m.x, b.lo_m.y, b.hi_m.y, b.lo_m.z,
+      b.hi_m.z);
+  for (std::size_t i = 0; i < in.particles.size(); ++i) {
+    const ParticleInit& p = in.particles[i];
+    data += fmt::format("{} {} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1,
+                        typing.particle_type[i] + 1, 2.0 * p.radius_m,
+                        mats[static_cast<std::size_t>(p.material)].density_kg_m3, p.position_m.x,
+                        p.position_m.y, p.position_m.z);
+  }
+  data += "\nVelocities\n\n";
+  for (std::size_t i = 0; i < in.particles.size(); ++i) {
+    const ParticleInit& p = in.particles[i];
+    data +=
+        fmt::format("{} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1, p.velocity_m_s.x,
+                    p.velocity_m_s.y, p.velocity_m_s.z, p.angular_velocity_rad_s.x,
+                    p.angular_velocity_rad_s.y, p.angular_velocity_rad_s.z);
+  }
+
+  const double dt = in.settings.time_step_s;
+  auto steps = [&](double t_s) { return static_cast<long long>(std::llround(t_s / dt)); };
+  double smallest_r = INFINITY;
+  for (const ParticleInit& p : in.particles) smallest_r = std::min(smallest_r, p.radius_m);
+  const double skin =
+      in.settings.neighbor_skin_m > 0.0 ? in.settings.neighbor_skin_m : 0.2 * smallest_r;
+
+  std::string deck_text = fmt::format(
+      "# LIGGGHTS 3.8 input deck written by `stirdem export liggghts` from {}.\n"
+      "# Run: liggghts -in in.liggghts (README.md says what differs from stirdem's run).\n"
+      "# SI units. Atom types 1-{}: particles (a material's mass bin); {}-{}: surfaces.\n\n"
+      "atom_style granular\natom_modify map array\nboundary f f f\nnewton off\n"
+      "communicate single vel yes\nunits si\n\nread_data particles.data\n"
+      "neighbor {:.10g} bin\nneigh_modify delay 0\n"
+      "# The case's moduli as given (LIGGGHTS refuses E > 1e9 Pa without this).\n"
+      "hard_particles yes\n\n",
+      in.source, particle_types_n, particle_types_n + 1, n, skin);
+  deck_text += properties;
+  deck_text += fmt::format("\npair_style gran {}{}\npair_coeff * *\ntimestep {:.17g}\n\n", gran,
+                           settings, dt);
+  const Vec3 g = in.settings.gravity_m_s2;
+  if (const double gn = norm(g); gn > 0.0)
+    deck_text += fmt::format("fix gravity all gravity {:.17g} vector {:.17g} {:.17g} {:.17g}\n", gn,
+                             g.x / gn, g.y / gn, g.z / gn);
+  deck_text += walls;
+  deck_text +=
+      "fix integrate all nve/sphere\n"
+      "compute rotational_ke all erotate/sphere\n"
+      "thermo_style custom step time atoms ke c_rotational_ke\n"
+      "thermo_modify lost ignore norm no\n";
+  const std::string columns = "id type radius mass x y z vx vy vz omegax omegay omegaz";
+  // Every column at full precision (the format is the whole line's in LIGGGHTS 3.8).
+  std::string line_format = "sort id format \"%d %d";
+  for (int k = 0; k < 11; ++k) line_format += " %.17g";
+  line_format += "\"";
+
+  if (!in.mill) {
+    const long long total = steps(in.duration_s);
+    deck_text += fmt::format("thermo {}\n\n", std::max(1LL, total / 20));
+    if (in.dump_interval_s > 0.0)
+      deck_text += fmt::format(
+          "dump trajectory all custom {} trajectory.txt {}\ndump_modify trajectory {}\n",
+          std::max(1LL, steps(in.dump_interval_s)), columns, line_format);
+    deck_text += fmt::format("run {}\nwrite_dump all custom final.txt {} modify {}\n", total,
+                             columns, line_format);
+  } else {
+    const LiggghtsMillStages& st = *in.mill;
+    const ShapeGroup& stirrer = in.setup.groups.at(static_cast<std::size_t>(st.stirrer_group));
+    const long long check = std::max(1LL, steps(0.01));
+    const long long checks = std::max(1LL, steps(st.settle_max_s) / check);
+    const long long interval = std::max(1LL, steps(st.power_interval_s));
+    deck_text += fmt::format(
+        "thermo {0}\n\n"
+        "# Settle: the stirrer at rest until the mean kinetic energy per particle is under\n"
+        "# {1:.6g} J (checked every {0} steps), at most {2:.6g} s.\n"
+        "variable kinetic_mean_J equal (ke+c_rotational_ke)/atoms\n"
+        "variable settle_check loop {3}\nlabel settle\nrun {0}\n"
+        "if \"${{kinetic_mean_J}} < {1:.10g}\" then \"jump SELF settled\"\n"
+        "next settle_check\njump SELF settle\nlabel settled\n"
+        "write_dump all custom settled.txt {4} modify {5}\n\n",
+        check, st.settle_kinetic_J, st.settle_max_s, checks, columns, line_format);
+    // A positive period turns about the axis by the right hand: the sign goes into the axis.
+    const Vec3 axis = stirrer.axis * (stirrer.angular_speed_rad_s >= 0.0 ? 1.0 : -1.0);
+    const double omega = std::abs(stirrer.angular_speed_rad_s);
+    const Vec3& o = stirrer.axis_point_m;
+    std::string torque;  // the particles' torque on the stirrer about its axis of turning
+    for (const MeshFile& m : meshes) {
+      if (m.group != st.stirrer_group) continue;
+      deck_text += fmt::format(
+          "fix turn_{0} all move/mesh mesh mesh_{0} rotate origin {1:.17g} {2:.17g} {3:.17g} "
+          "axis {4:.17g} {5:.17g} {6:.17g} period {7:.17g}\n",
+          m.id, o.x, o.y, o.z, axis.x, axis.y, axis.z, 2.0 * pi / omega);
+      const double a[3] = {axis.x, axis.y, axis.z};
+      for (int k = 0; k < 3; ++k)
+        if (a[k] != 0.0)
+          torque += fmt::format("{}f_mesh_{}[{}]*({:.17g})", torque.empty() ? "" : "+", m.id, 4 + k,
+                                a[k]);
+    }
+    if (torque.empty())
+      throw InputError(in.source + ": the stirrer has no surface to write into the deck");
+    // What the drive pays: minus the beads' torque on the stirrer times its speed.
+    deck_text += fmt::format(
+        "variable power_W equal -({})*{:.17g}\n"
+        "thermo_style custom step time atoms ke c_rotational_ke v_power_W\n"
+        "thermo_modify lost ignore norm no\n"
+        "thermo {}\n\n"
+        "# Spin-up, {:.6g} s; then the sampling, {:.6g} s: the power averaged over every step of\n"
+        "# each {:.6g} s into power.txt.\n"
+        "fix spin_up_power all ave/time 1 {} {} v_power_W file spin_up_power.txt\n"
+        "run {}\nunfix spin_up_power\n"
+        "fix power all ave/time 1 {} {} v_power_W file power.txt\n"
+        "run {}\nwrite_dump all custom final.txt {} modify {}\n",
+        torque, omega, interval, st.spin_up_s, st.sampling_s, st.power_interval_s, interval,
+        interval, steps(st.spin_up_s), interval, interval, steps(st.sampling_s), columns,
+        line_format);
+  }
+  deck.files.emplace_back("in.liggghts", deck_text);
+  deck.files.emplace_back("particles.data", data);
+  return deck;
+}
+
+}  // namespace stirdem

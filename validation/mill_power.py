@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""The demo mill's power in stirdem and in LIGGGHTS (through `stirdem export liggghts`): with each
+code's defaults, with the two laws made the same (no tangential dashpot, the normal force held
+>= 0) at stirdem's step and at half of it, and so at friction 0.1 and 0.3. Both codes sample the
+same window (the case's most); mean +- standard error by block averaging in both. Writes a
+Markdown table (stdout, and --out FILE). Takes about half an hour on 2 cores.
+
+    python3 validation/mill_power.py [--out validation/results/mill_power.md] [--only NAME]"""
+import argparse
+import json
+import math
+import re
+import tempfile
+from pathlib import Path
+
+from common import (ROOT, liggghts_power, mean_and_sem, run, run_liggghts, run_stirdem,
+                    stirdem_binary)
+
+CASE = ROOT / "examples/05_lab_mill_demo/case.toml"
+SAME = ["contact.tangential_damping=ratio", "contact.tangential_damping_ratio=0",
+        "contact.limit_normal_force=true"]
+
+
+def configurations(dt):
+    return {
+        "each code's defaults": [],
+        "same law": SAME,
+        "same law, half the step": SAME + [f"run.time_step_s={dt / 2!r}"],
+        "same law, mu = 0.1": SAME + ["contact.sliding_friction=0.1"],
+        "same law, mu = 0.3": SAME + ["contact.sliding_friction=0.3"],
+    }
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", type=Path)
+    ap.add_argument("--only", help="run only the configuration of this name")
+    args = ap.parse_args()
+    rows = ["| configuration | stirdem (W) | LIGGGHTS (W) | LIGGGHTS - stirdem | "
+            "/ combined SEM | wall time stirdem, LIGGGHTS (s) |",
+            "|---|---|---|---|---|---|"]
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        # The step stirdem picks for the case, as the deck has it (every digit).
+        run([stirdem_binary(), "export", "liggghts", str(CASE), str(tmp / "probe")])
+        dt = float(re.search(r"\ntimestep (\S+)", (tmp / "probe/in.liggghts").read_text()).group(1))
+        for name, sets in configurations(dt).items():
+            if args.only and name != args.only:
+                continue
+            s = json.loads((run_stirdem(CASE, tmp / "s", sets, threads=2) /
+                            "summary.json").read_text())
+            deck = run_liggghts(CASE, tmp / "l", sets, processes=2)
+            mean, sem = mean_and_sem(liggghts_power(deck))
+            lig_wall = sum(float(t) for t in re.findall(r"Loop time of ([0-9.e+]+)",
+                                                        (deck / "log.liggghts").read_text()))
+            diff = mean - s["power_mean_W"]
+            combined = math.hypot(sem, s["power_sem_W"])
+            rows.append(f"| {name} | {s['power_mean_W']:.1f} +- {s['power_sem_W']:.1f} | "
+                        f"{mean:.1f} +- {sem:.1f} | {diff:+.1f} | {diff / combined:+.1f} | "
+                        f"{s['wall_time_s']:.0f}, {lig_wall:.0f} |")
+            print(rows[-1], flush=True)
+    table = "\n".join(rows) + "\n"
+    print(table, end="")
+    if args.out:
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        args.out.write_text(table)
+
+
+if __name__ == "__main__":
+    main()
