@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Single impacts in stirdem and in LIGGGHTS: the same scene case run by `stirdem run` and, through
 `stirdem export liggghts`, by LIGGGHTS; the rebound measured in both at the 20-steps-per-contact
-step stirdem picks and at a fiftieth of it. Writes a Markdown table (stdout, and --out FILE).
+step stirdem picks and at a fiftieth of it, and by stirdem with LIGGGHTS's conventions
+(contact.convention = "liggghts"), which should give LIGGGHTS's numbers to round-off. Writes a Markdown table (stdout, and --out FILE).
 
     python3 validation/impacts.py [--out validation/results/impacts.md]
 
@@ -124,8 +125,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path)
     args = ap.parse_args()
-    rows = ["| law | impact | step | measure | stirdem | LIGGGHTS | LIGGGHTS / stirdem |",
-            "|---|---|---|---|---|---|---|"]
+    rows = ["| law | impact | step | measure | stirdem | LIGGGHTS | LIGGGHTS / stirdem | "
+            "stirdem, convention = liggghts: / LIGGGHTS - 1 |",
+            "|---|---|---|---|---|---|---|---|"]
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         for law_name, law in LAWS.items():
@@ -144,9 +146,12 @@ def main():
                                  law["radius"], 0)
                     g = measures(liggghts_state(run_liggghts(case, tmp / f"{tag}_l", sets)), imp,
                                  law["radius"], 1)
+                    c = measures(stirdem_state(run_stirdem(
+                        case, tmp / f"{tag}_c", sets + ['contact.convention="liggghts"'])), imp,
+                        law["radius"], 0)
                     for k in s:
                         rows.append(f"| {law_name} | {imp_name} | {label} | {k} | {s[k]:.5f} | "
-                                    f"{g[k]:.5f} | {g[k] / s[k]:.4f} |")
+                                    f"{g[k]:.5f} | {g[k] / s[k]:.4f} | {c[k] / g[k] - 1:.1e} |")
     table = "\n".join(rows) + "\n"
     print(table, end="")
     if args.out:

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The demo mill's power in stirdem and in LIGGGHTS (through `stirdem export liggghts`): with each
-code's defaults, with the two laws made the same (no tangential dashpot, the normal force held
+code's defaults, with stirdem following LIGGGHTS's conventions (contact.convention), with the two
+laws made the same (no tangential dashpot, the normal force held
 >= 0) at stirdem's step and at half of it, and so at friction 0.1 and 0.3. Both codes sample the
 same window (the case's most); mean +- standard error by block averaging in both. Writes a
 Markdown table (stdout, and --out FILE). Takes about half an hour on 2 cores.
@@ -24,6 +25,7 @@ SAME = ["contact.tangential_damping=ratio", "contact.tangential_damping_ratio=0"
 def configurations(dt):
     return {
         "each code's defaults": [],
+        "LIGGGHTS's conventions in both": ['contact.convention="liggghts"'],
         "same law": SAME,
         "same law, half the step": SAME + [f"run.time_step_s={dt / 2!r}"],
         "same law, mu = 0.1": SAME + ["contact.sliding_friction=0.1"],

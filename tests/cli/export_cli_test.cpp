@@ -157,6 +157,43 @@ TEST(ExportCli, AHertzImpactReboundsInLiggghtsAsInStirdem) {
   EXPECT_NEAR(lig.at(1).at("vx"), 5.0 - 0.3 * (1.0 + 0.98), 2e-3);
 }
 
+TEST(ExportCli, WithLiggghtsConventionsStirdemGivesLiggghtsNumbers) {
+  // The linear law of the demo mill (e = 0.2, gamma_t = gamma_n, mu = 0.4) in an oblique impact
+  // at v_t / v_n = 1, 20 steps per contact, where LIGGGHTS's dashpot beyond the Coulomb limit
+  // and its uncorrected scheme change the answer by some percent: stirdem with
+  // contact.convention = "liggghts" gives LIGGGHTS's own to round-off (measured 1e-12).
+  const auto dir = test::scratch_dir("export_convention");
+  std::string impact =
+      test::with(kImpact, "law = \"hertz_mindlin\"\nrestitution = 0.98\nsliding_friction = 0.3",
+                 "law = \"linear\"\nnormal_stiffness_N_m = 1e7\nrestitution = 0.2\n"
+                 "sliding_friction = 0.4");
+  impact = test::with(impact, "velocity_m_s = [5, 0, -1]", "velocity_m_s = [1, 0, -1]");
+  std::ofstream(dir / "impact.toml") << impact;
+  ASSERT_EQ(test::run_stirdem("run impact.toml --out own", dir).exit_status, 0);
+  ASSERT_EQ(test::run_stirdem("run impact.toml --out lig --set contact.convention=liggghts", dir)
+                .exit_status,
+            0);
+  ASSERT_EQ(test::run_stirdem("export liggghts impact.toml deck", dir).exit_status, 0);
+  if (!have_liggghts()) GTEST_SKIP() << "LIGGGHTS is not installed: the deck was not run";
+  ASSERT_EQ(run_liggghts(dir / "deck").exit_status, 0);
+  const auto deck = dump_atoms(dir / "deck/final.txt");
+  const auto own = test::read_csv(dir / "own/trajectory.csv");
+  const auto lig = test::read_csv(dir / "lig/trajectory.csv");
+  for (int id : {0, 1}) {
+    const std::size_t row = own.size() - 2 + static_cast<std::size_t>(id);
+    for (const auto& [column, name] :
+         {std::pair{"vx_m_s", "vx"}, std::pair{"vz_m_s", "vz"}, std::pair{"wy_rad_s", "omegay"}}) {
+      const double l = deck.at(id + 1).at(name);
+      EXPECT_NEAR(std::stod(lig[row].at(column)), l, 1e-9 * (std::abs(l) + 1.0)) << column;
+    }
+  }
+  // stirdem's own conventions: e within 0.1 % of the given 0.2 (LIGGGHTS's depends on where in
+  // a step the touch falls); the tangential speed after differs by some percent.
+  EXPECT_NEAR(std::stod(own[own.size() - 1].at("vz_m_s")), 0.2, 2e-4);
+  EXPECT_GT(std::abs(deck.at(1).at("vx") / std::stod(own[own.size() - 2].at("vx_m_s")) - 1.0),
+            0.03);
+}
+
 TEST(ExportCli, BadInputIsOneLineAndNothingWritten) {
   const auto dir = test::scratch_dir("export_bad");
   auto r = test::run_stirdem("export liggghts missing.toml deck", dir);

@@ -42,8 +42,9 @@ TEST(CliExamples, HelpListsTheSubcommands) {
     std::string first;
     if (words >> first) listed.insert(first);
   }
-  EXPECT_EQ(listed, (std::set<std::string>{"run", "check", "convert", "lab", "compare", "keys",
-                                           "wear", "sweep", "calibrate", "report", "geometry"}));
+  EXPECT_EQ(listed,
+            (std::set<std::string>{"run", "check", "convert", "lab", "compare", "keys", "wear",
+                                   "sweep", "calibrate", "report", "geometry", "export"}));
 }
 
 TEST(CliExamples, KeysListEveryTableWithItsDefaults) {

@@ -76,6 +76,7 @@ TEST(Energy, ElasticFrictionlessGasConservesEnergy) {
 struct BalanceCase {
   NormalLaw law;
   RollingModel rolling;
+  ContactConvention convention = ContactConvention::stirdem;
 };
 
 TEST(Energy, LedgerBalancesWithLossesAndARotatingPaddle) {
@@ -84,12 +85,18 @@ TEST(Energy, LedgerBalancesWithLossesAndARotatingPaddle) {
   // equals the change of stored energy plus the losses within 0.5 %.
   const Material bead = material("bead", 4000, 5e8, 0.25);
   const Material steel = material("steel", 7800, 2e11, 0.3);
-  for (BalanceCase c : {BalanceCase{NormalLaw::linear, RollingModel::none},
-                        BalanceCase{NormalLaw::linear, RollingModel::epsd},
-                        BalanceCase{NormalLaw::hertz, RollingModel::constant_torque},
-                        BalanceCase{NormalLaw::hertz, RollingModel::epsd}}) {
+  for (BalanceCase c :
+       {BalanceCase{NormalLaw::linear, RollingModel::none},
+        BalanceCase{NormalLaw::linear, RollingModel::epsd},
+        BalanceCase{NormalLaw::hertz, RollingModel::constant_torque},
+        BalanceCase{NormalLaw::hertz, RollingModel::epsd},
+        // LIGGGHTS's conventions: the dashpot beyond the Coulomb limit while
+        // sticking, the history shortened by its projection; still balanced.
+        BalanceCase{NormalLaw::linear, RollingModel::epsd, ContactConvention::liggghts},
+        BalanceCase{NormalLaw::hertz, RollingModel::none, ContactConvention::liggghts}}) {
+    const bool liggghts = c.convention == ContactConvention::liggghts;
     SCOPED_TRACE(std::string(c.law == NormalLaw::hertz ? "hertz" : "linear") + " rolling " +
-                 std::to_string(static_cast<int>(c.rolling)));
+                 std::to_string(static_cast<int>(c.rolling)) + (liggghts ? " liggghts" : ""));
     ContactSpec spec;
     spec.law = c.law;
     spec.restitution = 0.4;
@@ -97,6 +104,7 @@ TEST(Energy, LedgerBalancesWithLossesAndARotatingPaddle) {
     spec.normal_stiffness_N_m = 1e5;
     spec.rolling = c.rolling;
     spec.rolling_friction = c.rolling == RollingModel::none ? 0.0 : 0.05;
+    spec.convention = c.convention;
     const double size = 0.04;
     const double r = 0.002;
     std::vector<Shape> shapes = test::box_walls(size, 2);
@@ -133,8 +141,9 @@ TEST(Energy, LedgerBalancesWithLossesAndARotatingPaddle) {
       start = now;
     }
     EXPECT_GT(total_work, 0.0);  // the paddle did work on the charge
-    std::printf("[measured] balance %s rolling %d: worst window error %.3g\n",
-                c.law == NormalLaw::hertz ? "hertz" : "linear", static_cast<int>(c.rolling), worst);
+    std::printf("[measured] balance %s rolling %d%s: worst window error %.3g\n",
+                c.law == NormalLaw::hertz ? "hertz" : "linear", static_cast<int>(c.rolling),
+                liggghts ? " (LIGGGHTS's conventions)" : "", worst);
   }
 }
 

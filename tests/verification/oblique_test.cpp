@@ -22,7 +22,8 @@ struct Rebound {
 };
 
 Rebound oblique_on_plane(NormalLaw law, double e, double mu, double v_n, double v_t,
-                         double steps_per_contact, bool limit_normal_force) {
+                         double steps_per_contact, bool limit_normal_force,
+                         ContactConvention convention = ContactConvention::stirdem) {
   const Material bead = material("alumina", 4000, 380e9, 0.23);
   ContactSpec spec;
   spec.law = law;
@@ -30,6 +31,7 @@ Rebound oblique_on_plane(NormalLaw law, double e, double mu, double v_n, double 
   spec.sliding_friction = mu;
   spec.normal_stiffness_N_m = 1e7;
   spec.limit_normal_force = limit_normal_force;
+  spec.convention = convention;
   SceneSetup setup = test::setup_with({bead, test::rigid_wall()}, spec, {},
                                       {test::plane_shape({0, 0, 0}, {0, 0, 1}, 1)});
   const double radius = 0.0025;
@@ -85,6 +87,27 @@ TEST(ObliqueImpact, GrossSlidingWithInputRestitution) {
     EXPECT_NEAR(r.angular_velocity.y * radius / (2.5 * impulse_per_mass), 1.0, 0.02);
     EXPECT_NEAR(r.restitution / e, 1.0, 0.01);
   }
+}
+
+TEST(ObliqueImpact, LiggghtsConventionsLetTheDashpotPastTheCoulombLimit) {
+  // LIGGGHTS caps only the tangential spring at mu |F_n| and adds the dashpot (here gamma_t =
+  // gamma_n of e = 0.2) while the spring is under it: at v_t / v_n = 5, twice the gross-sliding
+  // threshold, stirdem's own law slides throughout (impulse-momentum); LIGGGHTS's gives a
+  // tangential impulse far above mu times the normal one.
+  const double e = 0.2, mu = 0.4, v_n = 1.0, v_t = 5.0, radius = 0.0025;
+  const Rebound own = oblique_on_plane(NormalLaw::linear, e, mu, v_n, v_t, 20, true);
+  const double impulse_per_mass = mu * (1 + own.restitution) * v_n;
+  EXPECT_NEAR((v_t - own.velocity.x) / impulse_per_mass, 1.0, 0.02);
+  const Rebound lig =
+      oblique_on_plane(NormalLaw::linear, e, mu, v_n, v_t, 20, true, ContactConvention::liggghts);
+  const double lig_impulse = mu * (1 + lig.restitution) * v_n;
+  EXPECT_GT((v_t - lig.velocity.x) / lig_impulse, 2.0);
+  // Its spin as the impulse gives it (the lever arm R - delta/2): a force at the contact point.
+  EXPECT_NEAR(lig.angular_velocity.y * radius / (2.5 * (v_t - lig.velocity.x)), 1.0, 1e-3);
+  std::printf(
+      "[measured] v_t/v_n = 5, linear e = 0.2: stirdem dv_t %.4f, LIGGGHTS's %.4f of "
+      "mu (1 + e) v_n\n",
+      (v_t - own.velocity.x) / impulse_per_mass, (v_t - lig.velocity.x) / lig_impulse);
 }
 
 TEST(SlidingToRolling, SphereRollsOffAtFiveSeventhsOfItsSpeed) {

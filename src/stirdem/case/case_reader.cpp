@@ -82,6 +82,8 @@ ContactSpec contact_spec(const OptionValues& v, ContactSpec base) {
   if (v.has("rolling_friction")) base.rolling_friction = v.real("rolling_friction");
   if (v.has("rolling_damping_ratio")) base.rolling_damping_ratio = v.real("rolling_damping_ratio");
   if (v.has("limit_normal_force")) base.limit_normal_force = v.boolean("limit_normal_force");
+  if (v.has("convention"))
+    base.convention = static_cast<ContactConvention>(slot_value("convention"));
   return base;
 }
 

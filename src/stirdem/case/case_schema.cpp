@@ -87,6 +87,12 @@ std::vector<OptionSpec> contact_options(bool with_defaults) {
       other("limit_normal_force", OptionType::boolean, d(false), "",
             "clamp the normal force at zero (no pull at the end of a damped contact; e then "
             "comes out a little higher than given)"),
+      other("convention", OptionType::choice, d(std::string("stirdem")), "",
+            "where codes differ: stirdem (the Coulomb limit on the whole tangential force, the "
+            "scheme's restitution corrected) or liggghts (LIGGGHTS 3.8's: the limit on the "
+            "spring only, the tangential dashpot added while sticking, so |F_t| can exceed "
+            "mu F_n; for matching published LIGGGHTS results; docs/validation.md)",
+            law_keywords("convention")),
   };
 }
 

@@ -86,11 +86,14 @@ struct SpringSliderStep {
 
 [[gnu::always_inline]] inline SpringSliderStep spring_slider(
     Vec3& s, const Vec3& n, const Vec3& rate, const Vec3& damping_rate, double dt, double k_now,
-    double k_prev, double cap, double gamma, const Vec3& prev_elastic, const Vec3& prev_damping) {
+    double k_prev, double cap, double gamma, const Vec3& prev_elastic, const Vec3& prev_damping,
+    bool liggghts) {
   SpringSliderStep out;
-  // Rotate onto the tangent plane, keeping the length.
+  // Rotate onto the tangent plane, keeping the length (LIGGGHTS: projected, shortening it).
   const double len2 = norm2(s);
-  if (len2 > 0.0) {
+  if (liggghts) {
+    s -= n * dot(s, n);
+  } else if (len2 > 0.0) {
     const Vec3 projected = s - n * dot(s, n);
     const double p2 = norm2(projected);
     s = p2 > 0.0 ? projected * std::sqrt(len2 / p2) : Vec3{};
@@ -100,7 +103,7 @@ struct SpringSliderStep {
   s += rate * dt;
   const Vec3 trial_elastic = s * -k_now;
   const Vec3 trial_damping = damping_rate * -gamma;
-  const Vec3 trial = trial_elastic + trial_damping;
+  const Vec3 trial = liggghts ? trial_elastic : trial_elastic + trial_damping;
   const double trial_mag = norm(trial);
   if (trial_mag > cap) {
     const Vec3 capped = trial * (cap / trial_mag);
@@ -246,8 +249,10 @@ inline void split_wet_damping(const ContactModel& m, double factor, ChannelEnerg
                                                            double factor) {
   const double root = std::sqrt(g.effective_mass_kg * spring.tangent_stiffness_N_m);
   const double gamma = m.normal_damping_factor * root;
-  double force = -corrected_gamma(m, g, factor * root, spring.tangent_stiffness_N_m, dt) *
-                 dot(g.predicted_relative_velocity_m_s, g.normal);
+  const Vec3& v =
+      m.liggghts_convention ? g.relative_velocity_m_s : g.predicted_relative_velocity_m_s;
+  double force =
+      -corrected_gamma(m, g, factor * root, spring.tangent_stiffness_N_m, dt) * dot(v, g.normal);
   if (m.limit_normal_force && spring.force_N + force < 0.0) force = -spring.force_N;
   return {gamma, force};
 }
@@ -279,10 +284,12 @@ inline NormalImpulse normal_impulse(const ContactModel& m, const ContactGeometry
   return out;
 }
 
-// Friction limit: Coulomb, mu max(F_n, 0), on the whole tangential force (Luding 2008 eq. 20).
+// Friction limit: Coulomb, mu max(F_n, 0), on the whole tangential force (Luding 2008 eq. 20);
+// LIGGGHTS: mu |F_n| (tangential_model_history.h).
 [[gnu::always_inline]] inline double friction_limit_N(const ContactModel& m,
                                                       double normal_force_N) {
-  return m.sliding_friction * std::max(normal_force_N, 0.0);
+  return m.sliding_friction *
+         (m.liggghts_convention ? std::abs(normal_force_N) : std::max(normal_force_N, 0.0));
 }
 
 // Tangential: the Cundall-Strack spring and its dashpot behind the friction limit.
@@ -293,13 +300,15 @@ template <NormalLaw Law>
   const Vec3& n = g.normal;
   const double r_eff = g.effective_radius_m;
   const Vec3 v_t = tangential_part(g.relative_velocity_m_s, n);
-  const Vec3 v_t_damping = tangential_part(g.predicted_relative_velocity_m_s, n);
+  const Vec3 v_t_damping =
+      m.liggghts_convention ? v_t : tangential_part(g.predicted_relative_velocity_m_s, n);
   const double k_t = tangential_stiffness<Law>(m, spring, r_eff, g.overlap_m);
   const double k_t_prev =
       started ? k_t : tangential_stiffness<Law>(m, prev_spring, r_eff, h.overlap_m);
   const double gamma_t = tangential_damping_coefficient(m, gamma_n, g.effective_mass_kg, k_t);
   return spring_slider(h.tangential_spring_m, n, v_t, v_t_damping, dt, k_t, k_t_prev, cap_N,
-                       gamma_t, h.tangential_elastic_N, h.tangential_damping_N);
+                       gamma_t, h.tangential_elastic_N, h.tangential_damping_N,
+                       m.liggghts_convention);
 }
 
 // Rolling resistance: its torque on i split into the elastic (or constant) and the dashpot
@@ -330,7 +339,7 @@ inline RollingStep rolling(const ContactModel& m, const ContactGeometry& g, Roll
   const double moment_cap = m.rolling_friction * r_eff * spring.force_N;
   const SpringSliderStep step = spring_slider(
       r->spring_rad, n, w_r, tangential_part(g.predicted_relative_angular_velocity_rad_s, n), dt,
-      k_r, k_r_prev, moment_cap, c_r, r->elastic_N_m, r->damping_N_m);
+      k_r, k_r_prev, moment_cap, c_r, r->elastic_N_m, r->damping_N_m, m.liggghts_convention);
   out.elastic = step.elastic;
   out.damping = step.damping;
   out.loss_J = step.damping_J + step.slip_J;
@@ -375,7 +384,7 @@ template <NormalLaw Law>
   const double factor = slot::damping_factor(m, g, out.started ? -v_n : ev.impact_speed_m_s);
   slot::NormalDashpot dashpot = slot::normal_dashpot(m, g, spring, dt, factor);
   double elastic_force = spring.force_N;
-  if (out.started && v_n < 0.0 && delta < -v_n * dt) {
+  if (out.started && v_n < 0.0 && delta < -v_n * dt && !m.liggghts_convention) {
     // The contact began delta / |v_n| ago: this step's impulse covers that and the half step
     // ahead.
     const double covered_s = delta / -v_n + 0.5 * dt;
@@ -452,7 +461,7 @@ inline slot::NormalImpulse last_step_remainder(const ContactModel& m, const Cont
                                                const ContactState& st, double dt, double time_s) {
   const ContactHistory& h = st.history;
   const double v_n = dot(g.relative_velocity_m_s, g.normal);
-  if (!(dt > 0.0) || st.event.start_time_s >= time_s - 2.0 * dt) return {};
+  if (!(dt > 0.0) || st.event.start_time_s >= time_s - 2.0 * dt || m.liggghts_convention) return {};
   double v_k = v_n - 0.5 * dt * (h.normal_elastic_N + h.normal_damping_N) / g.effective_mass_kg;
   if (!(v_k > 0.0)) v_k = v_n;
   if (!(v_k > 0.0)) return {};

@@ -29,6 +29,12 @@ constexpr std::array kRegistry{
              "constant directional torque (Ai et al. 2011 model A, EDEM's default)"},
     LawEntry{LawSlot::rolling, "rolling", "epsd", static_cast<int>(RollingModel::epsd),
              "elastic-plastic spring-dashpot (Ai et al. 2011 model C, LIGGGHTS epsd)"},
+    LawEntry{LawSlot::convention, "convention", "stirdem",
+             static_cast<int>(ContactConvention::stirdem),
+             "the Coulomb limit on the whole tangential force, the scheme's restitution corrected"},
+    LawEntry{LawSlot::convention, "convention", "liggghts",
+             static_cast<int>(ContactConvention::liggghts),
+             "LIGGGHTS 3.8's: the limit on the spring only, the dashpot added while sticking"},
 };
 
 }  // namespace

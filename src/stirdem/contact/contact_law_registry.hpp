@@ -17,13 +17,14 @@
 namespace stirdem {
 
 // The kernel's slots, in the order it composes them.
-enum class LawSlot { normal, damping, friction_limit, tangential, rolling };
+enum class LawSlot { normal, damping, friction_limit, tangential, rolling, convention };
 
 struct LawEntry {
   LawSlot slot;
   std::string_view option;   // the [contact] key whose value the keyword is
   std::string_view keyword;  // the value in the case file
-  int value;                 // the slot's enum value (NormalLaw, TangentialDamping, RollingModel)
+  int value;                 // the slot's enum value (NormalLaw, TangentialDamping, RollingModel,
+                             // ContactConvention)
   std::string_view description;
 };
 

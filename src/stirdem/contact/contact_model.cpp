@@ -54,7 +54,8 @@ ContactModel resolve_contact(const ContactSpec& spec, const Material& a, const M
     m.normal_damping_factor = m.damping_factor_per_ratio * zeta;
     m.tangential_damping = spec.tangential_damping.value_or(TangentialDamping::from_stiffness);
   }
-  m.damping_step_correction = damping_step_correction(m);
+  m.liggghts_convention = spec.convention == ContactConvention::liggghts;
+  m.damping_step_correction = m.liggghts_convention ? 0.0 : damping_step_correction(m);
   return m;
 }
 

@@ -17,6 +17,14 @@ enum class NormalLaw { linear, hertz };
 //  none)
 enum class TangentialDamping { from_stiffness, equal_normal, ratio };
 enum class RollingModel { none, constant_torque, epsd };
+// Whose conventions the law follows where codes differ (docs/validation.md):
+//  stirdem:  the Coulomb limit mu max(F_n, 0) caps the whole tangential force; dashpots on the
+//            velocity predicted at the force's time; the discrete scheme's restitution corrected.
+//  liggghts: LIGGGHTS 3.8's: the limit mu |F_n| caps the spring only and the tangential dashpot
+//            is added while sticking (which can exceed the limit many times); the history
+//            projected onto the tangent plane without rescaling; dashpots on the half-step
+//            velocity; no correction of the scheme. For matching published LIGGGHTS results.
+enum class ContactConvention { stirdem, liggghts };
 
 // What a case file says about the contact of one pair of materials.
 struct ContactSpec {
@@ -36,6 +44,7 @@ struct ContactSpec {
   double rolling_friction = 0.0;
   double rolling_damping_ratio = 0.3;  // EPSD: fraction of critical rolling damping
   bool limit_normal_force = false;     // clamp F_n >= 0 (no attraction at the end of a contact)
+  ContactConvention convention = ContactConvention::stirdem;
 };
 
 // The contact law of one pair of materials, with everything that does not depend on the two
@@ -61,6 +70,7 @@ struct ContactModel {
   double rolling_friction = 0.0;
   double rolling_damping_ratio = 0.0;
   bool limit_normal_force = false;
+  bool liggghts_convention = false;  // ContactConvention::liggghts
   // A slurry's wet-restitution closure: each contact's normal dashpot made for the restitution
   // e_dry (e_wet / e_dry)(St) of its impact (contact_kernel.hpp); a viscosity of 0: dry.
   double wet_viscosity_Pa_s = 0.0;
