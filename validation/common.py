@@ -98,3 +98,12 @@ def liggghts_power(deck_dir):
     """The stirrer's power series of a deck's power.txt (W), one value per power interval."""
     return [float(l.split()[1]) for l in (Path(deck_dir) / "power.txt").read_text().splitlines()
             if l.strip() and not l.startswith("#")]
+
+
+def write_table(rows, out=None):
+    """A Markdown table's rows to stdout and, when given, whole into the file `out`."""
+    table = "\n".join(rows) + "\n"
+    print(table, end="")
+    if out:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(table)

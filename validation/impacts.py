@@ -12,7 +12,7 @@ import re
 import tempfile
 from pathlib import Path
 
-from common import liggghts_dump, run_liggghts, run_stirdem, stirdem_final
+from common import liggghts_dump, run_liggghts, run_stirdem, stirdem_final, write_table
 
 # The demo mill's beads and law (linear, e = 0.2, mu = 0.4; with each code's defaults, and with the
 # two laws made the same: no tangential dashpot, the normal force held >= 0) and alumina spheres
@@ -152,11 +152,7 @@ def main():
                     for k in s:
                         rows.append(f"| {law_name} | {imp_name} | {label} | {k} | {s[k]:.5f} | "
                                     f"{g[k]:.5f} | {g[k] / s[k]:.4f} | {c[k] / g[k] - 1:.1e} |")
-    table = "\n".join(rows) + "\n"
-    print(table, end="")
-    if args.out:
-        args.out.parent.mkdir(parents=True, exist_ok=True)
-        args.out.write_text(table)
+    write_table(rows, args.out)
 
 
 if __name__ == "__main__":

@@ -16,7 +16,7 @@ import tempfile
 from pathlib import Path
 
 from common import (ROOT, liggghts_power, mean_and_sem, run, run_liggghts, run_stirdem,
-                    stirdem_binary)
+                    stirdem_binary, write_table)
 
 CASE = ROOT / "examples/05_lab_mill_demo/case.toml"
 SAME = ["contact.tangential_damping=ratio", "contact.tangential_damping_ratio=0",
@@ -39,6 +39,10 @@ def configurations(dt, deck_stl):
                                SAME + ["contact.sliding_friction=0.1"]),
         "same law, mu = 0.3": (CASE, SAME + ["contact.sliding_friction=0.3"],
                                SAME + ["contact.sliding_friction=0.3"]),
+        # Another fill (the seed orders the beads on the lattice): the spread of the two codes'
+        # difference from the start alone.
+        "same law, mu = 0.3, seed 2": (CASE, SAME + ["contact.sliding_friction=0.3", "run.seed=2"],
+                                       SAME + ["contact.sliding_friction=0.3", "run.seed=2"]),
     }
 
 
@@ -72,11 +76,7 @@ def main():
             rows.append(f"| {name} | {s['power_mean_W']:.1f} +- {s['power_sem_W']:.1f} | "
                         f"{mean:.1f} +- {sem:.1f} | {diff:+.1f} | {diff / combined:+.1f} |")
             print(rows[-1], flush=True)
-    table = "\n".join(rows) + "\n"
-    print(table, end="")
-    if args.out:
-        args.out.parent.mkdir(parents=True, exist_ok=True)
-        args.out.write_text(table)
+    write_table(rows, args.out)
 
 
 if __name__ == "__main__":

@@ -122,6 +122,9 @@ struct alignas(64) ChunkResults {  // a cache line of its own: chunks run side b
   // links.first_target] for chunk b. So a kick reads only the spills onto its own particles.
   std::vector<std::vector<Spill>> spills;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> candidates;  // (particle, pair entry)
+  // The pairs apart but within the films' reach, (i, j), found by the same gather.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> film_pairs;
+  std::size_t film_count = 0;
   EnergyLedger step;  // this step's increments and stored energies
   std::vector<GroupLoad> loads;
   std::vector<Vec3> shape_force_N;
@@ -216,6 +219,14 @@ std::size_t gather_touching(std::size_t lo, std::size_t hi, const std::uint32_t*
                             const std::uint32_t* __restrict slot, const Vec3* __restrict position,
                             const double* __restrict radius,
                             std::pair<std::uint32_t, std::uint32_t>* __restrict out);
+// The same, and in one pass the pairs apart by less than `film_gap_m`, (i, j), into `films`
+// (their count into `film_count`): the wet step reads the pair list once.
+std::size_t gather_touching_and_films(
+    std::size_t lo, std::size_t hi, const std::uint32_t* __restrict offset,
+    const std::uint32_t* __restrict partner, const std::uint32_t* __restrict slot,
+    const Vec3* __restrict position, const double* __restrict radius, double film_gap_m,
+    std::pair<std::uint32_t, std::uint32_t>* __restrict out,
+    std::pair<std::uint32_t, std::uint32_t>* __restrict films, std::size_t& film_count);
 
 // The rest of a touching pair's geometry, once its normal and overlap are known: the levers, the
 // effective radius, mass and rolling inertia, and the relative velocities (at the drift and
@@ -299,10 +310,20 @@ void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
 
   // First the entries that touch or have a contact open, in a tight loop without branches
   // (most entries are apart); then their contacts.
-  buf.candidates.resize(lists.pair_offset[hi] - lists.pair_offset[lo]);
-  const std::size_t candidates = gather_touching(
-      lo, hi, lists.pair_offset.data(), lists.pair_partner.data(), lists.pair_slot.data(),
-      p.position_m.data(), p.radius_m.data(), buf.candidates.data());
+  const std::size_t entries = lists.pair_offset[hi] - lists.pair_offset[lo];
+  buf.candidates.resize(entries);
+  std::size_t candidates = 0;
+  if (in.films == nullptr) {
+    candidates = gather_touching(lo, hi, lists.pair_offset.data(), lists.pair_partner.data(),
+                                 lists.pair_slot.data(), p.position_m.data(), p.radius_m.data(),
+                                 buf.candidates.data());
+  } else {
+    buf.film_pairs.resize(entries);
+    candidates = gather_touching_and_films(
+        lo, hi, lists.pair_offset.data(), lists.pair_partner.data(), lists.pair_slot.data(),
+        p.position_m.data(), p.radius_m.data(), in.films->outer_gap_m, buf.candidates.data(),
+        buf.film_pairs.data(), buf.film_count);
+  }
   const Vec3* position = p.position_m.data();
   const double* radius = p.radius_m.data();
   // The open contacts' states are where this loop waits on memory (nearly in order, but 192
@@ -354,11 +375,10 @@ void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
   }
 }
 
-// The squeeze films of the chunk's pairs that are apart by less than the films' gap, in a loop
-// of their own over the pair list (the contact loop stays as dry).
+// The squeeze films of the chunk's pairs that are apart by less than the films' gap (gathered
+// with the contacts by pair_contacts), in a loop of their own (the contact loop stays as dry).
 inline void pair_films(const ContactPassInputs& in, std::size_t c, ChunkResults& buf) {
   const ParticleStore& p = in.particles;
-  const NeighborLists& lists = in.lists;
   const Lubrication& films = *in.films;
   const std::size_t lo = in.schedule.begin(c);
   const std::size_t hi = in.schedule.end(c);
@@ -366,26 +386,8 @@ inline void pair_films(const ContactPassInputs& in, std::size_t c, ChunkResults&
   const double half_dt = 0.5 * in.dt;
   const Vec3* __restrict position = p.position_m.data();
   const double* __restrict radius = p.radius_m.data();
-  const std::uint32_t* __restrict partner = lists.pair_partner.data();
-  // First the entries within the films' reach and apart, without branches (as the contacts'
-  // gather); then their films.
-  buf.candidates.resize(lists.pair_offset[hi] - lists.pair_offset[lo]);
-  std::pair<std::uint32_t, std::uint32_t>* __restrict out = buf.candidates.data();
-  std::size_t count = 0;
-  for (std::size_t i = lo; i < hi; ++i) {
-    const double xi = position[i].x, yi = position[i].y, zi = position[i].z;
-    const double ri = radius[i];
-    const std::uint32_t end = lists.pair_offset[i + 1];
-    for (std::uint32_t e = lists.pair_offset[i]; e < end; ++e) {
-      const std::uint32_t j = partner[e];
-      const double dx = xi - position[j].x, dy = yi - position[j].y, dz = zi - position[j].z;
-      const double touch = ri + radius[j];
-      const double reach = touch + films.outer_gap_m;
-      const double dist2 = dx * dx + dy * dy + dz * dz;
-      out[count] = {static_cast<std::uint32_t>(i), j};
-      count += (dist2 < reach * reach) & (dist2 > touch * touch);
-    }
-  }
+  const std::pair<std::uint32_t, std::uint32_t>* __restrict out = buf.film_pairs.data();
+  const std::size_t count = buf.film_count;
   double dissipated_J = 0.0;
   for (std::size_t k = 0; k < count; ++k) {
     const auto [i, j] = out[k];

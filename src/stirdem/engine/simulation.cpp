@@ -70,6 +70,33 @@ std::size_t gather_touching(std::size_t lo, std::size_t hi, const std::uint32_t*
   return count;
 }
 
+std::size_t gather_touching_and_films(
+    std::size_t lo, std::size_t hi, const std::uint32_t* __restrict offset,
+    const std::uint32_t* __restrict partner, const std::uint32_t* __restrict slot,
+    const Vec3* __restrict position, const double* __restrict radius, double film_gap_m,
+    std::pair<std::uint32_t, std::uint32_t>* __restrict out,
+    std::pair<std::uint32_t, std::uint32_t>* __restrict films, std::size_t& film_count) {
+  std::size_t count = 0, apart = 0;
+  for (std::size_t i = lo; i < hi; ++i) {
+    const double xi = position[i].x, yi = position[i].y, zi = position[i].z;
+    const double ri = radius[i];
+    const std::uint32_t end = offset[i + 1];
+    for (std::uint32_t e = offset[i]; e < end; ++e) {
+      const std::uint32_t j = partner[e];
+      const double dx = xi - position[j].x, dy = yi - position[j].y, dz = zi - position[j].z;
+      const double touch = ri + radius[j];
+      const double film_reach = touch + film_gap_m;
+      const double dist2 = dx * dx + dy * dy + dz * dz;
+      out[count] = {static_cast<std::uint32_t>(i), e};
+      count += (slot[e] != UINT32_MAX) | (dist2 < touch * touch);
+      films[apart] = {static_cast<std::uint32_t>(i), j};
+      apart += (dist2 < film_reach * film_reach) & (dist2 > touch * touch);
+    }
+  }
+  film_count = apart;
+  return count;
+}
+
 void ChunkResults::clear(std::size_t groups, std::size_t shapes) {
   clear_sums(step, groups, shapes);
   fluid_next = {};
