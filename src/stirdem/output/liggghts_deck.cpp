@@ -311,10 +311,12 @@ LiggghtsDeck liggghts_deck(const LiggghtsDeckInput& in) {
   // particles.data
   const ViewBox& b = in.box;
   std::string data = fmt::format(
-      "LIGGGHTS data file written by stirdem from {}\n\n{} atoms\n{} atom types\n\n"
+      // (The title line says no more: LIGGGHTS reads it into 256 characters and takes what is
+      // left over, a long case name with its --set values, for the next header line.)
+      "LIGGGHTS data file written by stirdem export liggghts (in.liggghts names the case)\n\n"
+      "{} atoms\n{} atom types\n\n"
       "{:.17g} {:.17g} xlo xhi\n{:.17g} {:.17g} ylo yhi\n{:.17g} {:.17g} zlo zhi\n\nAtoms\n\n",
-      in.source, in.particles.size(), n, b.lo_m.x, b.hi_m.x, b.lo_m.y, b.hi_m.y, b.lo_m.z,
-      b.hi_m.z);
+      in.particles.size(), n, b.lo_m.x, b.hi_m.x, b.lo_m.y, b.hi_m.y, b.lo_m.z, b.hi_m.z);
   for (std::size_t i = 0; i < in.particles.size(); ++i) {
     const ParticleInit& p = in.particles[i];
     data += fmt::format("{} {} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1,

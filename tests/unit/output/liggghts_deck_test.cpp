@@ -150,6 +150,16 @@ TEST(LiggghtsDeck, TheLinearDashpotOfEveryParticleIsItsOwnWithinTheBinsError) {
   }
 }
 
+TEST(LiggghtsDeck, TheDataFilesTitleIsOneShortLineWhateverTheCasesName) {
+  // LIGGGHTS reads the title into 256 characters and the rest as the next header line.
+  ContactSpec spec;
+  LiggghtsDeckInput in = gas_in_a_box(spec, 4);
+  in.source = "case.toml" + std::string(300, 'x') + " --set run.seed=2";
+  const std::string& data = file(liggghts_deck(in), "particles.data");
+  EXPECT_LT(data.find('\n'), 120u);
+  EXPECT_EQ(data.find("seed"), std::string::npos);
+}
+
 TEST(LiggghtsDeck, AxisPlanesArePrimitiveWallsATiltedOneAMesh) {
   ContactSpec spec;
   LiggghtsDeckInput in = gas_in_a_box(spec, 4);
