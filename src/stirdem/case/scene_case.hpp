@@ -47,11 +47,11 @@ void check_step_count(double duration_s, double time_step_s, const OptionValues&
                       const std::string& key, bool at_least_one = false);
 
 SceneCase parse_scene_case(std::string_view toml_text, const std::string& source);
+SceneCase read_scene_case(const std::string& path);
 
 // The box a scene is drawn or exported in: its bounds when given, else around the particles,
 // ten of the largest radii beyond them.
 ViewBox scene_box(const SceneCase& c);
-SceneCase read_scene_case(const std::string& path);
 
 // The case as TOML with every option as used (what `case.resolved.toml` holds).
 std::string resolved_case_toml(const SceneCase& c);

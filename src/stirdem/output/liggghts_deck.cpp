@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 
@@ -127,6 +128,25 @@ std::string primitive_wall(const Shape& s) {
                        component(c->axis_point_m, first), component(c->axis_point_m, second));
   }
   return {};
+}
+
+// A name as a LIGGGHTS identifier and file name: letters, digits and underscores.
+std::string identifier(std::string name) {
+  for (char& ch : name)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return name;
+}
+
+// The fix that turns a meshed surface with its group: a positive period turns it about the
+// axis by the right hand, so the sign of the speed goes into the axis.
+std::string turning_fix(const std::string& mesh_id, const ShapeGroup& g) {
+  // (+ 0: no negative zeros in the deck.)
+  const Vec3 axis = g.axis * (g.angular_speed_rad_s >= 0.0 ? 1.0 : -1.0) + Vec3{};
+  const Vec3& o = g.axis_point_m;
+  return fmt::format(
+      "fix turn_{0} all move/mesh mesh mesh_{0} rotate origin {1:.17g} {2:.17g} {3:.17g} axis "
+      "{4:.17g} {5:.17g} {6:.17g} period {7:.17g}\n",
+      mesh_id, o.x, o.y, o.z, axis.x, axis.y, axis.z, 2.0 * pi / std::abs(g.angular_speed_rad_s));
 }
 
 // A (types x types) matrix, row by row, for `fix property/global ... peratomtypepair`.
@@ -275,20 +295,29 @@ LiggghtsDeck liggghts_deck(const LiggghtsDeckInput& in) {
     SurfaceMesh mesh;
   };
   std::vector<MeshFile> meshes;
-  for (const Shape& s : in.setup.shapes) {
+  for (std::size_t k = 0; k < in.setup.shapes.size(); ++k) {
+    const Shape& s = in.setup.shapes[k];
     const int type = wall_type_of_material.at(s.material) + 1;
     if (const std::string prim = primitive_wall(s); !prim.empty()) {
-      walls += fmt::format("fix wall_{} all wall/gran {} primitive type {} {}{}\n", s.name, gran,
-                           type, prim, settings);
+      walls += fmt::format("fix wall{}_{} all wall/gran {} primitive type {} {}{}\n", k,
+                           identifier(s.name), gran, type, prim, settings);
       continue;
     }
-    const std::string owner =
-        s.group >= 0 ? in.setup.groups[static_cast<std::size_t>(s.group)].name : "static";
-    const std::string id =
-        fmt::format("{}_{}", owner, mats[static_cast<std::size_t>(s.material)].name);
-    auto it =
-        std::find_if(meshes.begin(), meshes.end(), [&](const MeshFile& m) { return m.id == id; });
-    if (it == meshes.end()) it = meshes.insert(meshes.end(), {id, s.group, s.material, {}});
+    // One mesh per group and material; its id from their names, made unique where two
+    // become the same identifier.
+    auto it = std::find_if(meshes.begin(), meshes.end(), [&](const MeshFile& m) {
+      return m.group == s.group && m.material == s.material;
+    });
+    if (it == meshes.end()) {
+      std::string id = fmt::format(
+          "{}_{}",
+          s.group >= 0 ? identifier(in.setup.groups[static_cast<std::size_t>(s.group)].name)
+                       : "static",
+          identifier(mats[static_cast<std::size_t>(s.material)].name));
+      if (std::any_of(meshes.begin(), meshes.end(), [&](const MeshFile& m) { return m.id == id; }))
+        id += "_" + std::to_string(meshes.size());
+      it = meshes.insert(meshes.end(), {id, s.group, s.material, {}});
+    }
     it->mesh.append(tessellate(s.geometry, in.tessellation));
   }
   std::string mesh_ids;
@@ -307,6 +336,14 @@ LiggghtsDeck liggghts_deck(const LiggghtsDeckInput& in) {
   if (!meshes.empty())
     walls += fmt::format("fix meshes all wall/gran {} mesh n_meshes {} meshes{}{}\n", gran,
                          meshes.size(), mesh_ids, settings);
+  // The meshes of the groups that turn from the start (a mill's stirrer turns after settling).
+  std::string turning;
+  for (const MeshFile& m : meshes) {
+    if (m.group < 0) continue;
+    const ShapeGroup& g = in.setup.groups[static_cast<std::size_t>(m.group)];
+    if (g.is_moving() && !(in.mill && m.group == in.mill->stirrer_group))
+      turning += turning_fix(m.id, g);
+  }
 
   // particles.data
   const ViewBox& b = in.box;
@@ -357,7 +394,7 @@ LiggghtsDeck liggghts_deck(const LiggghtsDeckInput& in) {
   if (const double gn = norm(g); gn > 0.0)
     deck_text += fmt::format("fix gravity all gravity {:.17g} vector {:.17g} {:.17g} {:.17g}\n", gn,
                              g.x / gn, g.y / gn, g.z / gn);
-  deck_text += walls;
+  deck_text += walls + turning;
   deck_text +=
       "fix integrate all nve/sphere\n"
       "compute rotational_ke all erotate/sphere\n"
@@ -394,17 +431,12 @@ LiggghtsDeck liggghts_deck(const LiggghtsDeckInput& in) {
         "next settle_check\njump SELF settle\nlabel settled\n"
         "write_dump all custom settled.txt {4} modify {5}\n\n",
         check, st.settle_kinetic_J, st.settle_max_s, checks, columns, line_format);
-    // A positive period turns about the axis by the right hand: the sign goes into the axis.
     const Vec3 axis = stirrer.axis * (stirrer.angular_speed_rad_s >= 0.0 ? 1.0 : -1.0);
     const double omega = std::abs(stirrer.angular_speed_rad_s);
-    const Vec3& o = stirrer.axis_point_m;
     std::string torque;  // the particles' torque on the stirrer about its axis of turning
     for (const MeshFile& m : meshes) {
       if (m.group != st.stirrer_group) continue;
-      deck_text += fmt::format(
-          "fix turn_{0} all move/mesh mesh mesh_{0} rotate origin {1:.17g} {2:.17g} {3:.17g} "
-          "axis {4:.17g} {5:.17g} {6:.17g} period {7:.17g}\n",
-          m.id, o.x, o.y, o.z, axis.x, axis.y, axis.z, 2.0 * pi / omega);
+      deck_text += turning_fix(m.id, stirrer);
       const double a[3] = {axis.x, axis.y, axis.z};
       for (int k = 0; k < 3; ++k)
         if (a[k] != 0.0)

@@ -10,6 +10,8 @@
 #include <map>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "stirdem/core/constants.hpp"
 #include "support/scenes.hpp"
 
@@ -173,6 +175,28 @@ TEST(LiggghtsDeck, AxisPlanesArePrimitiveWallsATiltedOneAMesh) {
   EXPECT_NE(text.find("mesh/surface/stress file static_wall.stl"), std::string::npos);
   EXPECT_NE(text.find("mesh n_meshes 1 meshes mesh_static_wall"), std::string::npos);
   EXPECT_EQ(file(deck, "static_wall.stl").rfind("solid", 0), 0u);  // ASCII, as LIGGGHTS reads
+}
+
+TEST(LiggghtsDeck, AScenesTurningGroupTurnsFromTheStartUnderIdentifiers) {
+  // A paddle turning clockwise about +z (so counterclockwise about -z), its material's name not
+  // an identifier; two planes of the same name.
+  ContactSpec spec;
+  LiggghtsDeckInput in = gas_in_a_box(spec, 4);
+  in.setup.materials[2].name = "mild steel-2";
+  in.setup.groups.push_back({"paddle-1", {0.025, 0.025, 0}, {0, 0, 1}, -10.0});
+  in.setup.shapes.push_back(
+      Shape{"blade", Capsule{{0.01, 0.025, 0.01}, {0.04, 0.025, 0.01}, 0.003}, 2, 0});
+  const LiggghtsDeck deck = liggghts_deck(in);
+  const std::string& text = file(deck, "in.liggghts");
+  EXPECT_TRUE(has_file(deck, "paddle_1_mild_steel_2.stl"));
+  EXPECT_NE(text.find("fix turn_paddle_1_mild_steel_2 all move/mesh mesh "
+                      "mesh_paddle_1_mild_steel_2 rotate origin 0.025000000000000001 "
+                      "0.025000000000000001 0 axis 0 0 -1 period 0.62831853071795862\n"),
+            std::string::npos)
+      << text;
+  // Every shape's wall fix has an id of its own (box_walls names all six "plane").
+  for (int k = 0; k < 6; ++k)
+    EXPECT_NE(text.find(fmt::format("fix wall{}_plane all wall/gran", k)), std::string::npos);
 }
 
 TEST(LiggghtsDeck, HertzHasATypePerMaterialAndThePairsRestitution) {
