@@ -73,3 +73,12 @@ add_test(NAME python.reader_and_frames
 set_tests_properties(python.reader_and_frames PROPERTIES
   ENVIRONMENT "STIRDEM_EXECUTABLE=$<TARGET_FILE:stirdem>;PYTHONDONTWRITEBYTECODE=1"
   SKIP_RETURN_CODE 77 TIMEOUT 600 PROCESSORS 2 LABELS python)
+
+# The cross-validation script (validation/impacts.py) on one impact, both codes: it still runs,
+# and stirdem with LIGGGHTS's conventions still gives LIGGGHTS's numbers; skipped without LIGGGHTS.
+add_test(NAME python.validation_impacts
+         COMMAND sh -c "if ! command -v liggghts >/dev/null; then echo 'skipped: LIGGGHTS is not installed (scripts/install-deps.sh installs it)'; exit 77; fi; exec /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/impacts.py --law 'linear e=0.2' --impact 'oblique vt/vn=1, wall' --check"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(python.validation_impacts PROPERTIES
+  ENVIRONMENT "STIRDEM=$<TARGET_FILE:stirdem>;PYTHONDONTWRITEBYTECODE=1"
+  SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS python)

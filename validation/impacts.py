@@ -9,6 +9,7 @@ step stirdem picks and at a fiftieth of it, and by stirdem with LIGGGHTS's conve
 docs/validation.md explains the differences."""
 import argparse
 import re
+import sys
 import tempfile
 from pathlib import Path
 
@@ -124,14 +125,24 @@ def liggghts_state(deck_dir):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path)
+    ap.add_argument("--law", choices=LAWS, help="only this law")
+    ap.add_argument("--impact", choices=IMPACTS, help="only this impact")
+    ap.add_argument("--check", action="store_true",
+                    help="exit 1 unless stirdem with LIGGGHTS's conventions gives LIGGGHTS's "
+                         "numbers within 1e-8")
     args = ap.parse_args()
+    worst = 0.0
     rows = ["| law | impact | step | measure | stirdem | LIGGGHTS | LIGGGHTS / stirdem | "
             "stirdem, convention = liggghts: / LIGGGHTS - 1 |",
             "|---|---|---|---|---|---|---|---|"]
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         for law_name, law in LAWS.items():
+            if args.law and law_name != args.law:
+                continue
             for imp_name, imp in IMPACTS.items():
+                if args.impact and imp_name != args.impact:
+                    continue
                 tag = re.sub(r"[^a-z0-9]+", "_", f"{law_name} {imp_name}".lower())
                 case = tmp / f"{tag}.toml"
                 # The step stirdem picks (from a first run), then the case at it and at a 50th.
@@ -150,9 +161,12 @@ def main():
                         case, tmp / f"{tag}_c", sets + ['contact.convention="liggghts"'])), imp,
                         law["radius"], 0)
                     for k in s:
+                        worst = max(worst, abs(c[k] / g[k] - 1))
                         rows.append(f"| {law_name} | {imp_name} | {label} | {k} | {s[k]:.5f} | "
                                     f"{g[k]:.5f} | {g[k] / s[k]:.4f} | {c[k] / g[k] - 1:.1e} |")
     write_table(rows, args.out)
+    if args.check and not worst < 1e-8:
+        sys.exit(f"impacts: stirdem with convention = liggghts is {worst:.2g} off LIGGGHTS")
 
 
 if __name__ == "__main__":

@@ -99,8 +99,10 @@ JobReport liggghts_export_job(const ExportOptions& o) {
                  : "trajectory.txt (every particle's state each trajectory interval, when the "
                    "case asks for one).\n";
   readme +=
-      "\nThe laws' conventions where the two codes differ are in stirdem's "
-      "docs/validation.md.\n\n## What differs from stirdem's run of this case\n\n";
+      "\nThe laws' conventions where the two codes differ (the Coulomb limit, the restitution "
+      "at the production step, ...) are in stirdem's docs/validation.md; a stirdem run with "
+      "`--set contact.convention=liggghts` follows LIGGGHTS's.\n\n"
+      "## What differs from stirdem's run of this case\n\n";
   if (differences.empty()) readme += "Nothing beyond the laws' conventions.\n";
   for (const std::string& d : differences) readme += "- " + d + "\n";
 

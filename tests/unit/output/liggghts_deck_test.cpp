@@ -157,7 +157,8 @@ TEST(LiggghtsDeck, TheDataFilesTitleIsOneShortLineWhateverTheCasesName) {
   ContactSpec spec;
   LiggghtsDeckInput in = gas_in_a_box(spec, 4);
   in.source = "case.toml" + std::string(300, 'x') + " --set run.seed=2";
-  const std::string& data = file(liggghts_deck(in), "particles.data");
+  const LiggghtsDeck deck = liggghts_deck(in);
+  const std::string& data = file(deck, "particles.data");
   EXPECT_LT(data.find('\n'), 120u);
   EXPECT_EQ(data.find("seed"), std::string::npos);
 }
