@@ -15,6 +15,10 @@ namespace stirdem {
 
 namespace {
 
+constexpr const char* kDry =
+    "the case's slurry (drag, buoyancy, lubrication) has no counterpart in LIGGGHTS: the deck is "
+    "dry";
+
 LiggghtsDeckInput mill_deck_input(const MillCase& c, std::vector<std::string>& differences) {
   LiggghtsDeckInput in;
   in.source = c.source;
@@ -43,10 +47,7 @@ LiggghtsDeckInput mill_deck_input(const MillCase& c, std::vector<std::string>& d
         fmt::format("stirdem ends the sampling at a standard error of {:g} of the mean power "
                     "(run.target_sem_rel); the deck samples for the most, {:g} s",
                     c.target_sem_rel, c.sampling_s));
-  if (c.slurry)
-    differences.push_back(
-        "the case's slurry (drag, buoyancy, lubrication) has no counterpart in LIGGGHTS: the "
-        "deck is dry");
+  if (c.slurry) differences.push_back(kDry);
   return in;
 }
 
@@ -60,10 +61,7 @@ LiggghtsDeckInput scene_deck_input(const SceneCase& c, std::vector<std::string>&
   in.tessellation.box = in.box;
   in.duration_s = c.duration_s;
   in.dump_interval_s = c.trajectory_interval_s;
-  if (c.slurry)
-    differences.push_back(
-        "the case's slurry (drag, buoyancy, lubrication) has no counterpart in LIGGGHTS: the "
-        "deck is dry");
+  if (c.slurry) differences.push_back(kDry);
   return in;
 }
 

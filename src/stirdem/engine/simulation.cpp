@@ -49,33 +49,17 @@ std::size_t bytes_of(const std::vector<T>& v) {
 
 }  // namespace
 
-std::size_t gather_touching(std::size_t lo, std::size_t hi, const std::uint32_t* __restrict offset,
-                            const std::uint32_t* __restrict partner,
-                            const std::uint32_t* __restrict slot, const Vec3* __restrict position,
-                            const double* __restrict radius,
-                            std::pair<std::uint32_t, std::uint32_t>* __restrict out) {
-  std::size_t count = 0;
-  for (std::size_t i = lo; i < hi; ++i) {
-    const double xi = position[i].x, yi = position[i].y, zi = position[i].z;
-    const double ri = radius[i];
-    const std::uint32_t end = offset[i + 1];
-    for (std::uint32_t e = offset[i]; e < end; ++e) {
-      const std::uint32_t j = partner[e];
-      const double dx = xi - position[j].x, dy = yi - position[j].y, dz = zi - position[j].z;
-      const double reach = ri + radius[j];
-      out[count] = {static_cast<std::uint32_t>(i), e};
-      count += (slot[e] != UINT32_MAX) | (dx * dx + dy * dy + dz * dz < reach * reach);
-    }
-  }
-  return count;
-}
+namespace {
 
-std::size_t gather_touching_and_films(
-    std::size_t lo, std::size_t hi, const std::uint32_t* __restrict offset,
-    const std::uint32_t* __restrict partner, const std::uint32_t* __restrict slot,
-    const Vec3* __restrict position, const double* __restrict radius, double film_gap_m,
-    std::pair<std::uint32_t, std::uint32_t>* __restrict out,
-    std::pair<std::uint32_t, std::uint32_t>* __restrict films, std::size_t& film_count) {
+// The one gather loop, with the films' pairs (WithFilms) or without them.
+template <bool WithFilms>
+std::size_t gather_pairs(std::size_t lo, std::size_t hi, const std::uint32_t* __restrict offset,
+                         const std::uint32_t* __restrict partner,
+                         const std::uint32_t* __restrict slot, const Vec3* __restrict position,
+                         const double* __restrict radius, double film_gap_m,
+                         std::pair<std::uint32_t, std::uint32_t>* __restrict out,
+                         std::pair<std::uint32_t, std::uint32_t>* __restrict films,
+                         std::size_t& film_count) {
   std::size_t count = 0, apart = 0;
   for (std::size_t i = lo; i < hi; ++i) {
     const double xi = position[i].x, yi = position[i].y, zi = position[i].z;
@@ -85,16 +69,40 @@ std::size_t gather_touching_and_films(
       const std::uint32_t j = partner[e];
       const double dx = xi - position[j].x, dy = yi - position[j].y, dz = zi - position[j].z;
       const double touch = ri + radius[j];
-      const double film_reach = touch + film_gap_m;
       const double dist2 = dx * dx + dy * dy + dz * dz;
       out[count] = {static_cast<std::uint32_t>(i), e};
       count += (slot[e] != UINT32_MAX) | (dist2 < touch * touch);
-      films[apart] = {static_cast<std::uint32_t>(i), j};
-      apart += (dist2 < film_reach * film_reach) & (dist2 > touch * touch);
+      if constexpr (WithFilms) {
+        const double film_reach = touch + film_gap_m;
+        films[apart] = {static_cast<std::uint32_t>(i), j};
+        apart += (dist2 < film_reach * film_reach) & (dist2 > touch * touch);
+      }
     }
   }
   film_count = apart;
   return count;
+}
+
+}  // namespace
+
+std::size_t gather_touching(std::size_t lo, std::size_t hi, const std::uint32_t* __restrict offset,
+                            const std::uint32_t* __restrict partner,
+                            const std::uint32_t* __restrict slot, const Vec3* __restrict position,
+                            const double* __restrict radius,
+                            std::pair<std::uint32_t, std::uint32_t>* __restrict out) {
+  std::size_t none = 0;
+  return gather_pairs<false>(lo, hi, offset, partner, slot, position, radius, 0.0, out, nullptr,
+                             none);
+}
+
+std::size_t gather_touching_and_films(
+    std::size_t lo, std::size_t hi, const std::uint32_t* __restrict offset,
+    const std::uint32_t* __restrict partner, const std::uint32_t* __restrict slot,
+    const Vec3* __restrict position, const double* __restrict radius, double film_gap_m,
+    std::pair<std::uint32_t, std::uint32_t>* __restrict out,
+    std::pair<std::uint32_t, std::uint32_t>* __restrict films, std::size_t& film_count) {
+  return gather_pairs<true>(lo, hi, offset, partner, slot, position, radius, film_gap_m, out, films,
+                            film_count);
 }
 
 void ChunkResults::clear(std::size_t groups, std::size_t shapes) {

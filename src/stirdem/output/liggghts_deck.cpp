@@ -26,7 +26,6 @@ struct AtomType {
   int material = 0;
   bool wall = false;
   double mass_kg = 0.0;  // a particle type's mass for its dashpots (its bin's)
-  double radius_m = 0.0;
 };
 
 // The types of the particles (each material binned by sqrt(mass), which the linear dashpot
@@ -61,7 +60,6 @@ Typing particle_types(const LiggghtsDeckInput& in) {
     const int bins = any_linear(in.setup.contacts, m) && hi > lo ? std::max(1, in.size_bins) : 1;
     std::vector<double> bin_lo(static_cast<std::size_t>(bins), INFINITY),
         bin_hi(static_cast<std::size_t>(bins), 0.0);
-    std::vector<double> radius_sum(static_cast<std::size_t>(bins), 0.0);
     std::vector<int> count(static_cast<std::size_t>(bins), 0);
     std::vector<int> bin_of(own.size());
     for (std::size_t k = 0; k < own.size(); ++k) {
@@ -71,7 +69,6 @@ Typing particle_types(const LiggghtsDeckInput& in) {
       const auto ub = static_cast<std::size_t>(b);
       bin_lo[ub] = std::min(bin_lo[ub], s);
       bin_hi[ub] = std::max(bin_hi[ub], s);
-      radius_sum[ub] += in.particles[own[k]].radius_m;
       ++count[ub];
     }
     // Empty bins get no type; the others are numbered in order.
@@ -83,7 +80,7 @@ Typing particle_types(const LiggghtsDeckInput& in) {
       // The middle of the bin's sqrt(mass): the dashpot of every particle in it within half
       // the bin's width of its own.
       const double s = 0.5 * (bin_lo[ub] + bin_hi[ub]);
-      out.types.push_back({m, false, s * s, radius_sum[ub] / count[ub]});
+      out.types.push_back({m, false, s * s});
     }
     for (std::size_t k = 0; k < own.size(); ++k) {
       const int t = type_of_bin[static_cast<std::size_t>(bin_of[k])];
@@ -176,7 +173,7 @@ LiggghtsDeck liggghts_deck(const LiggghtsDeckInput& in) {
   for (const Shape& s : in.setup.shapes)
     if (!wall_type_of_material.contains(s.material)) {
       wall_type_of_material[s.material] = static_cast<int>(typing.types.size());
-      typing.types.push_back({s.material, true, 0.0, 0.0});
+      typing.types.push_back({s.material, true, 0.0});
     }
   const std::vector<AtomType>& types = typing.types;
   const int n = static_cast<int>(types.size());
