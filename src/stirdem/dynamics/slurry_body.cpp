@@ -89,6 +89,13 @@ double VoidageGrid::voidage_at(const Vec3& x) const {
   return voidage_[static_cast<std::size_t>((c[0] * dims_[1] + c[1]) * dims_[2] + c[2])];
 }
 
+double SlurryBody::renewed_drag_coefficient(double radius_m, const FlowAt& at, const Vec3& x,
+                                            const Vec3& v) const {
+  return drag_coefficient_N_s_m(settings->drag, settings->density_kg_m3, settings->viscosity_Pa_s,
+                                radius_m, norm(at.velocity_m_s - v),
+                                voidage != nullptr ? voidage->voidage_at(x) : 1.0);
+}
+
 SlurryBody::FlowAt SlurryBody::swirl_at(const Vec3& d, const Vec3& radial, double rho_v) const {
   const FluidFlow& flow = settings->flow;
   // (The table's swirl is in the group's sense at its reference speed: signed, scaled.)

@@ -85,15 +85,32 @@ struct SlurryBody {
     Vec3 turning_N;
   };
   FlowAt flow_at(const Vec3& x, double volume_m3) const {
+    switch (settings->flow.kind) {
+      case FluidFlow::Kind::rest:
+        return flow_at<FluidFlow::Kind::rest>(x, volume_m3);
+      case FluidFlow::Kind::solid_body:
+        return flow_at<FluidFlow::Kind::solid_body>(x, volume_m3);
+      case FluidFlow::Kind::table:
+        break;
+    }
+    return flow_at<FluidFlow::Kind::table>(x, volume_m3);
+  }
+  // The same for a flow known to be of kind K (the kick's loops: only a table's calls out).
+  template <FluidFlow::Kind K>
+  FlowAt flow_at(const Vec3& x, double volume_m3) const {
     const FluidFlow& flow = settings->flow;
-    if (flow.kind == FluidFlow::Kind::rest) return {};
-    const Vec3 d = x - flow.axis_point_m;
-    const Vec3 radial = d - flow.axis * dot(d, flow.axis);
-    const double rho_v = settings->density_kg_m3 * volume_m3;
-    if (flow.kind == FluidFlow::Kind::solid_body)
-      return {cross(flow.axis * flow_speed_rad_s, radial), flow.axis * flow_speed_rad_s,
-              radial * (-rho_v * flow_speed_rad_s * flow_speed_rad_s)};
-    return swirl_at(d, radial, rho_v);
+    if constexpr (K == FluidFlow::Kind::rest) {
+      return {};
+    } else {
+      const Vec3 d = x - flow.axis_point_m;
+      const Vec3 radial = d - flow.axis * dot(d, flow.axis);
+      const double rho_v = settings->density_kg_m3 * volume_m3;
+      if constexpr (K == FluidFlow::Kind::solid_body)
+        return {cross(flow.axis * flow_speed_rad_s, radial), flow.axis * flow_speed_rad_s,
+                radial * (-rho_v * flow_speed_rad_s * flow_speed_rad_s)};
+      else
+        return swirl_at(d, radial, rho_v);
+    }
   }
   // A table's swirl at d from the axis point, `radial` from the axis (out of line: the solid
   // body's flow above stays small enough to inline in the kick).
@@ -115,10 +132,16 @@ struct SlurryBody {
   void set(double mass_kg, double radius_m, double volume_m3, const FlowAt& at, const Vec3& x,
            const Vec3& v, const Vec3& w, double& drag_coefficient, Vec3& force_N,
            Vec3& torque_N_m) const {
-    if (refresh)
-      drag_coefficient = drag_coefficient_N_s_m(
-          settings->drag, settings->density_kg_m3, settings->viscosity_Pa_s, radius_m,
-          norm(at.velocity_m_s - v), voidage != nullptr ? voidage->voidage_at(x) : 1.0);
+    if (refresh) drag_coefficient = renewed_drag_coefficient(radius_m, at, x, v);
+    set_forces(mass_kg, radius_m, volume_m3, at, v, w, drag_coefficient, force_N, torque_N_m);
+  }
+  // The drag coefficient at (x, v) (out of line: it calls out).
+  double renewed_drag_coefficient(double radius_m, const FlowAt& at, const Vec3& x,
+                                  const Vec3& v) const;
+  // The forces under the drag coefficient as it is.
+  void set_forces(double mass_kg, double radius_m, double volume_m3, const FlowAt& at,
+                  const Vec3& v, const Vec3& w, double drag_coefficient, Vec3& force_N,
+                  Vec3& torque_N_m) const {
     force_N =
         apparent_weight_N(mass_kg, volume_m3) + at.turning_N + drag_N(drag_coefficient, at, v);
     torque_N_m = drag_torque_N_m(radius_m, at, w);

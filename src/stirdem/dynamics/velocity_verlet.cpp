@@ -50,7 +50,10 @@ KickSums dry_kick(std::size_t lo, std::size_t hi, double dt, bool drift_next,
 // As dry_kick, with the slurry's body forces: the drag in each bead's forces is computed again
 // from its drag coefficient, position and velocity before the kick (as it was set), for the
 // energies of the two half kicks it acts over. The sums are scalars and the settings locals, so
-// that nothing lives in memory across the loop's stores.
+// that nothing lives in memory across the loop's stores; and the flow's kind and the renewal of
+// the drag coefficients are template arguments, so that the usual loop calls nothing out of
+// line (a call makes the compiler keep the vectors it is given in memory).
+template <FluidFlow::Kind K, bool Refresh>
 [[gnu::optimize("no-tree-slp-vectorize")]] KickSums wet_kick(std::size_t lo, std::size_t hi,
                                                              double dt, bool drift_next,
                                                              double half_skin2, KickArrays a,
@@ -86,7 +89,7 @@ KickSums dry_kick(std::size_t lo, std::size_t hi, double dt, bool drift_next,
     const Vec3 v = v0 + force[i] * (half_dt * inv_mass[i]);
     const Vec3 w = w0 + torque[i] * (half_dt * inv_inertia[i]);
     const double volume = SlurryBody::volume_m3(radius[i]);
-    const SlurryBody::FlowAt here = closing.flow_at(position[i], volume);
+    const SlurryBody::FlowAt here = closing.flow_at<K>(position[i], volume);
     const Vec3 f_drag = closing.drag_N(drag_coefficient[i], here, v0);
     const Vec3 t_drag = closing.drag_torque_N_m(radius[i], here, w0);
     const FluidSums closed = closing.half_kick(here, f_drag, t_drag, v0, v, w0, w, half_dt);
@@ -110,9 +113,11 @@ KickSums dry_kick(std::size_t lo, std::size_t hi, double dt, bool drift_next,
       drag_next += opened.drag_J;
       rotational_drag_next += opened.rotational_drag_J;
       work_next += opened.fluid_work_J;
+      const SlurryBody::FlowAt there = next.flow_at<K>(x1, volume);
+      if constexpr (Refresh)
+        drag_coefficient[i] = next.renewed_drag_coefficient(radius[i], there, x1, v1);
       Vec3 f1, t1;
-      next.set(mass[i], radius[i], volume, next.flow_at(x1, volume), x1, v1, w1,
-               drag_coefficient[i], f1, t1);
+      next.set_forces(mass[i], radius[i], volume, there, v1, w1, drag_coefficient[i], f1, t1);
       last_force[i] = f1;
       last_torque[i] = t1;
     }
@@ -130,7 +135,22 @@ KickSums dry_kick(std::size_t lo, std::size_t hi, double dt, bool drift_next,
 KickSums kick_particles(std::size_t lo, std::size_t hi, double dt, bool drift_next,
                         const BodyForces& body, double half_skin2, KickArrays a,
                         const SlurryKick* slurry) {
-  if (slurry != nullptr) return wet_kick(lo, hi, dt, drift_next, half_skin2, a, *slurry);
+  if (slurry != nullptr) {
+    const auto run = [&]<FluidFlow::Kind K>() {
+      return slurry->next->refresh
+                 ? wet_kick<K, true>(lo, hi, dt, drift_next, half_skin2, a, *slurry)
+                 : wet_kick<K, false>(lo, hi, dt, drift_next, half_skin2, a, *slurry);
+    };
+    switch (slurry->next->settings->flow.kind) {
+      case FluidFlow::Kind::rest:
+        return run.template operator()<FluidFlow::Kind::rest>();
+      case FluidFlow::Kind::solid_body:
+        return run.template operator()<FluidFlow::Kind::solid_body>();
+      case FluidFlow::Kind::table:
+        break;
+    }
+    return run.template operator()<FluidFlow::Kind::table>();
+  }
   return dry_kick(lo, hi, dt, drift_next, body, half_skin2, a);
 }
 

@@ -156,7 +156,23 @@ struct ContactPassInputs {
   bool recording = false;              // the contacts' increments (ContactIncrement)
   bool placing = false;                // this step places every open contact's energy
   const Lubrication* films = nullptr;  // the slurry's squeeze films (null: none)
+  // The films' velocities of each particle, predicted at the force's time (film_velocities).
+  Vec3* film_velocity = nullptr;
+  Vec3* film_angular_velocity = nullptr;  // (tangential films)
 };
+
+// The velocities the films read, for particles [lo, hi): the half-step ones with the last
+// forces' half kick, as pair_geometry predicts them.
+inline void film_velocities(const ContactPassInputs& in, std::size_t lo, std::size_t hi) {
+  const ParticleStore& p = in.particles;
+  const double half_dt = 0.5 * in.dt;
+  for (std::size_t i = lo; i < hi; ++i)
+    in.film_velocity[i] = p.velocity_m_s[i] + p.force_N[i] * (half_dt * p.inv_mass_1_kg[i]);
+  if (in.films->tangential)
+    for (std::size_t i = lo; i < hi; ++i)
+      in.film_angular_velocity[i] =
+          p.angular_velocity_rad_s[i] + p.torque_N_m[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
+}
 
 // The film across `gap_m` along the unit normal toward particle i, at the surfaces' relative
 // velocity predicted at the force's time (i's surface against its partner's, at the gap):
@@ -378,16 +394,19 @@ void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
 // The squeeze films of the chunk's pairs that are apart by less than the films' gap (gathered
 // with the contacts by pair_contacts), in a loop of their own (the contact loop stays as dry).
 inline void pair_films(const ContactPassInputs& in, std::size_t c, ChunkResults& buf) {
-  const ParticleStore& p = in.particles;
-  const Lubrication& films = *in.films;
+  const Lubrication films = *in.films;
   const std::size_t lo = in.schedule.begin(c);
   const std::size_t hi = in.schedule.end(c);
   const std::size_t first_target = in.schedule.links(c).first_target;
-  const double half_dt = 0.5 * in.dt;
-  const Vec3* __restrict position = p.position_m.data();
-  const double* __restrict radius = p.radius_m.data();
+  const Vec3* __restrict position = in.particles.position_m.data();
+  const double* __restrict radius = in.particles.radius_m.data();
+  const Vec3* __restrict velocity = in.film_velocity;
+  const Vec3* __restrict angular_velocity = in.film_angular_velocity;
+  Vec3* __restrict force = in.force;
+  Vec3* __restrict torque = in.torque;
   const std::pair<std::uint32_t, std::uint32_t>* __restrict out = buf.film_pairs.data();
   const std::size_t count = buf.film_count;
+  const double dt = in.dt;
   double dissipated_J = 0.0;
   for (std::size_t k = 0; k < count; ++k) {
     const auto [i, j] = out[k];
@@ -395,30 +414,23 @@ inline void pair_films(const ContactPassInputs& in, std::size_t c, ChunkResults&
     const double touch = radius[i] + radius[j];
     const double dist = std::sqrt(norm2(r));
     const Vec3 n = r * (1.0 / dist);
-    const Vec3 vi = p.velocity_m_s[i] + p.force_N[i] * (half_dt * p.inv_mass_1_kg[i]);
-    const Vec3 vj = p.velocity_m_s[j] + p.force_N[j] * (half_dt * p.inv_mass_1_kg[j]);
-    Vec3 v = vi - vj;
-    if (films.tangential) {
-      // (The surfaces at the gap: i's at -R_i n from its centre, j's at +R_j n.)
-      const Vec3 wi =
-          p.angular_velocity_rad_s[i] + p.torque_N_m[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
-      const Vec3 wj =
-          p.angular_velocity_rad_s[j] + p.torque_N_m[j] * (half_dt * p.inv_inertia_1_kg_m2[j]);
-      v -= cross(wi * radius[i] + wj * radius[j], n);
-    }
+    Vec3 v = velocity[i] - velocity[j];
+    // (The surfaces at the gap: i's at -R_i n from its centre, j's at +R_j n.)
+    if (films.tangential)
+      v -= cross(angular_velocity[i] * radius[i] + angular_velocity[j] * radius[j], n);
     const FilmOutcome film =
-        film_force(films, radius[i] * radius[j] / touch, dist - touch, n, v, in.dt);
+        film_force(films, radius[i] * radius[j] / touch, dist - touch, n, v, dt);
     dissipated_J += film.dissipated_J;
-    in.force[i] += film.force_on_i_N;
+    force[i] += film.force_on_i_N;
     // (The shear force's torques, at the gap; the squeeze force, along n, has none.)
     Vec3 tj{};
     if (films.tangential) {
-      in.torque[i] += cross(n * -radius[i], film.force_on_i_N);
+      torque[i] += cross(n * -radius[i], film.force_on_i_N);
       tj = cross(n * -radius[j], film.force_on_i_N);
     }
     if (j >= lo && j < hi) {
-      in.force[j] -= film.force_on_i_N;
-      if (films.tangential) in.torque[j] += tj;
+      force[j] -= film.force_on_i_N;
+      if (films.tangential) torque[j] += tj;
     } else {
       buf.spills[in.schedule.chunk_of_particle(j) - first_target].push_back(
           {j, -film.force_on_i_N, tj});

@@ -471,8 +471,10 @@ void Simulation::fused_pass(double dt, bool drift_next) {
   SlurryBody next_body, closing_body;
   if (wet) {
     const std::size_t n = particles_.size();
-    if (!forces_preset_) {
-      drag_coefficient_.resize(n);
+    if (!forces_preset_) drag_coefficient_.resize(n);
+    if (settings_.slurry.lubricates()) {
+      film_velocity_m_s_.resize(n);
+      if (settings_.slurry.lubrication.tangential) film_angular_velocity_rad_s_.resize(n);
     }
     const auto every = static_cast<std::uint64_t>(std::max(settings_.slurry.drag_refresh_steps, 1));
     next_body = slurry_body(!forces_preset_ || pass % every == 0);
@@ -495,13 +497,19 @@ void Simulation::fused_pass(double dt, bool drift_next) {
       pass % kCompactSteps == 0,
       pools_.beside().records,
       pools_.beside().records && (step_count_ + 1) % placement_steps_ == 0,
-      settings_.slurry.lubricates() ? &settings_.slurry.lubrication : nullptr};
+      settings_.slurry.lubricates() ? &settings_.slurry.lubrication : nullptr,
+      film_velocity_m_s_.data(),
+      film_angular_velocity_rad_s_.data()};
 
 #pragma omp parallel num_threads(threads)
   {
     const auto tid = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t own_begin = schedule_.thread_begin(tid);
     const std::size_t own_end = schedule_.thread_end(tid);
+    if (in.films != nullptr) {
+      film_velocities(in, schedule_.begin(own_begin), schedule_.begin(own_end));
+#pragma omp barrier
+    }
     // The forces of each chunk: its pairs, then its particles' shape contacts.
     for (std::size_t c = own_begin; c < own_end; ++c) {
       ChunkResults& buf = chunks_[c];

@@ -204,6 +204,10 @@ class Simulation {
   // last pass, which belong to this step.
   std::optional<VoidageGrid> voidage_;
   std::vector<double> drag_coefficient_;
+  // With squeeze films: each particle's velocities predicted at the force's time (v + F dt/2m),
+  // made once a pass for the films' pairs, which read each particle several times.
+  std::vector<Vec3> film_velocity_m_s_;
+  std::vector<Vec3> film_angular_velocity_rad_s_;  // (tangential films)
   double forces_flow_speed_rad_s_ = 0.0;
   FluidSums fluid_pending_;
   std::vector<FluidSums> thread_fluid_;
