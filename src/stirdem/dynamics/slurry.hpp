@@ -104,6 +104,17 @@ struct Lubrication {
     const double h = gap_m > inner_gap_m ? gap_m : inner_gap_m;
     return 6.0 * pi * viscosity_Pa_s * effective_radius_m * effective_radius_m / h;
   }
+  // The same force between spheres of radii R_i and R_j, their centres r apart (from j to i,
+  // |r| = dist), as the factor s of F_i = -s (v . r) r with v the relative velocity of i:
+  // c / |r|^2 with R*^2 = (R_i R_j)^2 / (R_i + R_j)^2, in one division (the films' pair loop).
+  double pair_factor_N_s_m3(double radius_i_m, double radius_j_m, double dist_m) const {
+    const double touch = radius_i_m + radius_j_m;
+    const double gap_m = dist_m - touch;
+    if (!(gap_m < outer_gap_m)) return 0.0;
+    const double h = gap_m > inner_gap_m ? gap_m : inner_gap_m;
+    const double rr = radius_i_m * radius_j_m;
+    return 6.0 * pi * viscosity_Pa_s * rr * rr / (touch * touch * h * dist_m * dist_m);
+  }
   // The film's resistance to the surfaces' sliding past each other, the leading term of a
   // sphere's translation along a wall: 6 pi mu R* (8/15) ln(R*/h) (Goldman, Cox and Brenner
   // 1967), against the surfaces' relative velocity at the gap (spin included), as DEM codes

@@ -393,7 +393,8 @@ void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
 
 // The squeeze films of the chunk's pairs that are apart by less than the films' gap (gathered
 // with the contacts by pair_contacts), in a loop of their own (the contact loop stays as dry).
-inline void pair_films(const ContactPassInputs& in, std::size_t c, ChunkResults& buf) {
+template <bool Tangential>
+void pair_films(const ContactPassInputs& in, std::size_t c, ChunkResults& buf) {
   const Lubrication films = *in.films;
   const std::size_t lo = in.schedule.begin(c);
   const std::size_t hi = in.schedule.end(c);
@@ -411,29 +412,34 @@ inline void pair_films(const ContactPassInputs& in, std::size_t c, ChunkResults&
   for (std::size_t k = 0; k < count; ++k) {
     const auto [i, j] = out[k];
     const Vec3 r = position[i] - position[j];
-    const double touch = radius[i] + radius[j];
     const double dist = std::sqrt(norm2(r));
-    const Vec3 n = r * (1.0 / dist);
-    Vec3 v = velocity[i] - velocity[j];
-    // (The surfaces at the gap: i's at -R_i n from its centre, j's at +R_j n.)
-    if (films.tangential)
-      v -= cross(angular_velocity[i] * radius[i] + angular_velocity[j] * radius[j], n);
-    const FilmOutcome film =
-        film_force(films, radius[i] * radius[j] / touch, dist - touch, n, v, dt);
-    dissipated_J += film.dissipated_J;
-    force[i] += film.force_on_i_N;
-    // (The shear force's torques, at the gap; the squeeze force, along n, has none.)
-    Vec3 tj{};
-    if (films.tangential) {
-      torque[i] += cross(n * -radius[i], film.force_on_i_N);
-      tj = cross(n * -radius[j], film.force_on_i_N);
-    }
-    if (j >= lo && j < hi) {
-      force[j] -= film.force_on_i_N;
-      if (films.tangential) torque[j] += tj;
+    Vec3 f, tj;
+    if constexpr (Tangential) {
+      // (The surfaces at the gap: i's at -R_i n from its centre, j's at +R_j n.)
+      const Vec3 n = r * (1.0 / dist);
+      const Vec3 v = velocity[i] - velocity[j] -
+                     cross(angular_velocity[i] * radius[i] + angular_velocity[j] * radius[j], n);
+      const double touch = radius[i] + radius[j];
+      const FilmOutcome film =
+          film_force(films, radius[i] * radius[j] / touch, dist - touch, n, v, dt);
+      dissipated_J += film.dissipated_J;
+      f = film.force_on_i_N;
+      // (The shear force's torques, at the gap; the squeeze force, along n, has none.)
+      torque[i] += cross(n * -radius[i], f);
+      tj = cross(n * -radius[j], f);
     } else {
-      buf.spills[in.schedule.chunk_of_particle(j) - first_target].push_back(
-          {j, -film.force_on_i_N, tj});
+      const Vec3 v = velocity[i] - velocity[j];
+      const double vr = dot(v, r);
+      const double s = films.pair_factor_N_s_m3(radius[i], radius[j], dist);
+      f = r * (-s * vr);
+      dissipated_J += s * vr * vr * dt;  // c v_n^2 dt
+    }
+    force[i] += f;
+    if (j >= lo && j < hi) {
+      force[j] -= f;
+      if constexpr (Tangential) torque[j] += tj;
+    } else {
+      buf.spills[in.schedule.chunk_of_particle(j) - first_target].push_back({j, -f, tj});
     }
   }
   buf.step.channel_J[Channel::lubrication] += dissipated_J;

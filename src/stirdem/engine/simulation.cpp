@@ -530,7 +530,12 @@ void Simulation::fused_pass(double dt, bool drift_next) {
           }
       }
       pair_contacts<Law>(in, c, buf);
-      if (in.films != nullptr) pair_films(in, c, buf);
+      if (in.films != nullptr) {
+        if (in.films->tangential)
+          pair_films<true>(in, c, buf);
+        else
+          pair_films<false>(in, c, buf);
+      }
       buf.step.bead_bead_channel_J = buf.step.channel_J;  // (only pairs so far)
       const auto t_walls = Clock::now();
       buf.pair_s = std::chrono::duration<double>(t_walls - t_pairs).count();

@@ -83,6 +83,18 @@ TEST(Lubrication, SqueezeFilmBetweenItsCutOffs) {
   EXPECT_EQ(l.coefficient_N_s_m(r, 1e-4), 0.0);                                  // beyond
 }
 
+TEST(Lubrication, ThePairFactorIsTheCoefficientOverTheSeparationSquared) {
+  // F_i = -c (v . n) n = -(c / |r|^2) (v . r) r, for unequal spheres at gaps across both cut-offs.
+  const Lubrication l{2e-3, 2e-4, 2e-6};
+  const double ri = 2e-3, rj = 3e-3, reduced = ri * rj / (ri + rj);
+  for (double gap : {1e-7, 2e-6, 5e-6, 4e-5, 1.9e-4}) {
+    const double dist = ri + rj + gap;
+    const double c = l.coefficient_N_s_m(reduced, dist - (ri + rj));  // (the gap as it rounds)
+    EXPECT_NEAR(l.pair_factor_N_s_m3(ri, rj, dist) * dist * dist, c, 1e-14 * c) << gap;
+  }
+  EXPECT_EQ(l.pair_factor_N_s_m3(ri, rj, ri + rj + 2.01e-4), 0.0);
+}
+
 TEST(WetRestitution, StokesNumberAndLegendreCurve) {
   // St = m v / (6 pi mu R^2) = (2/9) rho_p v R / mu for a sphere on a wall (Joseph et al. 2001).
   const double rho = 7800, r = 3e-3, v = 0.5, mu = 0.01;
