@@ -92,8 +92,9 @@ std::string staged_mill(const std::string& preparation, const std::string& spin_
 
 TEST(Mill, SoftPreparationGivesThePowerOfAFullOne) {
   // Full stiffness throughout and a fixed spin-up of 2 revolutions, against the soft
-  // preparation (settled and stirred for 2 revolutions at 0.055 x the stiffness with a 4.3 x
-  // longer step, then raised) and a spin-up that ends on the settled power.
+  // preparation (settled and stirred for 3 revolutions at 0.055 x the stiffness with a 4.3 x
+  // longer step, then raised while stirred for 1 more) and a spin-up that ends on the settled
+  // power.
   const MillRunSummary full = run(staged_mill("full", "spin_up_revolutions = 2"), "full");
   const MillRunSummary soft = run(staged_mill("soft", "min_spin_up_revolutions = 0.25"), "soft");
   const double apart = std::abs(soft.power.mean - full.power.mean) /
@@ -119,6 +120,29 @@ TEST(Mill, SoftPreparationGivesThePowerOfAFullOne) {
       "(%.2f standard errors apart); spin-up at the case's stiffness: full %.3g s, soft %.3g s\n",
       full.power.mean, full.power.standard_error, soft.power.mean, soft.power.standard_error, apart,
       full.spin_up_s, soft.spin_up_s);
+}
+
+TEST(Mill, TheRiseStirsForItsRevolutionsInEqualStepsAtEachStiffness) {
+  std::string text = test::with(small_mill(), "spin_up_revolutions = 2",
+                                "spin_up_revolutions = 0.25\nrise_revolutions = 0.5");
+  text = test::with(text, "sampling_revolutions = 4", "sampling_revolutions = 1");
+  const MillRunSummary s = run(text, "rise");
+  double rise_s = 0.0, steps_s = 0.0;  // (steps_s: one step at each stiffness)
+  std::vector<std::uint64_t> steps;
+  for (const StageTime& st : s.stages) {
+    if (!st.name.starts_with("rise to")) continue;
+    rise_s += st.simulated_s;
+    steps_s += st.time_step_s;
+    steps.push_back(st.steps);
+  }
+  ASSERT_GE(steps.size(), 2u);
+  for (std::uint64_t n : steps) EXPECT_EQ(n, steps.front());
+  EXPECT_GT(steps.front(), 400u);  // (more than rise_steps)
+  // Whole steps: at most one step more at each stiffness than the half revolution asks.
+  const double asked_s = 0.5 * 60.0 / s.speed_rpm;
+  EXPECT_GE(rise_s, asked_s - 1e-12);
+  EXPECT_LT(rise_s, asked_s + steps_s);
+  EXPECT_LT(std::abs(s.energy_balance_error_rel), 0.01);
 }
 
 TEST(Mill, SamplingEndsAtTheTargetStandardError) {

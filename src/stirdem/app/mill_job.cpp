@@ -103,10 +103,12 @@ std::vector<StagePlan> stage_plan(const MillCase& c) {
   std::vector<StagePlan> plan{{StageKind::settle, "settle", f0, dt0, c.settle_max_s}};
   if (p.soft) {
     plan.push_back({StageKind::stir, "soft spin-up", f0, dt0, p.stir_s});
+    // (The same steps at each stiffness: each costs about the same wall time.)
+    const auto steps = static_cast<double>(rise_steps_each(c));
     for (double f : p.rise_factors()) {
       const double step = dt * c.setup.contacts.duration_factor(f);
-      plan.push_back({StageKind::rise, fmt::format("rise to {:.3g} x stiffness", f), f, step,
-                      static_cast<double>(p.rise_steps) * step});
+      plan.push_back(
+          {StageKind::rise, fmt::format("rise to {:.3g} x stiffness", f), f, step, steps * step});
     }
   }
   plan.push_back({StageKind::spin_up, "spin-up", 1.0, dt, c.spin_up_s});
@@ -725,8 +727,9 @@ MillCost check_mill_cost(const MillCase& c) {
                                  p.position_m[i].z + p.radius_m[i] - c.mill.chamber_box().lo_m.z);
   // The probe: steps of the filled charge, about a second's worth (at least 20), whose layers
   // barely touch yet. A step of the stirred flow (about 0.3 open contacts a bead) costs 1.3
-  // times a probe step, 1.45 with the fields and the wear recorded; one of a bed at rest (2-3
-  // contacts a bead) 2.8 times (examples/06, docs/performance.md).
+  // times a probe step, 1.45 with the fields and the wear recorded; one of a bed at rest or of
+  // the softened flow, stirred or rising (2-3 contacts a bead), 2.8 times (examples/06,
+  // docs/performance.md).
   sim->initialize();
   for (int k = 0; k < 5; ++k) sim->step();
   const auto t0 = Clock::now();
@@ -739,9 +742,10 @@ MillCost check_mill_cost(const MillCase& c) {
       1e9 * step_s / static_cast<double>(std::max<std::size_t>(1, p.size()));
   cost.memory_bytes = sim->memory_bytes();
   for (const StagePlan& st : plan) {
-    const bool at_rest = st.kind == StageKind::settle || st.kind == StageKind::stir;
+    const bool dense = st.kind == StageKind::settle || st.kind == StageKind::stir ||
+                       st.kind == StageKind::rise;
     const bool recorded = st.kind == StageKind::sampling && (c.fields.record || c.wear.record);
-    const double per_probe_step = at_rest ? 2.8 : recorded ? 1.45 : 1.3;
+    const double per_probe_step = dense ? 2.8 : recorded ? 1.45 : 1.3;
     double least_s = st.duration_s;
     if (st.kind == StageKind::settle) least_s = std::min(MillJob::kMinSettleS, st.duration_s);
     if (st.kind == StageKind::spin_up) least_s = c.min_spin_up_s;

@@ -464,69 +464,74 @@ std::vector<TableSpec> mill_schema() {
   s.push_back(material_table());
   s.push_back(contact_table());
   s.push_back(contact_pair_table());
-  s.push_back({"run",
-               false,
-               {
-                   other("mode", OptionType::choice, std::string("demo"), "",
-                         "demo (short spin-up and sampling) or actual (the study's lengths)",
-                         {"demo", "actual"}),
-                   threads_option(),
-                   integer("seed", 1, 0, 1e15, "random seed of the fill"),
-                   gravity_option(),
-                   positive("time_step_s", std::nullopt, "s",
-                            "time step (default: the 20-steps-per-contact rule; a larger step is "
-                            "refused)"),
-                   positive("neighbor_skin_m", std::nullopt, "m",
-                            "Verlet skin (default: 0.4 x the smallest radius)"),
-                   positive("max_impact_speed_m_s", std::nullopt, "m/s",
-                            "Hertz law: largest impact speed (default: twice the tip speed)"),
-                   positive("settle_kinetic_J", std::nullopt, "J",
-                            "settled when the mean kinetic energy per particle is below this "
-                            "(default: that of the mean bead at 1 cm/s)"),
-                   positive("settle_max_s", 2.0, "s", "longest settling allowed"),
-                   other("preparation", OptionType::choice, std::string("soft"), "",
-                         "soft: settle and stir at a softened stiffness with a longer step, then "
-                         "raise it to the case's before the spin-up; full: all at the case's",
-                         {"soft", "full"}),
-                   real("soft_stiffness_factor", std::nullopt, "", 0.0, 1.0,
-                        "the soft stiffness / the case's (default: from soft_overlap_fraction, "
-                        "at least 1/256)",
-                        true),
-                   real("soft_overlap_fraction", 0.05, "", 0.0, 0.5,
-                        "the deepest overlap of an impact at the tip speed at the soft "
-                        "stiffness, as a fraction of the smallest radius",
-                        true),
-                   real("soft_spin_up_revolutions", std::nullopt, "", 0.0, 1e6,
-                        "revolutions stirred at the soft stiffness (default 1)"),
-                   real("soft_spin_up_s", std::nullopt, "s", 0.0, 1e6,
-                        "or seconds stirred at the soft stiffness"),
-                   integer("rise_steps", 400, 1, 1e7,
-                           "steps at each stiffness (x4 each) of the rise from the soft one"),
-                   real("spin_up_revolutions", std::nullopt, "", 0.0, 1e6,
-                        "a fixed spin-up before sampling, in revolutions (default: until the "
-                        "power has settled)"),
-                   real("spin_up_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
-                   real("min_spin_up_revolutions", std::nullopt, "", 0.0, 1e6,
-                        "the least spin-up when it ends on the settled power (default 0.5)"),
-                   real("min_spin_up_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
-                   real("max_spin_up_revolutions", std::nullopt, "", 0.0, 1e6,
-                        "the most spin-up (default: demo 2, actual 10)"),
-                   real("max_spin_up_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
-                   real("sampling_revolutions", std::nullopt, "", 0.0, 1e7,
-                        "a fixed sampling window, in revolutions (default: until the power's "
-                        "standard error reaches target_sem_rel)"),
-                   real("sampling_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
-                   real("target_sem_rel", 0.02, "", 0.0, 1.0,
-                        "sampling ends when the standard error of the mean power is this "
-                        "fraction of the mean (0: at the most)"),
-                   real("min_sampling_revolutions", std::nullopt, "", 0.0, 1e7,
-                        "the least sampling (default 1, and at least 32 power intervals)"),
-                   real("min_sampling_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
-                   real("max_sampling_revolutions", std::nullopt, "", 0.0, 1e7,
-                        "the most sampling (default: demo 8, actual 40)"),
-                   real("max_sampling_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
-               },
-               "the stages: fill, settle, spin-up, sampling"});
+  s.push_back(
+      {"run",
+       false,
+       {
+           other("mode", OptionType::choice, std::string("demo"), "",
+                 "demo (short spin-up and sampling) or actual (the study's lengths)",
+                 {"demo", "actual"}),
+           threads_option(),
+           integer("seed", 1, 0, 1e15, "random seed of the fill"),
+           gravity_option(),
+           positive("time_step_s", std::nullopt, "s",
+                    "time step (default: the 20-steps-per-contact rule; a larger step is "
+                    "refused)"),
+           positive("neighbor_skin_m", std::nullopt, "m",
+                    "Verlet skin (default: 0.4 x the smallest radius)"),
+           positive("max_impact_speed_m_s", std::nullopt, "m/s",
+                    "Hertz law: largest impact speed (default: twice the tip speed)"),
+           positive("settle_kinetic_J", std::nullopt, "J",
+                    "settled when the mean kinetic energy per particle is below this "
+                    "(default: that of the mean bead at 1 cm/s)"),
+           positive("settle_max_s", 2.0, "s", "longest settling allowed"),
+           other("preparation", OptionType::choice, std::string("soft"), "",
+                 "soft: settle and stir at a softened stiffness with a longer step, then "
+                 "raise it to the case's before the spin-up; full: all at the case's",
+                 {"soft", "full"}),
+           real("soft_stiffness_factor", std::nullopt, "", 0.0, 1.0,
+                "the soft stiffness / the case's (default: from soft_overlap_fraction, "
+                "at least 1/256)",
+                true),
+           real("soft_overlap_fraction", 0.05, "", 0.0, 0.5,
+                "the deepest overlap of an impact at the tip speed at the soft "
+                "stiffness, as a fraction of the smallest radius",
+                true),
+           real("soft_spin_up_revolutions", std::nullopt, "", 0.0, 1e6,
+                "revolutions stirred at the soft stiffness (default 3)"),
+           real("soft_spin_up_s", std::nullopt, "s", 0.0, 1e6,
+                "or seconds stirred at the soft stiffness"),
+           integer("rise_steps", 400, 1, 1e7,
+                   "the least steps at each stiffness (x4 each) of the rise from the soft one"),
+           real("rise_revolutions", std::nullopt, "", 0.0, 1e6,
+                "revolutions stirred in the whole rise, the same number of steps at "
+                "each stiffness (at least rise_steps; default 1)"),
+           real("rise_s", std::nullopt, "s", 0.0, 1e6, "or seconds stirred in the whole rise"),
+           real("spin_up_revolutions", std::nullopt, "", 0.0, 1e6,
+                "a fixed spin-up before sampling, in revolutions (default: until the "
+                "power has settled)"),
+           real("spin_up_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
+           real("min_spin_up_revolutions", std::nullopt, "", 0.0, 1e6,
+                "the least spin-up when it ends on the settled power (default 0.5)"),
+           real("min_spin_up_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
+           real("max_spin_up_revolutions", std::nullopt, "", 0.0, 1e6,
+                "the most spin-up (default: demo 2, actual 10)"),
+           real("max_spin_up_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
+           real("sampling_revolutions", std::nullopt, "", 0.0, 1e7,
+                "a fixed sampling window, in revolutions (default: until the power's "
+                "standard error reaches target_sem_rel)"),
+           real("sampling_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
+           real("target_sem_rel", 0.02, "", 0.0, 1.0,
+                "sampling ends when the standard error of the mean power is this "
+                "fraction of the mean (0: at the most)"),
+           real("min_sampling_revolutions", std::nullopt, "", 0.0, 1e7,
+                "the least sampling (default 1, and at least 32 power intervals)"),
+           real("min_sampling_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
+           real("max_sampling_revolutions", std::nullopt, "", 0.0, 1e7,
+                "the most sampling (default: demo 8, actual 40)"),
+           real("max_sampling_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
+       },
+       "the stages: fill, settle, spin-up, sampling"});
   s.push_back({"output",
                false,
                {

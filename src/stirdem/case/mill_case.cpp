@@ -484,10 +484,13 @@ class MillReader {
     p.soft = true;
     p.stiffness_factor = factor;
     p.time_step_s = dt * table.duration_factor(factor);
-    p.stir_s = revolution_s > 0.0 ? duration(run, "soft_spin_up", revolution_s, 1.0)
+    p.stir_s = revolution_s > 0.0 ? duration(run, "soft_spin_up", revolution_s, 3.0)
                                   : run.optional_real("soft_spin_up_s").value_or(0.0);
     check_step_count(c.settle_max_s, p.time_step_s, run, "settle_max_s");
     check_step_count(p.stir_s, p.time_step_s, run, "soft_spin_up_s");
+    p.rise_s = revolution_s > 0.0 ? duration(run, "rise", revolution_s, 1.0)
+                                  : run.optional_real("rise_s").value_or(0.0);
+    check_step_count(p.rise_s, dt * table.duration_factor(4.0 * factor), run, "rise_s");
   }
 
   void choose_time_step(MillCase& c, const OptionValues& run) {
@@ -518,6 +521,15 @@ std::vector<double> Preparation::rise_factors() const {
   if (soft)
     for (double f = 4.0 * stiffness_factor; f < 0.999; f *= 4.0) rise.push_back(f);
   return rise;
+}
+
+std::uint64_t rise_steps_each(const MillCase& c) {
+  const Preparation& p = c.preparation;
+  double one_each_s = 0.0;  // one step at each stiffness
+  for (double f : p.rise_factors())
+    one_each_s += c.settings.time_step_s * c.setup.contacts.duration_factor(f);
+  const double steps = one_each_s > 0.0 ? std::ceil(p.rise_s / one_each_s - 1e-9) : 0.0;
+  return std::max(static_cast<std::uint64_t>(p.rise_steps), static_cast<std::uint64_t>(steps));
 }
 
 double MillCase::filling() const {
@@ -632,7 +644,7 @@ std::string describe_mill_case(const MillCase& c) {
         "preparation: soft, {:.3g} x the stiffness with a {:.3g} x longer step ({:.4g} s): "
         "settle (at most {:g} s), stir {:.4g} s, {} steps at each of {} x the stiffness\n",
         p.stiffness_factor, p.time_step_s / c.settings.time_step_s, p.time_step_s, c.settle_max_s,
-        p.stir_s, p.rise_steps, rise.empty() ? "none" : rise);
+        p.stir_s, rise_steps_each(c), rise.empty() ? "none" : rise);
   } else {
     out += fmt::format("preparation: full stiffness: settle (at most {:g} s)\n", c.settle_max_s);
   }

@@ -39,14 +39,15 @@ struct WearOptions {
 
 // How a run brings the bed to the measured spin-up ([run] preparation): soft, the fill settles
 // and is stirred at a fraction of the stiffness with a longer step (the same restitution, so
-// the same losses per impact), then the stiffness rises by factors of 4, `rise_steps` steps at
-// each, to the case's own.
+// the same losses per impact), then the stiffness rises by factors of 4 to the case's own, the
+// same number of steps at each: `rise_steps`, or more where the rise is to last `rise_s`.
 struct Preparation {
   bool soft = false;
   double stiffness_factor = 1.0;
   double time_step_s = 0.0;  // at the soft stiffness
   double stir_s = 0.0;       // stirred at the soft stiffness
   int rise_steps = 400;
+  double rise_s = 0.0;  // stirred in the whole rise (each stiffness at least rise_steps steps)
   // The stiffnesses of the rise, as factors: above the soft one, below 1.
   std::vector<double> rise_factors() const;
 };
@@ -105,5 +106,9 @@ MillCase read_mill_case(const std::string& path);
 std::string resolved_case_toml(const MillCase& c);
 // The check's report: counts, time step, steps per contact, tip speed, stress energies.
 std::string describe_mill_case(const MillCase& c);
+
+// The steps at each stiffness of a soft preparation's rise: rise_steps, or as many as make the
+// whole rise last rise_s.
+std::uint64_t rise_steps_each(const MillCase& c);
 
 }  // namespace stirdem
