@@ -742,8 +742,8 @@ MillCost check_mill_cost(const MillCase& c) {
       1e9 * step_s / static_cast<double>(std::max<std::size_t>(1, p.size()));
   cost.memory_bytes = sim->memory_bytes();
   for (const StagePlan& st : plan) {
-    const bool dense = st.kind == StageKind::settle || st.kind == StageKind::stir ||
-                       st.kind == StageKind::rise;
+    const bool dense =
+        st.kind == StageKind::settle || st.kind == StageKind::stir || st.kind == StageKind::rise;
     const bool recorded = st.kind == StageKind::sampling && (c.fields.record || c.wear.record);
     const double per_probe_step = dense ? 2.8 : recorded ? 1.45 : 1.3;
     double least_s = st.duration_s;

@@ -749,8 +749,11 @@ std::size_t Simulation::memory_bytes() const {
   b += bytes_of(force_next_N_) + bytes_of(torque_next_N_m_);
   b += bytes_of(next_position_m_) + bytes_of(next_velocity_m_s_) +
        bytes_of(next_angular_velocity_rad_s_);
+  b += bytes_of(drag_coefficient_) + bytes_of(film_velocity_m_s_) +
+       bytes_of(film_angular_velocity_rad_s_);
   for (const ChunkResults& c : chunks_) {
-    b += bytes_of(c.spills) + bytes_of(c.events) + bytes_of(c.candidates) + bytes_of(c.increments);
+    b += bytes_of(c.spills) + bytes_of(c.events) + bytes_of(c.candidates) + bytes_of(c.film_pairs) +
+         bytes_of(c.increments);
     for (const auto& to_chunk : c.spills) b += bytes_of(to_chunk);
   }
   return b;
