@@ -63,6 +63,7 @@ stirdem_layer(engine
 stirdem_layer(analyze
   SOURCES stirdem/analyze/statistics.cpp stirdem/analyze/power_sampler.cpp
           stirdem/analyze/spectra.cpp stirdem/analyze/energy_split.cpp stirdem/analyze/recorder_io.cpp
+          stirdem/analyze/recorder_window.cpp
           stirdem/analyze/mill_summary.cpp stirdem/analyze/fields.cpp
           stirdem/analyze/sampling_recorders.cpp
           stirdem/analyze/wear_recorder.cpp stirdem/analyze/wear_models.cpp

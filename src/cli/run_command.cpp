@@ -220,10 +220,15 @@ void report_mill_run(const MillRunSummary& s, const RunDirectory& dir, int& exit
   const double d = s.dissipation_W();
   auto pct = [&](double w) { return d > 0.0 ? 100.0 * w / d : 0.0; };
   fmt::print(
-      "{} ({}): settled {} in {:.3g} s, spin-up {:.3g} s, sampled {:.3g} s, {:.0f} s wall, "
+      "{} ({}): settled {} in {:.3g} s, spin-up {:.3g} s, sampled {:.3g} s{}, {:.0f} s wall, "
       "{:.3g} particle-steps/s\n",
       s.complete ? "done" : "stopped early", s.last_stage, s.settled ? "yes" : "NO", s.settle_s,
-      s.spin_up_s, s.sampling_s, s.wall_time_s, s.particle_steps_per_second());
+      s.spin_up_s, s.sampling_s,
+      s.window_in_spin_up_s > 0.0
+          ? fmt::format(" ({:.3g} s of it in the spin-up, after its settled power's start)",
+                        s.window_in_spin_up_s)
+          : "",
+      s.wall_time_s, s.particle_steps_per_second());
   fmt::print(
       "power: {:.4g} +- {:.2g} W (mean +- standard error), torque {:.4g} N m, {:.4g} W/kg of "
       "media\n",

@@ -34,6 +34,23 @@ TEST(Resume, AKilledRunResumedEndsAsOneNeverStopped) {
   expect_killed_and_resumed_as_whole(test::scratch_dir("resume-1"), resumable_case(), 1);
 }
 
+// Killed in a spin-up that ends on the settled power, whose recorders run from its start for a
+// window that may begin inside it (and keep their states where it may): the same.
+TEST(Resume, AKilledRunWhoseWindowMayBeginInTheSpinUpEndsAsOneNeverStopped) {
+  std::string text = test::with(resumable_case(), "spin_up_revolutions = 1",
+                                "min_spin_up_revolutions = 0.5\nmax_spin_up_revolutions = 4");
+  text = test::with(text, "sampling_revolutions = 2",
+                    "target_sem_rel = 0.1\nmax_sampling_revolutions = 4");
+  // (Frames from the spin-up on: the kill waits for the first.)
+  text = test::with(text, "frame_interval_s = 0.05",
+                    "frame_interval_s = 0.05\nframe_stages = [\"spin_up\", \"sampling\"]");
+  const fs::path dir = test::scratch_dir("resume-window");
+  expect_killed_and_resumed_as_whole(dir, text, 1);
+  const auto s = nlohmann::json::parse(test::read_text(dir / "run" / "summary.json"));
+  EXPECT_EQ(s["spin_up_ended_by"], "settled power (MSER-5)");
+  EXPECT_GT(s["sampling_window_in_spin_up_s"].get<double>(), 0.0);
+}
+
 TEST(Resume, AnInterruptedRunKeepsWhatItHadAndGoesOn) {
   const fs::path dir = test::scratch_dir("resume-sigint");
   std::ofstream(dir / "case.toml") << resumable_case();

@@ -2,7 +2,8 @@
 // The mill's physics checks on the small pin mill (examples/08_small_pin_mill): the energy
 // balance over the sampling window, power against speed, no power without losses, and the
 // stages: a soft preparation gives the power of a full-stiffness one, the spin-up ends on the
-// settled power and the sampling on the power's standard error.
+// settled power and the sampling on the power's standard error, the window taking in the
+// spin-up's settled part.
 
 #include <gtest/gtest.h>
 
@@ -143,6 +144,46 @@ TEST(Mill, TheRiseStirsForItsRevolutionsInEqualStepsAtEachStiffness) {
   EXPECT_GE(rise_s, asked_s - 1e-12);
   EXPECT_LT(rise_s, asked_s + steps_s);
   EXPECT_LT(std::abs(s.energy_balance_error_rel), 0.01);
+}
+
+TEST(Mill, TheWindowTakesInTheSpinUpAfterMsersCut) {
+  // Both stages end on what is measured: the window starts where MSER-5 cut the spin-up's
+  // power series (at a power interval), so the spin-up's settled part is sampled, not stepped
+  // again. The same run with the window at the spin-up's end follows the same trajectory
+  // through the spin-up and samples from there.
+  std::string text = test::with(small_mill(), "spin_up_revolutions = 2",
+                                "min_spin_up_revolutions = 0.5\nmax_spin_up_revolutions = 6");
+  text = test::with(text, "sampling_revolutions = 4",
+                    "target_sem_rel = 0.05\nmax_sampling_revolutions = 60");
+  const MillRunSummary in = run(text, "window_in");
+  const MillRunSummary after =
+      run(test::with(text, "[run]", "[run]\nwindow_from_settled_spin_up = false"), "window_after");
+  ASSERT_EQ(in.spin_up_end, "settled power (MSER-5)");
+  ASSERT_EQ(after.spin_up_end, in.spin_up_end);
+  const StageTime& spin_in = in.stages[in.stages.size() - 2];
+  const StageTime& sampled_in = in.stages.back();
+  ASSERT_EQ(spin_in.name, "spin-up");
+  // The spin-up stepped as far in both; its settled part is the window's start.
+  EXPECT_EQ(spin_in.steps, after.stages[after.stages.size() - 2].steps);
+  EXPECT_GT(in.window_in_spin_up_s, 0.0);
+  EXPECT_NEAR(in.spin_up_s + in.window_in_spin_up_s, spin_in.simulated_s, 1e-9);
+  EXPECT_NEAR(in.sampling_s, in.window_in_spin_up_s + sampled_in.simulated_s, 1e-9);
+  EXPECT_NEAR(after.spin_up_s, spin_in.simulated_s, 1e-12);
+  EXPECT_EQ(after.window_in_spin_up_s, 0.0);
+  // MSER cuts at most half the series: at least half the spin-up is in the window.
+  EXPECT_GE(in.window_in_spin_up_s, 0.5 * spin_in.simulated_s - 2.0 * in.time_step_s);
+  EXPECT_EQ(in.sampling_end, "target standard error");
+  EXPECT_LE(in.power.standard_error, 0.05 * in.power.mean);
+  EXPECT_LT(std::abs(in.energy_balance_error_rel), 0.01);
+  const double apart = std::abs(in.power.mean - after.power.mean) /
+                       std::hypot(in.power.standard_error, after.power.standard_error);
+  EXPECT_LT(apart, 2.0);
+  std::printf(
+      "[measured] small mill, window from MSER's cut: %.4g +- %.2g W over %.3g s (%.3g s of it "
+      "in the spin-up, %.3g s stepped for it); from the spin-up's end: %.4g +- %.2g W over "
+      "%.3g s\n",
+      in.power.mean, in.power.standard_error, in.sampling_s, in.window_in_spin_up_s,
+      sampled_in.simulated_s, after.power.mean, after.power.standard_error, after.sampling_s);
 }
 
 TEST(Mill, SamplingEndsAtTheTargetStandardError) {

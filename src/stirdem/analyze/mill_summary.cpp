@@ -7,7 +7,7 @@
 namespace stirdem {
 
 double MillRunSummary::particle_steps_per_second() const {
-  const double sampling_steps = sampling_s / time_step_s;
+  const double sampling_steps = (sampling_s - window_in_spin_up_s) / time_step_s;
   return sampling_wall_time_s > 0.0
              ? static_cast<double>(particles) * sampling_steps / sampling_wall_time_s
              : 0.0;

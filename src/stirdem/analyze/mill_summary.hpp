@@ -41,7 +41,8 @@ struct MillRunSummary {
   double settle_s = 0.0;
   double soft_stiffness_factor = 1.0;  // of the preparation (1: none)
   double spin_up_s = 0.0;              // as run (at the case's stiffness)
-  double sampling_s = 0.0;             // as run
+  double sampling_s = 0.0;             // the window, as run
+  double window_in_spin_up_s = 0.0;    // of the window, run in the spin-up (after MSER's cut)
   std::string spin_up_end;             // what ended it: fixed, settled power, most
   std::string sampling_end;            // fixed, target standard error, most
   std::vector<StageTime> stages;

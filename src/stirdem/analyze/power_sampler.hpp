@@ -41,6 +41,9 @@ class PowerSampler {
   // case (std::runtime_error when the bytes do not fit it).
   void save(ByteWriter& out) const;
   void load(ByteReader& in);
+  // Takes out what `earlier` (this recorder's own state as an interval closed, from save() and
+  // load()) had summed: the window then starts where that state ended (recorder_window.cpp).
+  void drop_before(const PowerSampler& earlier);
 
  private:
   int group_;

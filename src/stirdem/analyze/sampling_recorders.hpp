@@ -59,11 +59,21 @@ class SamplingRecorders {
     if (fields_) fields_->load(in);
     if (wear_) wear_->load(in);
   }
-  void on_step(const Simulation& sim) {
-    power_.on_step(sim);
+  // Takes out what `earlier` had recorded (these recorders as a power interval closed, saved
+  // then and loaded into recorders made for the same case): the window then starts there.
+  void drop_before(const SamplingRecorders& earlier) {
+    power_.drop_before(earlier.power_);
+    spectra_.drop_before(earlier.spectra_);
+    if (fields_) fields_->drop_before(*earlier.fields_);
+    if (wear_) wear_->drop_before(*earlier.wear_);
+  }
+  // True when a power interval closed at this step.
+  bool on_step(const Simulation& sim) {
+    const bool closed = power_.on_step(sim);
     for (const ContactEvent& e : sim.step_events()) spectra_.add(e);
     add_contacts(sim);
     if (fields_) fields_->sample_if_due(sim);
+    return closed;
   }
   // Hands the contacts still open at the end of the window to the spectra, and their energy
   // not placed yet to the fields and the wear sums.

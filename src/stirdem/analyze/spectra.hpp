@@ -73,6 +73,7 @@ class SpectrumAnalyzer {
     static constexpr std::size_t kMaxRun = 1 << 14;
     void save(ByteWriter& out) const;
     void load(ByteReader& in);
+    void drop(const Row& earlier);  // (its events by class taken out)
 
    private:
     int first_ = 0;
@@ -96,6 +97,9 @@ class SpectrumAnalyzer {
   // case (std::runtime_error when the bytes do not fit it).
   void save(ByteWriter& out) const;
   void load(ByteReader& in);
+  // Takes out what `earlier` (this recorder's own state at an earlier step, from save() and
+  // load()) had summed: the window then starts where that state ended (recorder_window.cpp).
+  void drop_before(const SpectrumAnalyzer& earlier);
 
  private:
   // The row of a key, found in the map once and then through row_of_ (map nodes stay put).

@@ -126,6 +126,9 @@ class WearRecorder {
   // case (std::runtime_error when the bytes do not fit it).
   void save(ByteWriter& out) const;
   void load(ByteReader& in);
+  // Takes out what `earlier` (this recorder's own state at an earlier step, from save() and
+  // load()) had summed: the window then starts where that state ended (recorder_window.cpp).
+  void drop_before(const WearRecorder& earlier);
 
  private:
   std::vector<SurfaceMap> maps_;

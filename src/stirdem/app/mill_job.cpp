@@ -279,18 +279,27 @@ class MillJob {
           detector_.emplace(*sim_, c_.stirrer_group, kDetectorShare * c_.power_interval_s);
           detector_W_.clear();
           s_.spin_up_end = c_.min_spin_up_s == c_.spin_up_s ? "fixed" : "most";
+          window_start_s_ = -1.0;
+          window_starts_.clear();
+          if (c_.window_from_spin_up) {
+            recorders_.emplace(*sim_, c_);
+            window_starts_.push_back({sim_->time_s(), 0, {}});
+            start_stride_ = 1;
+          }
         }
         break;
       case StageKind::sampling:
-        recorders_.emplace(*sim_, c_);
+        if (window_start_s_ < 0.0) {
+          recorders_.emplace(*sim_, c_);
+          window_start_s_ = sim_->time_s();
+        }
         s_.sampling_end = c_.min_sampling_s == c_.sampling_s ? "fixed" : "most";
         break;
     }
     sim_stiffness_ = st.stiffness_factor;
     stage_start_s_ = sim_->time_s();
     bead_losses_.reset();
-    if (!writes_frames(c_, st.kind) && st.kind != StageKind::sampling &&
-        sim_->records_contact_increments())
+    if (!writes_frames(c_, st.kind) && !recorders_ && sim_->records_contact_increments())
       sim_->record_contact_increments(false);
     if (writes_frames(c_, st.kind)) {
       // The beads' losses need the contacts' increments (the sampling may record them already).
@@ -367,27 +376,31 @@ class MillJob {
       case StageKind::rise:
         return true;
       case StageKind::spin_up: {
+        if (recorders_ && recorders_->on_step(*sim_)) keep_window_start();
         // Until the power has settled: MSER-5 on the power of intervals half the power.csv
         // interval, after at least min_spin_up_s.
         if (c_.min_spin_up_s == c_.spin_up_s || !detector_->on_step(*sim_)) return true;
         detector_W_.push_back(detector_->samples().back().power_W);
-        if (sim_->time_s() - stage_start_s_ + 1e-12 < c_.min_spin_up_s ||
-            !mser_truncation(detector_W_))
-          return true;
+        if (sim_->time_s() - stage_start_s_ + 1e-12 < c_.min_spin_up_s) return true;
+        const std::optional<std::size_t> cut = mser_truncation(detector_W_);
+        if (!cut) return true;
         s_.spin_up_end = "settled power (MSER-5)";
+        if (recorders_) start_window_at(*cut);
         return false;
       }
       case StageKind::sampling: {
         recorders_->on_step(*sim_);
+        if (stage().fixed_steps > 0) return true;  // (extended: a number of steps more)
+        const double window_s = sim_->time_s() - window_start_s_;
+        // A window begun in the spin-up ends at the most before the stage's steps run out.
+        if (window_start_s_ < stage_start_s_ && window_s + 1e-12 >= c_.sampling_s) return false;
         // With a target: at the first power interval after the least at which the standard
         // error of the mean power is at most the target (the blocking given at least 32
         // intervals).
         const std::vector<PowerSample>& samples = recorders_->power().samples();
-        if (c_.target_sem_rel == 0.0 || stage().fixed_steps > 0 || samples.size() == checked_)
-          return true;
+        if (c_.target_sem_rel == 0.0 || samples.size() == checked_) return true;
         checked_ = samples.size();
-        if (sim_->time_s() - stage_start_s_ + 1e-12 < c_.min_sampling_s || samples.size() < 32)
-          return true;
+        if (window_s + 1e-12 < c_.min_sampling_s || samples.size() < 32) return true;
         std::vector<double> power_W;
         for (const PowerSample& p : samples) power_W.push_back(p.power_W);
         const SeriesStatistics st = series_statistics(power_W);
@@ -407,7 +420,8 @@ class MillJob {
     phases_ = {};
     wall_at_entry_ = 0.0;
     if (st.kind == StageKind::settle) s_.settle_s = sim_->time_s() - stage_start_s_;
-    if (st.kind == StageKind::spin_up) s_.spin_up_s = sim_->time_s() - stage_start_s_;
+    if (st.kind == StageKind::spin_up)
+      s_.spin_up_s = (window_start_s_ >= 0.0 ? window_start_s_ : sim_->time_s()) - stage_start_s_;
     sampled_ = st.kind == StageKind::sampling;
     if (sampled_) return true;  // (the run's end writes the last checkpoint)
     stage_done_ = true;
@@ -419,6 +433,40 @@ class MillJob {
                                  std::filesystem::copy_options::overwrite_existing);
     ++stage_;
     return true;
+  }
+
+  // The recorders' state as a power interval of the spin-up closed, kept where the window may
+  // start: every stride-th interval, the stride doubled (every other one dropped) as the
+  // kept ones pass kWindowStarts, so that they stay few and spread over the spin-up.
+  void keep_window_start() {
+    const std::size_t n = recorders_->power().samples().size();
+    if (n % start_stride_ != 0) return;
+    ByteWriter w;
+    recorders_->save(w);
+    window_starts_.push_back({sim_->time_s(), n, std::move(w.bytes())});
+    if (window_starts_.size() <= kWindowStarts) return;
+    start_stride_ *= 2;
+    std::erase_if(window_starts_,
+                  [&](const WindowStart& s) { return s.intervals % start_stride_ != 0; });
+  }
+
+  // The window starts at the first kept state at or after MSER's cut (`cut` detector
+  // intervals into the spin-up): the settled power from there on (White 1997; the cut is at
+  // most half the series) is part of the window, not stepped again.
+  void start_window_at(std::size_t cut) {
+    const double cut_s = cut == 0 ? stage_start_s_ : detector_->samples()[cut - 1].time_s;
+    const double tolerance_s = 1.5 * stage().time_step_s;  // (the two intervals' clocks)
+    auto it = std::find_if(window_starts_.begin(), window_starts_.end(),
+                           [&](const WindowStart& s) { return s.time_s >= cut_s - tolerance_s; });
+    if (it == window_starts_.end()) return;  // (none kept after it: the window starts anew)
+    if (it->intervals > 0) {
+      SamplingRecorders earlier(*sim_, c_, true);
+      ByteReader r(it->recorders, "the recorders' earlier state");
+      earlier.load(r);
+      recorders_->drop_before(earlier);
+    }
+    window_start_s_ = it->time_s;
+    window_starts_.clear();
   }
 
   // A frame: the beads, the losses of each since the last frame, and, in a sampling that records
@@ -478,10 +526,22 @@ class MillJob {
     if (kind == StageKind::spin_up) {
       detector_->save(w);
       w.put_vector(detector_W_);
+      if (c_.window_from_spin_up) {
+        recorders_->save(w);
+        w.put(window_start_s_);
+        w.put(static_cast<std::uint64_t>(start_stride_));
+        w.put(static_cast<std::uint64_t>(window_starts_.size()));
+        for (const WindowStart& s : window_starts_) {
+          w.put(s.time_s);
+          w.put(static_cast<std::uint64_t>(s.intervals));
+          w.put_string(s.recorders);
+        }
+      }
     }
     if (kind == StageKind::sampling) {
       recorders_->save(w);
       w.put(static_cast<std::uint64_t>(checked_));
+      w.put(window_start_s_);
     }
     write_checkpoint(out_.staged("checkpoint.bin"), w.bytes());
     last_checkpoint_ = Clock::now();
@@ -519,11 +579,25 @@ class MillJob {
       detector_.emplace(*sim_, c_.stirrer_group, kDetectorShare * c_.power_interval_s);
       detector_->load(r);
       r.get_vector(detector_W_);
+      window_start_s_ = -1.0;
+      if (c_.window_from_spin_up) {
+        recorders_.emplace(*sim_, c_, true);
+        recorders_->load(r);
+        r.get(window_start_s_);
+        start_stride_ = r.get<std::uint64_t>();
+        window_starts_.resize(r.length(2 * sizeof(std::uint64_t) + sizeof(double)));
+        for (WindowStart& s : window_starts_) {
+          r.get(s.time_s);
+          s.intervals = r.get<std::uint64_t>();
+          s.recorders = r.get_string();
+        }
+      }
     }
     if (st.kind == StageKind::sampling) {
       recorders_.emplace(*sim_, c_, true);
       recorders_->load(r);
       checked_ = r.get<std::uint64_t>();
+      r.get(window_start_s_);
     }
     if (!r.at_end()) r.fail("bytes left after the last part");
   }
@@ -566,8 +640,9 @@ class MillJob {
   void write_results() {
     MillRunSummary& s = s_;
     const bool sampled = stage().kind == StageKind::sampling && recorders_;
-    if (!recorders_) recorders_.emplace(*sim_, c_);  // (stopped before sampling: empty files)
-    s.sampling_s = sampled ? sim_->time_s() - stage_start_s_ : 0.0;
+    if (!sampled) recorders_.emplace(*sim_, c_);  // (stopped before sampling: empty files)
+    s.sampling_s = sampled ? sim_->time_s() - window_start_s_ : 0.0;
+    s.window_in_spin_up_s = sampled ? stage_start_s_ - window_start_s_ : 0.0;
     s.sampling_wall_time_s = sampled ? stage_wall_s_ : 0.0;
     for (const StageTime& st : s.stages) {
       s.steps += st.steps;
@@ -610,6 +685,14 @@ class MillJob {
   // the real-bead mill settled after 0.16 revolutions while its power still rose for 0.5 more:
   // the noise of short intervals hides a slow trend; docs/performance.md.)
   static constexpr double kDetectorShare = 1.0 / 2.0;
+  // The most recorder states kept where the window may start in the spin-up (each as large as
+  // the recorders: the wear sums of every bead, the fields' cells).
+  static constexpr std::size_t kWindowStarts = 16;
+  struct WindowStart {
+    double time_s;
+    std::size_t intervals;  // the power intervals closed by then
+    std::string recorders;  // their state then (SamplingRecorders::save)
+  };
 
   const MillCase& c_;
   RunDirectory& out_;
@@ -633,6 +716,11 @@ class MillJob {
   std::optional<PowerSampler> detector_;
   std::vector<double> detector_W_;
   std::optional<SamplingRecorders> recorders_;
+  // Where the sampling window starts: inside the spin-up where it takes in the spin-up's
+  // settled part (< 0: not known yet), or at the sampling stage's entry.
+  double window_start_s_ = -1.0;
+  std::vector<WindowStart> window_starts_;
+  std::size_t start_stride_ = 1;
   std::optional<FrameSeries> frames_;
   FrameSpecies frame_species_;             // (from the first frame's beads)
   std::optional<BeadLosses> bead_losses_;  // while a stage writes frames

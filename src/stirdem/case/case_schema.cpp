@@ -524,6 +524,10 @@ std::vector<TableSpec> mill_schema() {
            real("target_sem_rel", 0.02, "", 0.0, 1.0,
                 "sampling ends when the standard error of the mean power is this "
                 "fraction of the mean (0: at the most)"),
+           other("window_from_settled_spin_up", OptionType::boolean, true, "",
+                 "where the spin-up ends on the settled power and the sampling on its standard "
+                 "error, the sampling window starts where MSER-5 cut the spin-up's power "
+                 "series, not at the spin-up's end"),
            real("min_sampling_revolutions", std::nullopt, "", 0.0, 1e7,
                 "the least sampling (default 1, and at least 32 power intervals)"),
            real("min_sampling_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),

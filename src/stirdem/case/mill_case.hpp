@@ -76,6 +76,9 @@ struct MillCase {
   double min_sampling_s = 0.0;
   double sampling_s = 0.0;  // the most
   double target_sem_rel = 0.0;
+  // The window takes in the settled part of the spin-up (run.window_from_settled_spin_up),
+  // where both stages end on what is measured.
+  bool window_from_spin_up = false;
   double power_interval_s = 0.0;
   SpectrumClasses spectrum_classes = SpectrumClasses::log;
   double classes_per_decade = 5.0;

@@ -187,6 +187,7 @@ std::string mill_summary_json(const MillRunSummary& s) {
       {"spin_up_ended_by", s.spin_up_end},
       {"sampling_s", s.sampling_s},
       {"sampling_ended_by", s.sampling_end},
+      {"sampling_window_in_spin_up_s", s.window_in_spin_up_s},
       {"power_mean_W", s.power.mean},
       {"power_std_W", s.power.standard_deviation},
       {"power_sem_W", s.power.standard_error},
