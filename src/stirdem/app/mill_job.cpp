@@ -832,12 +832,15 @@ MillCost check_mill_cost(const MillCase& c) {
   for (const StagePlan& st : plan) {
     const bool dense =
         st.kind == StageKind::settle || st.kind == StageKind::stir || st.kind == StageKind::rise;
-    const bool recorded = st.kind == StageKind::sampling && (c.fields.record || c.wear.record);
+    // (A window that may start in the spin-up records from the spin-up's start.)
+    const bool recorded = (st.kind == StageKind::sampling ||
+                           (st.kind == StageKind::spin_up && c.window_from_spin_up)) &&
+                          (c.fields.record || c.wear.record);
     const double per_probe_step = dense ? 2.8 : recorded ? 1.45 : 1.3;
     double least_s = st.duration_s;
     if (st.kind == StageKind::settle) least_s = std::min(MillJob::kMinSettleS, st.duration_s);
     if (st.kind == StageKind::spin_up) least_s = c.min_spin_up_s;
-    if (st.kind == StageKind::sampling) least_s = c.min_sampling_s;
+    if (st.kind == StageKind::sampling) least_s = least_sampling_steps_s(c);
     const double per_s = per_probe_step * step_s / st.time_step_s;
     if (!cost.stages.empty() && st.kind == StageKind::rise) {
       if (cost.stages.back().name == "rise") {

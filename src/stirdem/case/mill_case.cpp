@@ -662,7 +662,7 @@ std::string describe_mill_case(const MillCase& c) {
                 ? fmt::format("until the standard error of the mean power is {:g} % of the mean",
                               100.0 * c.target_sem_rel)
                 : "to the most"),
-      std::ceil((c.min_spin_up_s + c.min_sampling_s) / c.settings.time_step_s),
+      std::ceil((c.min_spin_up_s + least_sampling_steps_s(c)) / c.settings.time_step_s),
       std::ceil((c.spin_up_s + c.sampling_s) / c.settings.time_step_s));
   if (c.slurry) {
     out += describe_slurry(*c.slurry);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -105,6 +106,12 @@ struct MillCase {
 
 bool is_mill_case(std::string_view toml_text, const std::string& source);
 MillCase parse_mill_case(std::string_view toml_text, const std::string& source);
+// The least the sampling stage steps: its least window, less all of the least spin-up where the
+// window may start in it (a spin-up settled throughout).
+inline double least_sampling_steps_s(const MillCase& c) {
+  return c.window_from_spin_up ? std::max(0.0, c.min_sampling_s - c.min_spin_up_s)
+                               : c.min_sampling_s;
+}
 MillCase read_mill_case(const std::string& path);
 std::string resolved_case_toml(const MillCase& c);
 // The check's report: counts, time step, steps per contact, tip speed, stress energies.
