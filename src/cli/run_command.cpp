@@ -225,8 +225,7 @@ void report_mill_run(const MillRunSummary& s, const RunDirectory& dir, int& exit
       s.complete ? "done" : "stopped early", s.last_stage, s.settled ? "yes" : "NO", s.settle_s,
       s.spin_up_s, s.sampling_s,
       s.window_in_spin_up_s > 0.0
-          ? fmt::format(" ({:.3g} s of it in the spin-up, after its settled power's start)",
-                        s.window_in_spin_up_s)
+          ? fmt::format(" ({:.3g} s of it in the spin-up, after MSER's cut)", s.window_in_spin_up_s)
           : "",
       s.wall_time_s, s.particle_steps_per_second());
   fmt::print(

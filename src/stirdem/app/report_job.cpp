@@ -202,8 +202,11 @@ ReportSection case_section(const std::vector<Run>& runs) {
   row("spin-up (s), ended by", [](const json& s) {
     return num(number_at(s, {"spin_up_s"})) + ", " + text_at(s, "spin_up_ended_by");
   });
-  row("sampling (s), ended by", [](const json& s) {
-    return num(number_at(s, {"sampling_s"})) + ", " + text_at(s, "sampling_ended_by");
+  row("sampling window (s), ended by", [](const json& s) {
+    const double in_spin_up = s.value("sampling_window_in_spin_up_s", 0.0);
+    return num(number_at(s, {"sampling_s"})) +
+           (in_spin_up > 0.0 ? " (" + num(in_spin_up) + " of it in the spin-up)" : "") + ", " +
+           text_at(s, "sampling_ended_by");
   });
   row("complete", [](const json& s) {
     return s.value("complete", false) ? std::string("yes") : "no: " + text_at(s, "stopped_by");
