@@ -75,6 +75,8 @@ template <FluidFlow::Kind K, bool Refresh>
   Vec3* __restrict next_angular_velocity = a.next_angular_velocity;
   Vec3* __restrict last_force = a.last_force;
   Vec3* __restrict last_torque = a.last_torque;
+  FilmPoint* __restrict film_point = a.film_point;
+  Vec3* __restrict film_angular_velocity = a.film_angular_velocity;
   const SlurrySettings settings = *slurry.closing->settings;
   SlurryBody closing = *slurry.closing, next = *slurry.next;
   closing.settings = &settings;
@@ -109,6 +111,17 @@ template <FluidFlow::Kind K, bool Refresh>
       next_angular_velocity[i] = w1;
       next_position[i] = x1;
       far = far || norm2(x1 - position_at_build[i]) > half_skin2;
+      // (As film_points makes them from the particles once the next step has begun.)
+      if (film_point != nullptr) {
+        // (Member by member: an aggregate made on the stack and copied in 16-byte words stalls
+        // on the 8-byte stores that made it.)
+        FilmPoint& fp = film_point[i];
+        fp.position_m = x1;
+        fp.radius_m = radius[i];
+        fp.velocity_m_s = v1 + force[i] * (half_dt * inv_mass[i]);
+      }
+      if (film_angular_velocity != nullptr)
+        film_angular_velocity[i] = w1 + torque[i] * (half_dt * inv_inertia[i]);
       const FluidSums opened = closing.half_kick(here, f_drag, t_drag, v, v1, w, w1, half_dt);
       drag_next += opened.drag_J;
       rotational_drag_next += opened.rotational_drag_J;

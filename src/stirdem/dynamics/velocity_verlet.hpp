@@ -27,6 +27,15 @@ inline Drifted kick_and_drift(const Vec3& x, const Vec3& v, const Vec3& w, const
 }
 
 // The arrays of the fused pass (restrict: nothing is reloaded for fear of the stores).
+// A particle as the squeeze films read it (its position, radius and velocity predicted at the
+// force's time, v + F dt/2m), in one cache line: the films' pairs are several times a bead's
+// contacts, and each reads its partner's three from one line instead of three arrays.
+struct alignas(64) FilmPoint {
+  Vec3 position_m;
+  double radius_m = 0.0;
+  Vec3 velocity_m_s;
+};
+
 struct KickArrays {
   Vec3* __restrict velocity;
   Vec3* __restrict angular_velocity;
@@ -46,6 +55,10 @@ struct KickArrays {
   // With a slurry: the radii and each bead's drag coefficient.
   const double* __restrict radius = nullptr;
   double* __restrict drag_coefficient = nullptr;
+  // With squeeze films: the particles as the next pass's films read them, made here from the
+  // next step's drift and half kick; the angular velocities too for tangential films.
+  FilmPoint* __restrict film_point = nullptr;
+  Vec3* __restrict film_angular_velocity = nullptr;
 };
 struct KickSums {
   double translational_J = 0.0, rotational_J = 0.0, gravitational_J = 0.0;

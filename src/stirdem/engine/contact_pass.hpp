@@ -156,18 +156,19 @@ struct ContactPassInputs {
   bool recording = false;              // the contacts' increments (ContactIncrement)
   bool placing = false;                // this step places every open contact's energy
   const Lubrication* films = nullptr;  // the slurry's squeeze films (null: none)
-  // The films' velocities of each particle, predicted at the force's time (film_velocities).
-  Vec3* film_velocity = nullptr;
+  // The particles as the films read them (film_points).
+  FilmPoint* film_points = nullptr;
   Vec3* film_angular_velocity = nullptr;  // (tangential films)
 };
 
-// The velocities the films read, for particles [lo, hi): the half-step ones with the last
-// forces' half kick, as pair_geometry predicts them.
-inline void film_velocities(const ContactPassInputs& in, std::size_t lo, std::size_t hi) {
+// The particles as the films read them, for [lo, hi): the velocities the half-step ones with
+// the last forces' half kick, as pair_geometry predicts them.
+inline void film_points(const ContactPassInputs& in, std::size_t lo, std::size_t hi) {
   const ParticleStore& p = in.particles;
   const double half_dt = 0.5 * in.dt;
   for (std::size_t i = lo; i < hi; ++i)
-    in.film_velocity[i] = p.velocity_m_s[i] + p.force_N[i] * (half_dt * p.inv_mass_1_kg[i]);
+    in.film_points[i] = {p.position_m[i], p.radius_m[i],
+                         p.velocity_m_s[i] + p.force_N[i] * (half_dt * p.inv_mass_1_kg[i])};
   if (in.films->tangential)
     for (std::size_t i = lo; i < hi; ++i)
       in.film_angular_velocity[i] =
@@ -236,13 +237,16 @@ std::size_t gather_touching(std::size_t lo, std::size_t hi, const std::uint32_t*
                             const double* __restrict radius,
                             std::pair<std::uint32_t, std::uint32_t>* __restrict out);
 // The same, and in one pass the pairs apart by less than `film_gap_m`, (i, j), into `films`
-// (their count into `film_count`): the wet step reads the pair list once.
-std::size_t gather_touching_and_films(
-    std::size_t lo, std::size_t hi, const std::uint32_t* __restrict offset,
-    const std::uint32_t* __restrict partner, const std::uint32_t* __restrict slot,
-    const Vec3* __restrict position, const double* __restrict radius, double film_gap_m,
-    std::pair<std::uint32_t, std::uint32_t>* __restrict out,
-    std::pair<std::uint32_t, std::uint32_t>* __restrict films, std::size_t& film_count);
+// (their count into `film_count`): the wet step reads the pair list once, and the particles
+// from their film points.
+std::size_t gather_touching_and_films(std::size_t lo, std::size_t hi,
+                                      const std::uint32_t* __restrict offset,
+                                      const std::uint32_t* __restrict partner,
+                                      const std::uint32_t* __restrict slot,
+                                      const FilmPoint* __restrict points, double film_gap_m,
+                                      std::pair<std::uint32_t, std::uint32_t>* __restrict out,
+                                      std::pair<std::uint32_t, std::uint32_t>* __restrict films,
+                                      std::size_t& film_count);
 
 // The rest of a touching pair's geometry, once its normal and overlap are known: the levers, the
 // effective radius, mass and rolling inertia, and the relative velocities (at the drift and
@@ -335,10 +339,10 @@ void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
                                  buf.candidates.data());
   } else {
     buf.film_pairs.resize(entries);
-    candidates = gather_touching_and_films(
-        lo, hi, lists.pair_offset.data(), lists.pair_partner.data(), lists.pair_slot.data(),
-        p.position_m.data(), p.radius_m.data(), in.films->outer_gap_m, buf.candidates.data(),
-        buf.film_pairs.data(), buf.film_count);
+    candidates =
+        gather_touching_and_films(lo, hi, lists.pair_offset.data(), lists.pair_partner.data(),
+                                  lists.pair_slot.data(), in.film_points, in.films->outer_gap_m,
+                                  buf.candidates.data(), buf.film_pairs.data(), buf.film_count);
   }
   const Vec3* position = p.position_m.data();
   const double* radius = p.radius_m.data();
@@ -399,9 +403,7 @@ void pair_films(const ContactPassInputs& in, std::size_t c, ChunkResults& buf) {
   const std::size_t lo = in.schedule.begin(c);
   const std::size_t hi = in.schedule.end(c);
   const std::size_t first_target = in.schedule.links(c).first_target;
-  const Vec3* __restrict position = in.particles.position_m.data();
-  const double* __restrict radius = in.particles.radius_m.data();
-  const Vec3* __restrict velocity = in.film_velocity;
+  const FilmPoint* __restrict point = in.film_points;
   const Vec3* __restrict angular_velocity = in.film_angular_velocity;
   Vec3* __restrict force = in.force;
   Vec3* __restrict torque = in.torque;
@@ -411,26 +413,28 @@ void pair_films(const ContactPassInputs& in, std::size_t c, ChunkResults& buf) {
   double dissipated_J = 0.0;
   for (std::size_t k = 0; k < count; ++k) {
     const auto [i, j] = out[k];
-    const Vec3 r = position[i] - position[j];
+    const FilmPoint& a = point[i];
+    const FilmPoint& b = point[j];
+    const Vec3 r = a.position_m - b.position_m;
     const double dist = std::sqrt(norm2(r));
     Vec3 f, tj;
     if constexpr (Tangential) {
       // (The surfaces at the gap: i's at -R_i n from its centre, j's at +R_j n.)
       const Vec3 n = r * (1.0 / dist);
-      const Vec3 v = velocity[i] - velocity[j] -
-                     cross(angular_velocity[i] * radius[i] + angular_velocity[j] * radius[j], n);
-      const double touch = radius[i] + radius[j];
+      const Vec3 v = a.velocity_m_s - b.velocity_m_s -
+                     cross(angular_velocity[i] * a.radius_m + angular_velocity[j] * b.radius_m, n);
+      const double touch = a.radius_m + b.radius_m;
       const FilmOutcome film =
-          film_force(films, radius[i] * radius[j] / touch, dist - touch, n, v, dt);
+          film_force(films, a.radius_m * b.radius_m / touch, dist - touch, n, v, dt);
       dissipated_J += film.dissipated_J;
       f = film.force_on_i_N;
       // (The shear force's torques, at the gap; the squeeze force, along n, has none.)
-      torque[i] += cross(n * -radius[i], f);
-      tj = cross(n * -radius[j], f);
+      torque[i] += cross(n * -a.radius_m, f);
+      tj = cross(n * -b.radius_m, f);
     } else {
-      const Vec3 v = velocity[i] - velocity[j];
+      const Vec3 v = a.velocity_m_s - b.velocity_m_s;
       const double vr = dot(v, r);
-      const double s = films.pair_factor_N_s_m3(radius[i], radius[j], dist);
+      const double s = films.pair_factor_N_s_m3(a.radius_m, b.radius_m, dist);
       f = r * (-s * vr);
       dissipated_J += s * vr * vr * dt;  // c v_n^2 dt
     }

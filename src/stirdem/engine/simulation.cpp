@@ -51,24 +51,38 @@ std::size_t bytes_of(const std::vector<T>& v) {
 
 namespace {
 
-// The one gather loop, with the films' pairs (WithFilms) or without them.
+// The one gather loop, with the films' pairs (WithFilms: the particles from their film points)
+// or without them.
 template <bool WithFilms>
 std::size_t gather_pairs(std::size_t lo, std::size_t hi, const std::uint32_t* __restrict offset,
                          const std::uint32_t* __restrict partner,
                          const std::uint32_t* __restrict slot, const Vec3* __restrict position,
-                         const double* __restrict radius, double film_gap_m,
-                         std::pair<std::uint32_t, std::uint32_t>* __restrict out,
+                         const double* __restrict radius, const FilmPoint* __restrict points,
+                         double film_gap_m, std::pair<std::uint32_t, std::uint32_t>* __restrict out,
                          std::pair<std::uint32_t, std::uint32_t>* __restrict films,
                          std::size_t& film_count) {
+  const auto centre = [&](std::size_t k) -> const Vec3& {
+    if constexpr (WithFilms)
+      return points[k].position_m;
+    else
+      return position[k];
+  };
+  const auto radius_of = [&](std::size_t k) {
+    if constexpr (WithFilms)
+      return points[k].radius_m;
+    else
+      return radius[k];
+  };
   std::size_t count = 0, apart = 0;
   for (std::size_t i = lo; i < hi; ++i) {
-    const double xi = position[i].x, yi = position[i].y, zi = position[i].z;
-    const double ri = radius[i];
+    const double xi = centre(i).x, yi = centre(i).y, zi = centre(i).z;
+    const double ri = radius_of(i);
     const std::uint32_t end = offset[i + 1];
     for (std::uint32_t e = offset[i]; e < end; ++e) {
       const std::uint32_t j = partner[e];
-      const double dx = xi - position[j].x, dy = yi - position[j].y, dz = zi - position[j].z;
-      const double touch = ri + radius[j];
+      const Vec3& xj = centre(j);
+      const double dx = xi - xj.x, dy = yi - xj.y, dz = zi - xj.z;
+      const double touch = ri + radius_of(j);
       const double dist2 = dx * dx + dy * dy + dz * dz;
       out[count] = {static_cast<std::uint32_t>(i), e};
       count += (slot[e] != UINT32_MAX) | (dist2 < touch * touch);
@@ -91,18 +105,20 @@ std::size_t gather_touching(std::size_t lo, std::size_t hi, const std::uint32_t*
                             const double* __restrict radius,
                             std::pair<std::uint32_t, std::uint32_t>* __restrict out) {
   std::size_t none = 0;
-  return gather_pairs<false>(lo, hi, offset, partner, slot, position, radius, 0.0, out, nullptr,
-                             none);
+  return gather_pairs<false>(lo, hi, offset, partner, slot, position, radius, nullptr, 0.0, out,
+                             nullptr, none);
 }
 
-std::size_t gather_touching_and_films(
-    std::size_t lo, std::size_t hi, const std::uint32_t* __restrict offset,
-    const std::uint32_t* __restrict partner, const std::uint32_t* __restrict slot,
-    const Vec3* __restrict position, const double* __restrict radius, double film_gap_m,
-    std::pair<std::uint32_t, std::uint32_t>* __restrict out,
-    std::pair<std::uint32_t, std::uint32_t>* __restrict films, std::size_t& film_count) {
-  return gather_pairs<true>(lo, hi, offset, partner, slot, position, radius, film_gap_m, out, films,
-                            film_count);
+std::size_t gather_touching_and_films(std::size_t lo, std::size_t hi,
+                                      const std::uint32_t* __restrict offset,
+                                      const std::uint32_t* __restrict partner,
+                                      const std::uint32_t* __restrict slot,
+                                      const FilmPoint* __restrict points, double film_gap_m,
+                                      std::pair<std::uint32_t, std::uint32_t>* __restrict out,
+                                      std::pair<std::uint32_t, std::uint32_t>* __restrict films,
+                                      std::size_t& film_count) {
+  return gather_pairs<true>(lo, hi, offset, partner, slot, nullptr, nullptr, points, film_gap_m,
+                            out, films, film_count);
 }
 
 void ChunkResults::clear(std::size_t groups, std::size_t shapes) {
@@ -473,7 +489,7 @@ void Simulation::fused_pass(double dt, bool drift_next) {
     const std::size_t n = particles_.size();
     if (!forces_preset_) drag_coefficient_.resize(n);
     if (settings_.slurry.lubricates()) {
-      film_velocity_m_s_.resize(n);
+      film_points_.resize(n);
       if (settings_.slurry.lubrication.tangential) film_angular_velocity_rad_s_.resize(n);
     }
     const auto every = static_cast<std::uint64_t>(std::max(settings_.slurry.drag_refresh_steps, 1));
@@ -498,16 +514,17 @@ void Simulation::fused_pass(double dt, bool drift_next) {
       pools_.beside().records,
       pools_.beside().records && (step_count_ + 1) % placement_steps_ == 0,
       settings_.slurry.lubricates() ? &settings_.slurry.lubrication : nullptr,
-      film_velocity_m_s_.data(),
+      film_points_.data(),
       film_angular_velocity_rad_s_.data()};
 
+  const bool films_preset = films_preset_ && forces_preset_;
 #pragma omp parallel num_threads(threads)
   {
     const auto tid = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t own_begin = schedule_.thread_begin(tid);
     const std::size_t own_end = schedule_.thread_end(tid);
-    if (in.films != nullptr) {
-      film_velocities(in, schedule_.begin(own_begin), schedule_.begin(own_end));
+    if (in.films != nullptr && !films_preset) {
+      film_points(in, schedule_.begin(own_begin), schedule_.begin(own_end));
 #pragma omp barrier
     }
     // The forces of each chunk: its pairs, then its particles' shape contacts.
@@ -563,6 +580,7 @@ void Simulation::fused_pass(double dt, bool drift_next) {
   particles_.torque_N_m.swap(torque_next_N_m_);
   next_ready_ = drift_next;
   forces_preset_ = drift_next;
+  films_preset_ = drift_next && in.films != nullptr;
   if (wet) forces_flow_speed_rad_s_ = next_body.flow_speed_rad_s;
   // Chunk times are thread times: divided by the threads, they are shares of the wall clock.
   double pair_s = 0.0, wall_s = 0.0;
@@ -597,28 +615,30 @@ void Simulation::kick_chunk(std::size_t c, std::uint64_t pass, double dt, bool d
     }
   }
   const double half_skin2 = 0.25 * settings_.neighbor_skin_m * settings_.neighbor_skin_m;
-  const KickSums sums =
-      kick_particles(schedule_.begin(c), schedule_.end(c), dt, drift_next, body_forces_, half_skin2,
-                     {
-                         p.velocity_m_s.data(),
-                         p.angular_velocity_rad_s.data(),
-                         p.position_m.data(),
-                         force,
-                         torque,
-                         p.mass_kg.data(),
-                         p.inertia_kg_m2.data(),
-                         p.inv_mass_1_kg.data(),
-                         p.inv_inertia_1_kg_m2.data(),
-                         position_at_build_m_.data(),
-                         next_position_m_.data(),
-                         next_velocity_m_s_.data(),
-                         next_angular_velocity_rad_s_.data(),
-                         p.force_N.data(),
-                         p.torque_N_m.data(),
-                         p.radius_m.data(),
-                         slurry ? drag_coefficient_.data() : nullptr,
-                     },
-                     slurry);
+  const KickSums sums = kick_particles(
+      schedule_.begin(c), schedule_.end(c), dt, drift_next, body_forces_, half_skin2,
+      {
+          p.velocity_m_s.data(),
+          p.angular_velocity_rad_s.data(),
+          p.position_m.data(),
+          force,
+          torque,
+          p.mass_kg.data(),
+          p.inertia_kg_m2.data(),
+          p.inv_mass_1_kg.data(),
+          p.inv_inertia_1_kg_m2.data(),
+          position_at_build_m_.data(),
+          next_position_m_.data(),
+          next_velocity_m_s_.data(),
+          next_angular_velocity_rad_s_.data(),
+          p.force_N.data(),
+          p.torque_N_m.data(),
+          p.radius_m.data(),
+          slurry ? drag_coefficient_.data() : nullptr,
+          film_points_.empty() ? nullptr : film_points_.data(),
+          film_angular_velocity_rad_s_.empty() ? nullptr : film_angular_velocity_rad_s_.data(),
+      },
+      slurry);
   moved_far = moved_far || sums.moved_far;
   buf.step[Store::kinetic_translational] = sums.translational_J;
   buf.step[Store::kinetic_rotational] = sums.rotational_J;
@@ -749,8 +769,8 @@ std::size_t Simulation::memory_bytes() const {
   b += bytes_of(force_next_N_) + bytes_of(torque_next_N_m_);
   b += bytes_of(next_position_m_) + bytes_of(next_velocity_m_s_) +
        bytes_of(next_angular_velocity_rad_s_);
-  b += bytes_of(drag_coefficient_) + bytes_of(film_velocity_m_s_) +
-       bytes_of(film_angular_velocity_rad_s_);
+  b +=
+      bytes_of(drag_coefficient_) + bytes_of(film_points_) + bytes_of(film_angular_velocity_rad_s_);
   for (const ChunkResults& c : chunks_) {
     b += bytes_of(c.spills) + bytes_of(c.events) + bytes_of(c.candidates) + bytes_of(c.film_pairs) +
          bytes_of(c.increments);

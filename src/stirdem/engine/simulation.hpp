@@ -204,10 +204,12 @@ class Simulation {
   // last pass, which belong to this step.
   std::optional<VoidageGrid> voidage_;
   std::vector<double> drag_coefficient_;
-  // With squeeze films: each particle's velocities predicted at the force's time (v + F dt/2m),
-  // made once a pass for the films' pairs, which read each particle several times.
-  std::vector<Vec3> film_velocity_m_s_;
+  // With squeeze films: each particle as the films' pairs read it (its velocity predicted at the
+  // force's time), made by the last pass's kick while `films_preset_` (as `forces_preset_`; not
+  // kept in a checkpoint), else at the pass's start.
+  std::vector<FilmPoint> film_points_;
   std::vector<Vec3> film_angular_velocity_rad_s_;  // (tangential films)
+  bool films_preset_ = false;
   double forces_flow_speed_rad_s_ = 0.0;
   FluidSums fluid_pending_;
   std::vector<FluidSums> thread_fluid_;

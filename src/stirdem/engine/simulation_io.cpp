@@ -95,6 +95,7 @@ void Simulation::load(ByteReader& in) {
   in.get(needs_rebuild_);
   in.get(next_ready_);
   in.get(forces_preset_);
+  films_preset_ = false;
   moved_far_.assign(static_cast<std::size_t>(settings_.threads), 0);
   moved_far_[0] = in.get<bool>() ? 1 : 0;
   for (auto* v : {&position_at_build_m_, &next_position_m_, &next_velocity_m_s_,
