@@ -74,6 +74,7 @@ struct Options {
   std::string wear_recorders = "off";  // the fields and wear recorders: off, on, or both
   std::string slurry = "off";          // the lab's slurry (examples/10): off, on, or both
   std::string stirrer = "pins";        // the pins analytic, as a mesh, or both
+  std::string state;  // a run's checkpoint to time instead of a prepared state (its own case)
 };
 
 // The slurry of the lab mill wet (examples/10_lab_mill_wet): the seed's 850 g of silica sand in
@@ -260,36 +261,33 @@ std::vector<bool> stirrers_of(const std::string& option) {
 // A grown mill loaded from its cached state and warmed up, ready for timed windows.
 class TimedMill {
  public:
-  TimedMill(const Options& o, long beads, int threads, bool wear_recorders, bool wet, bool mesh)
-      : case_(with_recorders(
-            mesh ? with_mesh_stirrer(grown_case(o, beads, wet)) : grown_case(o, beads, wet),
-            wear_recorders)),
-        sim_(case_.setup, settings(threads)) {
-    const std::string state = read_checkpoint(cache_path(o, beads));
-    ByteReader in(state, cache_path(o, beads).string());
-    if (!mesh) {
-      sim_.load(in);
+  TimedMill(const Options& o, long beads, int threads, bool wear_recorders, bool wet, bool mesh) {
+    if (!o.state.empty()) {
+      // A run's own state, in its own case and stage (a stirred one: the flow it samples).
+      SavedRunState saved = read_run_state(read_checkpoint(o.state), threads);
+      if (!saved.stirred)
+        throw std::runtime_error(o.state + ": the state of its " + saved.stage +
+                                 " stage, not a stirred one");
+      case_ = with_recorders(saved.run_case, wear_recorders);
+      sim_ = std::move(saved.sim);
     } else {
-      // The cached state is of the analytic stirrer: its beads go into the mesh's mill (their
-      // contacts start anew; the warm-up steps settle them).
-      const MillCase analytic = grown_case(o, beads, wet);
-      Simulation prepared(analytic.setup, settings(threads));
-      prepared.load(in);
-      const ParticleStore& p = prepared.particles();
-      for (std::size_t i = 0; i < p.size(); ++i)
-        sim_.add_particle({p.position_m[i], p.velocity_m_s[i], p.angular_velocity_rad_s[i],
-                           p.radius_m[i], p.material[i]});
+      case_ = with_recorders(
+          mesh ? with_mesh_stirrer(grown_case(o, beads, wet)) : grown_case(o, beads, wet),
+          wear_recorders);
+      sim_ = std::make_unique<Simulation>(case_.setup, settings(threads));
+      load_prepared(o, beads, threads, wet, mesh);
     }
-    recorders_ = std::make_unique<SamplingRecorders>(sim_, case_);
+    Simulation& sim = *sim_;
+    recorders_ = std::make_unique<SamplingRecorders>(sim, case_);
     for (long k = 0; k < o.warmup_steps; ++k) {
-      sim_.step();
-      recorders_->on_step(sim_);
+      sim.step();
+      recorders_->on_step(sim);
     }
-    result_.beads = static_cast<long>(sim_.particles().size());
+    result_.beads = static_cast<long>(sim.particles().size());
     result_.wear_recorders = wear_recorders;
     result_.slurry = wet;
     result_.mesh = mesh;
-    result_.grow = o.grow;
+    result_.grow = o.state.empty() ? o.grow : "a run's state";
     result_.threads = threads;
   }
 
@@ -298,17 +296,18 @@ class TimedMill {
   // Times `steps` steps as `stirdem run` takes them (step, then the recorders). With `add`, the
   // window adds to the result; otherwise it replaces it where it is faster.
   void window(long steps, bool add) {
-    const PhaseTimes before = sim_.phase_times();
+    Simulation& sim = *sim_;
+    const PhaseTimes before = sim.phase_times();
     double recorders_s = 0.0;
     const auto t0 = Clock::now();
     for (long k = 0; k < steps; ++k) {
-      sim_.step();
+      sim.step();
       const auto t_rec = Clock::now();
-      recorders_->on_step(sim_);
+      recorders_->on_step(sim);
       recorders_s += std::chrono::duration<double>(Clock::now() - t_rec).count();
     }
     const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-    const PhaseTimes phases = sim_.phase_times() - before;
+    const PhaseTimes phases = sim.phase_times() - before;
     Result& r = result_;
     if (add) {
       r.steps += steps;
@@ -331,12 +330,13 @@ class TimedMill {
 
   // The result with the counts at the end of the windows.
   Result result() const {
+    const Simulation& sim = *sim_;
     Result r = result_;
-    r.simulation_bytes = sim_.memory_bytes();
-    r.contacts_per_bead = static_cast<double>(sim_.active_contacts()) / r.beads;
-    r.pair_entries_per_bead = static_cast<double>(sim_.list_entries().first) / r.beads;
-    r.wall_entries_per_bead = static_cast<double>(sim_.list_entries().second) / r.beads;
-    r.steps_per_build = static_cast<double>(sim_.step_count()) / sim_.neighbor_builds();
+    r.simulation_bytes = sim.memory_bytes();
+    r.contacts_per_bead = static_cast<double>(sim.active_contacts()) / r.beads;
+    r.pair_entries_per_bead = static_cast<double>(sim.list_entries().first) / r.beads;
+    r.wall_entries_per_bead = static_cast<double>(sim.list_entries().second) / r.beads;
+    r.steps_per_build = static_cast<double>(sim.step_count()) / sim.neighbor_builds();
     return r;
   }
 
@@ -347,8 +347,27 @@ class TimedMill {
     return s;
   }
 
+  // The cached state of the grown mill into sim_.
+  void load_prepared(const Options& o, long beads, int threads, bool wet, bool mesh) {
+    const std::string state = read_checkpoint(cache_path(o, beads));
+    ByteReader in(state, cache_path(o, beads).string());
+    if (!mesh) {
+      sim_->load(in);
+      return;
+    }
+    // The cached state is of the analytic stirrer: its beads go into the mesh's mill (their
+    // contacts start anew; the warm-up steps settle them).
+    const MillCase analytic = grown_case(o, beads, wet);
+    Simulation prepared(analytic.setup, settings(threads));
+    prepared.load(in);
+    const ParticleStore& p = prepared.particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      sim_->add_particle({p.position_m[i], p.velocity_m_s[i], p.angular_velocity_rad_s[i],
+                          p.radius_m[i], p.material[i]});
+  }
+
   MillCase case_;
-  Simulation sim_;
+  std::unique_ptr<Simulation> sim_;
   std::unique_ptr<SamplingRecorders> recorders_;
   Result result_;
 };
@@ -495,11 +514,24 @@ int run(int argc, char** argv) {
                  "squeeze films): off, on, or both (each timed; side by side, in alternating "
                  "windows)")
       ->check(CLI::IsMember({"off", "on", "both"}));
+  app.add_option("--state", o.state,
+                 "a run's checkpoint (checkpoint.bin of `stirdem run`, in its spin-up or "
+                 "sampling): time that state, in the run's own case, instead of a prepared one "
+                 "(--sizes, --grow, --slurry and --stirrer do not apply)");
   app.add_option("--stirrer", o.stirrer,
                  "the stirrer: pins (analytic), mesh (its shaft and pins as 64-segment "
                  "triangle meshes, as `stirdem geometry` writes them), or both (side by side)")
       ->check(CLI::IsMember({"pins", "mesh", "both"}));
   CLI11_PARSE(app, argc, argv);
+  if (!o.state.empty()) {
+    o.sizes = {0};  // (one mill: the run's)
+    o.slurry = o.stirrer == "pins" && o.slurry == "off" ? "off" : "";
+    if (o.slurry.empty()) {
+      std::fprintf(stderr,
+                   "stirdem-bench: --state times the run's own case: no --slurry or --stirrer\n");
+      return 2;
+    }
+  }
 
   nlohmann::json all = nlohmann::json::array();
   if (!o.json)
@@ -508,7 +540,7 @@ int run(int argc, char** argv) {
                 "other", "contacts", "peak_MiB", "sim_B/bead");
   for (long beads : o.sizes) {
     // Prepared in a process of its own, so that the measurements' peak memory is theirs.
-    if (!cache_is_usable(cache_path(o, beads))) {
+    if (o.state.empty() && !cache_is_usable(cache_path(o, beads))) {
       const int threads = *std::max_element(o.threads.begin(), o.threads.end());
       in_child([&] {
         prepare(grown_case(o, beads), cache_path(o, beads), threads);

@@ -605,30 +605,16 @@ class MillJob {
   // A run from another run's state: its particles, clock and angle (the contacts start
   // afresh), into the stage after the settling (settled) or the spin-up (stirred).
   void start_from(const std::string& payload, bool settled) {
-    ByteReader r(payload, "checkpoint");
-    const std::string text = r.get_string();
-    const std::string source = r.get_string();
-    r.get_string();
-    const MillCase from = parse_mill_case(text, source);
-    if (const std::string why = incompatibility(from, c_); !why.empty())
-      throw InputError(c_.source + ": cannot start from " + control_.from_label + ": " + why +
-                       "; what may change: contacts, speed, the stages, the outputs");
-    const std::vector<StagePlan> from_plan = stage_plan(from);
-    const auto from_stage = r.get<std::uint64_t>();
-    if (from_stage >= from_plan.size()) r.fail("a stage past the last");
-    const StageKind kind = from_plan[from_stage].kind;
-    r.get<bool>();
-    r.get<std::uint64_t>();
-    r.get<double>(), r.get<double>(), r.get<double>();
-    MillRunSummary before;
-    get_summary_so_far(r, before);
-    if (settled ? kind != StageKind::settle
-                : (kind != StageKind::spin_up && kind != StageKind::sampling))
+    SavedRunState from = read_run_state(payload, 0, [&](const MillCase& run_case) {
+      if (const std::string why = incompatibility(run_case, c_); !why.empty())
+        throw InputError(c_.source + ": cannot start from " + control_.from_label + ": " + why +
+                         "; what may change: contacts, speed, the stages, the outputs");
+    });
+    const MillRunSummary& before = from.summary;
+    if (settled ? from.stage != "settle" : !from.stirred)
       throw InputError(control_.from_label + ": its state is not " +
                        (settled ? "the settled bed" : "a stirred bed"));
-    sim_ = mill_simulation(from, from_plan[from_stage].stiffness_factor,
-                           from_plan[from_stage].time_step_s, nullptr);
-    sim_->load(r);
+    sim_ = std::move(from.sim);
     sim_stiffness_ = -1.0;  // (the next stage makes its own from these particles)
     s_.particles = sim_->particles().size();
     s_.settled = before.settled;
@@ -731,6 +717,31 @@ class MillJob {
 };
 
 }  // namespace
+
+SavedRunState read_run_state(const std::string& payload, int threads,
+                             const std::function<void(const MillCase&)>& check) {
+  ByteReader r(payload, "checkpoint");
+  const std::string text = r.get_string();
+  const std::string source = r.get_string();
+  r.get_string();
+  SavedRunState out;
+  out.run_case = parse_mill_case(text, source);
+  if (threads > 0) out.run_case.settings.threads = threads;
+  if (check) check(out.run_case);
+  const std::vector<StagePlan> plan = stage_plan(out.run_case);
+  const auto stage = r.get<std::uint64_t>();
+  if (stage >= plan.size()) r.fail("a stage past the last");
+  out.stage = plan[stage].name;
+  out.stirred = plan[stage].kind == StageKind::spin_up || plan[stage].kind == StageKind::sampling;
+  r.get<bool>();
+  r.get<std::uint64_t>();
+  r.get<double>(), r.get<double>(), r.get<double>();
+  get_summary_so_far(r, out.summary);
+  out.sim =
+      mill_simulation(out.run_case, plan[stage].stiffness_factor, plan[stage].time_step_s, nullptr);
+  out.sim->load(r);
+  return out;
+}
 
 std::unique_ptr<Simulation> mill_simulation(const MillCase& c, double factor, double time_step_s,
                                             const Simulation* from) {

@@ -28,6 +28,20 @@ void fill_mill(Simulation& sim, const MillCase& c);
 std::unique_ptr<Simulation> mill_simulation(const MillCase& c, double factor, double time_step_s,
                                             const Simulation* from);
 
+// The state a run saved (the payload of its checkpoint.bin or settled.checkpoint): the case it
+// ran (on `threads`, or its own for 0; `check` sees it first), the stage the state is in,
+// whether that is a stirred one (spin-up or sampling at the case's stiffness), the summary so
+// far, and the simulation at the stage's stiffness and step, loaded.
+struct SavedRunState {
+  MillCase run_case;
+  std::string stage;
+  bool stirred = false;
+  MillRunSummary summary;
+  std::unique_ptr<Simulation> sim;
+};
+SavedRunState read_run_state(const std::string& payload, int threads = 0,
+                             const std::function<void(const MillCase&)>& check = {});
+
 // What `stirdem check` does beyond reading the case: the fill, as a run makes it (InputError
 // when the charge does not fit in loose layers clear of the stirrer), and a short timed probe
 // of the filled charge, from which what the run will cost.
