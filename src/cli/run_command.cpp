@@ -64,8 +64,13 @@ void print_progress(const RunProgress& p) {
   static std::string stage;
   static Clock::time_point last{};
   const std::string line =
-      fmt::format("{}: {:.4g} of {:.4g} s simulated, {:.0f} steps/s, {:.0f} s left", p.stage,
-                  p.time_s, p.end_time_s, p.steps_per_second, p.remaining_wall_s);
+      p.ends_on.empty()
+          ? fmt::format("{}: {:.4g} of {:.4g} s simulated, {:.0f} steps/s, {:.0f} s left", p.stage,
+                        p.time_s, p.end_time_s, p.steps_per_second, p.remaining_wall_s)
+          : fmt::format(
+                "{}: {:.4g} s simulated, {:.0f} steps/s, until {} (at most {:.4g} s, "
+                "{:.0f} s more)",
+                p.stage, p.time_s, p.steps_per_second, p.ends_on, p.end_time_s, p.remaining_wall_s);
   if (isatty(STDERR_FILENO) != 0) {
     fmt::print(stderr, "\r{:<78}", line);
     return;

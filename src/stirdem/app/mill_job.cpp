@@ -352,7 +352,8 @@ class MillJob {
       if (control_.progress && now - last_report > std::chrono::milliseconds(1000)) {
         const double rate = static_cast<double>(stage_steps_ - k0) / seconds_since(t0);
         control_.progress({st.name, static_cast<double>(stage_steps_) * st.time_step_s,
-                           st.duration_s, rate, static_cast<double>(steps - stage_steps_) / rate});
+                           st.duration_s, rate, static_cast<double>(steps - stage_steps_) / rate,
+                           ends_on(st.kind)});
         last_report = now;
       }
     }
@@ -361,6 +362,22 @@ class MillJob {
     return running;
   }
   // What a stage checks after each step; false ends it.
+  // What may end a stage of this kind before its duration, for the progress line.
+  std::string ends_on(StageKind kind) const {
+    switch (kind) {
+      case StageKind::settle:
+        return "the bed at rest";
+      case StageKind::spin_up:
+        return c_.min_spin_up_s < c_.spin_up_s ? "the settled power" : "";
+      case StageKind::sampling:
+        return c_.target_sem_rel > 0.0 ? "the target standard error" : "";
+      case StageKind::stir:
+      case StageKind::rise:
+        break;
+    }
+    return "";
+  }
+
   bool on_step() {
     switch (stage().kind) {
       case StageKind::settle: {
