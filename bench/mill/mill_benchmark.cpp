@@ -74,7 +74,7 @@ struct Options {
   std::string wear_recorders = "off";  // the fields and wear recorders: off, on, or both
   std::string slurry = "off";          // the lab's slurry (examples/10): off, on, or both
   std::string stirrer = "pins";        // the pins analytic, as a mesh, or both
-  std::string state;  // a run's checkpoint to time instead of a prepared state (its own case)
+  std::string state;  // a run's checkpoint to time beside the sizes (in its own case): size 0
 };
 
 // The slurry of the lab mill wet (examples/10_lab_mill_wet): the seed's 850 g of silica sand in
@@ -262,7 +262,7 @@ std::vector<bool> stirrers_of(const std::string& option) {
 class TimedMill {
  public:
   TimedMill(const Options& o, long beads, int threads, bool wear_recorders, bool wet, bool mesh) {
-    if (!o.state.empty()) {
+    if (beads == 0) {
       // A run's own state, in its own case and stage (a stirred one: the flow it samples).
       SavedRunState saved = read_run_state(read_checkpoint(o.state), threads);
       if (!saved.stirred)
@@ -287,7 +287,7 @@ class TimedMill {
     result_.wear_recorders = wear_recorders;
     result_.slurry = wet;
     result_.mesh = mesh;
-    result_.grow = o.state.empty() ? o.grow : "a run's state";
+    result_.grow = beads == 0 ? "a run's state" : o.grow;
     result_.threads = threads;
   }
 
@@ -516,21 +516,21 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"off", "on", "both"}));
   app.add_option("--state", o.state,
                  "a run's checkpoint (checkpoint.bin of `stirdem run`, in its spin-up or "
-                 "sampling): time that state, in the run's own case, instead of a prepared one "
-                 "(--sizes, --grow, --slurry and --stirrer do not apply)");
+                 "sampling): time that state too, in the run's own case, after the --sizes' "
+                 "(--sizes 0: that state alone; dry, the pins)");
   app.add_option("--stirrer", o.stirrer,
                  "the stirrer: pins (analytic), mesh (its shaft and pins as 64-segment "
                  "triangle meshes, as `stirdem geometry` writes them), or both (side by side)")
       ->check(CLI::IsMember({"pins", "mesh", "both"}));
   CLI11_PARSE(app, argc, argv);
   if (!o.state.empty()) {
-    o.sizes = {0};  // (one mill: the run's)
-    o.slurry = o.stirrer == "pins" && o.slurry == "off" ? "off" : "";
-    if (o.slurry.empty()) {
+    if (o.slurry != "off" || o.stirrer != "pins") {
       std::fprintf(stderr,
                    "stirdem-bench: --state times the run's own case: no --slurry or --stirrer\n");
       return 2;
     }
+    std::erase(o.sizes, 0L);
+    o.sizes.push_back(0);  // (the run's state: the last mill)
   }
 
   nlohmann::json all = nlohmann::json::array();
@@ -540,7 +540,7 @@ int run(int argc, char** argv) {
                 "other", "contacts", "peak_MiB", "sim_B/bead");
   for (long beads : o.sizes) {
     // Prepared in a process of its own, so that the measurements' peak memory is theirs.
-    if (o.state.empty() && !cache_is_usable(cache_path(o, beads))) {
+    if (beads != 0 && !cache_is_usable(cache_path(o, beads))) {
       const int threads = *std::max_element(o.threads.begin(), o.threads.end());
       in_child([&] {
         prepare(grown_case(o, beads), cache_path(o, beads), threads);
