@@ -842,10 +842,11 @@ MillCost check_mill_cost(const MillCase& c) {
     cost.bed_height_m = std::max(cost.bed_height_m,
                                  p.position_m[i].z + p.radius_m[i] - c.mill.chamber_box().lo_m.z);
   // The probe: steps of the filled charge, about a second's worth (at least 20), whose layers
-  // barely touch yet. A step of the stirred flow (about 0.3 open contacts a bead) costs 1.3
-  // times a probe step, 1.45 with the fields and the wear recorded; one of a bed at rest or of
-  // the softened flow, stirred or rising (2-3 contacts a bead), 2.8 times (examples/06,
-  // docs/performance.md).
+  // barely touch yet. What a step of each stage costs against a probe step, measured on the
+  // real-bead mill (examples/06, docs/performance.md, "What check's estimate is made of"): the
+  // stirred flow at the case's stiffness (about 0.56 open contacts a bead) 2.1 times, 2.2 with
+  // the fields and the wear recorded; the settling bed 4.0, the soft stirred flow 3.7 (contacts
+  // last longer), the rise 2.9.
   sim->initialize();
   for (int k = 0; k < 5; ++k) sim->step();
   const auto t0 = Clock::now();
@@ -858,13 +859,24 @@ MillCost check_mill_cost(const MillCase& c) {
       1e9 * step_s / static_cast<double>(std::max<std::size_t>(1, p.size()));
   cost.memory_bytes = sim->memory_bytes();
   for (const StagePlan& st : plan) {
-    const bool dense =
-        st.kind == StageKind::settle || st.kind == StageKind::stir || st.kind == StageKind::rise;
     // (A window that may start in the spin-up records from the spin-up's start.)
     const bool recorded = (st.kind == StageKind::sampling ||
                            (st.kind == StageKind::spin_up && c.window_from_spin_up)) &&
                           (c.fields.record || c.wear.record);
-    const double per_probe_step = dense ? 2.8 : recorded ? 1.45 : 1.3;
+    const double per_probe_step = [&] {
+      switch (st.kind) {
+        case StageKind::settle:
+          return 4.0;
+        case StageKind::stir:
+          return 3.7;
+        case StageKind::rise:
+          return 2.9;
+        case StageKind::spin_up:
+        case StageKind::sampling:
+          break;
+      }
+      return recorded ? 2.2 : 2.1;
+    }();
     double least_s = st.duration_s;
     if (st.kind == StageKind::settle) least_s = std::min(MillJob::kMinSettleS, st.duration_s);
     if (st.kind == StageKind::spin_up) least_s = c.min_spin_up_s;
