@@ -74,7 +74,9 @@ struct Options {
   std::string wear_recorders = "off";  // the fields and wear recorders: off, on, or both
   std::string slurry = "off";          // the lab's slurry (examples/10): off, on, or both
   std::string stirrer = "pins";        // the pins analytic, as a mesh, or both
-  std::string state;  // a run's checkpoint to time beside the sizes (in its own case): size 0
+  // Runs' checkpoints to time beside the sizes, each in its own case: "size" -1 the first,
+  // -2 the second, ...
+  std::vector<std::string> states;
 };
 
 // The slurry of the lab mill wet (examples/10_lab_mill_wet): the seed's 850 g of silica sand in
@@ -262,11 +264,12 @@ std::vector<bool> stirrers_of(const std::string& option) {
 class TimedMill {
  public:
   TimedMill(const Options& o, long beads, int threads, bool wear_recorders, bool wet, bool mesh) {
-    if (beads == 0) {
+    if (beads < 0) {
+      const std::string& path = o.states.at(static_cast<std::size_t>(-beads - 1));
       // A run's own state, in its own case and stage (a stirred one: the flow it samples).
-      SavedRunState saved = read_run_state(read_checkpoint(o.state), threads);
+      SavedRunState saved = read_run_state(read_checkpoint(path), threads);
       if (!saved.stirred)
-        throw std::runtime_error(o.state + ": the state of its " + saved.stage +
+        throw std::runtime_error(path + ": the state of its " + saved.stage +
                                  " stage, not a stirred one");
       case_ = with_recorders(saved.run_case, wear_recorders);
       sim_ = std::move(saved.sim);
@@ -285,9 +288,9 @@ class TimedMill {
     }
     result_.beads = static_cast<long>(sim.particles().size());
     result_.wear_recorders = wear_recorders;
-    result_.slurry = wet;
+    result_.slurry = beads < 0 ? case_.settings.slurry.present : wet;
     result_.mesh = mesh;
-    result_.grow = beads == 0 ? "a run's state" : o.grow;
+    result_.grow = beads < 0 ? "a run's state" : o.grow;
     result_.threads = threads;
   }
 
@@ -406,8 +409,8 @@ std::vector<Result> measure_side_by_side(const Options& o, int threads) {
   std::vector<std::unique_ptr<TimedMill>> mills;
   for (long beads : o.sizes)
     for (bool on : settings_of(o.wear_recorders))
-      for (bool wet : settings_of(o.slurry))
-        for (bool mesh : stirrers_of(o.stirrer))
+      for (bool wet : beads < 0 ? std::vector<bool>{false} : settings_of(o.slurry))
+        for (bool mesh : beads < 0 ? std::vector<bool>{false} : stirrers_of(o.stirrer))
           mills.push_back(std::make_unique<TimedMill>(o, beads, threads, on, wet, mesh));
   for (int round = 0; round < o.repeat; ++round)
     for (std::size_t k = 0; k < mills.size(); ++k) {
@@ -514,24 +517,17 @@ int run(int argc, char** argv) {
                  "squeeze films): off, on, or both (each timed; side by side, in alternating "
                  "windows)")
       ->check(CLI::IsMember({"off", "on", "both"}));
-  app.add_option("--state", o.state,
+  app.add_option("--state", o.states,
                  "a run's checkpoint (checkpoint.bin of `stirdem run`, in its spin-up or "
-                 "sampling): time that state too, in the run's own case, after the --sizes' "
-                 "(--sizes 0: that state alone; dry, the pins)");
+                 "sampling; may be given more than once): time that state too, in the run's own "
+                 "case, after the --sizes' (--sizes 0: the states alone)");
   app.add_option("--stirrer", o.stirrer,
                  "the stirrer: pins (analytic), mesh (its shaft and pins as 64-segment "
                  "triangle meshes, as `stirdem geometry` writes them), or both (side by side)")
       ->check(CLI::IsMember({"pins", "mesh", "both"}));
   CLI11_PARSE(app, argc, argv);
-  if (!o.state.empty()) {
-    if (o.slurry != "off" || o.stirrer != "pins") {
-      std::fprintf(stderr,
-                   "stirdem-bench: --state times the run's own case: no --slurry or --stirrer\n");
-      return 2;
-    }
-    std::erase(o.sizes, 0L);
-    o.sizes.push_back(0);  // (the run's state: the last mill)
-  }
+  std::erase(o.sizes, 0L);
+  for (std::size_t k = 0; k < o.states.size(); ++k) o.sizes.push_back(-static_cast<long>(k) - 1);
 
   nlohmann::json all = nlohmann::json::array();
   if (!o.json)
@@ -540,7 +536,7 @@ int run(int argc, char** argv) {
                 "other", "contacts", "peak_MiB", "sim_B/bead");
   for (long beads : o.sizes) {
     // Prepared in a process of its own, so that the measurements' peak memory is theirs.
-    if (beads != 0 && !cache_is_usable(cache_path(o, beads))) {
+    if (beads > 0 && !cache_is_usable(cache_path(o, beads))) {
       const int threads = *std::max_element(o.threads.begin(), o.threads.end());
       in_child([&] {
         prepare(grown_case(o, beads), cache_path(o, beads), threads);
@@ -574,8 +570,8 @@ int run(int argc, char** argv) {
     if (!side_by_side) {
       for (long beads : o.sizes)
         for (bool on : settings_of(o.wear_recorders))
-          for (bool wet : settings_of(o.slurry))
-            for (bool mesh : stirrers_of(o.stirrer))
+          for (bool wet : beads < 0 ? std::vector<bool>{false} : settings_of(o.slurry))
+            for (bool mesh : beads < 0 ? std::vector<bool>{false} : stirrers_of(o.stirrer))
               report(in_child(
                   [&] { return std::vector{measure(o, beads, threads, on, wet, mesh)}; })[0]);
       continue;
