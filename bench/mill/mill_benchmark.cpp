@@ -260,6 +260,14 @@ std::vector<bool> stirrers_of(const std::string& option) {
   return option == "both" ? std::vector<bool>{false, true} : std::vector<bool>{option == "mesh"};
 }
 
+// The slurry and stirrer settings to time a mill in: a run's state (beads < 0) only in its own.
+std::vector<bool> slurries_of(const Options& o, long beads) {
+  return beads < 0 ? std::vector<bool>{false} : settings_of(o.slurry);
+}
+std::vector<bool> stirrers_of(const Options& o, long beads) {
+  return beads < 0 ? std::vector<bool>{false} : stirrers_of(o.stirrer);
+}
+
 // A grown mill loaded from its cached state and warmed up, ready for timed windows.
 class TimedMill {
  public:
@@ -409,8 +417,8 @@ std::vector<Result> measure_side_by_side(const Options& o, int threads) {
   std::vector<std::unique_ptr<TimedMill>> mills;
   for (long beads : o.sizes)
     for (bool on : settings_of(o.wear_recorders))
-      for (bool wet : beads < 0 ? std::vector<bool>{false} : settings_of(o.slurry))
-        for (bool mesh : beads < 0 ? std::vector<bool>{false} : stirrers_of(o.stirrer))
+      for (bool wet : slurries_of(o, beads))
+        for (bool mesh : stirrers_of(o, beads))
           mills.push_back(std::make_unique<TimedMill>(o, beads, threads, on, wet, mesh));
   for (int round = 0; round < o.repeat; ++round)
     for (std::size_t k = 0; k < mills.size(); ++k) {
@@ -570,8 +578,8 @@ int run(int argc, char** argv) {
     if (!side_by_side) {
       for (long beads : o.sizes)
         for (bool on : settings_of(o.wear_recorders))
-          for (bool wet : beads < 0 ? std::vector<bool>{false} : settings_of(o.slurry))
-            for (bool mesh : beads < 0 ? std::vector<bool>{false} : stirrers_of(o.stirrer))
+          for (bool wet : slurries_of(o, beads))
+            for (bool mesh : stirrers_of(o, beads))
               report(in_child(
                   [&] { return std::vector{measure(o, beads, threads, on, wet, mesh)}; })[0]);
       continue;

@@ -361,7 +361,6 @@ class MillJob {
     phases_ += sim_->phase_times() - phases_before;
     return running;
   }
-  // What a stage checks after each step; false ends it.
   // What may end a stage of this kind before its duration, for the progress line.
   std::string ends_on(StageKind kind) const {
     switch (kind) {
@@ -378,6 +377,7 @@ class MillJob {
     return "";
   }
 
+  // What a stage checks after each step; false ends it.
   bool on_step() {
     switch (stage().kind) {
       case StageKind::settle: {
@@ -843,10 +843,10 @@ MillCost check_mill_cost(const MillCase& c) {
                                  p.position_m[i].z + p.radius_m[i] - c.mill.chamber_box().lo_m.z);
   // The probe: steps of the filled charge, about a second's worth (at least 20), whose layers
   // barely touch yet. What a step of each stage costs against a probe step, measured on the
-  // real-bead mill (examples/06, docs/performance.md, "What check's estimate is made of"): the
-  // stirred flow at the case's stiffness (about 0.56 open contacts a bead) 2.1 times, 2.2 with
-  // the fields and the wear recorded; the settling bed 4.0, the soft stirred flow 3.7 (contacts
-  // last longer), the rise 2.9.
+  // real-bead mill (examples/06, docs/performance.md, "The flow a run samples against the
+  // bench's"): the stirred flow at the case's stiffness (about 0.56 open contacts a bead) 2.1
+  // times, 2.2 with the fields and the wear recorded; the settling bed 4.0, the soft stirred
+  // flow 3.7 (contacts last longer), the rise 2.9.
   sim->initialize();
   for (int k = 0; k < 5; ++k) sim->step();
   const auto t0 = Clock::now();
