@@ -14,4 +14,19 @@ if(STIRDEM_BUILD_TESTS)
   set_tests_properties(bench.mill_runs PROPERTIES
                        PASS_REGULAR_EXPRESSION "\"particle_steps_per_second\": [0-9.e+]+"
                        FAIL_REGULAR_EXPRESSION "error|stirdem-bench:")
+  # --state: a short run of the small pin mill, then its final state timed beside nothing else.
+  add_test(NAME bench.state_of_a_run_made
+           COMMAND stirdem run ${PROJECT_SOURCE_DIR}/examples/08_small_pin_mill/case.toml
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/state-run --overwrite
+                   --set run.settle_max_s=0.05 --set run.soft_spin_up_revolutions=0.1
+                   --set run.rise_revolutions=0.05 --set run.spin_up_revolutions=0.05
+                   --set run.sampling_revolutions=0.05)
+  set_tests_properties(bench.state_of_a_run_made PROPERTIES FIXTURES_SETUP bench_state)
+  add_test(NAME bench.state_of_a_run_runs
+           COMMAND stirdem-bench --sizes 0 --state ${CMAKE_CURRENT_BINARY_DIR}/state-run/checkpoint.bin
+                   --threads 1 --particle-steps 1e5 --repeat 2 --warmup 10 --json)
+  set_tests_properties(bench.state_of_a_run_runs PROPERTIES
+                       FIXTURES_REQUIRED bench_state
+                       PASS_REGULAR_EXPRESSION "\"grow\": \"a run's state\""
+                       FAIL_REGULAR_EXPRESSION "error|stirdem-bench:")
 endif()
