@@ -111,10 +111,10 @@ template <FluidFlow::Kind K, bool Refresh>
       next_angular_velocity[i] = w1;
       next_position[i] = x1;
       far = far || norm2(x1 - position_at_build[i]) > half_skin2;
-      // (As film_points makes them from the particles once the next step has begun.)
+      // As film_points makes them from the particles once the next step has begun; member by
+      // member (an aggregate made on the stack and copied in 16-byte words stalls on the 8-byte
+      // stores that made it).
       if (film_point != nullptr) {
-        // (Member by member: an aggregate made on the stack and copied in 16-byte words stalls
-        // on the 8-byte stores that made it.)
         FilmPoint& fp = film_point[i];
         fp.position_m = x1;
         fp.radius_m = radius[i];

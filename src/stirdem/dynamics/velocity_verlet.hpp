@@ -26,7 +26,6 @@ inline Drifted kick_and_drift(const Vec3& x, const Vec3& v, const Vec3& w, const
   return d;
 }
 
-// The arrays of the fused pass (restrict: nothing is reloaded for fear of the stores).
 // A particle as the squeeze films read it (its position, radius and velocity predicted at the
 // force's time, v + F dt/2m), in one cache line: the films' pairs are several times a bead's
 // contacts, and each reads its partner's three from one line instead of three arrays.
@@ -36,6 +35,7 @@ struct alignas(64) FilmPoint {
   Vec3 velocity_m_s;
 };
 
+// The arrays of the fused pass (restrict: nothing is reloaded for fear of the stores).
 struct KickArrays {
   Vec3* __restrict velocity;
   Vec3* __restrict angular_velocity;
