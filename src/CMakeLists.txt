@@ -2,11 +2,17 @@
 # layer's folders are listed once, in `stirdem_layers`; scripts/check_layers.py reads them from
 # here and fails the build on an include of a layer above (or beside) the includer's own.
 #
-#   core -> model -> lab -> case -> engine -> analyze -> output -> app -> (cli)
-#   (lab: the lab tables, which a case's tables are read with too)
+#   core -> bodies -> contact -> dynamics -> scene -> coupling -> lab -> case -> engine
+#        -> analyze -> output -> app -> (cli)
+#   (bodies, contact, dynamics, scene and coupling are the model: the physics, `stirdem::model`;
+#   lab: the lab tables, which a case's tables are read with too)
 set(stirdem_layers
   "core:core"
-  "model:particles,geometry,contact,neighbor,dynamics,scene"
+  "bodies:particles,geometry,cells"
+  "contact:contact"
+  "dynamics:dynamics"
+  "scene:scene"
+  "coupling:coupling"
   "lab:lab"
   "case:case"
   "engine:engine"
@@ -14,14 +20,19 @@ set(stirdem_layers
   "output:output"
   "app:app")
 # What each layer may include besides itself (the layers it links).
+set(model_layers "bodies,contact,dynamics,scene,coupling")
 set(stirdem_layer_links
-  "model:core"
-  "lab:core,model"
-  "case:core,model,lab"
-  "engine:core,model"
-  "analyze:core,model,case,engine"
-  "output:core,model,case,engine,analyze"
-  "app:core,model,case,lab,engine,analyze,output")
+  "bodies:core"
+  "contact:core,bodies"
+  "dynamics:core,bodies,contact"
+  "scene:core,bodies,contact,dynamics"
+  "coupling:core,bodies,contact,dynamics,scene"
+  "lab:core,${model_layers}"
+  "case:core,${model_layers},lab"
+  "engine:core,${model_layers}"
+  "analyze:core,${model_layers},case,engine"
+  "output:core,${model_layers},case,engine,analyze"
+  "app:core,${model_layers},case,lab,engine,analyze,output")
 
 function(stirdem_layer name)
   cmake_parse_arguments(L "" "" "SOURCES;LINKS;PUBLIC_DEPS" ${ARGN})
@@ -33,17 +44,28 @@ endfunction()
 
 stirdem_layer(core SOURCES stirdem/core/error.cpp stirdem/core/text_file.cpp
               PUBLIC_DEPS fmt::fmt)
-stirdem_layer(model
+stirdem_layer(bodies
   SOURCES stirdem/particles/charge.cpp stirdem/particles/particle_store.cpp
           stirdem/geometry/shape.cpp stirdem/geometry/stirred_mill.cpp
           stirdem/geometry/stirrer_parts.cpp stirdem/geometry/surface_mesh.cpp
-          stirdem/geometry/contact_mesh.cpp
-          stirdem/contact/contact_model.cpp stirdem/contact/contact_law_registry.cpp
-          stirdem/contact/state_io.cpp
-          stirdem/neighbor/cell_grid.cpp stirdem/dynamics/time_step.cpp
-          stirdem/dynamics/velocity_verlet.cpp stirdem/dynamics/slurry.cpp
-          stirdem/dynamics/slurry_body.cpp stirdem/dynamics/swirl_table.cpp
+          stirdem/geometry/contact_mesh.cpp stirdem/cells/cell_grid.cpp
   LINKS stirdem::core)
+stirdem_layer(contact
+  SOURCES stirdem/contact/contact_model.cpp stirdem/contact/contact_law_registry.cpp
+          stirdem/contact/state_io.cpp
+  LINKS stirdem::bodies)
+stirdem_layer(dynamics
+  SOURCES stirdem/dynamics/time_step.cpp stirdem/dynamics/velocity_verlet.cpp
+          stirdem/dynamics/slurry.cpp stirdem/dynamics/slurry_body.cpp
+          stirdem/dynamics/swirl_table.cpp
+  LINKS stirdem::contact)
+# (scene/ is headers only: plain values)
+stirdem_layer(coupling
+  SOURCES stirdem/coupling/assumed_slurry.cpp stirdem/coupling/couplings.cpp
+  LINKS stirdem::dynamics)
+add_library(stirdem_model INTERFACE)
+add_library(stirdem::model ALIAS stirdem_model)
+target_link_libraries(stirdem_model INTERFACE stirdem::coupling)
 stirdem_layer(lab
   SOURCES stirdem/lab/table.cpp stirdem/lab/fit.cpp stirdem/lab/mill_log.cpp stirdem/lab/sieve.cpp
           stirdem/lab/wear.cpp
@@ -101,7 +123,7 @@ add_custom_command(
   COMMENT "Checking that every include goes down the layers"
   VERBATIM)
 add_custom_target(stirdem_layer_check ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/layers.ok)
-foreach(layer core model case lab engine analyze output app)
+foreach(layer core bodies contact dynamics coupling case lab engine analyze output app)
   add_dependencies(stirdem_${layer} stirdem_layer_check)
 endforeach()
 

@@ -64,6 +64,18 @@ add_test(NAME layers.upward_include_is_named
                  --links "${stirdem_links_arg}")
 set_tests_properties(layers.upward_include_is_named PROPERTIES
   PASS_REGULAR_EXPRESSION "upward.hpp:1: layer 'engine' includes stirdem/app/ of layer 'app'")
+# ... and one between the parts of the model: the contact laws may not include the dynamics (which
+# include the contact laws' channels), so that the two cannot grow into a circle.
+set(model_fixture ${CMAKE_CURRENT_BINARY_DIR}/layers_model_fixture)
+file(WRITE ${model_fixture}/stirdem/contact/wet.hpp "#include \"stirdem/dynamics/slurry.hpp\"\n")
+file(WRITE ${model_fixture}/stirdem/dynamics/slurry.hpp "#include \"stirdem/contact/wet.hpp\"\n")
+add_test(NAME layers.contact_to_dynamics_is_refused
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_layers.py
+                 --src ${model_fixture} --layers "${stirdem_layers_arg}"
+                 --links "${stirdem_links_arg}")
+set_tests_properties(layers.contact_to_dynamics_is_refused PROPERTIES
+  PASS_REGULAR_EXPRESSION "wet.hpp:1: layer 'contact' includes stirdem/dynamics/ of layer 'dynamics'"
+  FAIL_REGULAR_EXPRESSION "slurry.hpp:1")
 
 # The Python reader (python/stirdem) and the frames as VTK reads them, with pytest, by Debian's
 # python3 (python3-pandas, python3-pytest, python3-vtk9); skipped, saying so, where it lacks them.

@@ -9,6 +9,7 @@
 
 #include "stirdem/case/case_reader.hpp"
 #include "stirdem/core/error.hpp"
+#include "stirdem/coupling/assumed_slurry.hpp"
 #include "stirdem/lab/table.hpp"
 
 namespace stirdem {
@@ -185,18 +186,8 @@ CaseSlurry read_slurry(const OptionValues& t, const std::vector<ShapeGroup>& gro
 
 void check_film_step(const OptionValues& t, const SlurrySettings& s, double dt,
                      double min_density_radius) {
-  if (!s.lubricates()) return;
-  // c / m = 6 pi mu R^2 / (h rho 4/3 pi R^3) = 4.5 mu / (h rho R).
-  constexpr double kMost = 0.5;
-  const double number =
-      4.5 * s.viscosity_Pa_s * dt / (s.lubrication.inner_gap_m * min_density_radius);
-  if (number > kMost)
-    throw InputError(fmt::format(
-        "{}the film at the roughness gap ({} m) is too stiff for the time step {} s (its "
-        "damping x step / mass is {:.3g}, at most {}): raise roughness_m to {:.3g} m or shorten "
-        "the step",
-        t.where("roughness_m"), s.lubrication.inner_gap_m, dt, number, kMost,
-        s.lubrication.inner_gap_m * number / kMost));
+  if (const std::optional<CouplingProblem> p = AssumedSlurry::check(s, dt, min_density_radius))
+    throw InputError(t.where(p->key) + p->what);
 }
 
 std::string describe_slurry(const CaseSlurry& c) {

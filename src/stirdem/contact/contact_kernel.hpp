@@ -27,8 +27,9 @@
 
 #include "stirdem/contact/contact_model.hpp"
 #include "stirdem/contact/contact_state.hpp"
+#include "stirdem/contact/wet_restitution.hpp"
+#include "stirdem/core/constants.hpp"
 #include "stirdem/core/vec3.hpp"
-#include "stirdem/dynamics/slurry.hpp"
 
 namespace stirdem {
 

@@ -112,4 +112,50 @@ class ByteReader {
   std::size_t at_ = 0;
 };
 
+// One list of fields for both directions. A state's `fields(self, f)` calls f(field) for each
+// field in order, and f is a FieldPut (which writes them) or a FieldGet (which reads them back
+// into the same fields): a field added to the list is saved and loaded alike. A field is a
+// packed value, a bool, a vector of packed values, or a value with save(ByteWriter&) and
+// load(ByteReader&). `f.check(ok, why)` fails a load whose bytes do not fit (`ok()` false);
+// `f.either(self, put, get)` runs put(out, self) or get(in, self) for what the two directions
+// do differently (generic lambdas: the other is never instantiated).
+struct FieldPut {
+  ByteWriter& out;
+  template <class T>
+  void operator()(const T& v) const {
+    if constexpr (requires { v.save(out); })
+      v.save(out);
+    else if constexpr (requires { out.put_vector(v); })
+      out.put_vector(v);
+    else
+      out.put(v);
+  }
+  template <class Ok>
+  void check(Ok&&, const char*) const {}
+  template <class Self, class Put, class Get>
+  void either(Self& self, Put&& put, Get&&) const {
+    put(out, self);
+  }
+};
+struct FieldGet {
+  ByteReader& in;
+  template <class T>
+  void operator()(T& v) const {
+    if constexpr (requires { v.load(in); })
+      v.load(in);
+    else if constexpr (requires { in.get_vector(v); })
+      in.get_vector(v);
+    else
+      in.get(v);
+  }
+  template <class Ok>
+  void check(Ok&& ok, const char* why) const {
+    if (!ok()) in.fail(why);
+  }
+  template <class Self, class Put, class Get>
+  void either(Self& self, Put&&, Get&& get) const {
+    get(in, self);
+  }
+};
+
 }  // namespace stirdem

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "stirdem/contact/wet_restitution.hpp"  // (the wet-restitution closure, a contact law's)
 #include "stirdem/core/constants.hpp"
 #include "stirdem/core/vec3.hpp"
 #include "stirdem/dynamics/swirl_table.hpp"
@@ -128,19 +129,28 @@ struct Lubrication {
   }
 };
 
-// --- Wet restitution ---------------------------------------------------------------------
-
-// The Stokes number of an impact, St = m* v / (6 pi mu R*^2) (Joseph et al. 2001; m* and R*
-// the pair's effective mass and radius, a wall's R* the bead's radius).
-inline double impact_stokes_number(double effective_mass_kg, double impact_speed_m_s,
-                                   double viscosity_Pa_s, double effective_radius_m) {
-  return effective_mass_kg * impact_speed_m_s /
-         (6.0 * pi * viscosity_Pa_s * effective_radius_m * effective_radius_m);
-}
-// e_wet / e_dry = exp(-St_c / St) (Legendre, Zenit, Daniel and Guiraud 2006, St_c = 35 from the
-// data of Joseph et al. 2001 and Gondret et al. 2002).
-inline double wet_restitution_ratio(double stokes_number, double critical_stokes = 35.0) {
-  return stokes_number > 0.0 ? std::exp(-critical_stokes / stokes_number) : 0.0;
+// The film across `gap_m` along the unit normal toward particle i, at the surfaces' relative
+// velocity predicted at the force's time (i's surface against its partner's, at the gap):
+// the squeeze force along the normal and, with tangential films, the shear force across it,
+// on i at the gap; what they dissipate in the step (held for dt against that velocity).
+struct FilmOutcome {
+  Vec3 force_on_i_N;
+  double dissipated_J = 0.0;
+};
+[[gnu::always_inline]] inline FilmOutcome film_force(const Lubrication& films,
+                                                     double effective_radius_m, double gap_m,
+                                                     const Vec3& normal,
+                                                     const Vec3& relative_velocity_m_s, double dt) {
+  const double c = films.coefficient_N_s_m(effective_radius_m, gap_m);
+  const double vn = dot(relative_velocity_m_s, normal);
+  FilmOutcome out{normal * (-c * vn), c * vn * vn * dt};
+  if (films.tangential) {
+    const double ct = films.tangential_coefficient_N_s_m(effective_radius_m, gap_m);
+    const Vec3 vt = relative_velocity_m_s - normal * vn;
+    out.force_on_i_N -= vt * ct;
+    out.dissipated_J += ct * norm2(vt) * dt;
+  }
+  return out;
 }
 
 // --- The assumed fluid motion ------------------------------------------------------------

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "stirdem/contact/contact_kernel.hpp"
+#include "stirdem/coupling/coupling.hpp"
 #include "stirdem/dynamics/energy_ledger.hpp"
-#include "stirdem/dynamics/slurry_body.hpp"
 #include "stirdem/engine/chunk_schedule.hpp"
 #include "stirdem/engine/contact_pool.hpp"
 #include "stirdem/engine/neighbor_lists.hpp"
@@ -25,13 +25,6 @@
 #include "stirdem/scene/scene.hpp"
 
 namespace stirdem {
-
-// The load on a shape group at the current step: the torque about its axis that drives it
-// against the particles (N m), and the power it puts in (W).
-struct GroupLoad {
-  double torque_N_m = 0.0;
-  double power_W = 0.0;
-};
 
 // What the analyzers that place energy in space (fields, wear maps) get of a contact: where,
 // between which bodies, and what it brings since it was last placed: its event's energy by
@@ -122,9 +115,9 @@ struct alignas(64) ChunkResults {  // a cache line of its own: chunks run side b
   // links.first_target] for chunk b. So a kick reads only the spills onto its own particles.
   std::vector<std::vector<Spill>> spills;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> candidates;  // (particle, pair entry)
-  // The pairs apart but within the films' reach, (i, j), found by the same gather.
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> film_pairs;
-  std::size_t film_count = 0;
+  // The pairs apart but within the coupling's reach, (i, j), found by the same gather.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> near_pairs;
+  std::size_t near_count = 0;
   EnergyLedger step;  // this step's increments and stored energies
   std::vector<GroupLoad> loads;
   std::vector<Vec3> shape_force_N;
@@ -133,8 +126,7 @@ struct alignas(64) ChunkResults {  // a cache line of its own: chunks run side b
   std::vector<MeshHit> mesh_hits;            // (scratch of mesh_contacts)
   double pair_s = 0.0;                       // time spent on its pairs and shapes this step
   double wall_s = 0.0;
-  double cost_s = 0.0;   // all of its work this step, forces and kick (for the balance)
-  FluidSums fluid_next;  // the slurry's energies of the next step's opening half kick
+  double cost_s = 0.0;  // all of its work this step, forces and kick (for the balance)
 
   // Empties the results for a new pass, keeping their storage.
   void clear(std::size_t groups, std::size_t shapes);
@@ -153,51 +145,9 @@ struct ContactPassInputs {
   double dt = 0.0;
   double time_s = 0.0;
   bool compacting = false;
-  bool recording = false;              // the contacts' increments (ContactIncrement)
-  bool placing = false;                // this step places every open contact's energy
-  const Lubrication* films = nullptr;  // the slurry's squeeze films (null: none)
-  // The particles as the films read them (film_points).
-  FilmPoint* film_points = nullptr;
-  Vec3* film_angular_velocity = nullptr;  // (tangential films)
+  bool recording = false;  // the contacts' increments (ContactIncrement)
+  bool placing = false;    // this step places every open contact's energy
 };
-
-// The particles as the films read them, for [lo, hi): the velocities the half-step ones with
-// the last forces' half kick, as pair_geometry predicts them.
-inline void film_points(const ContactPassInputs& in, std::size_t lo, std::size_t hi) {
-  const ParticleStore& p = in.particles;
-  const double half_dt = 0.5 * in.dt;
-  for (std::size_t i = lo; i < hi; ++i)
-    in.film_points[i] = {p.position_m[i], p.radius_m[i],
-                         p.velocity_m_s[i] + p.force_N[i] * (half_dt * p.inv_mass_1_kg[i])};
-  if (in.films->tangential)
-    for (std::size_t i = lo; i < hi; ++i)
-      in.film_angular_velocity[i] =
-          p.angular_velocity_rad_s[i] + p.torque_N_m[i] * (half_dt * p.inv_inertia_1_kg_m2[i]);
-}
-
-// The film across `gap_m` along the unit normal toward particle i, at the surfaces' relative
-// velocity predicted at the force's time (i's surface against its partner's, at the gap):
-// the squeeze force along the normal and, with tangential films, the shear force across it,
-// on i at the gap; what they dissipate in the step (held for dt against that velocity).
-struct FilmOutcome {
-  Vec3 force_on_i_N;
-  double dissipated_J = 0.0;
-};
-[[gnu::always_inline]] inline FilmOutcome film_force(const Lubrication& films,
-                                                     double effective_radius_m, double gap_m,
-                                                     const Vec3& normal,
-                                                     const Vec3& relative_velocity_m_s, double dt) {
-  const double c = films.coefficient_N_s_m(effective_radius_m, gap_m);
-  const double vn = dot(relative_velocity_m_s, normal);
-  FilmOutcome out{normal * (-c * vn), c * vn * vn * dt};
-  if (films.tangential) {
-    const double ct = films.tangential_coefficient_N_s_m(effective_radius_m, gap_m);
-    const Vec3 vt = relative_velocity_m_s - normal * vn;
-    out.force_on_i_N -= vt * ct;
-    out.dissipated_J += ct * norm2(vt) * dt;
-  }
-  return out;
-}
 
 // Who an event between particles i and j is about: kind, ids, materials and radii.
 inline void name_bead_pair(ContactEvent& ev, const ParticleStore& p, std::size_t i, std::size_t j) {
@@ -236,17 +186,17 @@ std::size_t gather_touching(std::size_t lo, std::size_t hi, const std::uint32_t*
                             const std::uint32_t* __restrict slot, const Vec3* __restrict position,
                             const double* __restrict radius,
                             std::pair<std::uint32_t, std::uint32_t>* __restrict out);
-// The same, and in one pass the pairs apart by less than `film_gap_m`, (i, j), into `films`
-// (their count into `film_count`): the wet step reads the pair list once, and the particles
-// from their film points.
-std::size_t gather_touching_and_films(std::size_t lo, std::size_t hi,
-                                      const std::uint32_t* __restrict offset,
-                                      const std::uint32_t* __restrict partner,
-                                      const std::uint32_t* __restrict slot,
-                                      const FilmPoint* __restrict points, double film_gap_m,
-                                      std::pair<std::uint32_t, std::uint32_t>* __restrict out,
-                                      std::pair<std::uint32_t, std::uint32_t>* __restrict films,
-                                      std::size_t& film_count);
+// The same, and in one pass the pairs apart by less than `reach_m`, (i, j), into `near` (their
+// count into `near_count`): a coupling with pair terms reads the pair list once, and the
+// particles from its pair points.
+std::size_t gather_touching_and_near(std::size_t lo, std::size_t hi,
+                                     const std::uint32_t* __restrict offset,
+                                     const std::uint32_t* __restrict partner,
+                                     const std::uint32_t* __restrict slot,
+                                     const PairPoint* __restrict points, double reach_m,
+                                     std::pair<std::uint32_t, std::uint32_t>* __restrict out,
+                                     std::pair<std::uint32_t, std::uint32_t>* __restrict near,
+                                     std::size_t& near_count);
 
 // The rest of a touching pair's geometry, once its normal and overlap are known: the levers, the
 // effective radius, mass and rolling inertia, and the relative velocities (at the drift and
@@ -314,8 +264,11 @@ template <NormalLaw Law, class At, class OnEnd>
   return out;
 }
 
-template <NormalLaw Law>
-void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf) {
+// The chunk's pairs: their contacts, then the coupling's pair terms of those apart within its
+// reach (gathered with them).
+template <NormalLaw Law, class C>
+void pair_contacts(const ContactPassInputs& in, const C& coupling, std::size_t c,
+                   ChunkResults& buf) {
   const ParticleStore& p = in.particles;
   NeighborLists& lists = in.lists;
   StatePool& pool = in.pools[c];
@@ -333,16 +286,16 @@ void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
   const std::size_t entries = lists.pair_offset[hi] - lists.pair_offset[lo];
   buf.candidates.resize(entries);
   std::size_t candidates = 0;
-  if (in.films == nullptr) {
+  const PairPoint* points = coupling.pair_points();
+  if (points == nullptr) {
     candidates = gather_touching(lo, hi, lists.pair_offset.data(), lists.pair_partner.data(),
                                  lists.pair_slot.data(), p.position_m.data(), p.radius_m.data(),
                                  buf.candidates.data());
   } else {
-    buf.film_pairs.resize(entries);
-    candidates =
-        gather_touching_and_films(lo, hi, lists.pair_offset.data(), lists.pair_partner.data(),
-                                  lists.pair_slot.data(), in.film_points, in.films->outer_gap_m,
-                                  buf.candidates.data(), buf.film_pairs.data(), buf.film_count);
+    buf.near_pairs.resize(entries);
+    candidates = gather_touching_and_near(
+        lo, hi, lists.pair_offset.data(), lists.pair_partner.data(), lists.pair_slot.data(), points,
+        coupling.pair_reach_m(), buf.candidates.data(), buf.near_pairs.data(), buf.near_count);
   }
   const Vec3* position = p.position_m.data();
   const double* radius = p.radius_m.data();
@@ -393,60 +346,13 @@ void pair_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
           {j, -out.force_on_i_N, -torque_j});
     }
   }
-}
-
-// The squeeze films of the chunk's pairs that are apart by less than the films' gap (gathered
-// with the contacts by pair_contacts), in a loop of their own (the contact loop stays as dry).
-template <bool Tangential>
-void pair_films(const ContactPassInputs& in, std::size_t c, ChunkResults& buf) {
-  const Lubrication films = *in.films;
-  const std::size_t lo = in.schedule.begin(c);
-  const std::size_t hi = in.schedule.end(c);
-  const std::size_t first_target = in.schedule.links(c).first_target;
-  const FilmPoint* __restrict point = in.film_points;
-  const Vec3* __restrict angular_velocity = in.film_angular_velocity;
-  Vec3* __restrict force = in.force;
-  Vec3* __restrict torque = in.torque;
-  const std::pair<std::uint32_t, std::uint32_t>* __restrict out = buf.film_pairs.data();
-  const std::size_t count = buf.film_count;
-  const double dt = in.dt;
-  double dissipated_J = 0.0;
-  for (std::size_t k = 0; k < count; ++k) {
-    const auto [i, j] = out[k];
-    const FilmPoint& a = point[i];
-    const FilmPoint& b = point[j];
-    const Vec3 r = a.position_m - b.position_m;
-    const double dist = std::sqrt(norm2(r));
-    Vec3 f, tj;
-    if constexpr (Tangential) {
-      // (The surfaces at the gap: i's at -R_i n from its centre, j's at +R_j n.)
-      const Vec3 n = r * (1.0 / dist);
-      const Vec3 v = a.velocity_m_s - b.velocity_m_s -
-                     cross(angular_velocity[i] * a.radius_m + angular_velocity[j] * b.radius_m, n);
-      const double touch = a.radius_m + b.radius_m;
-      const FilmOutcome film =
-          film_force(films, a.radius_m * b.radius_m / touch, dist - touch, n, v, dt);
-      dissipated_J += film.dissipated_J;
-      f = film.force_on_i_N;
-      // (The shear force's torques, at the gap; the squeeze force, along n, has none.)
-      torque[i] += cross(n * -a.radius_m, f);
-      tj = cross(n * -b.radius_m, f);
-    } else {
-      const Vec3 v = a.velocity_m_s - b.velocity_m_s;
-      const double vr = dot(v, r);
-      const double s = films.pair_factor_N_s_m3(a.radius_m, b.radius_m, dist);
-      f = r * (-s * vr);
-      dissipated_J += s * vr * vr * dt;  // c v_n^2 dt
-    }
-    force[i] += f;
-    if (j >= lo && j < hi) {
-      force[j] -= f;
-      if constexpr (Tangential) torque[j] += tj;
-    } else {
-      buf.spills[in.schedule.chunk_of_particle(j) - first_target].push_back({j, -f, tj});
-    }
-  }
-  buf.step.channel_J[Channel::lubrication] += dissipated_J;
+  if (points == nullptr) return;
+  ChunkTerms terms{force, torque, buf.step, buf.shape_force_N.data(), buf.loads.data()};
+  coupling.pair_terms(
+      std::span(buf.near_pairs.data(), buf.near_count), lo, hi, in.dt, terms,
+      [&](std::uint32_t j, const Vec3& f, const Vec3& t) {
+        buf.spills[in.schedule.chunk_of_particle(j) - first_target].push_back({j, f, t});
+      });
 }
 
 // A particle's geometry against a shape at the surface point `q`: the lever, its mass and
@@ -483,37 +389,6 @@ void pair_films(const ContactPassInputs& in, std::size_t c, ChunkResults& buf) {
     g.predicted_relative_angular_velocity_rad_s -= g.partner_angular_velocity_rad_s;
   }
   return contact_point;
-}
-
-// The film between particle i and shape s (at the surface point of `q`) while they are apart:
-// its force on both, what it dissipates, and the work of a moving surface through it.
-inline void wall_film(const ContactPassInputs& in, std::size_t i, std::uint16_t s,
-                      const SurfaceQuery& q, const ShapeGroup* group, ChunkResults& buf) {
-  const ParticleStore& p = in.particles;
-  const Vec3 point = p.position_m[i] - q.normal * q.distance_m;
-  const Vec3 wall_velocity =
-      group != nullptr && group->is_moving() ? group->surface_velocity_m_s(point) : Vec3{};
-  Vec3 v = p.velocity_m_s[i] + p.force_N[i] * (0.5 * in.dt * p.inv_mass_1_kg[i]) - wall_velocity;
-  if (in.films->tangential) {
-    const Vec3 wi =
-        p.angular_velocity_rad_s[i] + p.torque_N_m[i] * (0.5 * in.dt * p.inv_inertia_1_kg_m2[i]);
-    v -= cross(wi * p.radius_m[i], q.normal);
-  }
-  const FilmOutcome film =
-      film_force(*in.films, p.radius_m[i], q.distance_m - p.radius_m[i], q.normal, v, in.dt);
-  in.force[i] += film.force_on_i_N;
-  if (in.films->tangential) in.torque[i] += cross(q.normal * -p.radius_m[i], film.force_on_i_N);
-  buf.step.channel_J[Channel::lubrication] += film.dissipated_J;
-  buf.step.surface_channel_J[s][Channel::lubrication] += film.dissipated_J;
-  buf.shape_force_N[s] += film.force_on_i_N;
-  if (group != nullptr) {
-    const double work_J = dot(film.force_on_i_N, wall_velocity) * in.dt;
-    const std::size_t gi = static_cast<std::size_t>(in.setup.shapes[s].group);
-    buf.loads[gi].torque_N_m +=
-        dot(group->axis, cross(point - group->axis_point_m, film.force_on_i_N));
-    buf.step.group_work_J[gi] += work_J;
-    buf.step.surface_work_J[s] += work_J;
-  }
 }
 
 // A particle's contact with shape s at the surface point of `q` (world frame) through its slot:
@@ -560,16 +435,17 @@ template <NormalLaw Law>
 // the point of a contact taken, is left out. A contact that moves to a facet sharing a vertex
 // (rolling across an edge) takes its state, and so its tangential history, along; one left
 // out otherwise ends.
-template <NormalLaw Law>
-void mesh_contacts(const ContactPassInputs& in, StatePool& pool, std::uint32_t chunk,
-                   ChunkResults& buf, std::uint32_t e0, std::uint32_t e1) {
+template <NormalLaw Law, class C>
+void mesh_contacts(const ContactPassInputs& in, const C& coupling, StatePool& pool,
+                   std::uint32_t chunk, ChunkResults& buf, std::uint32_t e0, std::uint32_t e1) {
   NeighborLists& lists = in.lists;
   const std::size_t i = lists.wall_particle[e0];
   const std::uint16_t s = lists.wall_shape[e0];
   const PlacedShape& placed = in.shapes[s];
   const ContactMesh& mesh = *placed.mesh();
   const double ri = in.particles.radius_m[i];
-  const double reach = ri + (in.films != nullptr ? in.films->outer_gap_m : 0.0);
+  const double coupling_m = coupling.reach_m();
+  const double reach = ri + coupling_m;
   const Vec3 body_x = placed.to_body(in.particles.position_m[i]);
   std::vector<MeshHit>& hits = buf.mesh_hits;
   hits.clear();
@@ -607,23 +483,29 @@ void mesh_contacts(const ContactPassInputs& in, StatePool& pool, std::uint32_t c
     if (!h.taken) {
       if (slot == kNoContact) continue;
       q.distance_m = std::max(q.distance_m, ri);  // left out: the contact ends
-    } else if (in.films != nullptr && !(q.distance_m < ri) && q.distance_m < reach) {
-      wall_film(in, i, s, q, placed.group(), buf);
+    } else if (coupling_m > 0.0 && !(q.distance_m < ri) && q.distance_m < reach) {
+      ChunkTerms terms{in.force, in.torque, buf.step, buf.shape_force_N.data(), buf.loads.data()};
+      coupling.wall_term(in.particles, i, s, q, placed.group(), in.setup.shapes[s].group, in.dt,
+                         terms);
     }
     if (slot == kNoContact && !(q.distance_m < ri)) continue;
     wall_contact<Law>(in, pool, chunk, buf, i, s, q, slot);
   }
 }
 
-template <NormalLaw Law>
-void wall_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf) {
+// The chunk's particles' shape contacts, and the coupling's wall terms of those apart within its
+// reach.
+template <NormalLaw Law, class C>
+void wall_contacts(const ContactPassInputs& in, const C& coupling, std::size_t c,
+                   ChunkResults& buf) {
   const ParticleStore& p = in.particles;
   NeighborLists& lists = in.lists;
   StatePool& pool = in.pools[c];
   const auto chunk = static_cast<std::uint32_t>(c);
   const std::size_t lo = in.schedule.begin(c);
   const std::size_t hi = in.schedule.end(c);
-  const double film_m = in.films != nullptr ? in.films->outer_gap_m : 0.0;
+  const double coupling_m = coupling.reach_m();
+  ChunkTerms terms{in.force, in.torque, buf.step, buf.shape_force_N.data(), buf.loads.data()};
   // (The entries of the chunk's particles, which are few: no loop over every particle.)
   const std::uint32_t end = lists.wall_offset[hi];
   for (std::uint32_t e = lists.wall_offset[lo]; e < end; ++e) {
@@ -633,17 +515,17 @@ void wall_contacts(const ContactPassInputs& in, std::size_t c, ChunkResults& buf
       std::uint32_t run_end = e + 1;
       while (run_end < end && lists.wall_shape[run_end] == s && lists.wall_particle[run_end] == i)
         ++run_end;
-      mesh_contacts<Law>(in, pool, chunk, buf, e, run_end);
+      mesh_contacts<Law>(in, coupling, pool, chunk, buf, e, run_end);
       e = run_end - 1;
       continue;
     }
     const Vec3 xi = p.position_m[i];
     const double ri = p.radius_m[i];
     std::uint32_t& slot = lists.wall_slot[e];
-    if (slot == kNoContact && in.shapes[s].is_beyond(xi, ri + film_m)) continue;
+    if (slot == kNoContact && in.shapes[s].is_beyond(xi, ri + coupling_m)) continue;
     const SurfaceQuery q = in.shapes[s].query(xi);
-    if (in.films != nullptr && !(q.distance_m < ri) && q.distance_m < ri + film_m)
-      wall_film(in, i, s, q, in.shapes[s].group(), buf);
+    if (coupling_m > 0.0 && !(q.distance_m < ri) && q.distance_m < ri + coupling_m)
+      coupling.wall_term(p, i, s, q, in.shapes[s].group(), in.setup.shapes[s].group, in.dt, terms);
     if (slot == kNoContact && !(q.distance_m < ri)) continue;
     wall_contact<Law>(in, pool, chunk, buf, i, s, q, slot);
   }

@@ -28,6 +28,33 @@ std::size_t NeighborLists::memory_bytes() const {
          bytes_of(wall_particle);
 }
 
+void drop_particle(NeighborLists& lists, std::size_t i) {
+  const std::size_t n = lists.pair_offset.size() - 1;
+  const auto index = [i](std::uint32_t k) { return k > i ? k - 1 : k; };
+  NeighborLists out;
+  out.pair_offset.reserve(n);
+  out.wall_offset.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k == i) continue;
+    out.pair_offset.push_back(static_cast<std::uint32_t>(out.pair_partner.size()));
+    for (std::uint32_t e = lists.pair_offset[k]; e < lists.pair_offset[k + 1]; ++e) {
+      if (lists.pair_partner[e] == i) continue;
+      out.pair_partner.push_back(index(lists.pair_partner[e]));
+      out.pair_slot.push_back(lists.pair_slot[e]);
+    }
+    out.wall_offset.push_back(static_cast<std::uint32_t>(out.wall_shape.size()));
+    for (std::uint32_t e = lists.wall_offset[k]; e < lists.wall_offset[k + 1]; ++e) {
+      out.wall_shape.push_back(lists.wall_shape[e]);
+      out.wall_facet.push_back(lists.wall_facet[e]);
+      out.wall_particle.push_back(index(lists.wall_particle[e]));
+      out.wall_slot.push_back(lists.wall_slot[e]);
+    }
+  }
+  out.pair_offset.push_back(static_cast<std::uint32_t>(out.pair_partner.size()));
+  out.wall_offset.push_back(static_cast<std::uint32_t>(out.wall_shape.size()));
+  lists = std::move(out);
+}
+
 void list_neighbors(NeighborLists& lists, const ParticleStore& p, const CellGrid& grid,
                     std::span<const PlacedShape> shapes, double skin, int thread_count) {
   const std::size_t n = p.size();

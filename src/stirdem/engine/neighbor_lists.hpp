@@ -9,8 +9,8 @@
 #include <span>
 #include <vector>
 
+#include "stirdem/cells/cell_grid.hpp"
 #include "stirdem/geometry/shape.hpp"
-#include "stirdem/neighbor/cell_grid.hpp"
 #include "stirdem/particles/particle_store.hpp"
 
 namespace stirdem {
@@ -29,10 +29,28 @@ struct NeighborLists {
   std::vector<std::uint32_t> wall_particle;
   std::vector<std::uint32_t> wall_slot;
 
+  // The lists' fields, in the order a checkpoint holds them (core/byte_stream.hpp: FieldPut).
+  template <class Self, class F>
+  static void fields(Self& l, F&& f) {
+    f(l.pair_offset);
+    f(l.pair_partner);
+    f(l.pair_slot);
+    f(l.wall_offset);
+    f(l.wall_shape);
+    f(l.wall_facet);
+    f(l.wall_particle);
+    f(l.wall_slot);
+  }
+
   bool empty() const { return pair_offset.empty(); }
   std::size_t open_contacts() const;
   std::size_t memory_bytes() const;
 };
+
+// The lists without particle i (taken out of the store: the ones after it move down by one):
+// its entries and those with it as partner go, every other entry keeps its slot. Its own
+// contacts must be closed first (their slots kNoContact).
+void drop_particle(NeighborLists& lists, std::size_t i);
 
 // Lists the pairs and shape candidates of the particles (sorted by cell: `grid` built on their
 // positions), every slot kNoContact. In parallel: each thread lists a contiguous range of

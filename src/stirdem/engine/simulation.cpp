@@ -51,24 +51,24 @@ std::size_t bytes_of(const std::vector<T>& v) {
 
 namespace {
 
-// The one gather loop, with the films' pairs (WithFilms: the particles from their film points)
-// or without them.
-template <bool WithFilms>
+// The one gather loop, with the pairs near enough for a coupling's pair terms (WithNear: the
+// particles from its pair points) or without them.
+template <bool WithNear>
 std::size_t gather_pairs(std::size_t lo, std::size_t hi, const std::uint32_t* __restrict offset,
                          const std::uint32_t* __restrict partner,
                          const std::uint32_t* __restrict slot, const Vec3* __restrict position,
-                         const double* __restrict radius, const FilmPoint* __restrict points,
-                         double film_gap_m, std::pair<std::uint32_t, std::uint32_t>* __restrict out,
-                         std::pair<std::uint32_t, std::uint32_t>* __restrict films,
-                         std::size_t& film_count) {
+                         const double* __restrict radius, const PairPoint* __restrict points,
+                         double reach_m, std::pair<std::uint32_t, std::uint32_t>* __restrict out,
+                         std::pair<std::uint32_t, std::uint32_t>* __restrict near,
+                         std::size_t& near_count) {
   const auto centre = [&](std::size_t k) -> const Vec3& {
-    if constexpr (WithFilms)
+    if constexpr (WithNear)
       return points[k].position_m;
     else
       return position[k];
   };
   const auto radius_of = [&](std::size_t k) {
-    if constexpr (WithFilms)
+    if constexpr (WithNear)
       return points[k].radius_m;
     else
       return radius[k];
@@ -86,14 +86,14 @@ std::size_t gather_pairs(std::size_t lo, std::size_t hi, const std::uint32_t* __
       const double dist2 = dx * dx + dy * dy + dz * dz;
       out[count] = {static_cast<std::uint32_t>(i), e};
       count += (slot[e] != UINT32_MAX) | (dist2 < touch * touch);
-      if constexpr (WithFilms) {
-        const double film_reach = touch + film_gap_m;
-        films[apart] = {static_cast<std::uint32_t>(i), j};
-        apart += (dist2 < film_reach * film_reach) & (dist2 > touch * touch);
+      if constexpr (WithNear) {
+        const double reach = touch + reach_m;
+        near[apart] = {static_cast<std::uint32_t>(i), j};
+        apart += (dist2 < reach * reach) & (dist2 > touch * touch);
       }
     }
   }
-  film_count = apart;
+  near_count = apart;
   return count;
 }
 
@@ -109,21 +109,20 @@ std::size_t gather_touching(std::size_t lo, std::size_t hi, const std::uint32_t*
                              nullptr, none);
 }
 
-std::size_t gather_touching_and_films(std::size_t lo, std::size_t hi,
-                                      const std::uint32_t* __restrict offset,
-                                      const std::uint32_t* __restrict partner,
-                                      const std::uint32_t* __restrict slot,
-                                      const FilmPoint* __restrict points, double film_gap_m,
-                                      std::pair<std::uint32_t, std::uint32_t>* __restrict out,
-                                      std::pair<std::uint32_t, std::uint32_t>* __restrict films,
-                                      std::size_t& film_count) {
-  return gather_pairs<true>(lo, hi, offset, partner, slot, nullptr, nullptr, points, film_gap_m,
-                            out, films, film_count);
+std::size_t gather_touching_and_near(std::size_t lo, std::size_t hi,
+                                     const std::uint32_t* __restrict offset,
+                                     const std::uint32_t* __restrict partner,
+                                     const std::uint32_t* __restrict slot,
+                                     const PairPoint* __restrict points, double reach_m,
+                                     std::pair<std::uint32_t, std::uint32_t>* __restrict out,
+                                     std::pair<std::uint32_t, std::uint32_t>* __restrict near,
+                                     std::size_t& near_count) {
+  return gather_pairs<true>(lo, hi, offset, partner, slot, nullptr, nullptr, points, reach_m, out,
+                            near, near_count);
 }
 
 void ChunkResults::clear(std::size_t groups, std::size_t shapes) {
   clear_sums(step, groups, shapes);
-  fluid_next = {};
   loads.assign(groups, GroupLoad{});
   shape_force_N.assign(shapes, Vec3{});
   events.clear();
@@ -134,7 +133,6 @@ void ChunkResults::clear(std::size_t groups, std::size_t shapes) {
 Simulation::Simulation(SceneSetup setup, SimulationSettings settings)
     : setup_(std::move(setup)), settings_(settings) {
   if (settings_.threads < 1) settings_.threads = 1;
-  body_forces_.gravity.acceleration_m_s2 = settings_.gravity_m_s2;
   law_ = common_law(setup_.contacts);
   bool rolling = false;
   for (int a = 0; a < setup_.contacts.material_count(); ++a)
@@ -157,63 +155,18 @@ Simulation::Simulation(SceneSetup setup, SimulationSettings settings)
   shape_force_N_.assign(setup_.shapes.size(), {});
   moved_far_.assign(static_cast<std::size_t>(settings_.threads), 0);
   thread_kick_s_.assign(static_cast<std::size_t>(settings_.threads), 0.0);
-  thread_fluid_.assign(static_cast<std::size_t>(settings_.threads), FluidSums{});
-  const SlurrySettings& slurry = settings_.slurry;
-  if (slurry.present && slurry.drag == DragLaw::di_felice) {
-    // The fluid's domain: out of every static shape (the stirrer's volume, which moves, is
-    // counted as fluid).
-    std::vector<PlacedShape> walls;
-    for (std::size_t k = 0; k < setup_.shapes.size(); ++k)
-      if (!placed_shapes_[k].moves()) walls.push_back(placed_shapes_[k]);
-    voidage_.emplace(slurry.voidage_cell_m, [walls = std::move(walls)](const Vec3& x) {
-      for (const PlacedShape& w : walls)
-        if (!(w.query(x).distance_m > 0.0)) return false;
-      return true;
-    });
-  }
-}
-
-double Simulation::flow_speed_rad_s() const {
-  const FluidFlow& flow = settings_.slurry.flow;
-  if (flow.kind == FluidFlow::Kind::rest) return 0.0;
-  return flow.speed_fraction *
-         setup_.groups.at(static_cast<std::size_t>(flow.group)).angular_speed_rad_s;
+  coupling_ = make_coupling(settings_, placed_shapes_);
 }
 
 Vec3 Simulation::body_force_N(std::size_t i) const {
-  const ParticleStore& p = particles_;
-  if (!settings_.slurry.present || i >= drag_coefficient_.size())
-    return body_forces_.gravity.force_N(p.mass_kg[i]);
-  SlurryBody b;
-  b.settings = &settings_.slurry;
-  b.gravity_m_s2 = settings_.gravity_m_s2;
-  b.flow_speed_rad_s = forces_flow_speed_rad_s_;
-  const double volume = SlurryBody::volume_m3(p.radius_m[i]);
-  const SlurryBody::FlowAt at = b.flow_at(p.position_m[i], volume);
-  // The drag was set at the half step's velocity, before the closing half kick.
-  const Vec3 v_half =
-      p.velocity_m_s[i] - p.force_N[i] * (0.5 * settings_.time_step_s * p.inv_mass_1_kg[i]);
-  return b.apparent_weight_N(p.mass_kg[i], volume) + at.turning_N +
-         b.drag_N(drag_coefficient_[i], at, v_half);
+  return with_coupling(coupling_, [&](const auto& c) {
+    return c.body_force_N(particles_, i, settings_.time_step_s);
+  });
 }
 
 double Simulation::list_skin_m() const {
-  return settings_.slurry.lubricates()
-             ? settings_.neighbor_skin_m + settings_.slurry.lubrication.outer_gap_m
-             : settings_.neighbor_skin_m;
-}
-
-SlurryBody Simulation::slurry_body(bool refresh) {
-  SlurryBody b;
-  b.settings = &settings_.slurry;
-  b.gravity_m_s2 = settings_.gravity_m_s2;
-  b.flow_speed_rad_s = flow_speed_rad_s();
-  b.refresh = refresh;
-  if (refresh && voidage_) {
-    voidage_->build(particles_.position_m, particles_.radius_m);
-    b.voidage = &*voidage_;
-  }
-  return b;
+  return settings_.neighbor_skin_m +
+         with_coupling(coupling_, [](const auto& c) { return c.reach_m(); });
 }
 
 std::uint32_t Simulation::add_particle(const ParticleInit& init) {
@@ -270,7 +223,7 @@ void Simulation::step() {
 
 void Simulation::open_step(double dt) {
   if (!next_ready_) {
-    drift_and_kick(dt);
+    with_coupling(coupling_, [&](auto& c) { drift_and_kick(c, dt); });
     return;
   }
   // The last pass made this step's half kick and drift; the particles take them over.
@@ -301,55 +254,39 @@ bool Simulation::needs_rebuild() const {
   return false;
 }
 
-void Simulation::drift_and_kick(double dt) {
+template <class C>
+void Simulation::drift_and_kick(C& coupling, double dt) {
   const auto t0 = Clock::now();
   ParticleStore& p = particles_;
   const std::size_t n = p.size();
   const int threads = settings_.threads;
   const double half_skin2 = 0.25 * settings_.neighbor_skin_m * settings_.neighbor_skin_m;
-  // The slurry's energies of this half kick, under the drag in the forces (set at the flow's
-  // speed of then, and, but for beads added since, at the velocity they have now: the first
-  // step's forces, or a loaded state's).
-  const bool wet = settings_.slurry.present;
-  SlurryBody closing;
-  if (wet) {
-    closing = slurry_body(false);
-    closing.flow_speed_rad_s = forces_flow_speed_rad_s_;
-  }
-  const std::size_t with_drag = std::min(n, drag_coefficient_.size());
+  coupling.begin_opening();
 #pragma omp parallel num_threads(threads)
   {
     const auto tid = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t lo = schedule_.begin(schedule_.thread_begin(tid));
-    // (Particles added since the last rebuild are the last thread's.)
+    // (Particles added since the last rebuild are the last thread's; those removed since, the
+    // chunks' ranges end past.)
+    const std::size_t lo = std::min(schedule_.begin(schedule_.thread_begin(tid)), n);
     const std::size_t hi =
-        tid + 1 == moved_far_.size() ? n : schedule_.begin(schedule_.thread_end(tid));
+        tid + 1 == moved_far_.size() ? n : std::min(schedule_.begin(schedule_.thread_end(tid)), n);
     bool far = false;
-    FluidSums fluid;
+    typename C::OpeningSums opening{};
     for (std::size_t i = lo; i < hi; ++i) {
       const Drifted d = kick_and_drift(p.position_m[i], p.velocity_m_s[i],
                                        p.angular_velocity_rad_s[i], p.force_N[i], p.torque_N_m[i],
                                        p.inv_mass_1_kg[i], p.inv_inertia_1_kg_m2[i], dt);
-      if (wet && i < with_drag) {
-        const SlurryBody::FlowAt at =
-            closing.flow_at(p.position_m[i], SlurryBody::volume_m3(p.radius_m[i]));
-        fluid += closing.half_kick(
-            at, closing.drag_N(drag_coefficient_[i], at, p.velocity_m_s[i]),
-            closing.drag_torque_N_m(p.radius_m[i], at, p.angular_velocity_rad_s[i]),
-            p.velocity_m_s[i], d.velocity_m_s, p.angular_velocity_rad_s[i],
-            d.angular_velocity_rad_s, 0.5 * dt);
-      }
+      coupling.opening(opening, p, i, d, dt);
       p.velocity_m_s[i] = d.velocity_m_s;
       p.angular_velocity_rad_s[i] = d.angular_velocity_rad_s;
       p.position_m[i] = d.position_m;
       far = far || norm2(d.position_m - position_at_build_m_[i]) > half_skin2;
     }
     moved_far_[tid] = far;
-    thread_fluid_[tid] = fluid;
+    coupling.end_opening(tid, opening);
   }
   for (char far : moved_far_) needs_rebuild_ = needs_rebuild_ || far;
-  if (wet)
-    for (const FluidSums& f : thread_fluid_) fluid_pending_ += f;
+  coupling.finish_opening();
   phase_times_.integration_s += seconds_since(t0);
 }
 
@@ -474,57 +411,44 @@ ContactEvent Simulation::open_pair_event(const ContactState& st, std::size_t i,
 }
 
 void Simulation::forces_and_kick(double dt, bool drift_next) {
-  with_normal_law(law_, [&](auto law) { fused_pass<decltype(law)::value>(dt, drift_next); });
+  with_coupling(coupling_, [&](auto& coupling) {
+    with_normal_law(law_,
+                    [&](auto law) { fused_pass<decltype(law)::value>(coupling, dt, drift_next); });
+  });
 }
 
-template <NormalLaw Law>
-void Simulation::fused_pass(double dt, bool drift_next) {
+template <NormalLaw Law, class C>
+void Simulation::fused_pass(C& coupling, double dt, bool drift_next) {
   const int threads = settings_.threads;
   const std::uint64_t pass = ++pass_;
-  // The slurry's body forces: `next` sets this pass's new ones (afresh, after a rebuild, or the
-  // next step's), `closing` is the one that set the forces this pass closes.
-  const bool wet = settings_.slurry.present;
-  SlurryBody next_body, closing_body;
-  if (wet) {
-    const std::size_t n = particles_.size();
-    if (!forces_preset_) drag_coefficient_.resize(n);
-    if (settings_.slurry.lubricates()) {
-      film_points_.resize(n);
-      if (settings_.slurry.lubrication.tangential) film_angular_velocity_rad_s_.resize(n);
-    }
-    const auto every = static_cast<std::uint64_t>(std::max(settings_.slurry.drag_refresh_steps, 1));
-    next_body = slurry_body(!forces_preset_ || pass % every == 0);
-    closing_body = next_body;
-    if (forces_preset_) closing_body.flow_speed_rad_s = forces_flow_speed_rad_s_;
-  }
-  const SlurryKick slurry_kick{&closing_body, &next_body};
-  const SlurryKick* kick_slurry = wet ? &slurry_kick : nullptr;
+  coupling.begin_pass({.particles = particles_,
+                       .groups = setup_.groups,
+                       .pass = pass,
+                       .chunks = schedule_.count(),
+                       .forces_preset = forces_preset_});
   const ContactPassInputs in{
-      particles_,
-      lists_,
-      pools_,
-      schedule_,
-      placed_shapes_,
-      setup_,
-      force_next_N_.data(),
-      torque_next_N_m_.data(),
-      dt,
-      time_s_,
-      pass % kCompactSteps == 0,
-      pools_.beside().records,
-      pools_.beside().records && (step_count_ + 1) % placement_steps_ == 0,
-      settings_.slurry.lubricates() ? &settings_.slurry.lubrication : nullptr,
-      film_points_.data(),
-      film_angular_velocity_rad_s_.data()};
-
-  const bool films_preset = films_preset_ && forces_preset_;
+      .particles = particles_,
+      .lists = lists_,
+      .pools = pools_,
+      .schedule = schedule_,
+      .shapes = placed_shapes_,
+      .setup = setup_,
+      .force = force_next_N_.data(),
+      .torque = torque_next_N_m_.data(),
+      .dt = dt,
+      .time_s = time_s_,
+      .compacting = pass % kCompactSteps == 0,
+      .recording = pools_.beside().records,
+      .placing = pools_.beside().records && (step_count_ + 1) % placement_steps_ == 0,
+  };
+  const bool points_due = coupling.points_due();
 #pragma omp parallel num_threads(threads)
   {
     const auto tid = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t own_begin = schedule_.thread_begin(tid);
     const std::size_t own_end = schedule_.thread_end(tid);
-    if (in.films != nullptr && !films_preset) {
-      film_points(in, schedule_.begin(own_begin), schedule_.begin(own_end));
+    if (points_due) {
+      coupling.make_points(particles_, schedule_.begin(own_begin), schedule_.begin(own_end), dt);
 #pragma omp barrier
     }
     // The forces of each chunk: its pairs, then its particles' shape contacts.
@@ -533,30 +457,14 @@ void Simulation::fused_pass(double dt, bool drift_next) {
       const auto t_chunk = Clock::now();
       buf.clear(setup_.groups.size(), placed_shapes_.size());
       const auto t_pairs = Clock::now();
-      if (!forces_preset_) {
-        const ParticleStore& p = particles_;
-        for (std::size_t i = schedule_.begin(c); i < schedule_.end(c); ++i)
-          if (wet) {
-            const double volume = SlurryBody::volume_m3(p.radius_m[i]);
-            next_body.set(p.mass_kg[i], p.radius_m[i], volume,
-                          next_body.flow_at(p.position_m[i], volume), p.position_m[i],
-                          p.velocity_m_s[i], p.angular_velocity_rad_s[i], drag_coefficient_[i],
-                          in.force[i], in.torque[i]);
-          } else {
-            body_forces_.set(p.mass_kg[i], in.force[i], in.torque[i]);
-          }
-      }
-      pair_contacts<Law>(in, c, buf);
-      if (in.films != nullptr) {
-        if (in.films->tangential)
-          pair_films<true>(in, c, buf);
-        else
-          pair_films<false>(in, c, buf);
-      }
+      if (!forces_preset_)
+        coupling.set_body_forces(particles_, schedule_.begin(c), schedule_.end(c), in.force,
+                                 in.torque);
+      pair_contacts<Law>(in, coupling, c, buf);
       buf.step.bead_bead_channel_J = buf.step.channel_J;  // (only pairs so far)
       const auto t_walls = Clock::now();
       buf.pair_s = std::chrono::duration<double>(t_walls - t_pairs).count();
-      wall_contacts<Law>(in, c, buf);
+      wall_contacts<Law>(in, coupling, c, buf);
       if (in.compacting) pools_[c].turn_over();
       const auto t_end = Clock::now();
       buf.wall_s = std::chrono::duration<double>(t_end - t_walls).count();
@@ -569,10 +477,10 @@ void Simulation::fused_pass(double dt, bool drift_next) {
     bool far = false;
     for (std::size_t c = own_begin; c < own_end; ++c)
       if (schedule_.links(c).first_source >= own_begin)
-        kick_chunk(c, pass, dt, drift_next, kick_slurry, far);
+        kick_chunk(coupling, c, pass, dt, drift_next, far);
     for (std::size_t c = own_begin; c < own_end; ++c)
       if (schedule_.links(c).first_source < own_begin)
-        kick_chunk(c, pass, dt, drift_next, kick_slurry, far);
+        kick_chunk(coupling, c, pass, dt, drift_next, far);
     moved_far_[tid] = far;
     thread_kick_s_[tid] = seconds_since(kick_t0);
   }
@@ -580,8 +488,7 @@ void Simulation::fused_pass(double dt, bool drift_next) {
   particles_.torque_N_m.swap(torque_next_N_m_);
   next_ready_ = drift_next;
   forces_preset_ = drift_next;
-  films_preset_ = drift_next && in.films != nullptr;
-  if (wet) forces_flow_speed_rad_s_ = next_body.flow_speed_rad_s;
+  coupling.end_pass(drift_next);
   // Chunk times are thread times: divided by the threads, they are shares of the wall clock.
   double pair_s = 0.0, wall_s = 0.0;
   for (std::size_t c = 0; c < chunks_.size(); ++c) {
@@ -596,8 +503,9 @@ void Simulation::fused_pass(double dt, bool drift_next) {
 
 // First the spills onto the chunk's particles (only touching pairs across a chunk boundary), in
 // the order of their chunks; then the closing half kick (and the next step's opening one).
-void Simulation::kick_chunk(std::size_t c, std::uint64_t pass, double dt, bool drift_next,
-                            const SlurryKick* slurry, bool& moved_far) {
+template <class C>
+void Simulation::kick_chunk(C& coupling, std::size_t c, std::uint64_t pass, double dt,
+                            bool drift_next, bool& moved_far) {
   schedule_.wait_for_sources(c, pass);
   const auto t0 = Clock::now();
   ParticleStore& p = particles_;
@@ -615,40 +523,31 @@ void Simulation::kick_chunk(std::size_t c, std::uint64_t pass, double dt, bool d
     }
   }
   const double half_skin2 = 0.25 * settings_.neighbor_skin_m * settings_.neighbor_skin_m;
-  const KickSums sums = kick_particles(
-      schedule_.begin(c), schedule_.end(c), dt, drift_next, body_forces_, half_skin2,
-      {
-          p.velocity_m_s.data(),
-          p.angular_velocity_rad_s.data(),
-          p.position_m.data(),
-          force,
-          torque,
-          p.mass_kg.data(),
-          p.inertia_kg_m2.data(),
-          p.inv_mass_1_kg.data(),
-          p.inv_inertia_1_kg_m2.data(),
-          position_at_build_m_.data(),
-          next_position_m_.data(),
-          next_velocity_m_s_.data(),
-          next_angular_velocity_rad_s_.data(),
-          p.force_N.data(),
-          p.torque_N_m.data(),
-          p.radius_m.data(),
-          slurry ? drag_coefficient_.data() : nullptr,
-          film_points_.empty() ? nullptr : film_points_.data(),
-          film_angular_velocity_rad_s_.empty() ? nullptr : film_angular_velocity_rad_s_.data(),
-      },
-      slurry);
+  const KickSums sums =
+      coupling.kick(c, schedule_.begin(c), schedule_.end(c), dt, drift_next, half_skin2,
+                    {
+                        .velocity = p.velocity_m_s.data(),
+                        .angular_velocity = p.angular_velocity_rad_s.data(),
+                        .position = p.position_m.data(),
+                        .force = force,
+                        .torque = torque,
+                        .mass = p.mass_kg.data(),
+                        .inertia = p.inertia_kg_m2.data(),
+                        .inv_mass = p.inv_mass_1_kg.data(),
+                        .inv_inertia = p.inv_inertia_1_kg_m2.data(),
+                        .position_at_build = position_at_build_m_.data(),
+                        .next_position = next_position_m_.data(),
+                        .next_velocity = next_velocity_m_s_.data(),
+                        .next_angular_velocity = next_angular_velocity_rad_s_.data(),
+                        .last_force = p.force_N.data(),
+                        .last_torque = p.torque_N_m.data(),
+                        .radius = p.radius_m.data(),
+                    },
+                    buf.step);
   moved_far = moved_far || sums.moved_far;
   buf.step[Store::kinetic_translational] = sums.translational_J;
   buf.step[Store::kinetic_rotational] = sums.rotational_J;
   buf.step[Store::gravitational] = sums.gravitational_J;
-  if (slurry != nullptr) {
-    buf.step.channel_J[Channel::drag] += sums.fluid.drag_J;
-    buf.step.channel_J[Channel::rotational_drag] += sums.fluid.rotational_drag_J;
-    buf.step.channel_J[Channel::fluid_work] += sums.fluid.fluid_work_J;
-    buf.fluid_next = sums.fluid_next;
-  }
   buf.cost_s += seconds_since(t0);
 }
 
@@ -657,14 +556,8 @@ void Simulation::merge_chunks() {
   ledger_.stored = {};
   for (GroupLoad& l : group_loads_) l = GroupLoad{};
   std::fill(shape_force_N_.begin(), shape_force_N_.end(), Vec3{});
-  if (settings_.slurry.present) {
-    // The opening half kick that the last pass (or this step's drift) made belongs here.
-    ledger_.channel_J[Channel::drag] += fluid_pending_.drag_J;
-    ledger_.channel_J[Channel::rotational_drag] += fluid_pending_.rotational_drag_J;
-    ledger_.channel_J[Channel::fluid_work] += fluid_pending_.fluid_work_J;
-    fluid_pending_ = {};
-    for (const ChunkResults& b : chunks_) fluid_pending_ += b.fluid_next;
-  }
+  // (The coupling's energies made in the last pass that belong to this step.)
+  with_coupling(coupling_, [&](auto& c) { c.merge(ledger_); });
   for (const ChunkResults& b : chunks_) {
     const EnergyLedger& s = b.step;
     ledger_.channel_J += s.channel_J;
@@ -757,6 +650,55 @@ void Simulation::close_open_contacts() {
       });
 }
 
+void Simulation::remove_particle(std::uint32_t id) {
+  const auto found = std::find(particles_.id.begin(), particles_.id.end(), id);
+  if (found == particles_.id.end())
+    throw std::invalid_argument("remove_particle: no particle of id " + std::to_string(id));
+  const auto i = static_cast<std::size_t>(found - particles_.id.begin());
+  step_events_.clear();
+  step_increments_.clear();
+  if (!lists_.empty()) {
+    const bool records = pools_.beside().records;
+    const auto end_pair = [&](std::uint32_t& slot, std::size_t a, std::size_t b) {
+      if (slot == kNoContact) return;
+      const ContactState& st = pools_.state(slot);
+      if (records)
+        place_energy(step_increments_, pair_point(a, b), st.event.energy_J, st.event.archard_N_m,
+                     pools_.record(slot));
+      step_events_.push_back(open_pair_event(st, a, b));
+      slot = kNoContact;
+    };
+    for (std::size_t k = 0; k < particles_.size(); ++k)
+      for (std::uint32_t e = lists_.pair_offset[k]; e < lists_.pair_offset[k + 1]; ++e)
+        if (k == i || lists_.pair_partner[e] == i)
+          end_pair(lists_.pair_slot[e], k, lists_.pair_partner[e]);
+    for (std::uint32_t e = lists_.wall_offset[i]; e < lists_.wall_offset[i + 1]; ++e) {
+      std::uint32_t& slot = lists_.wall_slot[e];
+      if (slot == kNoContact) continue;
+      const std::uint16_t s = lists_.wall_shape[e];
+      if (records)
+        place_energy(step_increments_, wall_point(i, e), pools_.state(slot).event.energy_J,
+                     pools_.state(slot).event.archard_N_m, pools_.record(slot));
+      ContactEvent ev;
+      fill_open_event(pools_.state(slot), time_s_, ev);
+      name_bead_shape(
+          ev, particles_, i, s,
+          placed_shapes_[s].moves() ? ContactKind::bead_stirrer : ContactKind::bead_wall,
+          setup_.shapes[s].material);
+      step_events_.push_back(ev);
+      slot = kNoContact;
+    }
+    drop_particle(lists_, i);
+  }
+  particles_.remove(i);
+  if (i < position_at_build_m_.size())
+    position_at_build_m_.erase(position_at_build_m_.begin() + static_cast<std::ptrdiff_t>(i));
+  with_coupling(coupling_, [&](auto& c) { c.remove(i); });
+  needs_rebuild_ = true;
+  next_ready_ = false;  // the next drift is made afresh, without it
+  forces_preset_ = false;
+}
+
 std::size_t Simulation::memory_bytes() const {
   const ParticleStore& p = particles_;
   std::size_t b = bytes_of(p.position_m) + bytes_of(p.velocity_m_s) +
@@ -769,10 +711,9 @@ std::size_t Simulation::memory_bytes() const {
   b += bytes_of(force_next_N_) + bytes_of(torque_next_N_m_);
   b += bytes_of(next_position_m_) + bytes_of(next_velocity_m_s_) +
        bytes_of(next_angular_velocity_rad_s_);
-  b +=
-      bytes_of(drag_coefficient_) + bytes_of(film_points_) + bytes_of(film_angular_velocity_rad_s_);
+  b += with_coupling(coupling_, [](const auto& c) { return c.memory_bytes(); });
   for (const ChunkResults& c : chunks_) {
-    b += bytes_of(c.spills) + bytes_of(c.events) + bytes_of(c.candidates) + bytes_of(c.film_pairs) +
+    b += bytes_of(c.spills) + bytes_of(c.events) + bytes_of(c.candidates) + bytes_of(c.near_pairs) +
          bytes_of(c.increments);
     for (const auto& to_chunk : c.spills) b += bytes_of(to_chunk);
   }

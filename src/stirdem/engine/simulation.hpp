@@ -7,17 +7,16 @@
 #include <utility>
 #include <vector>
 
+#include "stirdem/cells/cell_grid.hpp"
 #include "stirdem/contact/contact_state.hpp"
-#include "stirdem/dynamics/body_forces.hpp"
+#include "stirdem/coupling/couplings.hpp"
 #include "stirdem/dynamics/energy_ledger.hpp"
-#include "stirdem/dynamics/slurry_body.hpp"
 #include "stirdem/dynamics/velocity_verlet.hpp"
 #include "stirdem/engine/chunk_schedule.hpp"
 #include "stirdem/engine/contact_pass.hpp"
 #include "stirdem/engine/contact_pool.hpp"
 #include "stirdem/engine/neighbor_lists.hpp"
 #include "stirdem/geometry/shape.hpp"
-#include "stirdem/neighbor/cell_grid.hpp"
 #include "stirdem/particles/particle_store.hpp"
 #include "stirdem/scene/scene.hpp"
 
@@ -61,6 +60,11 @@ class Simulation {
 
   // Ends every contact that is still open, handing it out as an event (at the end of a run).
   void close_open_contacts();
+  // Takes the particle of stable id `id` out of the run (worn to nothing, or gone through an
+  // outlet): its open contacts end as events (not ended by separation) with their increments,
+  // which replace the last step's as close_open_contacts' do; the lists drop it and are rebuilt
+  // at the next step. std::invalid_argument for an id not in the run.
+  void remove_particle(std::uint32_t id);
 
   const ParticleStore& particles() const { return particles_; }
   const SceneSetup& setup() const { return setup_; }
@@ -112,9 +116,8 @@ class Simulation {
     const char* what = "";
   };
   std::optional<BlowUp> find_non_finite() const;
-  // The force on particle i (by index) that is not its contacts' or films': gravity, or the
-  // slurry's apparent weight, turning push and drag (N), as the present forces hold it. (The
-  // drag is at the drag coefficient of now, which the step after a renewal no longer holds.)
+  // The force on particle i (by index) that is not its contacts' or its coupling's pair terms':
+  // gravity, or a fluid's apparent weight, push and drag (N), as the present forces hold it.
   Vec3 body_force_N(std::size_t i) const;
   // Changes the angular speed of a group from now on (spin-up, stops).
   void set_group_speed(int group, double angular_speed_rad_s);
@@ -127,14 +130,19 @@ class Simulation {
   // bytes do not fit it).
   void save(ByteWriter& out) const;
   void load(ByteReader& in);
+  // (The state's fields, in one list that save and load both walk: simulation_io.cpp.)
+  template <class Self, class F>
+  static void fields(Self& s, F&& f);
   // Bytes held by the particles, the neighbour lists, the contact states and the chunk
   // buffers (capacities, not sizes).
   std::size_t memory_bytes() const;
 
  private:
+  bool lists_fit() const;  // (a loaded state's lists against its particles and shapes)
+  void save_pools(ByteWriter& out) const;
+  void load_pools(ByteReader& in);
   // The phases of a step.
-  void open_step(double dt);  // the half kick and drift (made by the last pass, or now)
-  void drift_and_kick(double dt);
+  void open_step(double dt);    // the half kick and drift (made by the last pass, or now)
   void turn_groups(double dt);  // the clock, the groups' angles, the shapes at them
   bool needs_rebuild() const;
   void rebuild_neighbors();
@@ -143,18 +151,18 @@ class Simulation {
                          const std::vector<StatePool>& old_pools,
                          const std::vector<std::uint32_t>& new_index_of_old);
   // The contact forces at the drifted positions, then the second half kick and the energies,
-  // in one parallel pass; with `drift_next`, the next step's half kick and drift too.
+  // in one parallel pass; with `drift_next`, the next step's half kick and drift too. Made for
+  // each normal law and each coupling (coupling/coupling.hpp: the hooks it calls).
   void forces_and_kick(double dt, bool drift_next);
-  template <NormalLaw Law>
-  void fused_pass(double dt, bool drift_next);
-  void kick_chunk(std::size_t c, std::uint64_t pass, double dt, bool drift_next,
-                  const SlurryKick* slurry, bool& moved_far);
+  template <NormalLaw Law, class C>
+  void fused_pass(C& coupling, double dt, bool drift_next);
+  template <class C>
+  void kick_chunk(C& coupling, std::size_t c, std::uint64_t pass, double dt, bool drift_next,
+                  bool& moved_far);
+  template <class C>
+  void drift_and_kick(C& coupling, double dt);
   void merge_chunks();  // the chunks' results, in chunk order: ledger, loads, events
-  // The slurry's body forces for this pass's forces (refreshing the drag coefficients, and the
-  // voidage they need, when `refresh`).
-  SlurryBody slurry_body(bool refresh);
-  double flow_speed_rad_s() const;
-  // The list's reach beyond contact: the skin, and a slurry's films.
+  // The list's reach beyond contact: the skin, and the coupling's reach.
   double list_skin_m() const;
   // Event of a pair contact that is still open (its pair left the list, or the run ends).
   ContactEvent open_pair_event(const ContactState& st, std::size_t i, std::size_t j) const;
@@ -170,7 +178,6 @@ class Simulation {
 
   SceneSetup setup_;
   SimulationSettings settings_;
-  BodyForces body_forces_;
   ParticleStore particles_;
   std::vector<PlacedShape> placed_shapes_;
   NormalLaw law_ = NormalLaw::linear;
@@ -199,20 +206,8 @@ class Simulation {
   bool needs_rebuild_ = true;
   std::vector<char> moved_far_;  // per thread, from the drift
   std::vector<double> thread_kick_s_;
-  // The slurry (settings_.slurry.present): each bead's drag coefficient; the flow's speed that
-  // set the forces in the particles' arrays; the energies of an opening half kick made by the
-  // last pass, which belong to this step.
-  std::optional<VoidageGrid> voidage_;
-  std::vector<double> drag_coefficient_;
-  // With squeeze films: each particle as the films' pairs read it (its velocity predicted at the
-  // force's time), made by the last pass's kick while `films_preset_` (as `forces_preset_`; not
-  // kept in a checkpoint), else at the pass's start.
-  std::vector<FilmPoint> film_points_;
-  std::vector<Vec3> film_angular_velocity_rad_s_;  // (tangential films)
-  bool films_preset_ = false;
-  double forces_flow_speed_rad_s_ = 0.0;
-  FluidSums fluid_pending_;
-  std::vector<FluidSums> thread_fluid_;
+  // What acts on the particles besides their contacts: gravity, or a fluid (its state with it).
+  AnyCoupling coupling_;
 
   double time_s_ = 0.0;
   std::vector<double> group_angle_rad_;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // A simulation's state as bytes, for checkpoints: everything that a step reads from the steps
-// before it, so that a loaded simulation steps on bit for bit as the saved one would have.
+// before it, so that a loaded simulation steps on bit for bit as the saved one would have. One
+// list of fields (`Simulation::fields`) that saving and loading both walk.
 #include <algorithm>
 
 #include "stirdem/contact/state_io.hpp"
@@ -10,109 +11,84 @@ namespace stirdem {
 
 namespace {
 
-void put_record(ByteWriter& out, const PlacementRecord& r) {
-  out.put(r.placed_J.J);
-  out.put(r.placed_archard_N_m);
-  out.put(r.impact_normal_J);
-  out.put(r.impact_shear_J);
-  out.put(r.impact);
-}
-void get_record(ByteReader& in, PlacementRecord& r) {
-  in.get(r.placed_J.J);
-  in.get(r.placed_archard_N_m);
-  in.get(r.impact_normal_J);
-  in.get(r.impact_shear_J);
-  in.get(r.impact);
+template <class Self, class F>
+void record_fields(Self& r, F&& f) {
+  f(r.placed_J.J);
+  f(r.placed_archard_N_m);
+  f(r.impact_normal_J);
+  f(r.impact_shear_J);
+  f(r.impact);
 }
 
 }  // namespace
 
-void Simulation::save(ByteWriter& out) const {
-  particles_.save(out);
-  for (const ShapeGroup& g : setup_.groups) out.put(g.angular_speed_rad_s);
-  out.put(time_s_);
-  out.put(step_count_);
-  out.put(neighbor_builds_);
-  out.put(pass_);
-  out.put(max_radius_m_);
-  out.put(placement_steps_);
-  out.put_vector(group_angle_rad_);
-  out.put_vector(group_angle_at_build_rad_);
-  out.put(initialized_);
-  out.put(needs_rebuild_);
-  out.put(next_ready_);
-  out.put(forces_preset_);
-  out.put(std::any_of(moved_far_.begin(), moved_far_.end(), [](char f) { return f != 0; }));
-  for (const auto* v : {&position_at_build_m_, &next_position_m_, &next_velocity_m_s_,
-                        &next_angular_velocity_rad_s_, &force_next_N_, &torque_next_N_m_})
-    out.put_vector(*v);
-  out.put_vector(lists_.pair_offset);
-  out.put_vector(lists_.pair_partner);
-  out.put_vector(lists_.pair_slot);
-  out.put_vector(lists_.wall_offset);
-  out.put_vector(lists_.wall_shape);
-  out.put_vector(lists_.wall_facet);
-  out.put_vector(lists_.wall_particle);
-  out.put_vector(lists_.wall_slot);
-  const Beside beside = pools_.beside();
-  out.put(beside.records);
-  out.put(static_cast<std::uint64_t>(pools_.size()));
-  for (std::size_t c = 0; c < pools_.size(); ++c) {
-    const StatePool& pool = pools_[c];
-    out.put(static_cast<std::uint64_t>(pool.states.size()));
-    for (std::size_t k = 0; k < pool.states.size(); ++k) {
-      append_state(out.bytes(), pool.states[k], beside.rolling ? &pool.rolling[k] : nullptr);
-      if (beside.records) put_record(out, pool.records[k]);
-    }
+template <class Self, class F>
+void Simulation::fields(Self& s, F&& f) {
+  f(s.particles_);
+  for (auto& g : s.setup_.groups) f(g.angular_speed_rad_s);
+  f(s.time_s_);
+  f(s.step_count_);
+  f(s.neighbor_builds_);
+  f(s.pass_);
+  f(s.max_radius_m_);
+  f(s.placement_steps_);
+  f(s.group_angle_rad_);
+  f(s.group_angle_at_build_rad_);
+  f.check(
+      [&] {
+        return s.group_angle_rad_.size() == s.setup_.groups.size() &&
+               s.group_angle_at_build_rad_.size() == s.setup_.groups.size();
+      },
+      "another number of shape groups");
+  f(s.initialized_);
+  f(s.needs_rebuild_);
+  f(s.next_ready_);
+  f(s.forces_preset_);
+  // (Whether any thread's particle moved far: the next step rebuilds.)
+  f.either(
+      s,
+      [](ByteWriter& out, const auto& st) {
+        out.put(std::any_of(st.moved_far_.begin(), st.moved_far_.end(),
+                            [](char far) { return far != 0; }));
+      },
+      [](ByteReader& in, auto& st) {
+        st.moved_far_.assign(static_cast<std::size_t>(st.settings_.threads), 0);
+        st.moved_far_[0] = in.template get<bool>() ? 1 : 0;
+      });
+  for (auto* v : {&s.position_at_build_m_, &s.next_position_m_, &s.next_velocity_m_s_,
+                  &s.next_angular_velocity_rad_s_, &s.force_next_N_, &s.torque_next_N_m_}) {
+    f(*v);
+    f.check([&] { return !s.initialized_ || v->size() == s.particles_.size(); },
+            "arrays of another length than the particles");
   }
-  out.put_vector(drag_coefficient_);
-  out.put(forces_flow_speed_rad_s_);
-  out.put(fluid_pending_.drag_J);
-  out.put(fluid_pending_.rotational_drag_J);
-  out.put(fluid_pending_.fluid_work_J);
-  save_ledger(out, ledger_);
-  for (const GroupLoad& g : group_loads_) out.put(g.torque_N_m), out.put(g.power_W);
-  out.put_vector(shape_force_N_);
+  NeighborLists::fields(s.lists_, f);
+  f.check([&] { return s.lists_fit(); }, "neighbour lists that do not fit the particles");
+  f.either(
+      s, [](ByteWriter& out, const auto& st) { st.save_pools(out); },
+      [](ByteReader& in, auto& st) { st.load_pools(in); });
+  with_coupling(s.coupling_, [&](auto& c) {
+    f.either(
+        c, [](ByteWriter& out, const auto& own) { own.save(out); },
+        [&](ByteReader& in, auto& own) {
+          own.load(in, s.particles_.size(), s.initialized_, s.forces_preset_);
+        });
+  });
+  f.either(
+      s.ledger_, [](ByteWriter& out, const auto& l) { save_ledger(out, l); },
+      [](ByteReader& in, auto& l) { load_ledger(in, l); });
+  for (auto& g : s.group_loads_) {
+    f(g.torque_N_m);
+    f(g.power_W);
+  }
+  f(s.shape_force_N_);
+  f.check([&] { return s.shape_force_N_.size() == s.setup_.shapes.size(); },
+          "another number of shapes");
 }
 
-void Simulation::load(ByteReader& in) {
-  if (particles_.size() != 0) throw std::logic_error("Simulation::load: particles already in");
-  particles_.load(in);
+bool Simulation::lists_fit() const {
   const std::size_t n = particles_.size();
-  for (ShapeGroup& g : setup_.groups) in.get(g.angular_speed_rad_s);
-  in.get(time_s_);
-  in.get(step_count_);
-  in.get(neighbor_builds_);
-  in.get(pass_);
-  in.get(max_radius_m_);
-  in.get(placement_steps_);
-  in.get_vector(group_angle_rad_);
-  in.get_vector(group_angle_at_build_rad_);
-  if (group_angle_rad_.size() != setup_.groups.size() ||
-      group_angle_at_build_rad_.size() != setup_.groups.size())
-    in.fail("another number of shape groups");
-  in.get(initialized_);
-  in.get(needs_rebuild_);
-  in.get(next_ready_);
-  in.get(forces_preset_);
-  films_preset_ = false;
-  moved_far_.assign(static_cast<std::size_t>(settings_.threads), 0);
-  moved_far_[0] = in.get<bool>() ? 1 : 0;
-  for (auto* v : {&position_at_build_m_, &next_position_m_, &next_velocity_m_s_,
-                  &next_angular_velocity_rad_s_, &force_next_N_, &torque_next_N_m_}) {
-    in.get_vector(*v);
-    if (initialized_ && v->size() != n) in.fail("arrays of another length than the particles");
-  }
-  in.get_vector(lists_.pair_offset);
-  in.get_vector(lists_.pair_partner);
-  in.get_vector(lists_.pair_slot);
-  in.get_vector(lists_.wall_offset);
-  in.get_vector(lists_.wall_shape);
-  in.get_vector(lists_.wall_facet);
-  in.get_vector(lists_.wall_particle);
-  in.get_vector(lists_.wall_slot);
-  const bool lists_ok =
-      !initialized_ || (lists_.pair_offset.size() == n + 1 && lists_.wall_offset.size() == n + 1 &&
+  if (!initialized_) return true;
+  const bool lists_ok = lists_.pair_offset.size() == n + 1 && lists_.wall_offset.size() == n + 1 &&
                         lists_.pair_offset.back() == lists_.pair_partner.size() &&
                         lists_.pair_slot.size() == lists_.pair_partner.size() &&
                         lists_.wall_offset.back() == lists_.wall_shape.size() &&
@@ -124,13 +100,32 @@ void Simulation::load(ByteReader& in) {
                         std::all_of(lists_.wall_particle.begin(), lists_.wall_particle.end(),
                                     [n](std::uint32_t i) { return i < n; }) &&
                         std::all_of(lists_.wall_shape.begin(), lists_.wall_shape.end(),
-                                    [&](std::uint16_t s) { return s < placed_shapes_.size(); }));
-  bool facets_ok = true;
-  for (std::size_t e = 0; lists_ok && e < lists_.wall_facet.size(); ++e) {
+                                    [&](std::uint16_t s) { return s < placed_shapes_.size(); });
+  if (!lists_ok) return false;
+  for (std::size_t e = 0; e < lists_.wall_facet.size(); ++e) {
     const ContactMesh* mesh = placed_shapes_[lists_.wall_shape[e]].mesh();
-    facets_ok = facets_ok && lists_.wall_facet[e] < (mesh != nullptr ? mesh->facets() : 1);
+    if (lists_.wall_facet[e] >= (mesh != nullptr ? mesh->facets() : 1)) return false;
   }
-  if (!lists_ok || !facets_ok) in.fail("neighbour lists that do not fit the particles");
+  return true;
+}
+
+// The contact pools with their holes, each state and (when recorded) its placement record.
+void Simulation::save_pools(ByteWriter& out) const {
+  const Beside beside = pools_.beside();
+  out.put(beside.records);
+  out.put(static_cast<std::uint64_t>(pools_.size()));
+  for (std::size_t c = 0; c < pools_.size(); ++c) {
+    const StatePool& pool = pools_[c];
+    out.put(static_cast<std::uint64_t>(pool.states.size()));
+    for (std::size_t k = 0; k < pool.states.size(); ++k) {
+      append_state(out.bytes(), pool.states[k], beside.rolling ? &pool.rolling[k] : nullptr);
+      if (beside.records) record_fields(pool.records[k], FieldPut{out});
+    }
+  }
+}
+
+void Simulation::load_pools(ByteReader& in) {
+  const std::size_t n = particles_.size();
   Beside beside = pools_.beside();
   in.get(beside.records);
   pools_.keep_records(beside.records);
@@ -155,7 +150,7 @@ void Simulation::load(ByteReader& in) {
       } catch (const std::runtime_error&) {
         in.fail("the bytes end in a contact state");
       }
-      if (beside.records) get_record(in, pool.records[k]);
+      if (beside.records) record_fields(pool.records[k], FieldGet{in});
     }
     pool.make_room(pool.states.size() / 4 + 8, beside);
   }
@@ -164,20 +159,15 @@ void Simulation::load(ByteReader& in) {
       if (slot != kNoContact && (chunk_of_slot(slot) >= pool_count ||
                                  index_of_slot(slot) >= pools_[chunk_of_slot(slot)].states.size()))
         in.fail("a contact slot past its pool");
-  in.get_vector(drag_coefficient_);
-  if (settings_.slurry.present && initialized_ && !drag_coefficient_.empty() &&
-      drag_coefficient_.size() != n)
-    in.fail("slurry arrays of another length than the particles");
-  // A dry state taken into a slurry: its next forces are set afresh, with the slurry's.
-  if (settings_.slurry.present && drag_coefficient_.empty()) forces_preset_ = false;
-  in.get(forces_flow_speed_rad_s_);
-  in.get(fluid_pending_.drag_J);
-  in.get(fluid_pending_.rotational_drag_J);
-  in.get(fluid_pending_.fluid_work_J);
-  load_ledger(in, ledger_);
-  for (GroupLoad& g : group_loads_) in.get(g.torque_N_m), in.get(g.power_W);
-  in.get_vector(shape_force_N_);
-  if (shape_force_N_.size() != setup_.shapes.size()) in.fail("another number of shapes");
+}
+
+void Simulation::save(ByteWriter& out) const {
+  fields(*this, FieldPut{out});
+}
+
+void Simulation::load(ByteReader& in) {
+  if (particles_.size() != 0) throw std::logic_error("Simulation::load: particles already in");
+  fields(*this, FieldGet{in});
   if (initialized_) {
     schedule_.link(lists_);
     for (std::size_t c = 0; c < chunks_.size(); ++c)

@@ -61,6 +61,10 @@ void for_each_array(Visit&& visit, auto& p) {
 }
 }  // namespace
 
+void ParticleStore::remove(std::size_t i) {
+  for_each_array([&](auto& v) { v.erase(v.begin() + static_cast<std::ptrdiff_t>(i)); }, *this);
+}
+
 void ParticleStore::save(ByteWriter& out) const {
   for_each_array([&](const auto& v) { out.put_vector(v); }, *this);
   out.put(next_id_);

@@ -28,6 +28,8 @@ class ParticleStore {
   // Adds a solid sphere of the given density; returns its stable id.
   std::uint32_t add(const ParticleInit& init, double density_kg_m3);
 
+  // Takes out the particle at index i (the ones after it move down by one; ids stay).
+  void remove(std::size_t i);
   // Applies a permutation: new index k holds what was at order[k].
   void permute(std::span<const std::uint32_t> order);
   // Every array, in this order, and the next id (a checkpoint).

@@ -22,6 +22,13 @@ struct SimulationSettings {
   SlurrySettings slurry;  // dry unless present
 };
 
+// The load on a shape group at the current step: the torque about its axis that drives it
+// against the particles (N m), and the power it puts in (W).
+struct GroupLoad {
+  double torque_N_m = 0.0;
+  double power_W = 0.0;
+};
+
 // Everything the contacts and walls are made of; fixed for a run. Each shape is a surface with
 // a name, counted on its own in the ledger (power and dissipation per surface).
 struct SceneSetup {

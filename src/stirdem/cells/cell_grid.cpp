@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "stirdem/neighbor/cell_grid.hpp"
+#include "stirdem/cells/cell_grid.hpp"
 
 #include <algorithm>
 #include <cmath>

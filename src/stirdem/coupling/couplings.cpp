@@ -1,0 +1,13 @@
+// SPDX-License-Identifier: MIT
+#include "stirdem/coupling/couplings.hpp"
+
+namespace stirdem {
+
+AnyCoupling make_coupling(const SimulationSettings& settings, std::span<const PlacedShape> shapes) {
+  if (settings.slurry.present)
+    return AnyCoupling(std::in_place_type<AssumedSlurry>, settings.slurry, settings.gravity_m_s2,
+                       shapes, settings.threads);
+  return AnyCoupling(std::in_place_type<GravityOnly>, settings.gravity_m_s2);
+}
+
+}  // namespace stirdem
