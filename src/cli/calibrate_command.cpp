@@ -20,6 +20,7 @@
 #include "stirdem/core/error.hpp"
 #include "stirdem/core/text_file.hpp"
 #include "stirdem/output/figures.hpp"
+#include "stirdem/output/file_text.hpp"
 
 namespace stirdem::cli {
 
@@ -162,7 +163,7 @@ void add_calibrate_command(CLI::App& app, int& exit_status) {
           } else {
             if (!same) {
               fs::remove_all(dir / point.directory);
-              write_whole(sets_file, sets);
+              write_whole_file(sets_file, sets);
             }
             bool given = false;
             const PointRuns runs = run_points(
@@ -205,7 +206,7 @@ void add_calibrate_command(CLI::App& app, int& exit_status) {
         csv += e.complete ? fmt::format(",{},{}", e.value[t], e.standard_error[t]) : ",,";
       csv += fmt::format(",{},eval-{:03d}\n", e.complete ? "true" : "false", k);
     }
-    write_whole(dir / "calibration.csv", csv);
+    write_whole_file(dir / "calibration.csv", csv);
     try {
       draw_calibration(dir, ranges, targets, result);
     } catch (const std::exception& e) {
@@ -217,7 +218,7 @@ void add_calibrate_command(CLI::App& app, int& exit_status) {
       for (std::size_t q = 0; q < ranges.size(); ++q)
         sets.push_back(ranges[q].key + "=" + value_text((*result.x)[q]));
       const OverriddenCase calibrated = apply_overrides(plan.case_text, plan.case_source, sets);
-      write_whole(dir / "calibrated.toml", calibrated.text);
+      write_whole_file(dir / "calibrated.toml", calibrated.text);
       fmt::print("{}: the case with it in {}\n", fmt::join(sets, ", "),
                  (dir / "calibrated.toml").string());
     }

@@ -3,10 +3,12 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 
 #include "stirdem/contact/contact_kind.hpp"
@@ -182,12 +184,33 @@ std::vector<const ChannelInfo*> channels_present(const std::vector<Run>& runs) {
   return out;
 }
 
-ReportSection case_section(const std::vector<Run>& runs) {
+// What the sections of a report are built from and into: the runs, the options, the directory
+// being staged, the figures to draw (drawn together at the end) and what the job prints.
+struct ReportBuild {
+  const ReportOptions& options;
+  const std::vector<Run>& runs;
+  RunDirectory& dir;
+  fs::path figures;  // the staged figures/
+  bool one = false;  // a report of one run
+  std::vector<std::pair<Figure, fs::path>> drawn;
+  std::string printed;
+
+  // The figure drawn into figures/<stem>.*, as the page shows it.
+  ReportImage figure(const std::string& stem, Figure f) {
+    drawn.push_back({std::move(f), figures / stem});
+    return ReportImage{figures / (stem + ".svg"), drawn.back().first.title};
+  }
+};
+
+// A section of the report: built from the runs, or none where there is nothing to show.
+using SectionBuilder = std::optional<ReportSection> (*)(ReportBuild&);
+
+std::optional<ReportSection> case_section(ReportBuild& b) {
   ReportTable t{"The runs", {""}, {}};
-  for (const Run& r : runs) t.header.push_back(r.label);
+  for (const Run& r : b.runs) t.header.push_back(r.label);
   auto row = [&](const std::string& name, auto&& cell) {
     std::vector<std::string> cells{name};
-    for (const Run& r : runs) cells.push_back(cell(r.summary));
+    for (const Run& r : b.runs) cells.push_back(cell(r.summary));
     t.rows.push_back(std::move(cells));
   };
   row("case", [](const json& s) { return text_at(s, "case"); });
@@ -215,20 +238,297 @@ ReportSection case_section(const std::vector<Run>& runs) {
     return num(number_at(s, {"wall_time_s"}), "{:.0f}") + ", " +
            num(number_at(s, {"threads"}), "{:.0f}");
   });
-  return {"case", "The case in brief", {}, {t}, {}, ""};
+  return ReportSection{"case", "The case in brief", {}, {t}, {}, ""};
 }
 
-}  // namespace
+// The power.
+std::optional<ReportSection> power_section(ReportBuild& b) {
+  FigurePanel power{"time (s)", "stirrer power (W)", false, {}};
+  FigurePanel torque{"time (s)", "torque (N m)", false, {}};
+  ReportTable t{
+      "The stirrer's power over the sampling window (mean ± standard error, by block "
+      "averaging)",
+      {"run", "power (W)", "std (W)", "max (W)", "torque (N m)", "specific power (W/kg of media)",
+       "power with the slurry flow (W)"},
+      {}};
+  for (const Run& r : b.runs) {
+    const json& s = r.summary;
+    const std::vector<double> time = r.power.numbers("time_s");
+    power.series.push_back({r.label, time, r.power.numbers("power_W"), "line"});
+    torque.series.push_back({r.label, time, r.power.numbers("torque_N_m"), "line"});
+    if (b.one && !time.empty()) {
+      const double m = number_at(s, {"power_mean_W"}), e = number_at(s, {"power_sem_W"});
+      const std::vector<double> ends{time.front(), time.back()};
+      power.series.push_back({"mean", ends, {m, m}, "line"});
+      power.series.push_back({"mean ± standard error", ends, {m + e, m + e}, "line"});
+      power.series.push_back({"", ends, {m - e, m - e}, "line"});
+    }
+    t.rows.push_back(
+        {r.label, with_sem(number_at(s, {"power_mean_W"}), number_at(s, {"power_sem_W"})),
+         num(number_at(s, {"power_std_W"})), num(number_at(s, {"power_max_W"})),
+         num(number_at(s, {"torque_mean_N_m"})), num(number_at(s, {"specific_power_W_kg"})),
+         with_sem(number_at(s, {"slurry", "power_with_flow_mean_W"}),
+                  number_at(s, {"slurry", "power_with_flow_sem_W"}))});
+  }
+  return ReportSection{"power",
+                       "Power",
+                       {},
+                       {t},
+                       {b.figure("power", {"the stirrer's power and torque", {power, torque}})},
+                       ""};
+}
 
-JobReport report_job(const ReportOptions& o) {
-  if (o.runs.empty()) throw InputError("report: give one run directory or more (or a sweep)");
+// The ledger: power = dissipation by channel + change of stored energy + residual.
+std::optional<ReportSection> ledger_section(ReportBuild& b) {
+  const std::vector<const ChannelInfo*> channels = channels_present(b.runs);
+  FigurePanel bars{"", "power (W)", false, {}};
+  bars.categories.push_back("stirrer");
+  for (const ChannelInfo* c : channels) bars.categories.push_back(std::string(c->name));
+  bars.categories.insert(bars.categories.end(),
+                         {"slurry flow's work", "change of stored", "residual"});
+  ReportTable t{
+      "The energy balance over the sampling window (W): power = dissipation + change of "
+      "stored energy - stiffness work + residual",
+      {"run"},
+      {}};
+  for (const std::string& c : bars.categories) t.header.push_back(c);
+  t.header.push_back("residual / power");
+  for (const Run& r : b.runs) {
+    const json& s = r.summary;
+    FigureSeries series{r.label, {}, {}, "bars"};
+    series.y.push_back(number_at(s, {"energy_balance_W", "power"}));
+    for (const ChannelInfo* c : channels)
+      series.y.push_back(number_at(s, {"dissipation_W", c->name.data()}));
+    const double flow = number_at(s, {"slurry", "fluid_work_W"});
+    series.y.push_back(std::isfinite(flow) ? flow : 0.0);
+    series.y.push_back(number_at(s, {"energy_balance_W", "kinetic_change"}) +
+                       number_at(s, {"energy_balance_W", "potential_change"}) +
+                       number_at(s, {"energy_balance_W", "elastic_change"}) -
+                       number_at(s, {"energy_balance_W", "model_work"}));
+    series.y.push_back(number_at(s, {"energy_balance_W", "residual"}));
+    std::vector<std::string> cells{r.label};
+    for (double v : series.y) cells.push_back(num(v));
+    cells.push_back(num(number_at(s, {"energy_balance_error_rel"}), "{:.2e}"));
+    t.rows.push_back(std::move(cells));
+    bars.series.push_back(std::move(series));
+  }
+  return ReportSection{"ledger",
+                       "Energy ledger",
+                       {"Each loss channel's power, the change of the stored energy "
+                        "(kinetic, potential, elastic, less the stiffness work) and what "
+                        "is left: the balance closes when the residual is small."},
+                       {t},
+                       {b.figure("ledger", {"where the power goes", {bars}})},
+                       ""};
+}
+
+// Where: by contact kind and by surface.
+std::optional<ReportSection> where_section(ReportBuild& b) {
+  FigurePanel kinds{"", "dissipation (W)", false, {}};
+  FigurePanel surfaces{"", "dissipation (W)", false, {}};
+  for (const ContactKindInfo& k : kContactKinds) kinds.categories.push_back(std::string(k.name));
+  for (const json& sf : b.runs.front().summary.value("surfaces", json::array()))
+    surfaces.categories.push_back(sf.value("name", ""));
+  ReportTable kt{"Dissipation by contact kind (W, and share of the dissipation)", {"run"}, {}};
+  for (const std::string& k : kinds.categories) kt.header.push_back(k);
+  ReportTable st{
+      "Each surface: the stirrer's work on the beads through it and the dissipation "
+      "at it (W)",
+      {"run", "surface", "kind", "work (W)", "dissipation (W)"},
+      {}};
+  for (const Run& r : b.runs) {
+    const json& s = r.summary;
+    const double total = number_at(s, {"dissipation_W", "total"});
+    FigureSeries k{r.label, {}, {}, "bars"};
+    std::vector<std::string> cells{r.label};
+    for (const std::string& name : kinds.categories) {
+      const double w = number_at(s, {"dissipation_by_kind_W", name.c_str(), "total"});
+      k.y.push_back(w);
+      cells.push_back(num(w) + " (" + num(100.0 * w / total, "{:.1f}") + " %)");
+    }
+    kt.rows.push_back(std::move(cells));
+    kinds.series.push_back(std::move(k));
+    FigureSeries f{r.label, {}, {}, "bars"};
+    std::map<std::string, double> by_name;
+    for (const json& sf : s.value("surfaces", json::array())) {
+      const double w = number_at(sf, {"dissipation_W", "total"});
+      by_name[sf.value("name", "")] = w;
+      st.rows.push_back({r.label, sf.value("name", ""), sf.value("kind", ""),
+                         num(number_at(sf, {"work_W"})), num(w)});
+    }
+    for (const std::string& name : surfaces.categories)
+      f.y.push_back(by_name.contains(name) ? by_name[name] : kNaN);
+    surfaces.series.push_back(std::move(f));
+  }
+  return ReportSection{
+      "where",
+      "Where the energy goes",
+      {},
+      {kt, st},
+      {b.figure("where", {"dissipation by contact kind and by surface", {kinds, surfaces}})},
+      ""};
+}
+
+// The collision energy spectra.
+std::optional<ReportSection> spectra_section(ReportBuild& b) {
+  const bool one = b.one;
+  std::vector<ReportImage> images;
+  FigurePanel events = spectrum_panel("events per second");
+  FigurePanel power = spectrum_panel("dissipation (W)");
+  for (const Run& r : b.runs)
+    for (const char* m : {"normal", "tangential", "total"}) {
+      if (!one && std::string(m) != "total") continue;
+      add_spectrum(events, power, one ? (std::string(m) == "tangential" ? "shear" : m) : r.label,
+                   spectrum(r.spectra, [&](const std::string& measure, const std::string&,
+                                           const std::string& species, const std::string&) {
+                     return measure == m && species == "all";
+                   }));
+    }
+  images.push_back(b.figure("spectra", {one ? "collision energy spectra (all contact kinds)"
+                                            : "collision energy spectra (total, all contact kinds)",
+                                        {events, power}}));
+  FigurePanel kind_events = spectrum_panel("events per second");
+  FigurePanel kind_power = spectrum_panel("dissipation (W)");
+  FigurePanel size_events = spectrum_panel("events per second");
+  FigurePanel size_power = spectrum_panel("dissipation (W)");
+  for (const Run& r : b.runs) {
+    const std::string prefix = one ? "" : r.label + ": ";
+    for (const ContactKindInfo& k : kContactKinds)
+      add_spectrum(kind_events, kind_power, prefix + std::string(k.name),
+                   spectrum(r.spectra, [&](const std::string& measure, const std::string& kind,
+                                           const std::string& species, const std::string&) {
+                     return measure == "total" && kind == k.name && species == "all";
+                   }));
+    std::set<std::pair<std::string, std::string>> sizes;
+    const int sp = r.spectra.column("species"), sz = r.spectra.column("size_class");
+    for (std::size_t row = 0; row < r.spectra.rows.size(); ++row)
+      if (r.spectra.text(row, sp) != "all")
+        sizes.insert({r.spectra.text(row, sp), r.spectra.text(row, sz)});
+    for (const std::pair<std::string, std::string>& bead : sizes)
+      add_spectrum(size_events, size_power, prefix + bead.first + " " + bead.second,
+                   spectrum(r.spectra, [&](const std::string& measure, const std::string&,
+                                           const std::string& species, const std::string& size) {
+                     return measure == "total" && species == bead.first && size == bead.second;
+                   }));
+  }
+  images.push_back(b.figure("spectra_by_kind",
+                            {"total energy spectra by contact kind", {kind_events, kind_power}}));
+  images.push_back(b.figure("spectra_by_size",
+                            {"total energy spectra by bead size", {size_events, size_power}}));
+  return ReportSection{"spectra",
+                       "Collision energy spectra",
+                       {"Per energy class (log classes): the contacts that dissipated that "
+                        "much, per second, and their dissipation; normal (impact) and "
+                        "tangential (shear) parts apart, and by contact kind and bead size."},
+                       {},
+                       images,
+                       ""};
+}
+
+// The fields, the surface maps and the wear, where the runs recorded them.
+std::optional<ReportSection> wear_section(ReportBuild& b) {
+  ReportSection s{"wear", "Fields, surface maps and wear", {}, {}, {}, ""};
+  ReportTable classes{"Bead wear drivers by class (per bead, over the sampling window)",
+                      {"run", "class", "beads", "normal (W)", "shear (W)", "Archard (N m/s)",
+                       "shear impacts (W)", "impacts (1/s)"},
+                      {}};
+  ReportTable zones{"Wear-prone zones: the surface cells with the highest shear power density",
+                    {"run", "surface", "part", "u (m)", "v (deg)", "shear (W/m2)"},
+                    {}};
+  for (const Run& r : b.runs) {
+    const json wear = r.summary.value("wear", json::object());
+    for (const json& c : wear.value("classes", json::array()))
+      classes.rows.push_back({r.label, c.value("class", ""), num(number_at(c, {"beads"}), "{:.0f}"),
+                              num(number_at(c, {"normal_W_per_bead"})),
+                              num(number_at(c, {"shear_W_per_bead"})),
+                              num(number_at(c, {"archard_W_per_bead"})),
+                              num(number_at(c, {"impact_shear_W_per_bead"})),
+                              num(number_at(c, {"impacts_1_s_per_bead"}))});
+    for (const json& z : wear.value("wear_prone_zones", json::array())) {
+      if (zones.rows.size() >= 10 * b.runs.size()) break;
+      zones.rows.push_back({r.label, z.value("surface", ""), z.value("part", ""),
+                            num(number_at(z, {"u_lo"})) + " - " + num(number_at(z, {"u_hi"})),
+                            num(number_at(z, {"v_lo_deg"}), "{:.0f}") + " - " +
+                                num(number_at(z, {"v_hi_deg"}), "{:.0f}"),
+                            num(number_at(z, {"shear_W_m2"}))});
+    }
+    for (const char* folder : {"fields", "surfaces"}) {
+      if (!fs::is_directory(r.dir / folder)) continue;
+      std::set<fs::path> svgs;
+      for (const auto& e : fs::directory_iterator(r.dir / folder))
+        if (e.path().extension() == ".svg") svgs.insert(e.path());
+      for (const fs::path& svg : svgs)
+        s.images.push_back(
+            {svg, r.label + ": " + std::string(folder) + "/" + svg.filename().string()});
+    }
+  }
+  if (!classes.rows.empty()) s.tables.push_back(classes);
+  if (!zones.rows.empty()) s.tables.push_back(zones);
+  if (s.tables.empty() && s.images.empty())
+    s.paragraphs.push_back(
+        "None of the runs recorded them ([fields] record = true, [wear] record = true).");
+  return s;
+}
+
+// The lab beside the simulation, where the options name the lab's data.
+std::optional<ReportSection> lab_section(ReportBuild& b) {
+  const ReportOptions& o = b.options;
+  if (o.lab_log.empty() && o.lab_wear.empty()) return std::nullopt;
+  ReportSection s{"lab", "The lab beside the simulation", {}, {}, {}, ""};
+  if (!o.lab_log.empty()) {
+    std::vector<std::string> dirs;
+    for (const Run& r : b.runs) dirs.push_back(r.dir.string());
+    const JobReport c = compare_job(dirs, "", o.lab_log);
+    const json j = json::parse(c.json);
+    FigurePanel bars{"", "power (W)", false, {}};
+    FigureSeries simulated{"simulated", {}, {}, "bars"}, measured{"measured", {}, {}, "bars"};
+    for (const json& row : j["comparisons"]) {
+      bars.categories.push_back(row.value("run", ""));
+      simulated.y.push_back(number_at(row, {"simulated_W"}));
+      simulated.y_error.push_back(number_at(row, {"simulated_sem_W"}));
+      measured.y.push_back(number_at(row, {"measured_W"}));
+    }
+    bars.series = {simulated, measured};
+    s.paragraphs.push_back("Measured: " + j.value("measured_from", ""));
+    s.preformatted = c.table;
+    b.printed += c.table;
+    s.images.push_back(b.figure("lab_power", {"simulated and measured power", {bars}}));
+  }
+  if (!o.lab_wear.empty()) {
+    LabJobOptions lo{o.lab_wear, b.dir.staged("lab_wear").string(), false, true};
+    const JobReport w =
+        lab_wear_job(lo, o.solids_kg > 0.0 ? std::optional<double>(o.solids_kg) : std::nullopt);
+    s.preformatted += (s.preformatted.empty() ? "" : "\n") + w.table;
+    b.printed += w.table;
+    std::set<fs::path> svgs;
+    for (const auto& e : fs::directory_iterator(b.dir.staged("lab_wear")))
+      if (e.path().extension() == ".svg") svgs.insert(e.path());
+    for (const fs::path& svg : svgs)
+      s.images.push_back({svg, "the lab's bead wear: " + svg.filename().string()});
+  }
+  return s;
+}
+
+// The report's sections in the page's order: a new section is a function and a row here.
+constexpr auto kSections = std::to_array<SectionBuilder>({
+    case_section,
+    power_section,
+    ledger_section,
+    where_section,
+    spectra_section,
+    wear_section,
+    lab_section,
+});
+
+// The runs the options name, loaded and labelled: by directory name, a sweep's point by what
+// it set ("point-000: contact.sliding_friction=0.2"), a repeated label numbered.
+std::vector<Run> labelled_runs(const ReportOptions& o) {
   std::vector<Run> runs;
   for (const fs::path& d : run_dirs(o.runs)) runs.push_back(load_run(d));
   std::map<std::string, int> seen;
   for (Run& r : runs) {
     r.label = r.dir.filename().string();
     if (r.label.empty()) r.label = r.dir.parent_path().filename().string();
-    // A sweep's point by what it set ("point-000: contact.sliding_friction=0.2").
     const std::string source = text_at(r.summary, "case");
     if (const std::size_t at = source.find(" --set ");
         r.label.rfind("point-", 0) == 0 && at != std::string::npos) {
@@ -239,305 +539,44 @@ JobReport report_job(const ReportOptions& o) {
     }
     if (seen[r.label]++ > 0) r.label += fmt::format(" ({})", seen[r.label]);
   }
-  // (By default under the first argument's name: a run's, or a sweep's.)
+  return runs;
+}
+
+// Where the report goes: the options' out_dir, by default under the first argument's name (a
+// run's, or a sweep's).
+fs::path report_dir(const ReportOptions& o) {
+  if (!o.out_dir.empty()) return fs::path(o.out_dir);
   const fs::path first = fs::path(o.runs.front()).lexically_normal();
-  const fs::path out =
-      o.out_dir.empty()
-          ? fs::path("reports") /
-                (first.filename().empty() ? first.parent_path().filename() : first.filename())
-          : fs::path(o.out_dir);
+  return fs::path("reports") /
+         (first.filename().empty() ? first.parent_path().filename() : first.filename());
+}
+
+}  // namespace
+
+JobReport report_job(const ReportOptions& o) {
+  if (o.runs.empty()) throw InputError("report: give one run directory or more (or a sweep)");
+  const std::vector<Run> runs = labelled_runs(o);
   std::vector<fs::path> inputs(o.runs.begin(), o.runs.end());
   for (const std::string& f : {o.lab_log, o.lab_wear})
     if (!f.empty()) inputs.push_back(f);
-  RunDirectory dir(out, o.overwrite, inputs);
+  RunDirectory dir(report_dir(o), o.overwrite, inputs);
   fs::create_directories(dir.staged("figures"));
-  const fs::path figures = dir.staged("figures");
-  std::vector<std::pair<Figure, fs::path>> drawn;
-  auto figure = [&](const std::string& stem, Figure f) {
-    drawn.push_back({std::move(f), figures / stem});
-    return ReportImage{figures / (stem + ".svg"), drawn.back().first.title};
-  };
-  const bool one = runs.size() == 1;
-  ReportPage page{one ? "stirdem report: " + runs.front().label
-                      : fmt::format("stirdem report: {} runs", runs.size()),
+  ReportBuild build{o, runs, dir, dir.staged("figures"), runs.size() == 1, {}, {}};
+  ReportPage page{build.one ? "stirdem report: " + runs.front().label
+                            : fmt::format("stirdem report: {} runs", runs.size()),
                   "",
                   {}};
   for (const Run& r : runs) page.subtitle += (page.subtitle.empty() ? "" : ", ") + r.dir.string();
-  page.sections.push_back(case_section(runs));
+  for (const SectionBuilder section : kSections)
+    if (std::optional<ReportSection> s = section(build)) page.sections.push_back(std::move(*s));
 
-  // The power.
-  {
-    FigurePanel power{"time (s)", "stirrer power (W)", false, {}};
-    FigurePanel torque{"time (s)", "torque (N m)", false, {}};
-    ReportTable t{
-        "The stirrer's power over the sampling window (mean ± standard error, by block "
-        "averaging)",
-        {"run", "power (W)", "std (W)", "max (W)", "torque (N m)", "specific power (W/kg of media)",
-         "power with the slurry flow (W)"},
-        {}};
-    for (const Run& r : runs) {
-      const json& s = r.summary;
-      const std::vector<double> time = r.power.numbers("time_s");
-      power.series.push_back({r.label, time, r.power.numbers("power_W"), "line"});
-      torque.series.push_back({r.label, time, r.power.numbers("torque_N_m"), "line"});
-      if (one && !time.empty()) {
-        const double m = number_at(s, {"power_mean_W"}), e = number_at(s, {"power_sem_W"});
-        const std::vector<double> ends{time.front(), time.back()};
-        power.series.push_back({"mean", ends, {m, m}, "line"});
-        power.series.push_back({"mean ± standard error", ends, {m + e, m + e}, "line"});
-        power.series.push_back({"", ends, {m - e, m - e}, "line"});
-      }
-      t.rows.push_back(
-          {r.label, with_sem(number_at(s, {"power_mean_W"}), number_at(s, {"power_sem_W"})),
-           num(number_at(s, {"power_std_W"})), num(number_at(s, {"power_max_W"})),
-           num(number_at(s, {"torque_mean_N_m"})), num(number_at(s, {"specific_power_W_kg"})),
-           with_sem(number_at(s, {"slurry", "power_with_flow_mean_W"}),
-                    number_at(s, {"slurry", "power_with_flow_sem_W"}))});
-    }
-    page.sections.push_back({"power",
-                             "Power",
-                             {},
-                             {t},
-                             {figure("power", {"the stirrer's power and torque", {power, torque}})},
-                             ""});
-  }
-
-  // The ledger: power = dissipation by channel + change of stored energy + residual.
-  {
-    const std::vector<const ChannelInfo*> channels = channels_present(runs);
-    FigurePanel bars{"", "power (W)", false, {}};
-    bars.categories.push_back("stirrer");
-    for (const ChannelInfo* c : channels) bars.categories.push_back(std::string(c->name));
-    bars.categories.insert(bars.categories.end(),
-                           {"slurry flow's work", "change of stored", "residual"});
-    ReportTable t{
-        "The energy balance over the sampling window (W): power = dissipation + change of "
-        "stored energy - stiffness work + residual",
-        {"run"},
-        {}};
-    for (const std::string& c : bars.categories) t.header.push_back(c);
-    t.header.push_back("residual / power");
-    for (const Run& r : runs) {
-      const json& s = r.summary;
-      FigureSeries series{r.label, {}, {}, "bars"};
-      series.y.push_back(number_at(s, {"energy_balance_W", "power"}));
-      for (const ChannelInfo* c : channels)
-        series.y.push_back(number_at(s, {"dissipation_W", c->name.data()}));
-      const double flow = number_at(s, {"slurry", "fluid_work_W"});
-      series.y.push_back(std::isfinite(flow) ? flow : 0.0);
-      series.y.push_back(number_at(s, {"energy_balance_W", "kinetic_change"}) +
-                         number_at(s, {"energy_balance_W", "potential_change"}) +
-                         number_at(s, {"energy_balance_W", "elastic_change"}) -
-                         number_at(s, {"energy_balance_W", "model_work"}));
-      series.y.push_back(number_at(s, {"energy_balance_W", "residual"}));
-      std::vector<std::string> cells{r.label};
-      for (double v : series.y) cells.push_back(num(v));
-      cells.push_back(num(number_at(s, {"energy_balance_error_rel"}), "{:.2e}"));
-      t.rows.push_back(std::move(cells));
-      bars.series.push_back(std::move(series));
-    }
-    page.sections.push_back({"ledger",
-                             "Energy ledger",
-                             {"Each loss channel's power, the change of the stored energy "
-                              "(kinetic, potential, elastic, less the stiffness work) and what "
-                              "is left: the balance closes when the residual is small."},
-                             {t},
-                             {figure("ledger", {"where the power goes", {bars}})},
-                             ""});
-  }
-
-  // Where: by contact kind and by surface.
-  {
-    FigurePanel kinds{"", "dissipation (W)", false, {}};
-    FigurePanel surfaces{"", "dissipation (W)", false, {}};
-    for (const ContactKindInfo& k : kContactKinds) kinds.categories.push_back(std::string(k.name));
-    for (const json& sf : runs.front().summary.value("surfaces", json::array()))
-      surfaces.categories.push_back(sf.value("name", ""));
-    ReportTable kt{"Dissipation by contact kind (W, and share of the dissipation)", {"run"}, {}};
-    for (const std::string& k : kinds.categories) kt.header.push_back(k);
-    ReportTable st{
-        "Each surface: the stirrer's work on the beads through it and the dissipation "
-        "at it (W)",
-        {"run", "surface", "kind", "work (W)", "dissipation (W)"},
-        {}};
-    for (const Run& r : runs) {
-      const json& s = r.summary;
-      const double total = number_at(s, {"dissipation_W", "total"});
-      FigureSeries k{r.label, {}, {}, "bars"};
-      std::vector<std::string> cells{r.label};
-      for (const std::string& name : kinds.categories) {
-        const double w = number_at(s, {"dissipation_by_kind_W", name.c_str(), "total"});
-        k.y.push_back(w);
-        cells.push_back(num(w) + " (" + num(100.0 * w / total, "{:.1f}") + " %)");
-      }
-      kt.rows.push_back(std::move(cells));
-      kinds.series.push_back(std::move(k));
-      FigureSeries f{r.label, {}, {}, "bars"};
-      std::map<std::string, double> by_name;
-      for (const json& sf : s.value("surfaces", json::array())) {
-        const double w = number_at(sf, {"dissipation_W", "total"});
-        by_name[sf.value("name", "")] = w;
-        st.rows.push_back({r.label, sf.value("name", ""), sf.value("kind", ""),
-                           num(number_at(sf, {"work_W"})), num(w)});
-      }
-      for (const std::string& name : surfaces.categories)
-        f.y.push_back(by_name.contains(name) ? by_name[name] : kNaN);
-      surfaces.series.push_back(std::move(f));
-    }
-    page.sections.push_back(
-        {"where",
-         "Where the energy goes",
-         {},
-         {kt, st},
-         {figure("where", {"dissipation by contact kind and by surface", {kinds, surfaces}})},
-         ""});
-  }
-
-  // The collision energy spectra.
-  {
-    std::vector<ReportImage> images;
-    FigurePanel events = spectrum_panel("events per second");
-    FigurePanel power = spectrum_panel("dissipation (W)");
-    for (const Run& r : runs)
-      for (const char* m : {"normal", "tangential", "total"}) {
-        if (!one && std::string(m) != "total") continue;
-        add_spectrum(events, power, one ? (std::string(m) == "tangential" ? "shear" : m) : r.label,
-                     spectrum(r.spectra, [&](const std::string& measure, const std::string&,
-                                             const std::string& species, const std::string&) {
-                       return measure == m && species == "all";
-                     }));
-      }
-    images.push_back(figure("spectra", {one ? "collision energy spectra (all contact kinds)"
-                                            : "collision energy spectra (total, all contact kinds)",
-                                        {events, power}}));
-    FigurePanel kind_events = spectrum_panel("events per second");
-    FigurePanel kind_power = spectrum_panel("dissipation (W)");
-    FigurePanel size_events = spectrum_panel("events per second");
-    FigurePanel size_power = spectrum_panel("dissipation (W)");
-    for (const Run& r : runs) {
-      const std::string prefix = one ? "" : r.label + ": ";
-      for (const ContactKindInfo& k : kContactKinds)
-        add_spectrum(kind_events, kind_power, prefix + std::string(k.name),
-                     spectrum(r.spectra, [&](const std::string& measure, const std::string& kind,
-                                             const std::string& species, const std::string&) {
-                       return measure == "total" && kind == k.name && species == "all";
-                     }));
-      std::set<std::pair<std::string, std::string>> sizes;
-      const int sp = r.spectra.column("species"), sz = r.spectra.column("size_class");
-      for (std::size_t row = 0; row < r.spectra.rows.size(); ++row)
-        if (r.spectra.text(row, sp) != "all")
-          sizes.insert({r.spectra.text(row, sp), r.spectra.text(row, sz)});
-      for (const std::pair<std::string, std::string>& bead : sizes)
-        add_spectrum(size_events, size_power, prefix + bead.first + " " + bead.second,
-                     spectrum(r.spectra, [&](const std::string& measure, const std::string&,
-                                             const std::string& species, const std::string& size) {
-                       return measure == "total" && species == bead.first && size == bead.second;
-                     }));
-    }
-    images.push_back(figure("spectra_by_kind",
-                            {"total energy spectra by contact kind", {kind_events, kind_power}}));
-    images.push_back(figure("spectra_by_size",
-                            {"total energy spectra by bead size", {size_events, size_power}}));
-    page.sections.push_back({"spectra",
-                             "Collision energy spectra",
-                             {"Per energy class (log classes): the contacts that dissipated that "
-                              "much, per second, and their dissipation; normal (impact) and "
-                              "tangential (shear) parts apart, and by contact kind and bead size."},
-                             {},
-                             images,
-                             ""});
-  }
-
-  // The fields, the surface maps and the wear, where the runs recorded them.
-  {
-    ReportSection s{"wear", "Fields, surface maps and wear", {}, {}, {}, ""};
-    ReportTable classes{"Bead wear drivers by class (per bead, over the sampling window)",
-                        {"run", "class", "beads", "normal (W)", "shear (W)", "Archard (N m/s)",
-                         "shear impacts (W)", "impacts (1/s)"},
-                        {}};
-    ReportTable zones{"Wear-prone zones: the surface cells with the highest shear power density",
-                      {"run", "surface", "part", "u (m)", "v (deg)", "shear (W/m2)"},
-                      {}};
-    for (const Run& r : runs) {
-      const json wear = r.summary.value("wear", json::object());
-      for (const json& c : wear.value("classes", json::array()))
-        classes.rows.push_back(
-            {r.label, c.value("class", ""), num(number_at(c, {"beads"}), "{:.0f}"),
-             num(number_at(c, {"normal_W_per_bead"})), num(number_at(c, {"shear_W_per_bead"})),
-             num(number_at(c, {"archard_W_per_bead"})),
-             num(number_at(c, {"impact_shear_W_per_bead"})),
-             num(number_at(c, {"impacts_1_s_per_bead"}))});
-      for (const json& z : wear.value("wear_prone_zones", json::array())) {
-        if (zones.rows.size() >= 10 * runs.size()) break;
-        zones.rows.push_back({r.label, z.value("surface", ""), z.value("part", ""),
-                              num(number_at(z, {"u_lo"})) + " - " + num(number_at(z, {"u_hi"})),
-                              num(number_at(z, {"v_lo_deg"}), "{:.0f}") + " - " +
-                                  num(number_at(z, {"v_hi_deg"}), "{:.0f}"),
-                              num(number_at(z, {"shear_W_m2"}))});
-      }
-      for (const char* folder : {"fields", "surfaces"}) {
-        if (!fs::is_directory(r.dir / folder)) continue;
-        std::set<fs::path> svgs;
-        for (const auto& e : fs::directory_iterator(r.dir / folder))
-          if (e.path().extension() == ".svg") svgs.insert(e.path());
-        for (const fs::path& svg : svgs)
-          s.images.push_back(
-              {svg, r.label + ": " + std::string(folder) + "/" + svg.filename().string()});
-      }
-    }
-    if (!classes.rows.empty()) s.tables.push_back(classes);
-    if (!zones.rows.empty()) s.tables.push_back(zones);
-    if (s.tables.empty() && s.images.empty())
-      s.paragraphs.push_back(
-          "None of the runs recorded them ([fields] record = true, [wear] record = true).");
-    page.sections.push_back(std::move(s));
-  }
-
-  // The lab beside the simulation.
-  std::string printed;
-  if (!o.lab_log.empty() || !o.lab_wear.empty()) {
-    ReportSection s{"lab", "The lab beside the simulation", {}, {}, {}, ""};
-    if (!o.lab_log.empty()) {
-      std::vector<std::string> dirs;
-      for (const Run& r : runs) dirs.push_back(r.dir.string());
-      const JobReport c = compare_job(dirs, "", o.lab_log);
-      const json j = json::parse(c.json);
-      FigurePanel bars{"", "power (W)", false, {}};
-      FigureSeries simulated{"simulated", {}, {}, "bars"}, measured{"measured", {}, {}, "bars"};
-      for (const json& row : j["comparisons"]) {
-        bars.categories.push_back(row.value("run", ""));
-        simulated.y.push_back(number_at(row, {"simulated_W"}));
-        simulated.y_error.push_back(number_at(row, {"simulated_sem_W"}));
-        measured.y.push_back(number_at(row, {"measured_W"}));
-      }
-      bars.series = {simulated, measured};
-      s.paragraphs.push_back("Measured: " + j.value("measured_from", ""));
-      s.preformatted = c.table;
-      printed += c.table;
-      s.images.push_back(figure("lab_power", {"simulated and measured power", {bars}}));
-    }
-    if (!o.lab_wear.empty()) {
-      LabJobOptions lo{o.lab_wear, dir.staged("lab_wear").string(), false, true};
-      const JobReport w =
-          lab_wear_job(lo, o.solids_kg > 0.0 ? std::optional<double>(o.solids_kg) : std::nullopt);
-      s.preformatted += (s.preformatted.empty() ? "" : "\n") + w.table;
-      printed += w.table;
-      std::set<fs::path> svgs;
-      for (const auto& e : fs::directory_iterator(dir.staged("lab_wear")))
-        if (e.path().extension() == ".svg") svgs.insert(e.path());
-      for (const fs::path& svg : svgs)
-        s.images.push_back({svg, "the lab's bead wear: " + svg.filename().string()});
-    }
-    page.sections.push_back(std::move(s));
-  }
-
-  draw_figures(drawn);
+  draw_figures(build.drawn);
   write_html_report(dir.staged("report.html"), page);
   dir.commit();
   const fs::path html = dir.final_path() / "report.html";
-  json j{{"report", html.string()}, {"runs", json::array()}, {"figures", drawn.size()}};
+  json j{{"report", html.string()}, {"runs", json::array()}, {"figures", build.drawn.size()}};
   for (const Run& r : runs) j["runs"].push_back(r.dir.string());
-  return {j.dump(2) + "\n", printed + "report: " + html.string() + "\n", dir.final_path()};
+  return {j.dump(2) + "\n", build.printed + "report: " + html.string() + "\n", dir.final_path()};
 }
 
 }  // namespace stirdem

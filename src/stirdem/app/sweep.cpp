@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -20,6 +19,7 @@
 #include "stirdem/core/text_file.hpp"
 #include "stirdem/output/csv_writer.hpp"
 #include "stirdem/output/figures.hpp"
+#include "stirdem/output/file_text.hpp"
 #include "stirdem/output/mill_files.hpp"
 #include "stirdem/output/run_directory.hpp"
 
@@ -90,17 +90,6 @@ std::string file_name_of(const std::string& key) {
 }
 
 }  // namespace
-
-void write_whole(const fs::path& path, const std::string& text) {
-  const fs::path partial = path.parent_path() / ("." + path.filename().string() + ".partial-" +
-                                                 std::to_string(getpid()));
-  {
-    std::ofstream out(partial, std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + partial.string());
-  }
-  fs::rename(partial, path);
-}
 
 double summary_number(const fs::path& summary_json, const std::string& dotted_key) {
   if (!fs::exists(summary_json)) return std::nan("");
@@ -250,14 +239,14 @@ void prepare_sweep_directory(const fs::path& dir, const SweepPlan& plan) {
       throw InputError(dir.string() +
                        ": holds a sweep (or calibration) of another case or of other points (its "
                        "sweep.json); give another --out, or go on with it as it was");
-    write_whole(plan_file, plan.to_json());  // the keys may differ
+    write_whole_file(plan_file, plan.to_json());  // the keys may differ
     return;
   }
   if (fs::exists(dir) && (!fs::is_directory(dir) || !fs::is_empty(dir)))
     throw InputError(dir.string() + ": exists and is not a sweep directory (no sweep.json)");
   fs::create_directories(dir);
-  write_whole(dir / kCaseFile, plan.case_text);
-  write_whole(plan_file, plan.to_json());
+  write_whole_file(dir / kCaseFile, plan.case_text);
+  write_whole_file(plan_file, plan.to_json());
 }
 
 SweepPlan read_sweep_directory(const fs::path& dir) {
@@ -382,7 +371,7 @@ SweepTable write_sweep_table(const fs::path& dir, const SweepPlan& plan) {
                           : has    ? " stopped early\n"
                                    : " not run\n");
   }
-  write_whole(dir / "sweep.csv", csv);
+  write_whole_file(dir / "sweep.csv", csv);
 
   // A figure per key: the key against each numeric parameter, one line per combination of the
   // others.

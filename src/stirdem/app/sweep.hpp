@@ -46,8 +46,6 @@ SweepParameter parse_sweep_parameter(const std::string& arg);
 // A number of a run's summary.json by its dotted key, NaN where the file or the number is not
 // there.
 double summary_number(const std::filesystem::path& summary_json, const std::string& dotted_key);
-// A small file written whole: a temporary name beside it, then renamed.
-void write_whole(const std::filesystem::path& path, const std::string& text);
 
 // The summary key that holds `key`'s standard error (power_mean_W: power_sem_W), or empty.
 std::string standard_error_key(const std::string& key);

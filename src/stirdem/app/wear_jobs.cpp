@@ -7,10 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "stirdem/analyze/wear_models.hpp"
 #include "stirdem/core/error.hpp"
@@ -19,6 +19,7 @@
 #include "stirdem/lab/wear.hpp"
 #include "stirdem/output/csv_writer.hpp"
 #include "stirdem/output/figures.hpp"
+#include "stirdem/output/file_text.hpp"
 #include "stirdem/output/run_directory.hpp"
 
 namespace stirdem {
@@ -264,14 +265,7 @@ JobReport wear_calibrate_job(const WearCalibrateOptions& o) {
                 fmt::format("{}_{}.toml", fs::path(o.sim_run).filename().string(), o.model)
           : fs::path(o.out);
   if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
-  {
-    const fs::path tmp = out.string() + ".partial";
-    std::ofstream f(tmp);
-    f << model_toml(spec, o.fixed_rate, o, sim, targets, names);
-    f.close();
-    if (!f) throw InputError("cannot write " + out.string());
-    fs::rename(tmp, out);
-  }
+  write_whole_file<InputError>(out, model_toml(spec, o.fixed_rate, o, sim, targets, names));
   double driver = 0.0;
   for (const BeadDriver& b : sim.beads) driver += wear_driver(spec, b);
   std::string table =

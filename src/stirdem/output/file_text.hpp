@@ -4,22 +4,35 @@
 // Two small things every writer of text files needs: a file written whole (a temporary name,
 // then renamed, so that a reader never sees half of it) and text made safe for XML and HTML.
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <system_error>
 
 namespace stirdem {
 
-inline void write_whole_file(const std::filesystem::path& path, std::string_view bytes) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+// `bytes` into `path`, whole: written (and flushed) under a temporary name beside it,
+// `.<name>.partial-<pid>` (hidden, this process's own), then renamed over it. A failed write
+// removes the temporary and throws Error ("cannot write <path>"; an InputError where the user
+// named the file); a failed rename throws std::filesystem::filesystem_error, naming both.
+template <class Error = std::runtime_error>
+void write_whole_file(const std::filesystem::path& path, std::string_view bytes) {
+  const std::filesystem::path partial =
+      path.parent_path() /
+      ("." + path.filename().string() + ".partial-" + std::to_string(::getpid()));
+  std::ofstream out(partial, std::ios::binary);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  out.close();
+  if (!out) {
+    std::error_code ignored;
+    std::filesystem::remove(partial, ignored);
+    throw Error("cannot write " + path.string());
   }
-  std::filesystem::rename(tmp, path);
+  std::filesystem::rename(partial, path);
 }
 
 // & < > " as entities.

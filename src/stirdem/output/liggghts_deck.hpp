@@ -17,9 +17,10 @@
 namespace stirdem {
 
 // A mill's stages as the deck runs them: settling with the stirrer at rest until the mean
-// kinetic energy per particle is under the threshold (checked every `settle_check_steps`, at
-// most settle_max_s), a spin-up and a sampling window at the stirrer's speed; the stirrer's
-// power averaged over every step of each power interval into power.txt.
+// kinetic energy per particle is under the threshold (checked every 0.01 s, that is every
+// round(0.01 s / time step) steps and at least one, at most settle_max_s), a spin-up and a
+// sampling window at the stirrer's speed; the stirrer's power averaged over every step of each
+// power interval into power.txt.
 struct LiggghtsMillStages {
   int stirrer_group = 0;
   double settle_kinetic_J = 0.0;
