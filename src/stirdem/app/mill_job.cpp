@@ -12,12 +12,15 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
+#include <type_traits>
+#include <utility>
 
 #include "stirdem/analyze/bead_losses.hpp"
 #include "stirdem/analyze/sampling_recorders.hpp"
 #include "stirdem/analyze/schedule.hpp"
 #include "stirdem/analyze/statistics.hpp"
 #include "stirdem/app/watchdog.hpp"
+#include "stirdem/core/byte_stream.hpp"
 #include "stirdem/core/constants.hpp"
 #include "stirdem/core/error.hpp"
 #include "stirdem/output/checkpoint_file.hpp"
@@ -116,42 +119,131 @@ std::vector<StagePlan> stage_plan(const MillCase& c) {
   return plan;
 }
 
-void save_stage_time(ByteWriter& out, const StageTime& t) {
-  out.put_string(t.name);
-  out.put(t.simulated_s), out.put(t.wall_s), out.put(t.steps), out.put(t.time_step_s);
-  out.put(t.phases.neighbor_s), out.put(t.phases.pair_contacts_s);
-  out.put(t.phases.wall_contacts_s), out.put(t.phases.integration_s);
-}
-StageTime load_stage_time(ByteReader& in) {
-  StageTime t;
-  t.name = in.get_string();
-  in.get(t.simulated_s), in.get(t.wall_s), in.get(t.steps), in.get(t.time_step_s);
-  in.get(t.phases.neighbor_s), in.get(t.phases.pair_contacts_s);
-  in.get(t.phases.wall_contacts_s), in.get(t.phases.integration_s);
-  return t;
-}
+// The two directions of one walk of a job's state (JobHead::head_fields, MillJob::state_fields):
+// CheckpointOut writes each field into the checkpoint's bytes, CheckpointIn reads it back, in
+// the walk's order, so that what is written is what is read. A walk calls
+//   io(field, ...)          numbers, bools, strings, vectors of numbers
+//   io.passed(s)            written; read past (the caller reads it, before the job)
+//   io.same(s, why)         written; read back, it must be the same (else InputError(why))
+//   io.check(ok, why)       nothing written; read back, refused ("checkpoint: why") unless ok
+//   io.property(get, set)   get()'s value written; read back, handed to set
+//   io.part(p[, make])      a part with save and load of its own, held by p (a pointer, an
+//                           optional): make(p) makes it before it is read
+//   io.maybe(p, make)       an optional part: whether it is there, then the part
+//   io.each(v, least, f)    a vector's size, then f(element) for each (least: the fewest bytes
+//                           an element takes, against a length past the end)
+static_assert(sizeof(std::size_t) == sizeof(std::uint64_t), "counts are written as 8 bytes");
+
+class CheckpointOut {
+ public:
+  explicit CheckpointOut(ByteWriter& w) : w_(w) {}
+  template <class... T>
+  void operator()(const T&... v) {
+    (put(v), ...);
+  }
+  void passed(const std::string& s) { w_.put_string(s); }
+  void same(const std::string& s, const char*) { w_.put_string(s); }
+  void check(bool, const char*) {}
+  template <class Get, class Set>
+  void property(Get&& get, Set&&) {
+    put(get());
+  }
+  template <class P>
+  void part(P& p) {
+    p->save(w_);
+  }
+  template <class P, class Make>
+  void part(P& p, Make&&) {
+    p->save(w_);
+  }
+  template <class T, class Make>
+  void maybe(std::optional<T>& p, Make&&) {
+    put(p.has_value());
+    if (p) p->save(w_);
+  }
+  template <class T, class F>
+  void each(std::vector<T>& v, std::size_t, F&& f) {
+    put(static_cast<std::uint64_t>(v.size()));
+    for (T& x : v) f(x);
+  }
+
+ private:
+  template <Packed T>
+  void put(const T& v) {
+    w_.put(v);
+  }
+  void put(bool v) { w_.put(v); }
+  void put(const std::string& s) { w_.put_string(s); }
+  template <Packed T>
+  void put(const std::vector<T>& v) {
+    w_.put_vector(v);
+  }
+  ByteWriter& w_;
+};
+
+class CheckpointIn {
+ public:
+  explicit CheckpointIn(ByteReader& r) : r_(r) {}
+  template <class... T>
+  void operator()(T&... v) {
+    (get(v), ...);
+  }
+  void passed(const std::string&) { r_.get_string(); }
+  void same(const std::string& s, const char* why) {
+    if (r_.get_string() != s) throw InputError(why);
+  }
+  void check(bool ok, const char* why) {
+    if (!ok) r_.fail(why);
+  }
+  template <class Get, class Set>
+  void property(Get&&, Set&& set) {
+    std::remove_cvref_t<std::invoke_result_t<Get&>> v{};
+    get(v);
+    set(v);
+  }
+  template <class P>
+  void part(P& p) {
+    p->load(r_);
+  }
+  template <class P, class Make>
+  void part(P& p, Make&& make) {
+    make(p);
+    p->load(r_);
+  }
+  template <class T, class Make>
+  void maybe(std::optional<T>& p, Make&& make) {
+    if (r_.get<bool>()) part(p, make);
+  }
+  template <class T, class F>
+  void each(std::vector<T>& v, std::size_t least_bytes, F&& f) {
+    v.resize(r_.length(least_bytes));
+    for (T& x : v) f(x);
+  }
+
+ private:
+  template <Packed T>
+  void get(T& v) {
+    r_.get(v);
+  }
+  void get(bool& v) { r_.get(v); }
+  void get(std::string& s) { s = r_.get_string(); }
+  template <Packed T>
+  void get(std::vector<T>& v) {
+    r_.get_vector(v);
+  }
+  ByteReader& r_;
+};
 
 // The summary's numbers that a checkpoint keeps (the rest comes from the state).
-void put_summary_so_far(ByteWriter& w, const MillRunSummary& s) {
-  w.put(s.particles);
-  w.put(s.settled);
-  w.put(s.settle_s);
-  w.put(s.spin_up_s);
-  w.put_string(s.spin_up_end);
-  w.put_string(s.sampling_end);
-  w.put_string(s.started_from);
-  w.put(static_cast<std::uint64_t>(s.stages.size()));
-  for (const StageTime& t : s.stages) save_stage_time(w, t);
-}
-void get_summary_so_far(ByteReader& r, MillRunSummary& s) {
-  r.get(s.particles);
-  r.get(s.settled);
-  r.get(s.settle_s);
-  r.get(s.spin_up_s);
-  s.spin_up_end = r.get_string();
-  s.sampling_end = r.get_string();
-  s.started_from = r.get_string();
-  for (std::uint64_t n = r.length(1); n > 0; --n) s.stages.push_back(load_stage_time(r));
+template <class Io>
+void summary_fields(Io& io, MillRunSummary& s) {
+  io(s.particles, s.settled, s.settle_s, s.spin_up_s, s.spin_up_end, s.sampling_end,
+     s.started_from);
+  io.each(s.stages, 1, [&](StageTime& t) {
+    io(t.name, t.simulated_s, t.wall_s, t.steps, t.time_step_s);
+    io(t.phases.neighbor_s, t.phases.pair_contacts_s, t.phases.wall_contacts_s,
+       t.phases.integration_s);
+  });
 }
 
 // What may change between a run and one started from its state, and what may not: the charge
@@ -176,10 +268,39 @@ std::string incompatibility(const MillCase& from, const MillCase& to) {
   return {};
 }
 
+// The head of a job's state, its checkpoint's after the case: where the job is (the stage, how
+// far into it), its wall time, the summary so far and the simulation. A run started from the
+// checkpoint reads this much of it, without a job (read_run_state).
+struct JobHead {
+  std::size_t stage_ = 0;
+  bool stage_done_ = false;
+  std::uint64_t stage_steps_ = 0;
+  double stage_start_s_ = 0.0;
+  double stage_wall_s_ = 0.0;
+  double wall_before_s_ = 0.0;  // the run's, before this process
+  MillRunSummary s_;
+  std::unique_ptr<Simulation> sim_;
+
+  // Its fields, in the checkpoint's order, for the `plan` of case `c`; `wall_s`: the run's wall
+  // time so far, written (and read back as wall_before_s_).
+  template <class Io>
+  void head_fields(Io& io, const MillCase& c, const std::vector<StagePlan>& plan, double wall_s) {
+    io(stage_);
+    io.check(stage_ < plan.size(), "a stage past the last");
+    io(stage_done_, stage_steps_, stage_start_s_, stage_wall_s_);
+    io.property([&] { return wall_s; }, [&](double t) { wall_before_s_ = t; });
+    summary_fields(io, s_);
+    const StagePlan& st = plan[stage_];
+    io.part(sim_, [&](std::unique_ptr<Simulation>& sim) {
+      sim = mill_simulation(c, st.stiffness_factor, st.time_step_s, nullptr);
+    });
+  }
+};
+
 // A mill run as a sequence of stages that it can leave at any step and take up again from a
 // checkpoint: what a step of a stage reads beyond the simulation (the settling's clock, the
 // spin-up's power series, the sampling's recorders and frames) is a member, saved with it.
-class MillJob {
+class MillJob : JobHead {
  public:
   MillJob(const MillCase& c, RunDirectory& out, const MillJobControl& control)
       : c_(c), out_(out), control_(control), plan_(stage_plan(c)) {
@@ -517,106 +638,69 @@ class MillJob {
     frames_->write(*sim_, frame_species_, extra);
   }
 
-  // The checkpoint: the case, where the job is, the summary so far, the simulation and what
-  // the stage keeps.
-  void write_checkpoint_now() {
-    if (!sim_) return;
-    ByteWriter w;
-    w.put_string(control_.case_text);
-    w.put_string(c_.source);
-    w.put_string(resolved_case_toml(c_));
-    w.put(static_cast<std::uint64_t>(stage_));
-    w.put(stage_done_);
-    w.put(stage_steps_);
-    w.put(stage_start_s_);
-    w.put(stage_wall_s_);
-    w.put(wall_before_s_ + seconds_since(started_));
-    put_summary_so_far(w, s_);
-    sim_->save(w);
-    if (frames_) {
-      frames_->save(w);
-      w.put(frame_schedule_.next_s());
-      w.put(bead_losses_.has_value());
-      if (bead_losses_) bead_losses_->save(w);
-    }
+  // The job's state, in its checkpoint's order: the one list that write_checkpoint_now
+  // (CheckpointOut) and resume (CheckpointIn) walk. The case (its text and source, which the
+  // caller reads, and as it resolves), the head (where the job is, the summary so far, the
+  // simulation), then what the stage keeps.
+  template <class Io>
+  void state_fields(Io& io) {
+    io.passed(control_.case_text);
+    io.passed(c_.source);
+    io.same(resolved_case_toml(c_),
+            "the checkpoint's case resolves differently in this build of stirdem (its defaults "
+            "changed): start the run afresh");
+    head_fields(io, c_, plan_, wall_before_s_ + seconds_since(started_));
     const StageKind kind = stage().kind;
+    if (frames_) {
+      io.part(frames_);
+      io.property([&] { return frame_schedule_.next_s(); },
+                  [&](double t) {
+                    frame_schedule_ = Schedule(c_.frame_interval_s);
+                    frame_schedule_.set_next_s(t);
+                  });
+      io.maybe(bead_losses_, [](std::optional<BeadLosses>& b) { b.emplace(0.0); });
+    }
+    const auto make_recorders = [&](std::optional<SamplingRecorders>& r) {
+      r.emplace(*sim_, c_, true);
+    };
     if (kind == StageKind::spin_up) {
-      detector_->save(w);
-      w.put_vector(detector_W_);
+      io.part(detector_, [&](std::optional<PowerSampler>& d) {
+        d.emplace(*sim_, c_.stirrer_group, kDetectorShare * c_.power_interval_s);
+      });
+      io(detector_W_);
       if (c_.window_from_spin_up) {
-        recorders_->save(w);
-        w.put(window_start_s_);
-        w.put(static_cast<std::uint64_t>(start_stride_));
-        w.put(static_cast<std::uint64_t>(window_starts_.size()));
-        for (const WindowStart& s : window_starts_) {
-          w.put(s.time_s);
-          w.put(static_cast<std::uint64_t>(s.intervals));
-          w.put_string(s.recorders);
-        }
+        io.part(recorders_, make_recorders);
+        io(window_start_s_, start_stride_);
+        io.each(window_starts_, 2 * sizeof(std::uint64_t) + sizeof(double),
+                [&](WindowStart& s) { io(s.time_s, s.intervals, s.recorders); });
       }
     }
     if (kind == StageKind::sampling) {
-      recorders_->save(w);
-      w.put(static_cast<std::uint64_t>(checked_));
-      w.put(window_start_s_);
+      io.part(recorders_, make_recorders);
+      io(checked_, window_start_s_);
     }
+  }
+
+  // The checkpoint: the job's state.
+  void write_checkpoint_now() {
+    if (!sim_) return;
+    ByteWriter w;
+    CheckpointOut io(w);
+    state_fields(io);
     write_checkpoint(out_.staged("checkpoint.bin"), w.bytes());
     last_checkpoint_ = Clock::now();
   }
 
+  // The job's state from a checkpoint (into a job just made), all of it.
   void resume(const std::string& payload) {
     ByteReader r(payload, "checkpoint");
-    r.get_string();  // (the case text and source: read by the caller)
-    r.get_string();
-    if (r.get_string() != resolved_case_toml(c_))
-      throw InputError(
-          "the checkpoint's case resolves differently in this build of stirdem (its defaults "
-          "changed): start the run afresh");
-    stage_ = r.get<std::uint64_t>();
-    if (stage_ >= plan_.size()) r.fail("a stage past the last");
-    r.get(stage_done_);
-    r.get(stage_steps_);
-    r.get(stage_start_s_);
-    r.get(stage_wall_s_);
-    wall_at_entry_ = stage_wall_s_;
-    r.get(wall_before_s_);
-    get_summary_so_far(r, s_);
+    CheckpointIn io(r);
+    state_fields(io);
+    if (!r.at_end()) r.fail("bytes left after the last part");
     const StagePlan& st = stage();
     s_.last_stage = st.name;
-    sim_ = mill_simulation(c_, st.stiffness_factor, st.time_step_s, nullptr);
-    sim_->load(r);
     sim_stiffness_ = st.stiffness_factor;
-    if (frames_) {
-      frames_->load(r);
-      frame_schedule_ = Schedule(c_.frame_interval_s);
-      frame_schedule_.set_next_s(r.get<double>());
-      if (r.get<bool>()) bead_losses_.emplace(0.0).load(r);
-    }
-    if (st.kind == StageKind::spin_up) {
-      detector_.emplace(*sim_, c_.stirrer_group, kDetectorShare * c_.power_interval_s);
-      detector_->load(r);
-      r.get_vector(detector_W_);
-      window_start_s_ = -1.0;
-      if (c_.window_from_spin_up) {
-        recorders_.emplace(*sim_, c_, true);
-        recorders_->load(r);
-        r.get(window_start_s_);
-        start_stride_ = r.get<std::uint64_t>();
-        window_starts_.resize(r.length(2 * sizeof(std::uint64_t) + sizeof(double)));
-        for (WindowStart& s : window_starts_) {
-          r.get(s.time_s);
-          s.intervals = r.get<std::uint64_t>();
-          s.recorders = r.get_string();
-        }
-      }
-    }
-    if (st.kind == StageKind::sampling) {
-      recorders_.emplace(*sim_, c_, true);
-      recorders_->load(r);
-      checked_ = r.get<std::uint64_t>();
-      r.get(window_start_s_);
-    }
-    if (!r.at_end()) r.fail("bytes left after the last part");
+    wall_at_entry_ = stage_wall_s_;
   }
 
   // A run from another run's state: its particles, clock and angle (the contacts start
@@ -702,19 +786,12 @@ class MillJob {
   const MillJobControl& control_;
   std::vector<StagePlan> plan_;
   double omega_ = 0.0;
-  MillRunSummary s_;
   std::string blew_up_;
 
-  std::unique_ptr<Simulation> sim_;
+  // (Where the job is, the summary so far and the simulation: JobHead's.)
   double sim_stiffness_ = 1.0;
-  std::size_t stage_ = 0;
-  bool stage_done_ = false;
   bool sampled_ = false;
-  std::uint64_t stage_steps_ = 0;
-  double stage_start_s_ = 0.0;
-  double stage_wall_s_ = 0.0;
   double wall_at_entry_ = 0.0;  // the stage's wall time before this process took it up
-  double wall_before_s_ = 0.0;  // the run's, before this process
   PhaseTimes phases_;           // of the stage, in this process
   std::optional<PowerSampler> detector_;
   std::vector<double> detector_W_;
@@ -738,6 +815,7 @@ class MillJob {
 SavedRunState read_run_state(const std::string& payload, int threads,
                              const std::function<void(const MillCase&)>& check) {
   ByteReader r(payload, "checkpoint");
+  // (The case's text and source, then as it resolved: MillJob::state_fields.)
   const std::string text = r.get_string();
   const std::string source = r.get_string();
   r.get_string();
@@ -746,17 +824,14 @@ SavedRunState read_run_state(const std::string& payload, int threads,
   if (threads > 0) out.run_case.settings.threads = threads;
   if (check) check(out.run_case);
   const std::vector<StagePlan> plan = stage_plan(out.run_case);
-  const auto stage = r.get<std::uint64_t>();
-  if (stage >= plan.size()) r.fail("a stage past the last");
-  out.stage = plan[stage].name;
-  out.stirred = plan[stage].kind == StageKind::spin_up || plan[stage].kind == StageKind::sampling;
-  r.get<bool>();
-  r.get<std::uint64_t>();
-  r.get<double>(), r.get<double>(), r.get<double>();
-  get_summary_so_far(r, out.summary);
-  out.sim =
-      mill_simulation(out.run_case, plan[stage].stiffness_factor, plan[stage].time_step_s, nullptr);
-  out.sim->load(r);
+  JobHead head;
+  CheckpointIn io(r);
+  head.head_fields(io, out.run_case, plan, 0.0);
+  const StagePlan& st = plan[head.stage_];
+  out.stage = st.name;
+  out.stirred = st.kind == StageKind::spin_up || st.kind == StageKind::sampling;
+  out.summary = std::move(head.s_);
+  out.sim = std::move(head.sim_);
   return out;
 }
 

@@ -105,19 +105,20 @@ inline std::optional<std::string> too_fast(const Simulation& sim) {
       speed * dt / p.radius_m[*first], speed, kMaxStepFraction);
 }
 
-// Over each window of kBalanceSteps steps, the energy balance (work in = change of stored +
-// losses): a residual above kMaxBalanceError of the window's largest flow (the work in, the
-// losses, the change of stored energy, the kinetic and elastic energy at either end) means the
-// integration has lost the physics (gravity of 1e6 m/s2 gave a balance error of 2700 %). A
-// sound run's residual is 1e-3 of that or less, so the limit leaves a wide margin.
-inline constexpr std::uint64_t kBalanceSteps = 2000;
+// Over each window of kEnergyBalanceWindowSteps steps, the energy balance (work in = change of
+// stored + losses): a residual above kMaxBalanceError of the window's largest flow (the work in,
+// the losses, the change of stored energy, the kinetic and elastic energy at either end) means
+// the integration has lost the physics (gravity of 1e6 m/s2 gave a balance error of 2700 %). A
+// sound run's residual is 1e-3 of that or less, so the limit leaves a wide margin. (Not
+// ChunkSchedule::kBalanceSteps, the threads' rebalancing.)
+inline constexpr std::uint64_t kEnergyBalanceWindowSteps = 2000;
 inline constexpr double kMaxBalanceError = 0.5;
 class BalanceWatch {
  public:
   explicit BalanceWatch(const Simulation& sim)
       : from_(sim.ledger()), from_step_(sim.step_count()) {}
   std::optional<std::string> check(const Simulation& sim) {
-    if (sim.step_count() < from_step_ + kBalanceSteps) return std::nullopt;
+    if (sim.step_count() < from_step_ + kEnergyBalanceWindowSteps) return std::nullopt;
     const EnergyLedger& to = sim.ledger();
     const BalanceTerms b = balance_terms(from_, to);
     const double scale =

@@ -335,101 +335,150 @@ std::vector<TableSpec> scene_schema() {
   return s;
 }
 
+// A part that the stirrer or the chamber has several of (pins, discs, counter-pins): how many,
+// their size, how deep the first is and how far apart they are, and how each is turned from the
+// one before. Its keys follow one pattern from the part's stem: <stem>_diameter_m,
+// <stem>_<size>_m, first_<stem>_from_top_m, <stem>_spacing_m, <stem>_phase_deg; the count's key
+// is its own (pin_count, counter_pin_rows).
+struct PartOptions {
+  std::string stem{};                   // pin, disc, counter_pin
+  std::string lead{};                   // before each help text: the stirrer kind ("pins: ")
+  OptionSpec count{};                   // how many
+  std::vector<OptionSpec> per_count{};  // after the count (counter_pins_per_row)
+  std::string size = "length";          // the second size's word: length, thickness
+  std::string diameter_help{};
+  std::string size_help{};
+  std::string first_help{};
+  std::string spacing_help{};
+  std::optional<double> phase_deg{};  // the phase's default (none: no phase)
+  std::string phase_help{};
+  std::vector<std::string> old_first_keys{};  // earlier spellings of first_<stem>_from_top_m
+};
+
+std::vector<OptionSpec> part_options(const PartOptions& p) {
+  std::vector<OptionSpec> o{p.count};
+  o.insert(o.end(), p.per_count.begin(), p.per_count.end());
+  for (OptionSpec& given : o) given.help = p.lead + given.help;
+  o.push_back(positive(p.stem + "_diameter_m", std::nullopt, "m", p.lead + p.diameter_help));
+  o.push_back(positive(p.stem + "_" + p.size + "_m", std::nullopt, "m", p.lead + p.size_help));
+  o.push_back(
+      positive("first_" + p.stem + "_from_top_m", std::nullopt, "m", p.lead + p.first_help));
+  o.back().old_keys = p.old_first_keys;
+  o.push_back(positive(p.stem + "_spacing_m", std::nullopt, "m", p.lead + p.spacing_help));
+  if (p.phase_deg)
+    o.push_back(
+        real(p.stem + "_phase_deg", *p.phase_deg, "deg", -360.0, 360.0, p.lead + p.phase_help));
+  return o;
+}
+
+void append(std::vector<OptionSpec>& options, const std::vector<OptionSpec>& more) {
+  options.insert(options.end(), more.begin(), more.end());
+}
+
 std::vector<TableSpec> mill_schema() {
   std::vector<TableSpec> s;
+  const std::vector<OptionSpec> counter_pins = part_options({
+      .stem = "counter_pin",
+      .count = integer("counter_pin_rows", 0, 0, 1000,
+                       "rows of counter-pins: flat-ended pins fixed in the wall, pointing "
+                       "at the axis (wall material)"),
+      .per_count = {integer("counter_pins_per_row", 4, 1, 1000,
+                            "counter-pins in each row, evenly around")},
+      .diameter_help = "counter-pin diameter",
+      .size_help = "how far a counter-pin reaches in from the wall",
+      .first_help = "depth of the uppermost row's axis below the top",
+      .spacing_help = "distance between rows along the axis (needed for 2 or more)",
+      .phase_deg = 45.0,
+      .phase_help = "angle of each row's first counter-pin from +x about the axis",
+      .old_first_keys = {"counter_pin_first_from_top_m"},
+  });
+  const std::vector<OptionSpec> pins = part_options({
+      .stem = "pin",
+      .lead = "pins: ",
+      .count = integer("pin_count", 4, 0, 1000, "number of pins"),
+      .diameter_help = "pin diameter",
+      .size_help = "pin length, through the axis (tips sweep half of it)",
+      .first_help = "depth of the uppermost pin's centre below the top",
+      .spacing_help = "distance between pin centres along the axis (needed for 2 or more)",
+      .phase_deg = 90.0,
+      .phase_help = "angle between successive pins about the axis",
+  });
+  const std::vector<OptionSpec> discs = part_options({
+      .stem = "disc",
+      .lead = "discs: ",
+      .count = integer("disc_count", 1, 1, 1000, "number of discs"),
+      .size = "thickness",
+      .diameter_help = "disc diameter",
+      .size_help = "disc thickness",
+      .first_help = "depth of the uppermost disc's mid-plane below the top",
+      .spacing_help = "distance between disc mid-planes (needed for 2 or more)",
+  });
+  std::vector<OptionSpec> mill{
+      required(positive("diameter_m", std::nullopt, "m", "chamber inner diameter")),
+      required(positive("height_m", std::nullopt, "m",
+                        "chamber height: along the axis from the floor (a horizontal "
+                        "chamber's length)")),
+      other("axis", OptionType::choice, std::string("vertical"), "",
+            "vertical (along z, the floor at z = 0) or horizontal (along x, the closed "
+            "end at x = 0, the drive end, the top, at x = height_m; gravity stays along "
+            "-z). The chamber's and stirrer's keys are in the chamber's frame: depths "
+            "from the top, angles about the axis",
+            {"vertical", "horizontal"}),
+      other("lid", OptionType::boolean, true, "",
+            "a flat lid at the top (a horizontal chamber needs it)"),
+      other("wall_material", OptionType::text, std::string("steel"), "",
+            "material of the chamber wall, floor and lid"),
+  };
+  append(mill, counter_pins);
+  s.push_back({"mill", false, std::move(mill),
+               "the chamber: a cylinder, vertical or horizontal, its axis through the origin"});
+  std::vector<OptionSpec> stirrer{
+      other("kind", OptionType::choice, std::string("pins"), "",
+            "pins, discs or screw on a shaft (the shaft_ keys and those of its parts), or "
+            "mesh (a stirrer drawn in CAD: file; it turns about the chamber's axis)",
+            {"pins", "discs", "screw", "mesh"}),
+      positive("shaft_diameter_m", std::nullopt, "m", "pins, discs, screw: shaft diameter"),
+      positive("shaft_length_m", std::nullopt, "m",
+               "pins, discs, screw: how far the shaft reaches down from the top"),
+  };
+  append(stirrer, pins);
+  append(stirrer, discs);
+  append(stirrer,
+         {
+             integer("disc_holes", 0, 0, 100,
+                     "discs: slots through each disc, evenly around (0: flat discs, analytic "
+                     "shapes; more: each disc a generated mesh)"),
+             positive("hole_inner_diameter_m", std::nullopt, "m",
+                      "discs: the slots reach from this diameter"),
+             positive("hole_outer_diameter_m", std::nullopt, "m", "discs: to this diameter"),
+             real("hole_angle_deg", std::nullopt, "deg", 0.0, 360.0,
+                  "discs: how wide each slot is about the axis (an annular sector)", true),
+             real("hole_phase_deg", 0.0, "deg", -360.0, 360.0,
+                  "discs: each disc's slots turned from the one above's; the first disc's first "
+                  "slot is centred on +x"),
+             positive("flight_diameter_m", std::nullopt, "m", "screw: flight diameter"),
+             positive("flight_pitch_m", std::nullopt, "m",
+                      "screw: how far the flight descends per turn"),
+             positive("flight_turns", std::nullopt, "", "screw: turns of the flight"),
+             positive("flight_thickness_m", std::nullopt, "m",
+                      "screw: the flight's thickness along the axis"),
+             positive("first_flight_from_top_m", std::nullopt, "m",
+                      "screw: depth below the top where the flight's mid-surface starts (at +x)"),
+             other("flight_hand", OptionType::choice, std::string("right"), "",
+                   "screw: right-handed (rising, the flight winds counterclockwise seen from the "
+                   "top) or left-handed",
+                   {"right", "left"}),
+             integer("segments", 64, 8, 4096,
+                     "discs with slots, screw: segments around a circle (a turn) of their mesh"),
+             required(real("speed_rpm", std::nullopt, "rpm", 0.0, 1e5, "stirrer speed")),
+             other("direction", OptionType::choice, std::string("counterclockwise"), "",
+                   "sense of rotation seen from the top (above; a horizontal mill's drive end)",
+                   {"counterclockwise", "clockwise"}),
+             other("material", OptionType::text, std::string("steel"), "",
+                   "material of the shaft and its parts (or of the mesh)"),
+         });
   s.push_back(
-      {"mill",
-       false,
-       {
-           required(positive("diameter_m", std::nullopt, "m", "chamber inner diameter")),
-           required(positive("height_m", std::nullopt, "m",
-                             "chamber height: along the axis from the floor (a horizontal "
-                             "chamber's length)")),
-           other("axis", OptionType::choice, std::string("vertical"), "",
-                 "vertical (along z, the floor at z = 0) or horizontal (along x, the closed "
-                 "end at x = 0, the drive end, the top, at x = height_m; gravity stays along "
-                 "-z). The chamber's and stirrer's keys are in the chamber's frame: depths "
-                 "from the top, angles about the axis",
-                 {"vertical", "horizontal"}),
-           other("lid", OptionType::boolean, true, "",
-                 "a flat lid at the top (a horizontal chamber needs it)"),
-           other("wall_material", OptionType::text, std::string("steel"), "",
-                 "material of the chamber wall, floor and lid"),
-           integer("counter_pin_rows", 0, 0, 1000,
-                   "rows of counter-pins: flat-ended pins fixed in the wall, pointing "
-                   "at the axis (wall material)"),
-           integer("counter_pins_per_row", 4, 1, 1000, "counter-pins in each row, evenly around"),
-           positive("counter_pin_diameter_m", std::nullopt, "m", "counter-pin diameter"),
-           positive("counter_pin_length_m", std::nullopt, "m",
-                    "how far a counter-pin reaches in from the wall"),
-           positive("counter_pin_first_from_top_m", std::nullopt, "m",
-                    "depth of the uppermost row's axis below the top"),
-           positive("counter_pin_spacing_m", std::nullopt, "m",
-                    "distance between rows along the axis (needed for 2 or more)"),
-           real("counter_pin_phase_deg", 45.0, "deg", -360.0, 360.0,
-                "angle of each row's first counter-pin from +x about the axis"),
-       },
-       "the chamber: a cylinder, vertical or horizontal, its axis through the origin"});
-  s.push_back(
-      {"stirrer",
-       false,
-       {
-           other("kind", OptionType::choice, std::string("pins"), "",
-                 "pins, discs or screw on a shaft (the shaft_ keys and those of its parts), or "
-                 "mesh (a stirrer drawn in CAD: file; it turns about the chamber's axis)",
-                 {"pins", "discs", "screw", "mesh"}),
-           positive("shaft_diameter_m", std::nullopt, "m", "pins, discs, screw: shaft diameter"),
-           positive("shaft_length_m", std::nullopt, "m",
-                    "pins, discs, screw: how far the shaft reaches down from the top"),
-           integer("pin_count", 4, 0, 1000, "pins: number of pins"),
-           positive("pin_diameter_m", std::nullopt, "m", "pins: pin diameter"),
-           positive("pin_length_m", std::nullopt, "m",
-                    "pins: pin length, through the axis (tips sweep half of it)"),
-           positive("first_pin_from_top_m", std::nullopt, "m",
-                    "pins: depth of the uppermost pin's centre below the top"),
-           positive("pin_spacing_m", std::nullopt, "m",
-                    "pins: distance between pin centres along the axis (needed for 2 or more)"),
-           real("pin_phase_deg", 90.0, "deg", -360.0, 360.0,
-                "pins: angle between successive pins about the axis"),
-           integer("disc_count", 1, 1, 1000, "discs: number of discs"),
-           positive("disc_diameter_m", std::nullopt, "m", "discs: disc diameter"),
-           positive("disc_thickness_m", std::nullopt, "m", "discs: disc thickness"),
-           positive("first_disc_from_top_m", std::nullopt, "m",
-                    "discs: depth of the uppermost disc's mid-plane below the top"),
-           positive("disc_spacing_m", std::nullopt, "m",
-                    "discs: distance between disc mid-planes (needed for 2 or more)"),
-           integer("disc_holes", 0, 0, 100,
-                   "discs: slots through each disc, evenly around (0: flat discs, analytic "
-                   "shapes; more: each disc a generated mesh)"),
-           positive("hole_inner_diameter_m", std::nullopt, "m",
-                    "discs: the slots reach from this diameter"),
-           positive("hole_outer_diameter_m", std::nullopt, "m", "discs: to this diameter"),
-           real("hole_angle_deg", std::nullopt, "deg", 0.0, 360.0,
-                "discs: how wide each slot is about the axis (an annular sector)", true),
-           real("hole_phase_deg", 0.0, "deg", -360.0, 360.0,
-                "discs: each disc's slots turned from the one above's; the first disc's first "
-                "slot is centred on +x"),
-           positive("flight_diameter_m", std::nullopt, "m", "screw: flight diameter"),
-           positive("flight_pitch_m", std::nullopt, "m",
-                    "screw: how far the flight descends per turn"),
-           positive("flight_turns", std::nullopt, "", "screw: turns of the flight"),
-           positive("flight_thickness_m", std::nullopt, "m",
-                    "screw: the flight's thickness along the axis"),
-           positive("first_flight_from_top_m", std::nullopt, "m",
-                    "screw: depth below the top where the flight's mid-surface starts (at +x)"),
-           other("flight_hand", OptionType::choice, std::string("right"), "",
-                 "screw: right-handed (rising, the flight winds counterclockwise seen from the "
-                 "top) or left-handed",
-                 {"right", "left"}),
-           integer("segments", 64, 8, 4096,
-                   "discs with slots, screw: segments around a circle (a turn) of their mesh"),
-           required(real("speed_rpm", std::nullopt, "rpm", 0.0, 1e5, "stirrer speed")),
-           other("direction", OptionType::choice, std::string("counterclockwise"), "",
-                 "sense of rotation seen from the top (above; a horizontal mill's drive end)",
-                 {"counterclockwise", "clockwise"}),
-           other("material", OptionType::text, std::string("steel"), "",
-                 "material of the shaft and its parts (or of the mesh)"),
-       },
+      {"stirrer", false, std::move(stirrer),
        "the stirrer: a shaft on the axis from the top with pins, discs or a screw's flight on "
        "it, or a mesh"});
   for (OptionSpec& o : mesh_file_options(", a closed surface with its normals out"))

@@ -343,7 +343,7 @@ class MillReader {
     m.counter_pin_rows = static_cast<int>(mill.integer("counter_pin_rows"));
     if (m.counter_pin_rows > 0) {
       for (const char* key :
-           {"counter_pin_diameter_m", "counter_pin_length_m", "counter_pin_first_from_top_m"})
+           {"counter_pin_diameter_m", "counter_pin_length_m", "first_counter_pin_from_top_m"})
         if (!mill.has(key))
           throw InputError(mill.where("counter_pin_rows") + "counter-pins need " + key);
       if (m.counter_pin_rows > 1 && !mill.has("counter_pin_spacing_m"))
@@ -352,7 +352,7 @@ class MillReader {
       m.counter_pins_per_row = static_cast<int>(mill.integer("counter_pins_per_row"));
       m.counter_pin_diameter_m = mill.real("counter_pin_diameter_m");
       m.counter_pin_length_m = mill.real("counter_pin_length_m");
-      m.counter_pin_first_from_top_m = mill.real("counter_pin_first_from_top_m");
+      m.counter_pin_first_from_top_m = mill.real("first_counter_pin_from_top_m");
       m.counter_pin_spacing_m = mill.optional_real("counter_pin_spacing_m").value_or(0.0);
       m.counter_pin_phase_rad = mill.real("counter_pin_phase_deg") * pi / 180.0;
     }

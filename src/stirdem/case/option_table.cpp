@@ -9,12 +9,25 @@
 #include <cmath>
 #include <sstream>
 
+#include "stirdem/core/notice.hpp"
+
 namespace stirdem {
 
 const OptionSpec* TableSpec::find(const std::string& key) const {
   for (const OptionSpec& o : options)
     if (o.key == key) return &o;
   return nullptr;
+}
+
+const OptionSpec* TableSpec::find_renamed(const std::string& old_key) const {
+  for (const OptionSpec& o : options)
+    if (std::find(o.old_keys.begin(), o.old_keys.end(), old_key) != o.old_keys.end()) return &o;
+  return nullptr;
+}
+
+std::string renamed_key_notice(const std::string& table, const std::string& old_key,
+                               const std::string& key) {
+  return fmt::format("`{}.{}` is now `{}.{}`; read as that", table, old_key, table, key);
 }
 
 namespace {
@@ -256,6 +269,15 @@ OptionValues read_options(const toml::table& table, const TableSpec& spec, const
     const SourceLocation loc{file, static_cast<int>(key.source().begin.line),
                              static_cast<int>(key.source().begin.column)};
     const std::string prefix = loc.prefix() + path_for_messages + "." + k + ": ";
+    if (o == nullptr && (o = spec.find_renamed(k)) != nullptr) {
+      // An old spelling: read as the key's own, unless the table gives that too.
+      if (table.contains(o->key))
+        throw InputError(
+            fmt::format("{}the old spelling of \"{}\", which the table gives too", prefix, o->key));
+      notice(loc.prefix() + renamed_key_notice(path_for_messages, k, o->key));
+      values.set(o->key, convert(node, *o, prefix), loc);
+      continue;
+    }
     if (o == nullptr) {
       const std::string near = nearest_key(k, known);
       throw InputError(fmt::format("{}unknown key{}", prefix,

@@ -50,6 +50,9 @@ struct OptionSpec {
   bool min_exclusive = false;
   std::vector<std::string> choices;
   std::string help;
+  // Its earlier spellings: read as this key, with a notice on stderr ("file:line:col:
+  // `table.old` is now `table.key`; read as that"). The reference lists only the key.
+  std::vector<std::string> old_keys;
 };
 
 // The options of one TOML table (or of each element of an array of tables).
@@ -60,7 +63,14 @@ struct TableSpec {
   std::string help;
 
   const OptionSpec* find(const std::string& key) const;
+  // The option that `old_key` is an earlier spelling of (OptionSpec::old_keys), or null.
+  const OptionSpec* find_renamed(const std::string& old_key) const;
 };
+
+// The notice for a key read under its old spelling: "`table.old` is now `table.key`; read as
+// that" (after the place, "file:line:col: " or "--set ...: ").
+std::string renamed_key_notice(const std::string& table, const std::string& old_key,
+                               const std::string& key);
 
 // The values read for one table, defaults filled in, with where each came from.
 class OptionValues {

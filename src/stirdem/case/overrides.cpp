@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "stirdem/case/case_reader.hpp"
+#include "stirdem/core/notice.hpp"
 
 namespace stirdem {
 
@@ -79,6 +80,8 @@ Target find_target(toml::table& root, CaseKind kind, const std::string& key,
   }
   Target target;
   target.option = spec->find(option);
+  if (target.option == nullptr && (target.option = spec->find_renamed(option)) != nullptr)
+    notice(prefix + renamed_key_notice(name, option, target.option->key));
   if (target.option == nullptr) {
     std::vector<std::string> keys;
     for (const OptionSpec& o : spec->options) keys.push_back(o.key);
@@ -211,6 +214,8 @@ OverriddenCase apply_overrides(std::string_view text, const std::string& source,
     const toml::node& v = *value.get("v");
     convert_option_value(v, *target.option,
                          fmt::format("--set {}: {}.{}: ", set, target.path, target.option->key));
+    // (The value replaces the file's, under its old spelling too.)
+    for (const std::string& old : target.option->old_keys) target.table->erase(old);
     target.table->insert_or_assign(target.option->key, v);
     named += " --set " + set;
   }

@@ -24,7 +24,7 @@ TEST(Watchdog, QuietForASoundMill) {
   FilledMill m;
   m.sim.initialize();
   BalanceWatch balance(m.sim);
-  while (m.sim.step_count() < 2 * kBalanceSteps) {
+  while (m.sim.step_count() < 2 * kEnergyBalanceWindowSteps) {
     m.sim.step();
     ASSERT_FALSE(watchdog(m.sim)) << *watchdog(m.sim);
     ASSERT_FALSE(outside_chamber(m.sim, m.c.mill)) << *outside_chamber(m.sim, m.c.mill);
@@ -38,17 +38,17 @@ TEST(Watchdog, AnEnergyBalanceThatIsOffStopsTheRun) {
   FilledMill m;
   m.sim.initialize();
   BalanceWatch balance(m.sim);
-  for (std::uint64_t k = 0; k < kBalanceSteps / 2; ++k) m.sim.step();
+  for (std::uint64_t k = 0; k < kEnergyBalanceWindowSteps / 2; ++k) m.sim.step();
   m.sim.add_particle({{0.0, 0.02, 0.05}, {100.0, 0.0, 0.0}, {}, 0.003, 0});
   std::optional<std::string> why;
-  while (!why && m.sim.step_count() < 2 * kBalanceSteps) {
+  while (!why && m.sim.step_count() < 2 * kEnergyBalanceWindowSteps) {
     m.sim.step();
     why = balance.check(m.sim);
   }
   ASSERT_TRUE(why);
-  EXPECT_EQ(m.sim.step_count(), kBalanceSteps);
-  EXPECT_NE(why->find("the energy balance over steps 0 to " + std::to_string(kBalanceSteps) +
-                      " is off by "),
+  EXPECT_EQ(m.sim.step_count(), kEnergyBalanceWindowSteps);
+  EXPECT_NE(why->find("the energy balance over steps 0 to " +
+                      std::to_string(kEnergyBalanceWindowSteps) + " is off by "),
             std::string::npos)
       << *why;
 }
