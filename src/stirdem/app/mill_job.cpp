@@ -119,120 +119,8 @@ std::vector<StagePlan> stage_plan(const MillCase& c) {
   return plan;
 }
 
-// The two directions of one walk of a job's state (JobHead::head_fields, MillJob::state_fields):
-// CheckpointOut writes each field into the checkpoint's bytes, CheckpointIn reads it back, in
-// the walk's order, so that what is written is what is read. A walk calls
-//   io(field, ...)          numbers, bools, strings, vectors of numbers
-//   io.passed(s)            written; read past (the caller reads it, before the job)
-//   io.same(s, why)         written; read back, it must be the same (else InputError(why))
-//   io.check(ok, why)       nothing written; read back, refused ("checkpoint: why") unless ok
-//   io.property(get, set)   get()'s value written; read back, handed to set
-//   io.part(p[, make])      a part with save and load of its own, held by p (a pointer, an
-//                           optional): make(p) makes it before it is read
-//   io.maybe(p, make)       an optional part: whether it is there, then the part
-//   io.each(v, least, f)    a vector's size, then f(element) for each (least: the fewest bytes
-//                           an element takes, against a length past the end)
-static_assert(sizeof(std::size_t) == sizeof(std::uint64_t), "counts are written as 8 bytes");
-
-class CheckpointOut {
- public:
-  explicit CheckpointOut(ByteWriter& w) : w_(w) {}
-  template <class... T>
-  void operator()(const T&... v) {
-    (put(v), ...);
-  }
-  void passed(const std::string& s) { w_.put_string(s); }
-  void same(const std::string& s, const char*) { w_.put_string(s); }
-  void check(bool, const char*) {}
-  template <class Get, class Set>
-  void property(Get&& get, Set&&) {
-    put(get());
-  }
-  template <class P>
-  void part(P& p) {
-    p->save(w_);
-  }
-  template <class P, class Make>
-  void part(P& p, Make&&) {
-    p->save(w_);
-  }
-  template <class T, class Make>
-  void maybe(std::optional<T>& p, Make&&) {
-    put(p.has_value());
-    if (p) p->save(w_);
-  }
-  template <class T, class F>
-  void each(std::vector<T>& v, std::size_t, F&& f) {
-    put(static_cast<std::uint64_t>(v.size()));
-    for (T& x : v) f(x);
-  }
-
- private:
-  template <Packed T>
-  void put(const T& v) {
-    w_.put(v);
-  }
-  void put(bool v) { w_.put(v); }
-  void put(const std::string& s) { w_.put_string(s); }
-  template <Packed T>
-  void put(const std::vector<T>& v) {
-    w_.put_vector(v);
-  }
-  ByteWriter& w_;
-};
-
-class CheckpointIn {
- public:
-  explicit CheckpointIn(ByteReader& r) : r_(r) {}
-  template <class... T>
-  void operator()(T&... v) {
-    (get(v), ...);
-  }
-  void passed(const std::string&) { r_.get_string(); }
-  void same(const std::string& s, const char* why) {
-    if (r_.get_string() != s) throw InputError(why);
-  }
-  void check(bool ok, const char* why) {
-    if (!ok) r_.fail(why);
-  }
-  template <class Get, class Set>
-  void property(Get&&, Set&& set) {
-    std::remove_cvref_t<std::invoke_result_t<Get&>> v{};
-    get(v);
-    set(v);
-  }
-  template <class P>
-  void part(P& p) {
-    p->load(r_);
-  }
-  template <class P, class Make>
-  void part(P& p, Make&& make) {
-    make(p);
-    p->load(r_);
-  }
-  template <class T, class Make>
-  void maybe(std::optional<T>& p, Make&& make) {
-    if (r_.get<bool>()) part(p, make);
-  }
-  template <class T, class F>
-  void each(std::vector<T>& v, std::size_t least_bytes, F&& f) {
-    v.resize(r_.length(least_bytes));
-    for (T& x : v) f(x);
-  }
-
- private:
-  template <Packed T>
-  void get(T& v) {
-    r_.get(v);
-  }
-  void get(bool& v) { r_.get(v); }
-  void get(std::string& s) { s = r_.get_string(); }
-  template <Packed T>
-  void get(std::vector<T>& v) {
-    r_.get_vector(v);
-  }
-  ByteReader& r_;
-};
+// (A job's state is one walk, JobHead::head_fields and MillJob::state_fields, that FieldPut
+// writes and FieldGet reads back: core/byte_stream.hpp.)
 
 // The summary's numbers that a checkpoint keeps (the rest comes from the state).
 template <class Io>
@@ -639,7 +527,7 @@ class MillJob : JobHead {
   }
 
   // The job's state, in its checkpoint's order: the one list that write_checkpoint_now
-  // (CheckpointOut) and resume (CheckpointIn) walk. The case (its text and source, which the
+  // (FieldPut) and resume (FieldGet) walk. The case (its text and source, which the
   // caller reads, and as it resolves), the head (where the job is, the summary so far, the
   // simulation), then what the stage keeps.
   template <class Io>
@@ -685,7 +573,7 @@ class MillJob : JobHead {
   void write_checkpoint_now() {
     if (!sim_) return;
     ByteWriter w;
-    CheckpointOut io(w);
+    FieldPut io(w);
     state_fields(io);
     write_checkpoint(out_.staged("checkpoint.bin"), w.bytes());
     last_checkpoint_ = Clock::now();
@@ -694,7 +582,7 @@ class MillJob : JobHead {
   // The job's state from a checkpoint (into a job just made), all of it.
   void resume(const std::string& payload) {
     ByteReader r(payload, "checkpoint");
-    CheckpointIn io(r);
+    FieldGet io(r);
     state_fields(io);
     if (!r.at_end()) r.fail("bytes left after the last part");
     const StagePlan& st = stage();
@@ -825,7 +713,7 @@ SavedRunState read_run_state(const std::string& payload, int threads,
   if (check) check(out.run_case);
   const std::vector<StagePlan> plan = stage_plan(out.run_case);
   JobHead head;
-  CheckpointIn io(r);
+  FieldGet io(r);
   head.head_fields(io, out.run_case, plan, 0.0);
   const StagePlan& st = plan[head.stage_];
   out.stage = st.name;

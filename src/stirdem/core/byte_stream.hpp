@@ -10,12 +10,14 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <type_traits>
 #include <vector>
 
+#include "stirdem/core/error.hpp"
 #include "stirdem/core/vec3.hpp"
 
 namespace stirdem {
@@ -112,50 +114,136 @@ class ByteReader {
   std::size_t at_ = 0;
 };
 
-// One list of fields for both directions. A state's `fields(self, f)` calls f(field) for each
-// field in order, and f is a FieldPut (which writes them) or a FieldGet (which reads them back
-// into the same fields): a field added to the list is saved and loaded alike. A field is a
-// packed value, a bool, a vector of packed values, or a value with save(ByteWriter&) and
-// load(ByteReader&). `f.check(ok, why)` fails a load whose bytes do not fit (`ok()` false);
-// `f.either(self, put, get)` runs put(out, self) or get(in, self) for what the two directions
-// do differently (generic lambdas: the other is never instantiated).
-struct FieldPut {
-  ByteWriter& out;
+// One list of fields for both directions. A state's walk (`fields(self, io)`) calls io for each
+// of its fields in order, and io is a FieldPut, which writes them, or a FieldGet, which reads
+// them back into the same fields: a field added to the walk is saved and loaded alike.
+//   io(field, ...)          numbers, bools, strings, vectors of numbers, and values with a
+//                           save(ByteWriter&) and a load(ByteReader&) of their own
+//   io.passed(s)            written; read past (the caller reads it, before the state)
+//   io.same(s, why)         written; read back, it must be the same (else InputError(why))
+//   io.check(ok, why)       nothing written; read back, refused ("<what>: why") unless ok
+//   io.property(get, set)   get()'s value written; read back, handed to set
+//   io.part(p[, make])      a part with save and load of its own, held by p (a pointer, an
+//                           optional): make(p) makes it before it is read
+//   io.maybe(p, make)       an optional part: whether it is there, then the part
+//   io.each(v, least, f)    a vector's size, then f(element) for each (least: the fewest bytes
+//                           an element takes, against a length past the end)
+//   io.either(x, put, get)  put(out, x) or get(in, x): what the two directions do their own way
+//                           (generic lambdas: the one not taken is never instantiated)
+static_assert(sizeof(std::size_t) == sizeof(std::uint64_t), "counts are written as 8 bytes");
+
+class FieldPut {
+ public:
+  explicit FieldPut(ByteWriter& w) : w_(w) {}
+  template <class... T>
+  void operator()(const T&... v) {
+    (put(v), ...);
+  }
+  void passed(const std::string& s) { w_.put_string(s); }
+  void same(const std::string& s, const char*) { w_.put_string(s); }
+  void check(bool, const char*) {}
+  template <class Get, class Set>
+  void property(Get&& get, Set&&) {
+    put(get());
+  }
+  template <class P>
+  void part(P& p) {
+    p->save(w_);
+  }
+  template <class P, class Make>
+  void part(P& p, Make&&) {
+    p->save(w_);
+  }
+  template <class T, class Make>
+  void maybe(std::optional<T>& p, Make&&) {
+    put(p.has_value());
+    if (p) p->save(w_);
+  }
+  template <class T, class F>
+  void each(std::vector<T>& v, std::size_t, F&& f) {
+    put(static_cast<std::uint64_t>(v.size()));
+    for (T& x : v) f(x);
+  }
+  template <class X, class Put, class Get>
+  void either(X& x, Put&& put_x, Get&&) {
+    put_x(w_, x);
+  }
+
+ private:
+  template <Packed T>
+  void put(const T& v) {
+    w_.put(v);
+  }
+  void put(bool v) { w_.put(v); }
+  void put(const std::string& s) { w_.put_string(s); }
+  template <Packed T>
+  void put(const std::vector<T>& v) {
+    w_.put_vector(v);
+  }
   template <class T>
-  void operator()(const T& v) const {
-    if constexpr (requires { v.save(out); })
-      v.save(out);
-    else if constexpr (requires { out.put_vector(v); })
-      out.put_vector(v);
-    else
-      out.put(v);
-  }
-  template <class Ok>
-  void check(Ok&&, const char*) const {}
-  template <class Self, class Put, class Get>
-  void either(Self& self, Put&& put, Get&&) const {
-    put(out, self);
-  }
+  requires requires(const T& v, ByteWriter& w) { v.save(w); }
+  void put(const T& v) { v.save(w_); }
+  ByteWriter& w_;
 };
-struct FieldGet {
-  ByteReader& in;
+
+class FieldGet {
+ public:
+  explicit FieldGet(ByteReader& r) : r_(r) {}
+  template <class... T>
+  void operator()(T&... v) {
+    (get(v), ...);
+  }
+  void passed(const std::string&) { r_.get_string(); }
+  void same(const std::string& s, const char* why) {
+    if (r_.get_string() != s) throw InputError(why);
+  }
+  void check(bool ok, const char* why) {
+    if (!ok) r_.fail(why);
+  }
+  template <class Get, class Set>
+  void property(Get&&, Set&& set) {
+    std::remove_cvref_t<std::invoke_result_t<Get&>> v{};
+    get(v);
+    set(v);
+  }
+  template <class P>
+  void part(P& p) {
+    p->load(r_);
+  }
+  template <class P, class Make>
+  void part(P& p, Make&& make) {
+    make(p);
+    p->load(r_);
+  }
+  template <class T, class Make>
+  void maybe(std::optional<T>& p, Make&& make) {
+    if (r_.get<bool>()) part(p, make);
+  }
+  template <class T, class F>
+  void each(std::vector<T>& v, std::size_t least_bytes, F&& f) {
+    v.resize(r_.length(least_bytes));
+    for (T& x : v) f(x);
+  }
+  template <class X, class Put, class Get>
+  void either(X& x, Put&&, Get&& get_x) {
+    get_x(r_, x);
+  }
+
+ private:
+  template <Packed T>
+  void get(T& v) {
+    r_.get(v);
+  }
+  void get(bool& v) { r_.get(v); }
+  void get(std::string& s) { s = r_.get_string(); }
+  template <Packed T>
+  void get(std::vector<T>& v) {
+    r_.get_vector(v);
+  }
   template <class T>
-  void operator()(T& v) const {
-    if constexpr (requires { v.load(in); })
-      v.load(in);
-    else if constexpr (requires { in.get_vector(v); })
-      in.get_vector(v);
-    else
-      in.get(v);
-  }
-  template <class Ok>
-  void check(Ok&& ok, const char* why) const {
-    if (!ok()) in.fail(why);
-  }
-  template <class Self, class Put, class Get>
-  void either(Self& self, Put&&, Get&& get) const {
-    get(in, self);
-  }
+  requires requires(T& v, ByteReader& r) { v.load(r); }
+  void get(T& v) { v.load(r_); }
+  ByteReader& r_;
 };
 
 }  // namespace stirdem

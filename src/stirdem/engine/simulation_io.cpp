@@ -34,12 +34,9 @@ void Simulation::fields(Self& s, F&& f) {
   f(s.placement_steps_);
   f(s.group_angle_rad_);
   f(s.group_angle_at_build_rad_);
-  f.check(
-      [&] {
-        return s.group_angle_rad_.size() == s.setup_.groups.size() &&
-               s.group_angle_at_build_rad_.size() == s.setup_.groups.size();
-      },
-      "another number of shape groups");
+  f.check(s.group_angle_rad_.size() == s.setup_.groups.size() &&
+              s.group_angle_at_build_rad_.size() == s.setup_.groups.size(),
+          "another number of shape groups");
   f(s.initialized_);
   f(s.needs_rebuild_);
   f(s.next_ready_);
@@ -58,11 +55,11 @@ void Simulation::fields(Self& s, F&& f) {
   for (auto* v : {&s.position_at_build_m_, &s.next_position_m_, &s.next_velocity_m_s_,
                   &s.next_angular_velocity_rad_s_, &s.force_next_N_, &s.torque_next_N_m_}) {
     f(*v);
-    f.check([&] { return !s.initialized_ || v->size() == s.particles_.size(); },
+    f.check(!s.initialized_ || v->size() == s.particles_.size(),
             "arrays of another length than the particles");
   }
   NeighborLists::fields(s.lists_, f);
-  f.check([&] { return s.lists_fit(); }, "neighbour lists that do not fit the particles");
+  f.check(s.lists_fit(), "neighbour lists that do not fit the particles");
   f.either(
       s, [](ByteWriter& out, const auto& st) { st.save_pools(out); },
       [](ByteReader& in, auto& st) { st.load_pools(in); });
@@ -81,8 +78,7 @@ void Simulation::fields(Self& s, F&& f) {
     f(g.power_W);
   }
   f(s.shape_force_N_);
-  f.check([&] { return s.shape_force_N_.size() == s.setup_.shapes.size(); },
-          "another number of shapes");
+  f.check(s.shape_force_N_.size() == s.setup_.shapes.size(), "another number of shapes");
 }
 
 bool Simulation::lists_fit() const {
@@ -112,6 +108,7 @@ bool Simulation::lists_fit() const {
 // The contact pools with their holes, each state and (when recorded) its placement record.
 void Simulation::save_pools(ByteWriter& out) const {
   const Beside beside = pools_.beside();
+  FieldPut put(out);
   out.put(beside.records);
   out.put(static_cast<std::uint64_t>(pools_.size()));
   for (std::size_t c = 0; c < pools_.size(); ++c) {
@@ -119,7 +116,7 @@ void Simulation::save_pools(ByteWriter& out) const {
     out.put(static_cast<std::uint64_t>(pool.states.size()));
     for (std::size_t k = 0; k < pool.states.size(); ++k) {
       append_state(out.bytes(), pool.states[k], beside.rolling ? &pool.rolling[k] : nullptr);
-      if (beside.records) record_fields(pool.records[k], FieldPut{out});
+      if (beside.records) record_fields(pool.records[k], put);
     }
   }
 }
@@ -127,6 +124,7 @@ void Simulation::save_pools(ByteWriter& out) const {
 void Simulation::load_pools(ByteReader& in) {
   const std::size_t n = particles_.size();
   Beside beside = pools_.beside();
+  FieldGet get(in);
   in.get(beside.records);
   pools_.keep_records(beside.records);
   // The chunks as the last rebuild cut them (by the particle count alone).
@@ -150,7 +148,7 @@ void Simulation::load_pools(ByteReader& in) {
       } catch (const std::runtime_error&) {
         in.fail("the bytes end in a contact state");
       }
-      if (beside.records) record_fields(pool.records[k], FieldGet{in});
+      if (beside.records) record_fields(pool.records[k], get);
     }
     pool.make_room(pool.states.size() / 4 + 8, beside);
   }
@@ -167,7 +165,8 @@ void Simulation::save(ByteWriter& out) const {
 
 void Simulation::load(ByteReader& in) {
   if (particles_.size() != 0) throw std::logic_error("Simulation::load: particles already in");
-  fields(*this, FieldGet{in});
+  FieldGet get(in);
+  fields(*this, get);
   if (initialized_) {
     schedule_.link(lists_);
     for (std::size_t c = 0; c < chunks_.size(); ++c)

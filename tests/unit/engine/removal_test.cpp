@@ -59,7 +59,7 @@ Removal remove_busiest(int threads) {
     }
     for (const ContactIncrement& c : sim.step_increments()) r.increments_J += c.energy_J;
   };
-  for (int k = 0; k < 800; ++k) {
+  for (int k = 0; k < 8000; ++k) {  // (the beads settle onto the floor and the paddle)
     sim.step();
     take();
   }
@@ -78,7 +78,7 @@ Removal remove_busiest(int threads) {
   take();
   r.particles_after = sim.particles().size();
   EXPECT_EQ(r.particles_after, before - 1);
-  for (int k = 0; k < 600; ++k) {
+  for (int k = 0; k < 2000; ++k) {
     sim.step();
     take();
   }
@@ -102,7 +102,7 @@ void expect_close(const EventEnergies& a, const ChannelEnergies& b, const char* 
 TEST(ParticleRemoval, ItsContactsCloseIntoTheEventsTheLedgerAndTheSpectra) {
   const Removal r = remove_busiest(1);
   // Its contacts end at the removal, each naming it, none by separation.
-  ASSERT_GE(r.open_at_removal, 2u);
+  ASSERT_GE(r.open_at_removal, 3u);
   EXPECT_EQ(r.removal_events.size(), r.open_at_removal);
   for (const ContactEvent& e : r.removal_events) {
     EXPECT_TRUE(e.particle_id == r.removed_id ||
