@@ -19,6 +19,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(assimp REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # Python 3 runs the layer check (scripts/check_layers.py) and draws the figures.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # MPI is optional: without it `stirdem sweep` runs its points as local processes only.

@@ -11,6 +11,7 @@ packages=(
   libfmt-dev                     # text formatting
   libcsv-dev                     # lab tables (CSV/TSV tokenising)
   zlib1g-dev                     # checkpoints (CRC-32)
+  libeigen3-dev                  # the fluid solver's pressure equation (sparse Cholesky)
   libassimp-dev                  # triangle meshes (STL and the other formats Assimp reads)
   libopenmpi-dev openmpi-bin     # sweeps over MPI ranks (optional at build time)
   liggghts                       # cross-validation: the exported decks run (tests/cli/export_cli_test, validation/)

@@ -2,9 +2,10 @@
 # layer's folders are listed once, in `stirdem_layers`; scripts/check_layers.py reads them from
 # here and fails the build on an include of a layer above (or beside) the includer's own.
 #
-#   core -> bodies -> contact -> dynamics -> scene -> coupling -> lab -> case -> engine
-#        -> analyze -> output -> app -> (cli)
-#   (bodies, contact, dynamics, scene and coupling are the model: the physics, `stirdem::model`;
+#   core -> bodies -> contact -> dynamics -> scene -> fluid -> coupling -> lab -> case
+#        -> engine -> analyze -> output -> app -> (cli)
+#   (bodies, contact, dynamics, scene, fluid and coupling are the model: the physics,
+#   `stirdem::model`; fluid: the solved slurry's flow on its own grid;
 #   lab: the lab tables, which a case's tables are read with too)
 set(stirdem_layers
   "core:core"
@@ -12,6 +13,7 @@ set(stirdem_layers
   "contact:contact"
   "dynamics:dynamics"
   "scene:scene"
+  "fluid:fluid"
   "coupling:coupling"
   "lab:lab"
   "case:case"
@@ -20,13 +22,14 @@ set(stirdem_layers
   "output:output"
   "app:app")
 # What each layer may include besides itself (the layers it links).
-set(model_layers "bodies,contact,dynamics,scene,coupling")
+set(model_layers "bodies,contact,dynamics,scene,fluid,coupling")
 set(stirdem_layer_links
   "bodies:core"
   "contact:core,bodies"
   "dynamics:core,bodies,contact"
   "scene:core,bodies,contact,dynamics"
-  "coupling:core,bodies,contact,dynamics,scene"
+  "fluid:core,bodies"
+  "coupling:core,bodies,contact,dynamics,scene,fluid"
   "lab:core,${model_layers}"
   "case:core,${model_layers},lab"
   "engine:core,${model_layers}"
@@ -60,9 +63,11 @@ stirdem_layer(dynamics
           stirdem/dynamics/swirl_table.cpp
   LINKS stirdem::contact)
 # (scene/ is headers only: plain values)
+stirdem_layer(fluid SOURCES stirdem/fluid/annulus_flow.cpp LINKS stirdem::bodies)
+target_link_libraries(stirdem_fluid PRIVATE Eigen3::Eigen)
 stirdem_layer(coupling
   SOURCES stirdem/coupling/assumed_slurry.cpp stirdem/coupling/couplings.cpp
-  LINKS stirdem::dynamics)
+  LINKS stirdem::dynamics stirdem::fluid)
 add_library(stirdem_model INTERFACE)
 add_library(stirdem::model ALIAS stirdem_model)
 target_link_libraries(stirdem_model INTERFACE stirdem::coupling)
@@ -123,7 +128,7 @@ add_custom_command(
   COMMENT "Checking that every include goes down the layers"
   VERBATIM)
 add_custom_target(stirdem_layer_check ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/layers.ok)
-foreach(layer core bodies contact dynamics coupling case lab engine analyze output app)
+foreach(layer core bodies contact dynamics fluid coupling case lab engine analyze output app)
   add_dependencies(stirdem_${layer} stirdem_layer_check)
 endforeach()
 
