@@ -375,8 +375,8 @@ void append(std::vector<OptionSpec>& options, const std::vector<OptionSpec>& mor
   options.insert(options.end(), more.begin(), more.end());
 }
 
-std::vector<TableSpec> mill_schema() {
-  std::vector<TableSpec> s;
+// [mill]: the chamber, and the counter-pins in its wall.
+TableSpec mill_table() {
   const std::vector<OptionSpec> counter_pins = part_options({
       .stem = "counter_pin",
       .count = integer("counter_pin_rows", 0, 0, 1000,
@@ -392,6 +392,29 @@ std::vector<TableSpec> mill_schema() {
       .phase_help = "angle of each row's first counter-pin from +x about the axis",
       .old_first_keys = {"counter_pin_first_from_top_m"},
   });
+  std::vector<OptionSpec> mill{
+      required(positive("diameter_m", std::nullopt, "m", "chamber inner diameter")),
+      required(positive("height_m", std::nullopt, "m",
+                        "chamber height: along the axis from the floor (a horizontal "
+                        "chamber's length)")),
+      other("axis", OptionType::choice, std::string("vertical"), "",
+            "vertical (along z, the floor at z = 0) or horizontal (along x, the closed "
+            "end at x = 0, the drive end, the top, at x = height_m; gravity stays along "
+            "-z). The chamber's and stirrer's keys are in the chamber's frame: depths "
+            "from the top, angles about the axis",
+            {"vertical", "horizontal"}),
+      other("lid", OptionType::boolean, true, "",
+            "a flat lid at the top (a horizontal chamber needs it)"),
+      other("wall_material", OptionType::text, std::string("steel"), "",
+            "material of the chamber wall, floor and lid"),
+  };
+  append(mill, counter_pins);
+  return {"mill", false, std::move(mill),
+          "the chamber: a cylinder, vertical or horizontal, its axis through the origin"};
+}
+
+// [stirrer]: the shaft and its pins, discs or screw, or a mesh.
+TableSpec stirrer_table() {
   const std::vector<OptionSpec> pins = part_options({
       .stem = "pin",
       .lead = "pins: ",
@@ -413,25 +436,6 @@ std::vector<TableSpec> mill_schema() {
       .first_help = "depth of the uppermost disc's mid-plane below the top",
       .spacing_help = "distance between disc mid-planes (needed for 2 or more)",
   });
-  std::vector<OptionSpec> mill{
-      required(positive("diameter_m", std::nullopt, "m", "chamber inner diameter")),
-      required(positive("height_m", std::nullopt, "m",
-                        "chamber height: along the axis from the floor (a horizontal "
-                        "chamber's length)")),
-      other("axis", OptionType::choice, std::string("vertical"), "",
-            "vertical (along z, the floor at z = 0) or horizontal (along x, the closed "
-            "end at x = 0, the drive end, the top, at x = height_m; gravity stays along "
-            "-z). The chamber's and stirrer's keys are in the chamber's frame: depths "
-            "from the top, angles about the axis",
-            {"vertical", "horizontal"}),
-      other("lid", OptionType::boolean, true, "",
-            "a flat lid at the top (a horizontal chamber needs it)"),
-      other("wall_material", OptionType::text, std::string("steel"), "",
-            "material of the chamber wall, floor and lid"),
-  };
-  append(mill, counter_pins);
-  s.push_back({"mill", false, std::move(mill),
-               "the chamber: a cylinder, vertical or horizontal, its axis through the origin"});
   std::vector<OptionSpec> stirrer{
       other("kind", OptionType::choice, std::string("pins"), "",
             "pins, discs or screw on a shaft (the shaft_ keys and those of its parts), or "
@@ -477,192 +481,219 @@ std::vector<TableSpec> mill_schema() {
              other("material", OptionType::text, std::string("steel"), "",
                    "material of the shaft and its parts (or of the mesh)"),
          });
-  s.push_back(
-      {"stirrer", false, std::move(stirrer),
-       "the stirrer: a shaft on the axis from the top with pins, discs or a screw's flight on "
-       "it, or a mesh"});
+  TableSpec t = {
+      "stirrer", false, std::move(stirrer),
+      "the stirrer: a shaft on the axis from the top with pins, discs or a screw's flight on "
+      "it, or a mesh"};
   for (OptionSpec& o : mesh_file_options(", a closed surface with its normals out"))
-    s.back().options.push_back(std::move(o));
-  s.push_back(
-      {"species",
-       true,
-       {
-           other("name", OptionType::text, std::nullopt, "", "name (also its material's name)"),
-           other("role", OptionType::choice, std::string("media"), "",
-                 "grinding media, or feed (the material being ground)", {"media", "feed"}),
-           required(positive("density_kg_m3", std::nullopt, "kg/m3", "particle density")),
-           positive("youngs_modulus_Pa", std::nullopt, "Pa", "Young's modulus (Hertz law)"),
-           real("poisson_ratio", std::nullopt, "", -1.0, 0.5, "Poisson ratio (Hertz law)", true),
-           hardness_option(),
-           archard_option(),
-           list("diameter_range_m", "m", "diameters uniformly distributed in [smallest, largest]"),
-           list("diameters_m", "m", "listed diameters, e.g. [0.004, 0.005, 0.006]"),
-           list("mass_fractions", "",
-                "mass fraction of each listed diameter (default: equal masses)"),
-           positive("mass_kg", std::nullopt, "kg", "total mass of the species"),
-           positive("count", std::nullopt, "", "number of particles (instead of mass_kg)"),
-           real("filling", std::nullopt, "", 0.0, 1.0,
-                "fraction of the chamber's volume free of the stirrer that the species fills in "
-                "bulk (instead of mass_kg or count): mass = filling * free volume * "
-                "bulk_solid_fraction * density_kg_m3"),
-           real("bulk_solid_fraction", 0.6, "", 0.3, 0.74,
-                "solid fraction of the species' bed, bulk density / density (beads settle at "
-                "about 0.6)"),
-       },
-       "a kind of particle in the charge"});
-  s.push_back(material_table());
-  s.push_back(contact_table());
-  s.push_back(contact_pair_table());
-  s.push_back(
-      {"run",
-       false,
-       {
-           other("mode", OptionType::choice, std::string("demo"), "",
-                 "demo (short spin-up and sampling) or actual (the study's lengths)",
-                 {"demo", "actual"}),
-           threads_option(),
-           integer("seed", 1, 0, 1e15, "random seed of the fill"),
-           gravity_option(),
-           positive("time_step_s", std::nullopt, "s",
-                    "time step (default: the 20-steps-per-contact rule; a larger step is "
-                    "refused)"),
-           positive("neighbor_skin_m", std::nullopt, "m",
-                    "Verlet skin (default: 0.4 x the smallest radius)"),
-           positive("max_impact_speed_m_s", std::nullopt, "m/s",
-                    "Hertz law: largest impact speed (default: twice the tip speed)"),
-           positive("settle_kinetic_J", std::nullopt, "J",
-                    "settled when the mean kinetic energy per particle is below this "
-                    "(default: that of the mean bead at 1 cm/s)"),
-           positive("settle_max_s", 2.0, "s", "longest settling allowed"),
-           other("preparation", OptionType::choice, std::string("soft"), "",
-                 "soft: settle and stir at a softened stiffness with a longer step, then "
-                 "raise it to the case's before the spin-up; full: all at the case's",
-                 {"soft", "full"}),
-           real("soft_stiffness_factor", std::nullopt, "", 0.0, 1.0,
-                "the soft stiffness / the case's (default: from soft_overlap_fraction, "
-                "at least 1/256)",
-                true),
-           real("soft_overlap_fraction", 0.05, "", 0.0, 0.5,
-                "the deepest overlap of an impact at the tip speed at the soft "
-                "stiffness, as a fraction of the smallest radius",
-                true),
-           real("soft_spin_up_revolutions", std::nullopt, "", 0.0, 1e6,
-                "revolutions stirred at the soft stiffness (default 3)"),
-           real("soft_spin_up_s", std::nullopt, "s", 0.0, 1e6,
-                "or seconds stirred at the soft stiffness"),
-           integer("rise_steps", 400, 1, 1e7,
-                   "the least steps at each stiffness (x4 each) of the rise from the soft one"),
-           real("rise_revolutions", std::nullopt, "", 0.0, 1e6,
-                "revolutions stirred in the whole rise, the same number of steps at "
-                "each stiffness (at least rise_steps; default 1)"),
-           real("rise_s", std::nullopt, "s", 0.0, 1e6, "or seconds stirred in the whole rise"),
-           real("spin_up_revolutions", std::nullopt, "", 0.0, 1e6,
-                "a fixed spin-up before sampling, in revolutions (default: until the "
-                "power has settled)"),
-           real("spin_up_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
-           real("min_spin_up_revolutions", std::nullopt, "", 0.0, 1e6,
-                "the least spin-up when it ends on the settled power (default 0.5)"),
-           real("min_spin_up_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
-           real("max_spin_up_revolutions", std::nullopt, "", 0.0, 1e6,
-                "the most spin-up (default: demo 2, actual 10)"),
-           real("max_spin_up_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
-           real("sampling_revolutions", std::nullopt, "", 0.0, 1e7,
-                "a fixed sampling window, in revolutions (default: until the power's "
-                "standard error reaches target_sem_rel)"),
-           real("sampling_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
-           real("target_sem_rel", 0.02, "", 0.0, 1.0,
-                "sampling ends when the standard error of the mean power is this "
-                "fraction of the mean (0: at the most)"),
-           other("window_from_settled_spin_up", OptionType::boolean, true, "",
-                 "where the spin-up ends on the settled power and the sampling on its standard "
-                 "error, the sampling window starts where MSER-5 cut the spin-up's power "
-                 "series, not at the spin-up's end"),
-           real("min_sampling_revolutions", std::nullopt, "", 0.0, 1e7,
-                "the least sampling (default 1, and at least 32 power intervals)"),
-           real("min_sampling_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
-           real("max_sampling_revolutions", std::nullopt, "", 0.0, 1e7,
-                "the most sampling (default: demo 8, actual 40)"),
-           real("max_sampling_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
-       },
-       "the stages: fill, settle, spin-up, sampling"});
-  s.push_back({"output",
-               false,
-               {
-                   other("directory", OptionType::text, std::nullopt, "",
-                         "run directory (relative to the working directory; --out overrides it; "
-                         "default: runs/<case name>)"),
-                   positive("power_interval_s", std::nullopt, "s",
-                            "interval of the rows of power.csv (default: 1/32 revolution)"),
-                   other("spectrum_classes", OptionType::choice, std::string("log"), "",
-                         "energy classes of spectra.csv: log (per decade) or linear (of width "
-                         "class_width_J)",
-                         {"log", "linear"}),
-                   positive("classes_per_decade", 5.0, "", "log classes per decade"),
-                   positive("class_width_J", 0.05, "J",
-                            "width of linear classes (the legacy energy scale)"),
-                   positive("frame_interval_s", std::nullopt, "s",
-                            "interval of the ParaView frames, frames/*.vtu and the stirrer's "
-                            "and chamber's *.vtp in frames.pvd (default: none)"),
-                   other("frame_stages", OptionType::choice_list,
-                         std::vector<std::string>{"sampling"}, "", "the stages that write frames",
-                         {"settle", "soft_spin_up", "rise", "spin_up", "sampling"}),
-                   positive("frame_warning_GB", 2.0, "GB",
-                            "check and run warn when the frames would take more"),
-                   other("figures", OptionType::boolean, true, "",
-                         "draw the run's figures (power, spectra, ledger, the field and wear "
-                         "maps) as PNG and SVG beside their data (matplotlib)"),
-                   real("checkpoint_interval_min", 10.0, "min", 0.0, 1e6,
-                        "wall time between checkpoints (checkpoint.bin; also at each stage's "
-                        "end and when stopped; 0: only then)"),
-               },
-               "what the run directory records"});
-  s.push_back(
-      {"fields",
-       false,
-       {
-           other("record", OptionType::boolean, false, "",
-                 "record the fields of the sampling window (fields/*.vtr, *.csv, *.png)"),
-           positive("cell_r_m", std::nullopt, "m",
-                    "radial cell size (default: the chamber radius / 15)"),
-           positive("cell_z_m", std::nullopt, "m", "axial cell size (default: as cell_r_m)"),
-           integer("theta_cells", 1, 1, 3600,
-                   "cells around the axis in the lab frame (1: averaged around the axis)"),
-           integer("stirrer_theta_cells", 36, 1, 3600,
-                   "cells around the axis in the stirrer's frame (theta from pin 1)"),
-           other("kernel", OptionType::choice, std::string("bins"), "",
-                 "bins (each contact's energy in the cell of its contact point, each bead in "
-                 "its centre's cell) or gaussian (coarse graining: spread with a Gaussian)",
-                 {"bins", "gaussian"}),
-           positive("kernel_width_m", std::nullopt, "m",
-                    "width w of the Gaussian (cut at 3 w; default: the largest bead radius)"),
-           positive("state_interval_s", std::nullopt, "s",
-                    "interval of the particle samples (solid fraction, velocity, granular "
-                    "temperature; default: 10 durations of the shortest contact)"),
-           positive("placement_interval_s", std::nullopt, "s",
-                    "how often each open contact's energy since it was last placed is placed at "
-                    "its contact point, for the fields and the wear maps (and when it ends; "
-                    "default: the time in which the stirrer's tips move a twentieth of the "
-                    "finest cell, 1 to 100 time steps; rounded to whole steps)"),
-       },
-       "time-averaged fields: dissipation by channel and kind, collisions, solid fraction, "
-       "velocity, granular temperature"});
-  s.push_back(
-      {"wear",
-       false,
-       {
-           other("record", OptionType::boolean, false, "",
-                 "record bead wear (wear/beads.csv, classes.csv) and surface maps "
-                 "(surfaces/*.vtp, *.csv, *.png)"),
-           positive("surface_cell_m", std::nullopt, "m",
-                    "surface map cell size along a surface (default: the pin diameter / 2)"),
-           integer("around_cells", 24, 1, 3600, "surface map cells around an axis"),
-           real("shear_impact_threshold_J", 0.0, "J", 0.0, inf,
-                "shear impact energies at or below this are left out of the shear impact "
-                "model's sum"),
-       },
-       "bead wear sums and wear maps of the surfaces, over the sampling window"});
-  s.push_back(slurry_table(CaseKind::mill));
-  return s;
+    t.options.push_back(std::move(o));
+  return t;
+}
+
+// [[species]]: a kind of particle in the charge.
+TableSpec species_table() {
+  return {
+      "species",
+      true,
+      {
+          other("name", OptionType::text, std::nullopt, "", "name (also its material's name)"),
+          other("role", OptionType::choice, std::string("media"), "",
+                "grinding media, or feed (the material being ground)", {"media", "feed"}),
+          required(positive("density_kg_m3", std::nullopt, "kg/m3", "particle density")),
+          positive("youngs_modulus_Pa", std::nullopt, "Pa", "Young's modulus (Hertz law)"),
+          real("poisson_ratio", std::nullopt, "", -1.0, 0.5, "Poisson ratio (Hertz law)", true),
+          hardness_option(),
+          archard_option(),
+          list("diameter_range_m", "m", "diameters uniformly distributed in [smallest, largest]"),
+          list("diameters_m", "m", "listed diameters, e.g. [0.004, 0.005, 0.006]"),
+          list("mass_fractions", "",
+               "mass fraction of each listed diameter (default: equal masses)"),
+          positive("mass_kg", std::nullopt, "kg", "total mass of the species"),
+          positive("count", std::nullopt, "", "number of particles (instead of mass_kg)"),
+          real("filling", std::nullopt, "", 0.0, 1.0,
+               "fraction of the chamber's volume free of the stirrer that the species fills in "
+               "bulk (instead of mass_kg or count): mass = filling * free volume * "
+               "bulk_solid_fraction * density_kg_m3"),
+          real("bulk_solid_fraction", 0.6, "", 0.3, 0.74,
+               "solid fraction of the species' bed, bulk density / density (beads settle at "
+               "about 0.6)"),
+      },
+      "a kind of particle in the charge"};
+}
+
+// [run] of a mill.
+TableSpec mill_run_table() {
+  return {"run",
+          false,
+          {
+              other("mode", OptionType::choice, std::string("demo"), "",
+                    "demo (short spin-up and sampling) or actual (the study's lengths)",
+                    {"demo", "actual"}),
+              threads_option(),
+              integer("seed", 1, 0, 1e15, "random seed of the fill"),
+              gravity_option(),
+              positive("time_step_s", std::nullopt, "s",
+                       "time step (default: the 20-steps-per-contact rule; a larger step is "
+                       "refused)"),
+              positive("neighbor_skin_m", std::nullopt, "m",
+                       "Verlet skin (default: 0.4 x the smallest radius)"),
+              positive("max_impact_speed_m_s", std::nullopt, "m/s",
+                       "Hertz law: largest impact speed (default: twice the tip speed)"),
+              positive("settle_kinetic_J", std::nullopt, "J",
+                       "settled when the mean kinetic energy per particle is below this "
+                       "(default: that of the mean bead at 1 cm/s)"),
+              positive("settle_max_s", 2.0, "s", "longest settling allowed"),
+              other("preparation", OptionType::choice, std::string("soft"), "",
+                    "soft: settle and stir at a softened stiffness with a longer step, then "
+                    "raise it to the case's before the spin-up; full: all at the case's",
+                    {"soft", "full"}),
+              real("soft_stiffness_factor", std::nullopt, "", 0.0, 1.0,
+                   "the soft stiffness / the case's (default: from soft_overlap_fraction, "
+                   "at least 1/256)",
+                   true),
+              real("soft_overlap_fraction", 0.05, "", 0.0, 0.5,
+                   "the deepest overlap of an impact at the tip speed at the soft "
+                   "stiffness, as a fraction of the smallest radius",
+                   true),
+              real("soft_spin_up_revolutions", std::nullopt, "", 0.0, 1e6,
+                   "revolutions stirred at the soft stiffness (default 3)"),
+              real("soft_spin_up_s", std::nullopt, "s", 0.0, 1e6,
+                   "or seconds stirred at the soft stiffness"),
+              integer("rise_steps", 400, 1, 1e7,
+                      "the least steps at each stiffness (x4 each) of the rise from the soft one"),
+              real("rise_revolutions", std::nullopt, "", 0.0, 1e6,
+                   "revolutions stirred in the whole rise, the same number of steps at "
+                   "each stiffness (at least rise_steps; default 1)"),
+              real("rise_s", std::nullopt, "s", 0.0, 1e6, "or seconds stirred in the whole rise"),
+              real("spin_up_revolutions", std::nullopt, "", 0.0, 1e6,
+                   "a fixed spin-up before sampling, in revolutions (default: until the "
+                   "power has settled)"),
+              real("spin_up_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
+              real("min_spin_up_revolutions", std::nullopt, "", 0.0, 1e6,
+                   "the least spin-up when it ends on the settled power (default 0.5)"),
+              real("min_spin_up_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
+              real("max_spin_up_revolutions", std::nullopt, "", 0.0, 1e6,
+                   "the most spin-up (default: demo 2, actual 10)"),
+              real("max_spin_up_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
+              real("sampling_revolutions", std::nullopt, "", 0.0, 1e7,
+                   "a fixed sampling window, in revolutions (default: until the power's "
+                   "standard error reaches target_sem_rel)"),
+              real("sampling_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
+              real("target_sem_rel", 0.02, "", 0.0, 1.0,
+                   "sampling ends when the standard error of the mean power is this "
+                   "fraction of the mean (0: at the most)"),
+              other("window_from_settled_spin_up", OptionType::boolean, true, "",
+                    "where the spin-up ends on the settled power and the sampling on its standard "
+                    "error, the sampling window starts where MSER-5 cut the spin-up's power "
+                    "series, not at the spin-up's end"),
+              real("min_sampling_revolutions", std::nullopt, "", 0.0, 1e7,
+                   "the least sampling (default 1, and at least 32 power intervals)"),
+              real("min_sampling_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
+              real("max_sampling_revolutions", std::nullopt, "", 0.0, 1e7,
+                   "the most sampling (default: demo 8, actual 40)"),
+              real("max_sampling_s", std::nullopt, "s", 0.0, 1e6, "or in seconds"),
+          },
+          "the stages: fill, settle, spin-up, sampling"};
+}
+
+// [output] of a mill.
+TableSpec mill_output_table() {
+  return {
+      "output",
+      false,
+      {
+          other("directory", OptionType::text, std::nullopt, "",
+                "run directory (relative to the working directory; --out overrides it; "
+                "default: runs/<case name>)"),
+          positive("power_interval_s", std::nullopt, "s",
+                   "interval of the rows of power.csv (default: 1/32 revolution)"),
+          other("spectrum_classes", OptionType::choice, std::string("log"), "",
+                "energy classes of spectra.csv: log (per decade) or linear (of width "
+                "class_width_J)",
+                {"log", "linear"}),
+          positive("classes_per_decade", 5.0, "", "log classes per decade"),
+          positive("class_width_J", 0.05, "J", "width of linear classes (the legacy energy scale)"),
+          positive("frame_interval_s", std::nullopt, "s",
+                   "interval of the ParaView frames, frames/*.vtu and the stirrer's "
+                   "and chamber's *.vtp in frames.pvd (default: none)"),
+          other("frame_stages", OptionType::choice_list, std::vector<std::string>{"sampling"}, "",
+                "the stages that write frames",
+                {"settle", "soft_spin_up", "rise", "spin_up", "sampling"}),
+          positive("frame_warning_GB", 2.0, "GB",
+                   "check and run warn when the frames would take more"),
+          other("figures", OptionType::boolean, true, "",
+                "draw the run's figures (power, spectra, ledger, the field and wear "
+                "maps) as PNG and SVG beside their data (matplotlib)"),
+          real("checkpoint_interval_min", 10.0, "min", 0.0, 1e6,
+               "wall time between checkpoints (checkpoint.bin; also at each stage's "
+               "end and when stopped; 0: only then)"),
+      },
+      "what the run directory records"};
+}
+
+// [fields]: the fields recorded over the sampling window.
+TableSpec fields_table() {
+  return {"fields",
+          false,
+          {
+              other("record", OptionType::boolean, false, "",
+                    "record the fields of the sampling window (fields/*.vtr, *.csv, *.png)"),
+              positive("cell_r_m", std::nullopt, "m",
+                       "radial cell size (default: the chamber radius / 15)"),
+              positive("cell_z_m", std::nullopt, "m", "axial cell size (default: as cell_r_m)"),
+              integer("theta_cells", 1, 1, 3600,
+                      "cells around the axis in the lab frame (1: averaged around the axis)"),
+              integer("stirrer_theta_cells", 36, 1, 3600,
+                      "cells around the axis in the stirrer's frame (theta from pin 1)"),
+              other("kernel", OptionType::choice, std::string("bins"), "",
+                    "bins (each contact's energy in the cell of its contact point, each bead in "
+                    "its centre's cell) or gaussian (coarse graining: spread with a Gaussian)",
+                    {"bins", "gaussian"}),
+              positive("kernel_width_m", std::nullopt, "m",
+                       "width w of the Gaussian (cut at 3 w; default: the largest bead radius)"),
+              positive("state_interval_s", std::nullopt, "s",
+                       "interval of the particle samples (solid fraction, velocity, granular "
+                       "temperature; default: 10 durations of the shortest contact)"),
+              positive("placement_interval_s", std::nullopt, "s",
+                       "how often each open contact's energy since it was last placed is placed at "
+                       "its contact point, for the fields and the wear maps (and when it ends; "
+                       "default: the time in which the stirrer's tips move a twentieth of the "
+                       "finest cell, 1 to 100 time steps; rounded to whole steps)"),
+          },
+          "time-averaged fields: dissipation by channel and kind, collisions, solid fraction, "
+          "velocity, granular temperature"};
+}
+
+// [wear]: the bead wear recorded over the sampling window.
+TableSpec wear_table() {
+  return {"wear",
+          false,
+          {
+              other("record", OptionType::boolean, false, "",
+                    "record bead wear (wear/beads.csv, classes.csv) and surface maps "
+                    "(surfaces/*.vtp, *.csv, *.png)"),
+              positive("surface_cell_m", std::nullopt, "m",
+                       "surface map cell size along a surface (default: the pin diameter / 2)"),
+              integer("around_cells", 24, 1, 3600, "surface map cells around an axis"),
+              real("shear_impact_threshold_J", 0.0, "J", 0.0, inf,
+                   "shear impact energies at or below this are left out of the shear impact "
+                   "model's sum"),
+          },
+          "bead wear sums and wear maps of the surfaces, over the sampling window"};
+}
+
+std::vector<TableSpec> mill_schema() {
+  return {mill_table(),
+          stirrer_table(),
+          species_table(),
+          material_table(),
+          contact_table(),
+          contact_pair_table(),
+          mill_run_table(),
+          mill_output_table(),
+          fields_table(),
+          wear_table(),
+          slurry_table(CaseKind::mill)};
 }
 
 }  // namespace
