@@ -16,20 +16,24 @@
 //                          when the last kick did not (the pass waits for every thread's)
 //   set_body_forces(p, lo, hi, force, torque)
 //                          a chunk's body forces, where the last kick did not set them
-//   pair_points(), pair_reach_m(), pair_terms(pairs, dt, terms, spill)
+//   pair_points(), pair_reach_m(), pair_terms(pairs, lo, hi, dt, terms, spill)
 //                          the pairs apart by less than its reach, gathered with the contacts
-//                          (engine/contact_pass.hpp), and their forces
-//   wall_term(p, i, s, q, group, dt, terms)
+//                          (engine/contact_pass.hpp), and their forces (spill: onto a partner
+//                          of another chunk); none where pair_points() is null
+//   wall_term(p, i, s, q, group, group_index, dt, terms)
 //                          a particle apart from a shape by less than its reach
 //   kick(chunk, lo, hi, dt, drift_next, half_skin2, arrays, sums)
 //                          the closing half kick of a chunk with its energies, and the next
 //                          step's half kick and drift, its body forces set for it
 //   end_pass(drift_next)   once per pass, after the threads
 //   merge(ledger)          the energies that belong to this step but were made in the last
-//   opening(...)           the half kick and drift of a step that no pass made (the first)
+//   begin_opening(), opening(sums, p, i, drifted, dt), end_opening(thread, sums),
+//   finish_opening()       the energies of the half kick and drift of a step that no pass made
+//                          (the first, or one after particles came or went), by thread
 //   remove(i)              particle i taken out of the run (its arrays follow the store's)
 //   body_force_N(p, i, dt) the body force on a particle, for the analyzers
 //   save(out), load(in, ...) its state in a checkpoint, in a section of its own
+//   memory_bytes()         what its arrays hold
 //
 // Its energy goes into the ledger's channels (contact/energy_channels.hpp) that it names in
 // `kChannels`, and its potential into the ledger's gravitational store. Its input is checked
@@ -102,7 +106,10 @@ concept Coupling = requires(C& c, const C& cc, const ParticleStore& p, std::size
   { cc.points_due() } -> std::same_as<bool>;
   c.make_points(p, i, i, dt);
   c.set_body_forces(p, i, i, static_cast<Vec3*>(nullptr), static_cast<Vec3*>(nullptr));
+  c.begin_opening();
   c.opening(std::declval<typename C::OpeningSums&>(), p, i, std::declval<const Drifted&>(), dt);
+  c.end_opening(i, std::declval<const typename C::OpeningSums&>());
+  c.finish_opening();
   { cc.pair_points() } -> std::same_as<const PairPoint*>;
   { cc.pair_reach_m() } -> std::same_as<double>;
   { c.kick(i, i, i, dt, true, dt, a, ledger) } -> std::same_as<KickSums>;
@@ -112,6 +119,7 @@ concept Coupling = requires(C& c, const C& cc, const ParticleStore& p, std::size
   { cc.body_force_N(p, i, dt) } -> std::same_as<Vec3>;
   cc.save(w);
   c.load(r, p.size(), true, preset);
+  { cc.memory_bytes() } -> std::same_as<std::size_t>;
 };
 
 // A coupling's section of a checkpoint: its name, its length, then what `write(out)` puts.
