@@ -410,6 +410,17 @@ ContactEvent Simulation::open_pair_event(const ContactState& st, std::size_t i,
   return ev;
 }
 
+ContactEvent Simulation::open_wall_event(const ContactState& st, std::size_t i,
+                                         std::uint32_t e) const {
+  const std::uint16_t s = lists_.wall_shape[e];
+  ContactEvent ev;
+  fill_open_event(st, time_s_, ev);
+  name_bead_shape(ev, particles_, i, s,
+                  placed_shapes_[s].moves() ? ContactKind::bead_stirrer : ContactKind::bead_wall,
+                  setup_.shapes[s].material);
+  return ev;
+}
+
 void Simulation::forces_and_kick(double dt, bool drift_next) {
   with_coupling(coupling_, [&](auto& coupling) {
     with_normal_law(law_,
@@ -639,14 +650,7 @@ void Simulation::close_open_contacts() {
         step_events_.push_back(open_pair_event(pools_.state(slot), i, j));
       },
       [&](std::uint32_t slot, std::size_t i, std::uint32_t e) {
-        const std::uint16_t s = lists_.wall_shape[e];
-        ContactEvent ev;
-        fill_open_event(pools_.state(slot), time_s_, ev);
-        name_bead_shape(
-            ev, particles_, i, s,
-            placed_shapes_[s].moves() ? ContactKind::bead_stirrer : ContactKind::bead_wall,
-            setup_.shapes[s].material);
-        step_events_.push_back(ev);
+        step_events_.push_back(open_wall_event(pools_.state(slot), i, e));
       });
 }
 
@@ -675,17 +679,11 @@ void Simulation::remove_particle(std::uint32_t id) {
     for (std::uint32_t e = lists_.wall_offset[i]; e < lists_.wall_offset[i + 1]; ++e) {
       std::uint32_t& slot = lists_.wall_slot[e];
       if (slot == kNoContact) continue;
-      const std::uint16_t s = lists_.wall_shape[e];
+      const ContactState& st = pools_.state(slot);
       if (records)
-        place_energy(step_increments_, wall_point(i, e), pools_.state(slot).event.energy_J,
-                     pools_.state(slot).event.archard_N_m, pools_.record(slot));
-      ContactEvent ev;
-      fill_open_event(pools_.state(slot), time_s_, ev);
-      name_bead_shape(
-          ev, particles_, i, s,
-          placed_shapes_[s].moves() ? ContactKind::bead_stirrer : ContactKind::bead_wall,
-          setup_.shapes[s].material);
-      step_events_.push_back(ev);
+        place_energy(step_increments_, wall_point(i, e), st.event.energy_J, st.event.archard_N_m,
+                     pools_.record(slot));
+      step_events_.push_back(open_wall_event(st, i, e));
       slot = kNoContact;
     }
     drop_particle(lists_, i);

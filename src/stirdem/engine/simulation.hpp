@@ -166,6 +166,8 @@ class Simulation {
   double list_skin_m() const;
   // Event of a pair contact that is still open (its pair left the list, or the run ends).
   ContactEvent open_pair_event(const ContactState& st, std::size_t i, std::size_t j) const;
+  // ... and of particle i's contact through wall entry e.
+  ContactEvent open_wall_event(const ContactState& st, std::size_t i, std::uint32_t e) const;
   // An increment's point and bodies for the contact of particles i and j, or of i and shape s,
   // at the current positions.
   ContactIncrement pair_point(std::size_t i, std::size_t j) const;
