@@ -63,7 +63,9 @@ stirdem_layer(dynamics
           stirdem/dynamics/swirl_table.cpp
   LINKS stirdem::contact)
 # (scene/ is headers only: plain values)
-stirdem_layer(fluid SOURCES stirdem/fluid/annulus_flow.cpp LINKS stirdem::bodies)
+stirdem_layer(fluid
+  SOURCES stirdem/fluid/annulus_flow.cpp stirdem/fluid/bead_field.cpp stirdem/fluid/solid_cover.cpp
+  LINKS stirdem::bodies)
 target_link_libraries(stirdem_fluid PRIVATE Eigen3::Eigen)
 stirdem_layer(coupling
   SOURCES stirdem/coupling/assumed_slurry.cpp stirdem/coupling/couplings.cpp
