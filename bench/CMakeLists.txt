@@ -1,6 +1,9 @@
 add_executable(stirdem-bench-box micro/box_benchmark.cpp)
 target_link_libraries(stirdem-bench-box PRIVATE stirdem::app benchmark::benchmark stirdem_warnings)
 
+add_executable(stirdem-bench-fluid micro/fluid_benchmark.cpp)
+target_link_libraries(stirdem-bench-fluid PRIVATE stirdem::model benchmark::benchmark stirdem_warnings)
+
 add_executable(stirdem-bench mill/mill_benchmark.cpp)
 target_link_libraries(stirdem-bench PRIVATE stirdem::app CLI11::CLI11 stirdem_warnings)
 target_compile_definitions(stirdem-bench PRIVATE STIRDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -102,7 +102,7 @@ concept Coupling = requires(C& c, const C& cc, const ParticleStore& p, std::size
                             const KickArrays& a) {
   { C::kName } -> std::convertible_to<std::string_view>;
   { cc.reach_m() } -> std::same_as<double>;
-  c.begin_pass(PassStart{p});
+  c.begin_pass(std::declval<const PassStart&>());
   { cc.points_due() } -> std::same_as<bool>;
   c.make_points(p, i, i, dt);
   c.set_body_forces(p, i, i, static_cast<Vec3*>(nullptr), static_cast<Vec3*>(nullptr));
