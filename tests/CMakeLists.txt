@@ -29,7 +29,7 @@ function(stirdem_add_test source)
 endfunction()
 
 # The executables whose tests run simulations on two threads; every other test runs one.
-set(two_thread_tests threads_test run_examples_test increments_test regression_test sweep_test
+set(two_thread_tests threads_test run_examples_test increments_test removal_test regression_test sweep_test
     calibrate_test resume_threads_test)
 
 # The folders whose tests are built: all of them, or fewer (the sanitizer build takes unit and
