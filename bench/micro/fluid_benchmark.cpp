@@ -18,6 +18,7 @@
 #include "stirdem/fluid/annulus_flow.hpp"
 #include "stirdem/fluid/bead_field.hpp"
 #include "stirdem/fluid/solid_cover.hpp"
+#include "stirdem/fluid/turning_cover.hpp"
 
 namespace stirdem {
 namespace {
@@ -66,10 +67,9 @@ void BM_MapBeads(benchmark::State& state) {
 BENCHMARK(BM_MapBeads)->Unit(benchmark::kMillisecond);
 
 // The four pins of the lab's stirrer (17 mm across, 120 mm through the axis) at one angle.
-void BM_PinCover(benchmark::State& state) {
-  const AnnulusGrid grid(lab_chamber(12, 48, 24));
-  const double pin_r = 0.0085;
-  const auto distance = [&](const Vec3& x) {
+SignedDistance lab_pins() {
+  return [](const Vec3& x) {
+    const double pin_r = 0.0085;
     double d = 1e9;
     for (int k = 0; k < 4; ++k) {
       const double a = k * pi / 2.0, z = 0.02 + 0.02 * k;
@@ -80,10 +80,27 @@ void BM_PinCover(benchmark::State& state) {
     }
     return d;
   };
+}
+
+// Sampled afresh.
+void BM_PinCover(benchmark::State& state) {
+  const AnnulusGrid grid(lab_chamber(12, 48, 24));
   const auto velocity = [](const Vec3& x) { return Vec3{-42.3 * x.y, 42.3 * x.x, 0.0}; };
-  for (auto _ : state) benchmark::DoNotOptimize(cover_faces(grid, distance, velocity));
+  for (auto _ : state) benchmark::DoNotOptimize(cover_faces(grid, lab_pins(), velocity));
 }
 BENCHMARK(BM_PinCover)->Unit(benchmark::kMillisecond);
+
+// The same pins sampled once and turned (TurningCover): what each coupling pays.
+void BM_PinCoverTurned(benchmark::State& state) {
+  const AnnulusGrid grid(lab_chamber(12, 48, 24));
+  const TurningCover turning(grid, lab_pins());
+  double angle = 0.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(turning.at(angle, 42.3));
+    angle += 0.01;
+  }
+}
+BENCHMARK(BM_PinCoverTurned)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace stirdem
