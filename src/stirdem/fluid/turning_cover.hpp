@@ -6,8 +6,7 @@
 // turned by a whole number k of cells is the cover at angle 0 moved k cells along theta (each
 // face's sub-boxes are those of the face k cells back, turned); between two whole turns each
 // fraction is blended linearly, as the smoothed step makes a surface's crossing of a cell move
-// it. Sampling the pins of the lab's stirrer costs about 15 fluid steps (docs/performance.md);
-// turned, their cover costs a pass over the faces.
+// it. Sampling costs many fluid steps, a turn a pass over the faces (docs/performance.md).
 //
 // The body's velocity at a face is that of its turning, omega x r: omega r along theta, nothing
 // along r or z.
