@@ -222,54 +222,70 @@ double BeadField::solid_volume_m3() const {
   return sum;
 }
 
+// Each velocity face a bead's momentum weights reach, with its weight: f(face, kind, weight,
+// i), i the face's radial index (a theta-face's weight is still to be divided by its radius).
+// The spreading of forces and the reading of velocities both walk it, so that they are each
+// other's transpose.
+template <class F>
+void BeadField::for_each_momentum_face(const Stencil& s, F&& f) const {
+  const AnnulusGrid& g = grid_;
+  for (std::size_t kk = 0; kk < s.z_cell.index.size(); ++kk) {
+    const int k = s.z_cell.index[kk];
+    const double wk = s.z_cell.weight[kk];
+    for (std::size_t jj = 0; jj < s.theta_cell.index.size(); ++jj) {
+      const int j = s.theta_cell.index[jj];
+      const double wjk = wk * s.theta_cell.weight[jj];
+      for (std::size_t ii = 0; ii < s.r_face_momentum.index.size(); ++ii) {
+        const int i = s.r_face_momentum.index[ii];
+        f(g.r_face(i, j, k), FaceKind::r, wjk * s.r_face_momentum.weight[ii], i);
+      }
+    }
+    for (std::size_t jj = 0; jj < s.theta_face.index.size(); ++jj) {
+      const int j = s.theta_face.index[jj];
+      const double wjk = wk * s.theta_face.weight[jj];
+      for (std::size_t ii = 0; ii < s.r_cell.index.size(); ++ii) {
+        const int i = s.r_cell.index[ii];
+        f(g.theta_face(i, j, k), FaceKind::theta, wjk * s.r_cell.weight[ii], i);
+      }
+    }
+  }
+  for (std::size_t kk = 0; kk < s.z_face_momentum.index.size(); ++kk) {
+    const int k = s.z_face_momentum.index[kk];
+    const double wk = s.z_face_momentum.weight[kk];
+    for (std::size_t jj = 0; jj < s.theta_cell.index.size(); ++jj) {
+      const int j = s.theta_cell.index[jj];
+      const double wjk = wk * s.theta_cell.weight[jj];
+      for (std::size_t ii = 0; ii < s.r_cell.index.size(); ++ii) {
+        const int i = s.r_cell.index[ii];
+        f(g.z_face(i, j, k), FaceKind::z, wjk * s.r_cell.weight[ii], i);
+      }
+    }
+  }
+}
+
 void BeadField::add_reaction_forces_N(std::span<const Vec3> force_on_bead_N,
                                       std::span<double> face_force_N) const {
   if (force_on_bead_N.size() != bead_.size() ||
       face_force_N.size() != static_cast<std::size_t>(grid_.face_count())) {
     throw std::invalid_argument("BeadField::add_reaction_forces_N: wrong sizes");
   }
-  const AnnulusGrid& g = grid_;
   Stencil s;
   for (std::size_t b = 0; b < bead_.size(); ++b) {
     const Bead& bead = bead_[b];
     stencil(bead.at, s);
     const Vec3& F = force_on_bead_N[b];
-    // The bead's force in its own cylindrical components, negated: the fluid's share.
+    // The bead's force in its own cylindrical components, negated: the fluid's share; its
+    // azimuthal part as the torque kept (face f takes w_f T / r_f).
     const double f_r = -(F.x * bead.cos_theta + F.y * bead.sin_theta);
     const double torque_N_m = -bead.at.r_m * (-F.x * bead.sin_theta + F.y * bead.cos_theta);
-    for (std::size_t kk = 0; kk < s.z_cell.index.size(); ++kk) {
-      const int k = s.z_cell.index[kk];
-      const double wk = s.z_cell.weight[kk];
-      for (std::size_t jj = 0; jj < s.theta_cell.index.size(); ++jj) {
-        const int j = s.theta_cell.index[jj];
-        const double wjk = wk * s.theta_cell.weight[jj];
-        for (std::size_t ii = 0; ii < s.r_face_momentum.index.size(); ++ii) {
-          face_force_N[g.r_face(s.r_face_momentum.index[ii], j, k)] +=
-              wjk * s.r_face_momentum.weight[ii] * f_r;
-        }
-      }
-      // The torque kept: face f takes w_f T / r_f.
-      for (std::size_t jj = 0; jj < s.theta_face.index.size(); ++jj) {
-        const int j = s.theta_face.index[jj];
-        const double wjk = wk * s.theta_face.weight[jj];
-        for (std::size_t ii = 0; ii < s.r_cell.index.size(); ++ii) {
-          const int i = s.r_cell.index[ii];
-          face_force_N[g.theta_face(i, j, k)] +=
-              wjk * s.r_cell.weight[ii] * torque_N_m / g.r_centre_m(i);
-        }
-      }
-    }
-    for (std::size_t kk = 0; kk < s.z_face_momentum.index.size(); ++kk) {
-      const int k = s.z_face_momentum.index[kk];
-      const double wk = s.z_face_momentum.weight[kk];
-      for (std::size_t jj = 0; jj < s.theta_cell.index.size(); ++jj) {
-        const int j = s.theta_cell.index[jj];
-        const double wjk = wk * s.theta_cell.weight[jj];
-        for (std::size_t ii = 0; ii < s.r_cell.index.size(); ++ii) {
-          face_force_N[g.z_face(s.r_cell.index[ii], j, k)] -= wjk * s.r_cell.weight[ii] * F.z;
-        }
-      }
-    }
+    for_each_momentum_face(s, [&](int face, FaceKind kind, double w, int i) {
+      if (kind == FaceKind::r)
+        face_force_N[face] += w * f_r;
+      else if (kind == FaceKind::theta)
+        face_force_N[face] += w * torque_N_m / grid_.r_centre_m(i);
+      else
+        face_force_N[face] -= w * F.z;
+    });
   }
 }
 
@@ -279,45 +295,20 @@ void BeadField::fluid_velocity_at_beads(std::span<const double> face_velocity_m_
       face_velocity_m_s.size() != static_cast<std::size_t>(grid_.face_count())) {
     throw std::invalid_argument("BeadField::fluid_velocity_at_beads: wrong sizes");
   }
-  const AnnulusGrid& g = grid_;
   Stencil s;
   for (std::size_t b = 0; b < bead_.size(); ++b) {
     const Bead& bead = bead_[b];
     stencil(bead.at, s);
+    // (The angular velocity u_theta / r: the transpose of the torque's spreading.)
     double u_r = 0.0, omega_rad_s = 0.0, u_z = 0.0;
-    for (std::size_t kk = 0; kk < s.z_cell.index.size(); ++kk) {
-      const int k = s.z_cell.index[kk];
-      const double wk = s.z_cell.weight[kk];
-      for (std::size_t jj = 0; jj < s.theta_cell.index.size(); ++jj) {
-        const int j = s.theta_cell.index[jj];
-        const double wjk = wk * s.theta_cell.weight[jj];
-        for (std::size_t ii = 0; ii < s.r_face_momentum.index.size(); ++ii) {
-          u_r += wjk * s.r_face_momentum.weight[ii] *
-                 face_velocity_m_s[g.r_face(s.r_face_momentum.index[ii], j, k)];
-        }
-      }
-      // The angular velocity u_theta / r, the transpose of the torque's spreading.
-      for (std::size_t jj = 0; jj < s.theta_face.index.size(); ++jj) {
-        const int j = s.theta_face.index[jj];
-        const double wjk = wk * s.theta_face.weight[jj];
-        for (std::size_t ii = 0; ii < s.r_cell.index.size(); ++ii) {
-          const int i = s.r_cell.index[ii];
-          omega_rad_s += wjk * s.r_cell.weight[ii] * face_velocity_m_s[g.theta_face(i, j, k)] /
-                         g.r_centre_m(i);
-        }
-      }
-    }
-    for (std::size_t kk = 0; kk < s.z_face_momentum.index.size(); ++kk) {
-      const int k = s.z_face_momentum.index[kk];
-      const double wk = s.z_face_momentum.weight[kk];
-      for (std::size_t jj = 0; jj < s.theta_cell.index.size(); ++jj) {
-        const int j = s.theta_cell.index[jj];
-        const double wjk = wk * s.theta_cell.weight[jj];
-        for (std::size_t ii = 0; ii < s.r_cell.index.size(); ++ii) {
-          u_z += wjk * s.r_cell.weight[ii] * face_velocity_m_s[g.z_face(s.r_cell.index[ii], j, k)];
-        }
-      }
-    }
+    for_each_momentum_face(s, [&](int face, FaceKind kind, double w, int i) {
+      if (kind == FaceKind::r)
+        u_r += w * face_velocity_m_s[face];
+      else if (kind == FaceKind::theta)
+        omega_rad_s += w * face_velocity_m_s[face] / grid_.r_centre_m(i);
+      else
+        u_z += w * face_velocity_m_s[face];
+    });
     const double u_theta = bead.at.r_m * omega_rad_s;
     velocity_m_s[b] = {u_r * bead.cos_theta - u_theta * bead.sin_theta,
                        u_r * bead.sin_theta + u_theta * bead.cos_theta, u_z};

@@ -116,6 +116,8 @@ class BeadField {
     double sin_theta = 0.0;
   };
   Bead bead_at(const Vec3& x_m) const;
+  template <class F>
+  void for_each_momentum_face(const Stencil& s, F&& f) const;
 
   AnnulusGrid grid_;
   double kernel_width_m_ = 0.0;
