@@ -70,6 +70,7 @@ stirdem_layer(fluid
 target_link_libraries(stirdem_fluid PRIVATE Eigen3::Eigen)
 stirdem_layer(coupling
   SOURCES stirdem/coupling/assumed_slurry.cpp stirdem/coupling/couplings.cpp
+          stirdem/coupling/solved_slurry.cpp
   LINKS stirdem::dynamics stirdem::fluid)
 add_library(stirdem_model INTERFACE)
 add_library(stirdem::model ALIAS stirdem_model)

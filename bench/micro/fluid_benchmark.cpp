@@ -42,6 +42,24 @@ void BM_FluidStep(benchmark::State& state) {
 }
 BENCHMARK(BM_FluidStep)->Args({8, 32, 16})->Args({12, 48, 24})->Unit(benchmark::kMillisecond);
 
+// A new voidage (a bed's, from 0.4 to 1 across the cells): the pressure operator assembled and
+// factored again, what each coupling interval pays for the beads' volume.
+void BM_SetVoidage(benchmark::State& state) {
+  const AnnulusGrid grid(lab_chamber(static_cast<int>(state.range(0)),
+                                     static_cast<int>(state.range(1)),
+                                     static_cast<int>(state.range(2))));
+  AnnulusFlow flow(grid, {1453.0, 2.48e-3, EndWall::no_slip, EndWall::free_slip});
+  std::vector<double> voidage(grid.cell_count());
+  int round = 0;
+  for (auto _ : state) {
+    for (int c = 0; c < grid.cell_count(); ++c) voidage[c] = 0.4 + 0.6 * ((c + round) % 7) / 6.0;
+    flow.set_voidage(voidage, 1e-3);
+    ++round;
+  }
+  state.counters["cells"] = static_cast<double>(grid.cell_count());
+}
+BENCHMARK(BM_SetVoidage)->Args({8, 32, 16})->Args({12, 48, 24})->Unit(benchmark::kMillisecond);
+
 // The real charge's 31.5k beads of 4 mm, at random in the lower 0.1 m of the chamber, mapped
 // with a kernel two diameters wide.
 void BM_MapBeads(benchmark::State& state) {

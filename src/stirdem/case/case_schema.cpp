@@ -180,11 +180,25 @@ TableSpec slurry_table(CaseKind kind) {
       positive("intrinsic_viscosity", 2.5, "",
                "recipe: intrinsic viscosity [eta] of Krieger-Dougherty (2.5 for spheres)"),
       other("flow", OptionType::choice, std::string("rest"), "",
-            "the assumed fluid motion: at rest, turning as a solid body about the " +
+            "the fluid's motion: assumed at rest, turning as a solid body about the " +
                 std::string(mill ? "stirrer's axis" : "flow_group's axis") +
                 " at flow_speed_fraction of its angular speed, or swirling about it as "
-                "flow_file's table says",
-            {"rest", "solid_body", "table"}),
+                "flow_file's table says; or solved (mill cases): the locally averaged "
+                "equations on a grid of the chamber, driven by the stirrer and the beads "
+                "(docs/theory/fluid.md)",
+            {"rest", "solid_body", "table", "solved"}),
+      positive("volume_m3", std::nullopt, "m3",
+               "solved: the slurry's volume, which with the beads' sets its level (default: the "
+               "recipe's)"),
+      positive("fluid_cell_m", std::nullopt, "m",
+               "solved: the grid's cell size in r, along the arc at mid-radius and in z "
+               "(default: 1.5 largest bead diameters)"),
+      positive("kernel_width_m", std::nullopt, "m",
+               "solved: the half-width of the raised-cosine kernel that smooths the beads onto "
+               "the grid (default: 2 largest bead diameters)"),
+      integer("coupling_steps", 0, 0, 1e9,
+              "solved: DEM steps per fluid step (0: chosen from the drag's relaxation and the "
+              "beads' travel in a step, printed by check)"),
       real("flow_speed_fraction", 0.5, "", 0.0, 1.0,
            "solid_body: the fluid's angular speed / the " +
                std::string(mill ? "stirrer's" : "group's")),
@@ -197,9 +211,10 @@ TableSpec slurry_table(CaseKind kind) {
                 " turns, at its speed in the case; scaled with that speed as it changes, "
                 "bilinear between nodes, held beyond them; relative to the case file"),
       other("drag", OptionType::choice, std::string("di_felice"), "",
-            "drag law: di_felice (Di Felice 1994, the local voidage from cells), "
+            "drag law: di_felice (Di Felice 1994, the local voidage from cells), gidaspow "
+            "(Gidaspow 1994: Ergun's below a voidage of 0.8, Wen-Yu's above), "
             "schiller_naumann (a single sphere), stokes (Re << 1) or none",
-            {"di_felice", "schiller_naumann", "stokes", "none"}),
+            {"di_felice", "gidaspow", "schiller_naumann", "stokes", "none"}),
       positive("voidage_cell_m", std::nullopt, "m",
                "edge of the cubic cells the voidage is averaged over (default: 4 largest "
                "diameters)"),
@@ -226,12 +241,12 @@ TableSpec slurry_table(CaseKind kind) {
             "surfaces' sliding past each other (spin included), with its torques"),
   };
   if (!mill)
-    o.insert(o.begin() + 11,
+    o.insert(o.begin() + 15,
              other("flow_group", OptionType::text, std::nullopt, "",
                    "solid_body, table: the [[group]] whose axis and speed the flow follows"));
   return {"slurry", false, std::move(o),
-          "the fluid between the beads (one-way coupled: its motion is assumed); without this "
-          "table the run is dry"};
+          "the fluid between the beads (its motion assumed, one-way coupled, or solved, two-way "
+          "coupled); without this table the run is dry"};
 }
 
 // A meshed surface's file and its placement (a scene's mesh shape, a mill's mesh stirrer).

@@ -103,6 +103,17 @@ class MillReader {
             c.settings.slurry.viscosity_Pa_s, c.settings.slurry.wet_critical_stokes);
     }
     choose_time_step(c, run);
+    if (slurry) {
+      double beads_volume = 0.0, d_max = 0.0;
+      for (std::size_t k = 0; k < c.species.size(); ++k)
+        for (double d : c.diameters_m[k]) {
+          beads_volume += pi / 6.0 * d * d * d;
+          d_max = std::max(d_max, d);
+        }
+      solved_flow_grid(*slurry, c.mill, beads_volume, d_min, d_max, c.settings.time_step_s,
+                       c.slurry->mixed, c.settings.slurry);
+      c.slurry->settings = c.settings.slurry;
+    }
 
     const double revolution_s = c.mill.speed_rpm > 0.0 ? 60.0 / c.mill.speed_rpm : 0.0;
     c.settle_kinetic_J =

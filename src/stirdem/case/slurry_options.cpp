@@ -10,6 +10,7 @@
 #include "stirdem/case/case_reader.hpp"
 #include "stirdem/core/error.hpp"
 #include "stirdem/coupling/assumed_slurry.hpp"
+#include "stirdem/coupling/solved_slurry.hpp"
 #include "stirdem/lab/table.hpp"
 
 namespace stirdem {
@@ -124,6 +125,9 @@ CaseSlurry read_slurry(const OptionValues& t, const std::vector<ShapeGroup>& gro
   const std::string& flow = t.text("flow");
   if (flow != "table" && t.has("flow_file"))
     throw InputError(t.where("flow_file") + "goes with flow = \"table\"");
+  for (const char* key : {"volume_m3", "fluid_cell_m", "kernel_width_m"})
+    if (flow != "solved" && t.has(key))
+      throw InputError(t.where(key) + "goes with flow = \"solved\"");
   if (flow != "rest") {
     int g = flow_group;
     if (t.has("flow_group")) {
@@ -143,6 +147,10 @@ CaseSlurry read_slurry(const OptionValues& t, const std::vector<ShapeGroup>& gro
     if (flow == "solid_body") {
       s.flow.kind = FluidFlow::Kind::solid_body;
       s.flow.speed_fraction = t.real("flow_speed_fraction");
+    } else if (flow == "solved") {
+      // (Its grid is the chamber's: placed by the mill case, solved_flow_grid.)
+      s.flow.kind = FluidFlow::Kind::solved;
+      s.flow.speed_fraction = 1.0;
     } else {
       if (!t.has("flow_file")) throw InputError(t.where("flow") + "a table flow needs flow_file");
       if (group.angular_speed_rad_s == 0.0)
@@ -162,6 +170,7 @@ CaseSlurry read_slurry(const OptionValues& t, const std::vector<ShapeGroup>& gro
 
   const std::string& drag = t.text("drag");
   s.drag = drag == "di_felice"          ? DragLaw::di_felice
+           : drag == "gidaspow"         ? DragLaw::gidaspow
            : drag == "schiller_naumann" ? DragLaw::schiller_naumann
            : drag == "stokes"           ? DragLaw::stokes
                                         : DragLaw::none;
@@ -198,17 +207,27 @@ std::string describe_slurry(const CaseSlurry& c) {
     out += fmt::format(" (mixed: {:.0f} cm3, solids volume fraction {:.3f})",
                        1e6 * c.mixed->volume_m3, c.mixed->solids_volume_fraction);
   const char* drag = s.drag == DragLaw::di_felice          ? "Di Felice"
+                     : s.drag == DragLaw::gidaspow         ? "Gidaspow (Ergun, Wen-Yu)"
                      : s.drag == DragLaw::schiller_naumann ? "Schiller-Naumann"
                      : s.drag == DragLaw::stokes           ? "Stokes"
                                                            : "no";
   out += fmt::format("; {} drag", drag);
-  if (s.flow.kind == FluidFlow::Kind::solid_body)
-    out += fmt::format(" against a flow turning at {} of its group's speed", s.flow.speed_fraction);
-  if (s.flow.kind == FluidFlow::Kind::table)
-    out += fmt::format(" against a swirl from a table of {} radii x {} heights",
-                       s.flow.swirl->r_m().size(), s.flow.swirl->z_m().size());
-  else
-    out += " in fluid at rest";
+  switch (s.flow.kind) {
+    case FluidFlow::Kind::solid_body:
+      out += fmt::format(" against a flow turning at {} of its group's speed",
+                         s.flow.speed_fraction);
+      break;
+    case FluidFlow::Kind::table:
+      out += fmt::format(" against a swirl from a table of {} radii x {} heights",
+                         s.flow.swirl->r_m().size(), s.flow.swirl->z_m().size());
+      break;
+    case FluidFlow::Kind::solved:
+      out += " against the solved flow";
+      break;
+    case FluidFlow::Kind::rest:
+      out += " in fluid at rest";
+      break;
+  }
   if (s.rotational_drag) out += ", rotational drag";
   if (s.lubricates())
     out += fmt::format(", {} films below {:.3g} um (held at {:.3g} um)",
@@ -217,7 +236,82 @@ std::string describe_slurry(const CaseSlurry& c) {
   if (s.wet_critical_stokes > 0.0)
     out += fmt::format(", wet restitution e_dry exp(-{:g} / St) at each impact",
                        s.wet_critical_stokes);
-  return out + "\n";
+  out += "\n";
+  if (s.flow.kind == FluidFlow::Kind::solved) {
+    const SolvedFlow& f = s.solved;
+    const double dr = (f.r_outer_m - f.r_inner_m) / f.cells_r;
+    const double arc = 0.5 * (f.r_inner_m + f.r_outer_m) * 2.0 * pi / f.cells_theta;
+    out += fmt::format(
+        "solved flow: grid {} x {} x {} (r, theta, z) = {} cells of {:.3g} x {:.3g} x {:.3g} mm "
+        "from the shaft (r = {:.4g} m) to the wall (r = {:.4g} m), the slurry's level "
+        "{:.4g} m above the floor (a free-slip lid); kernel half-width {:.3g} mm; one fluid "
+        "step every {} DEM steps\n",
+        f.cells_r, f.cells_theta, f.cells_z, f.cells_r * f.cells_theta * f.cells_z, 1e3 * dr,
+        1e3 * arc, 1e3 * f.fill_height_m / f.cells_z, f.r_inner_m, f.r_outer_m, f.fill_height_m,
+        1e3 * f.kernel_width_m, f.coupling_steps);
+  }
+  return out;
+}
+
+void solved_flow_grid(const OptionValues& t, const StirredMill& mill, double beads_volume_m3,
+                      double d_min_m, double d_max_m, double time_step_s,
+                      const std::optional<SlurryProperties>& mixed, SlurrySettings& s) {
+  if (s.flow.kind != FluidFlow::Kind::solved) return;
+  if (mill.horizontal)
+    throw InputError(t.where("flow") +
+                     "a solved flow is built for vertical chambers (its grid's axis the "
+                     "chamber's, gravity along it); this chamber is horizontal");
+  SolvedFlow& f = s.solved;
+  f.r_inner_m = 0.5 * mill.shaft_diameter_m;
+  f.r_outer_m = 0.5 * mill.chamber_diameter_m;
+  f.bottom_z_m = 0.0;
+  // The level: the slurry and the beads fill the annulus from the floor, less the stirrer's
+  // parts below it (the stirrer's volume in proportion to the height, fixed-point).
+  const std::optional<double> volume =
+      t.has("volume_m3") ? std::optional<double>(t.real("volume_m3"))
+                         : (mixed ? std::optional<double>(mixed->volume_m3) : std::nullopt);
+  if (!volume)
+    throw InputError(t.where("volume_m3") +
+                     "a solved flow needs the slurry's volume: volume_m3, or the recipe");
+  const double area = pi * (f.r_outer_m * f.r_outer_m - f.r_inner_m * f.r_inner_m);
+  const double parts = mill.stirrer_volume_m3() - pi * f.r_inner_m * f.r_inner_m * mill.shaft_length_m;
+  double level = (*volume + beads_volume_m3) / area;
+  for (int k = 0; k < 20; ++k)
+    level = (*volume + beads_volume_m3 + parts * std::min(1.0, level / mill.chamber_height_m)) / area;
+  if (!(level <= mill.chamber_height_m))
+    throw InputError(fmt::format(
+        "{}the slurry ({:.4g} m3) and the beads ({:.4g} m3) fill the chamber to {:.4g} m, above "
+        "its height {:.4g} m",
+        t.where(t.has("volume_m3") ? "volume_m3" : "water_mass_kg"), *volume, beads_volume_m3,
+        level, mill.chamber_height_m));
+  f.fill_height_m = level;
+  const double cell = t.optional_real("fluid_cell_m").value_or(1.5 * d_max_m);
+  f.cells_r = std::max(1, static_cast<int>(std::lround((f.r_outer_m - f.r_inner_m) / cell)));
+  f.cells_theta = std::max(
+      3, static_cast<int>(std::lround(pi * (f.r_inner_m + f.r_outer_m) / cell)));
+  f.cells_z = std::max(1, static_cast<int>(std::lround(level / cell)));
+  f.kernel_width_m = t.optional_real("kernel_width_m").value_or(2.0 * d_max_m);
+  // A grid too coarse for the stirrer: two cells at least from the shaft to the tips, and the
+  // stirrer's levels (pins, discs) in cells of their own.
+  const double dr = (f.r_outer_m - f.r_inner_m) / f.cells_r, dz = level / f.cells_z;
+  const double reach = mill.tip_radius_m() - f.r_inner_m;
+  const double spacing = mill.stirrer == StirrerKind::pins    ? mill.pin_spacing_m
+                         : mill.stirrer == StirrerKind::discs ? mill.disc_spacing_m
+                                                              : 0.0;
+  if (f.cells_r < 2 || f.cells_z < 2 || 2.0 * dr > reach || (spacing > 0.0 && 2.0 * dz > spacing))
+    throw InputError(fmt::format(
+        "{}cells of {:.3g} m (dr {:.3g} m, dz {:.3g} m) are too coarse for the stirrer: it needs "
+        "two cells from the shaft to the tips ({:.3g} m){} and two cells across the slurry",
+        t.where("fluid_cell_m"), cell, dr, dz, reach,
+        spacing > 0.0 ? fmt::format(" and two between its levels ({:.3g} m)", spacing) : ""));
+  const long long given = t.integer("coupling_steps");
+  f.coupling_steps = given > 0 ? static_cast<int>(given)
+                               : SolvedSlurry::default_coupling_steps(s, time_step_s, 0.5 * d_min_m,
+                                                                      mill.tip_speed_m_s());
+  f.coupling_interval_s = f.coupling_steps * time_step_s;
+  if (const std::optional<CouplingProblem> p =
+          SolvedSlurry::check(s, time_step_s, 0.5 * d_min_m, mill.tip_speed_m_s()))
+    throw InputError(t.where(p->key) + p->what);
 }
 
 }  // namespace stirdem

@@ -12,6 +12,7 @@
 #include "stirdem/case/option_table.hpp"
 #include "stirdem/dynamics/slurry.hpp"
 #include "stirdem/geometry/shape.hpp"
+#include "stirdem/geometry/stirred_mill.hpp"
 
 namespace stirdem {
 
@@ -39,6 +40,15 @@ CaseSlurry read_slurry(const OptionValues& table, const std::vector<ShapeGroup>&
 // the bead of the least density x radius, `min_density_radius` (kg/m2).
 void check_film_step(const OptionValues& table, const SlurrySettings& s, double time_step_s,
                      double min_density_radius_kg_m2);
+
+// A solved flow's grid in the chamber of `mill` (vertical): from the shaft to the wall, up to
+// the level the slurry's volume and the beads' (`beads_volume_m3`) fill; its cells, kernel and
+// coupling interval from the table or the beads' diameters and the run's step. InputError
+// naming the key: a horizontal chamber, no volume, a level above the chamber, a grid too coarse
+// for the stirrer, a kernel or an interval that SolvedSlurry::check refuses.
+void solved_flow_grid(const OptionValues& t, const StirredMill& mill, double beads_volume_m3,
+                      double d_min_m, double d_max_m, double time_step_s,
+                      const std::optional<SlurryProperties>& mixed, SlurrySettings& s);
 
 // The check's lines about it.
 std::string describe_slurry(const CaseSlurry& s);

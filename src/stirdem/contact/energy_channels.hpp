@@ -28,6 +28,8 @@ enum class Channel : std::uint8_t {
   rotational_drag,
   lubrication,
   fluid_work,
+  fluid_stirring,
+  fluid_viscous,
 };
 
 enum class ChannelRole : std::uint8_t { loss, model_work, work_in };
@@ -65,7 +67,16 @@ inline constexpr std::array kChannels{
                 "the squeeze films between approaching beads and between beads and surfaces"},
     ChannelInfo{Channel::fluid_work, "fluid_work", ChannelRole::work_in, LossMode::none, false,
                 "work of the slurry's assumed flow on the beads (drag at the flow's velocity "
-                "and the pressure gradient that turns it); zero in fluid at rest"},
+                "and the pressure gradient that turns it); zero in fluid at rest. With the "
+                "solved flow: that work less what the fluid's own balance gave (the exchange's "
+                "mismatch)"},
+    ChannelInfo{Channel::fluid_stirring, "fluid_stirring", ChannelRole::work_in, LossMode::none,
+                false,
+                "work of the stirrer on the solved fluid: the shaft's viscous torque and the "
+                "pins' and discs' push"},
+    ChannelInfo{Channel::fluid_viscous, "fluid_viscous", ChannelRole::loss, LossMode::fluid, false,
+                "the solved fluid's viscous dissipation, on the grid and in the unresolved "
+                "layers at the stirrer's parts"},
 };
 inline constexpr std::size_t kChannelCount = kChannels.size();
 

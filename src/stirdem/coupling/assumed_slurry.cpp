@@ -22,6 +22,7 @@ struct WetKick {
   Vec3* film_angular_velocity;  // (null: no tangential films)
   const SlurryBody* closing;    // the body that set the forces being closed
   const SlurryBody* next;       // ... and the one for the next step's
+  Vec3* exchange;               // (a solved flow) each bead's drag impulse, summed
 };
 struct WetSums {
   KickSums kick;
@@ -52,6 +53,7 @@ template <FluidFlow::Kind K, bool Refresh>
   Vec3* __restrict last_torque = a.last_torque;
   PairPoint* __restrict film_point = slurry.film_point;
   Vec3* __restrict film_angular_velocity = slurry.film_angular_velocity;
+  Vec3* __restrict exchange = slurry.exchange;
   const SlurrySettings settings = *slurry.closing->settings;
   SlurryBody closing = *slurry.closing, next = *slurry.next;
   closing.settings = &settings;
@@ -66,7 +68,7 @@ template <FluidFlow::Kind K, bool Refresh>
     const Vec3 v = v0 + force[i] * (half_dt * inv_mass[i]);
     const Vec3 w = w0 + torque[i] * (half_dt * inv_inertia[i]);
     const double volume = SlurryBody::volume_m3(radius[i]);
-    const SlurryBody::FlowAt here = closing.flow_at<K>(position[i], volume);
+    const SlurryBody::FlowAt here = closing.flow_at<K>(i, position[i], volume);
     const Vec3 f_drag = closing.drag_N(drag_coefficient[i], here, v0);
     const Vec3 t_drag = closing.drag_torque_N_m(radius[i], here, w0);
     const FluidSums closed = closing.half_kick(here, f_drag, t_drag, v0, v, w0, w, half_dt);
@@ -76,6 +78,8 @@ template <FluidFlow::Kind K, bool Refresh>
     gravitational += closing.potential_J(mass[i], volume, position[i]);
     velocity[i] = v;
     angular_velocity[i] = w;
+    // (The drag set with the forces acts over this half kick and, drifting on, the next one.)
+    if constexpr (K == FluidFlow::Kind::solved) exchange[i] += f_drag * (drift_next ? dt : half_dt);
     translational += 0.5 * mass[i] * norm2(v);
     rotational += 0.5 * inertia[i] * norm2(w);
     if (drift_next) {
@@ -101,9 +105,9 @@ template <FluidFlow::Kind K, bool Refresh>
       drag_next += opened.drag_J;
       rotational_drag_next += opened.rotational_drag_J;
       work_next += opened.fluid_work_J;
-      const SlurryBody::FlowAt there = next.flow_at<K>(x1, volume);
+      const SlurryBody::FlowAt there = next.flow_at<K>(i, x1, volume);
       if constexpr (Refresh)
-        drag_coefficient[i] = next.renewed_drag_coefficient(radius[i], there, x1, v1);
+        drag_coefficient[i] = next.renewed_drag_coefficient(i, radius[i], there, x1, v1);
       Vec3 f1, t1;
       next.set_forces(mass[i], radius[i], volume, there, v1, w1, drag_coefficient[i], f1, t1);
       last_force[i] = f1;
@@ -121,7 +125,8 @@ AssumedSlurry::AssumedSlurry(const SlurrySettings& settings, const Vec3& gravity
                              std::span<const PlacedShape> shapes, int threads)
     : settings_(settings), gravity_m_s2_(gravity_m_s2) {
   thread_fluid_.assign(static_cast<std::size_t>(std::max(threads, 1)), FluidSums{});
-  if (settings_.drag == DragLaw::di_felice) {
+  if ((settings_.drag == DragLaw::di_felice || settings_.drag == DragLaw::gidaspow) &&
+      settings_.flow.kind != FluidFlow::Kind::solved) {
     // The fluid's domain: out of every static shape (the stirrer's volume, which moves, is
     // counted as fluid).
     std::vector<PlacedShape> walls;
@@ -158,6 +163,7 @@ SlurryBody AssumedSlurry::body(double flow_speed_rad_s, bool refresh) {
   b.gravity_m_s2 = gravity_m_s2_;
   b.flow_speed_rad_s = flow_speed_rad_s;
   b.refresh = refresh;
+  b.field = next_field_;
   return b;
 }
 
@@ -183,7 +189,10 @@ void AssumedSlurry::begin_pass(const PassStart& start) {
     next_body_.voidage = &*voidage_;
   }
   closing_body_ = next_body_;
-  if (start.forces_preset) closing_body_.flow_speed_rad_s = forces_flow_speed_rad_s_;
+  if (start.forces_preset) {
+    closing_body_.flow_speed_rad_s = forces_flow_speed_rad_s_;
+    closing_body_.field = closing_field_;
+  }
   points_due_ = films() && !(points_preset_ && start.forces_preset);
   chunk_next_.resize(start.chunks);
 }
@@ -205,7 +214,8 @@ void AssumedSlurry::set_body_forces(const ParticleStore& p, std::size_t lo, std:
                                     Vec3* force, Vec3* torque) {
   for (std::size_t i = lo; i < hi; ++i) {
     const double volume = SlurryBody::volume_m3(p.radius_m[i]);
-    next_body_.set(p.mass_kg[i], p.radius_m[i], volume, next_body_.flow_at(p.position_m[i], volume),
+    next_body_.set(i, p.mass_kg[i], p.radius_m[i], volume,
+                   next_body_.flow_at(i, p.position_m[i], volume),
                    p.position_m[i], p.velocity_m_s[i], p.angular_velocity_rad_s[i],
                    drag_coefficient_[i], force[i], torque[i]);
   }
@@ -217,7 +227,7 @@ KickSums AssumedSlurry::kick(std::size_t chunk, std::size_t lo, std::size_t hi, 
   const WetKick wet{
       drag_coefficient_.data(), points_.empty() ? nullptr : points_.data(),
       point_angular_velocity_rad_s_.empty() ? nullptr : point_angular_velocity_rad_s_.data(),
-      &closing_body_, &next_body_};
+      &closing_body_, &next_body_, exchange_};
   const auto run = [&]<FluidFlow::Kind K>() {
     return next_body_.refresh ? wet_kick<K, true>(lo, hi, dt, drift_next, half_skin2, a, wet)
                               : wet_kick<K, false>(lo, hi, dt, drift_next, half_skin2, a, wet);
@@ -232,6 +242,9 @@ KickSums AssumedSlurry::kick(std::size_t chunk, std::size_t lo, std::size_t hi, 
       break;
     case FluidFlow::Kind::table:
       s = run.template operator()<FluidFlow::Kind::table>();
+      break;
+    case FluidFlow::Kind::solved:
+      s = run.template operator()<FluidFlow::Kind::solved>();
       break;
   }
   sums.channel_J[Channel::drag] += s.closed.drag_J;
@@ -257,6 +270,7 @@ void AssumedSlurry::merge(EnergyLedger& ledger) {
 
 void AssumedSlurry::begin_opening() {
   opening_body_ = body(forces_flow_speed_rad_s_, false);
+  opening_body_.field = closing_field_;
 }
 
 void AssumedSlurry::opening(OpeningSums& sums, const ParticleStore& p, std::size_t i,
@@ -264,8 +278,10 @@ void AssumedSlurry::opening(OpeningSums& sums, const ParticleStore& p, std::size
   if (i >= drag_coefficient_.size()) return;
   const SlurryBody& closing = opening_body_;
   const SlurryBody::FlowAt at =
-      closing.flow_at(p.position_m[i], SlurryBody::volume_m3(p.radius_m[i]));
-  sums += closing.half_kick(at, closing.drag_N(drag_coefficient_[i], at, p.velocity_m_s[i]),
+      closing.flow_at(i, p.position_m[i], SlurryBody::volume_m3(p.radius_m[i]));
+  const Vec3 drag = closing.drag_N(drag_coefficient_[i], at, p.velocity_m_s[i]);
+  if (exchange_ != nullptr) exchange_[i] += drag * (0.5 * dt);
+  sums += closing.half_kick(at, drag,
                             closing.drag_torque_N_m(p.radius_m[i], at, p.angular_velocity_rad_s[i]),
                             p.velocity_m_s[i], d.velocity_m_s, p.angular_velocity_rad_s[i],
                             d.angular_velocity_rad_s, 0.5 * dt);
@@ -287,8 +303,9 @@ Vec3 AssumedSlurry::body_force_N(const ParticleStore& p, std::size_t i, double d
   b.settings = &settings_;
   b.gravity_m_s2 = gravity_m_s2_;
   b.flow_speed_rad_s = forces_flow_speed_rad_s_;
+  b.field = closing_field_;
   const double volume = SlurryBody::volume_m3(p.radius_m[i]);
-  const SlurryBody::FlowAt at = b.flow_at(p.position_m[i], volume);
+  const SlurryBody::FlowAt at = b.flow_at(i, p.position_m[i], volume);
   // The drag was set at the half step's velocity, before the closing half kick.
   const Vec3 v_half = p.velocity_m_s[i] - p.force_N[i] * (0.5 * dt * p.inv_mass_1_kg[i]);
   return b.apparent_weight_N(p.mass_kg[i], volume) + at.turning_N +

@@ -116,6 +116,16 @@ class AssumedSlurry {
   void load(ByteReader& in, std::size_t particles, bool initialized, bool& forces_preset);
   std::size_t memory_bytes() const;
 
+  // A solved flow's samples by bead (coupling/solved_slurry.hpp): those the next forces are set
+  // with, those that set the present ones, and where each bead's drag impulse is summed (N s).
+  void use_field(const FlowSample* next, const FlowSample* closing, Vec3* exchange_N_s) {
+    next_field_ = next;
+    closing_field_ = closing;
+    exchange_ = exchange_N_s;
+  }
+  const SlurrySettings& settings() const { return settings_; }
+  const std::vector<double>& drag_coefficients() const { return drag_coefficient_; }
+
  private:
   bool films() const { return settings_.lubricates(); }
   SlurryBody body(double flow_speed_rad_s, bool refresh);
@@ -149,6 +159,9 @@ class AssumedSlurry {
   std::vector<ChunkNext> chunk_next_;
   std::vector<FluidSums> thread_fluid_;
   SlurryBody opening_body_;
+  const FlowSample* next_field_ = nullptr;
+  const FlowSample* closing_field_ = nullptr;
+  Vec3* exchange_ = nullptr;  // (written by the const opening: each bead by one thread)
 };
 
 template <bool Tangential, class Spill>

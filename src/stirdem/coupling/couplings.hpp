@@ -10,12 +10,13 @@
 
 #include "stirdem/coupling/assumed_slurry.hpp"
 #include "stirdem/coupling/gravity_only.hpp"
+#include "stirdem/coupling/solved_slurry.hpp"
 #include "stirdem/scene/scene.hpp"
 
 namespace stirdem {
 
-using AnyCoupling = std::variant<GravityOnly, AssumedSlurry>;
-static_assert(Coupling<GravityOnly> && Coupling<AssumedSlurry>);
+using AnyCoupling = std::variant<GravityOnly, AssumedSlurry, SolvedSlurry>;
+static_assert(Coupling<GravityOnly> && Coupling<AssumedSlurry> && Coupling<SolvedSlurry>);
 
 // The coupling of a run of these settings (`shapes`: its shapes, placed).
 AnyCoupling make_coupling(const SimulationSettings& settings, std::span<const PlacedShape> shapes);

@@ -22,8 +22,9 @@ enum class Store : std::uint8_t {
   elastic_normal,
   elastic_tangential,
   elastic_rolling,
+  fluid_kinetic,  // the solved slurry's
 };
-enum class StoreKind : std::uint8_t { kinetic, potential, elastic };
+enum class StoreKind : std::uint8_t { kinetic, potential, elastic, fluid };
 struct StoreInfo {
   Store store;
   std::string_view name;  // in files: `<name>_J`
@@ -36,6 +37,7 @@ inline constexpr std::array kStores{
     StoreInfo{Store::elastic_normal, "elastic_normal", StoreKind::elastic},
     StoreInfo{Store::elastic_tangential, "elastic_tangential", StoreKind::elastic},
     StoreInfo{Store::elastic_rolling, "elastic_rolling", StoreKind::elastic},
+    StoreInfo{Store::fluid_kinetic, "fluid_kinetic", StoreKind::fluid},
 };
 inline constexpr std::size_t kStoreCount = kStores.size();
 constexpr std::size_t index_of(Store s) {
@@ -70,7 +72,8 @@ struct EnergyLedger {
   double kinetic_J() const { return stored_of(StoreKind::kinetic); }
   double potential_J() const { return stored_of(StoreKind::potential); }
   double elastic_J() const { return stored_of(StoreKind::elastic); }
-  double stored_J() const { return kinetic_J() + potential_J() + elastic_J(); }
+  double fluid_J() const { return stored_of(StoreKind::fluid); }  // (a solved slurry's)
+  double stored_J() const { return kinetic_J() + potential_J() + elastic_J() + fluid_J(); }
   double dissipated_J() const { return channel_J.losses(); }
   double model_work_J() const { return channel_J.sum(ChannelRole::model_work); }
   double fluid_work_J() const { return channel_J.sum(ChannelRole::work_in); }

@@ -51,7 +51,7 @@ SlurryProperties mix_slurry(const SlurryRecipe& r);
 
 // --- Drag on a bead ----------------------------------------------------------------------
 
-enum class DragLaw : std::uint8_t { none, stokes, schiller_naumann, di_felice };
+enum class DragLaw : std::uint8_t { none, stokes, schiller_naumann, di_felice, gidaspow };
 
 // Particle Reynolds number rho_f d |u - v| / mu (Di Felice: times the voidage).
 inline double particle_reynolds(double density_kg_m3, double viscosity_Pa_s, double diameter_m,
@@ -77,7 +77,8 @@ inline double di_felice_exponent(double re) {
 // coefficient beta of F = beta (u - v) (N s/m), at the local voidage (Di Felice only).
 // F = 1/2 rho_f C_d pi R^2 |u - v| (u - v), times eps^(2 - chi) for Di Felice (the voidage
 // function applied to the drag at the superficial velocity, as Di Felice 1994 and CFDEM's
-// DiFeliceDrag).
+// DiFeliceDrag); Gidaspow (Ergun's dense-bed law below a voidage of 0.8, Wen & Yu's above),
+// at the local voidage.
 double drag_coefficient_N_s_m(DragLaw law, double density_kg_m3, double viscosity_Pa_s,
                               double radius_m, double relative_speed_m_s, double voidage);
 
@@ -159,14 +160,33 @@ struct FilmOutcome {
 // shape group's angular speed (the stirrer's, in a mill), or swirling about it as a table
 // u_theta(r, z) says (a CFD result at the group's speed reference_speed_rad_s, in the sense the
 // group turns; scaled with the group's speed as it changes, so at rest while it stands).
+// Or solved (`solved`): the fluid's velocity and pressure a coupled solver gives at each bead
+// (coupling/solved_slurry.hpp), its grid set by SolvedFlow.
 struct FluidFlow {
-  enum class Kind : std::uint8_t { rest, solid_body, table } kind = Kind::rest;
+  enum class Kind : std::uint8_t { rest, solid_body, table, solved } kind = Kind::rest;
   int group = -1;                           // whose angular speed (solid_body, table)
   double speed_fraction = 0.0;              // of that speed (solid_body; 1 for a table)
   Vec3 axis_point_m;                        // z of a table is measured along the axis from here
   Vec3 axis{0.0, 0.0, 1.0};                 // unit
   std::shared_ptr<const SwirlTable> swirl;  // (table)
   double reference_speed_rad_s = 0.0;       // (table)
+};
+
+// The grid and coupling of a solved flow (flow = "solved"): the chamber's annulus about the
+// stirrer's axis (the z axis) from the shaft's surface to the wall, filled from the bottom to the
+// slurry's level, the cells and the smoothing kernel's half-width, and the DEM steps per fluid
+// step.
+struct SolvedFlow {
+  double r_inner_m = 0.0;
+  double r_outer_m = 0.0;
+  double fill_height_m = 0.0;  // the free surface, a free-slip lid
+  double bottom_z_m = 0.0;     // the chamber's bottom
+  int cells_r = 0;
+  int cells_theta = 0;
+  int cells_z = 0;
+  double kernel_width_m = 0.0;
+  int coupling_steps = 0;            // DEM steps per fluid step, at the case's step
+  double coupling_interval_s = 0.0;  // the same in time (a preparation's longer steps take fewer)
 };
 
 // What a run's slurry is and which of its forces act. Absent (`present` false), the run is dry
@@ -181,6 +201,7 @@ struct SlurrySettings {
   double voidage_cell_m = 0.0;  // edge of the cubic cells the voidage is averaged over
   int drag_refresh_steps = 1;   // steps between updates of each bead's drag coefficient
   Lubrication lubrication;      // off while its outer gap is 0
+  SolvedFlow solved;            // (flow.kind solved)
   // The wet-restitution closure instead of the films (its damping is the contact models':
   // ContactTable::with_wet_restitution), at this critical Stokes number; 0: not it.
   double wet_critical_stokes = 0.0;

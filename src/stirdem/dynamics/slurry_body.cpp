@@ -89,11 +89,13 @@ double VoidageGrid::voidage_at(const Vec3& x) const {
   return voidage_[static_cast<std::size_t>((c[0] * dims_[1] + c[1]) * dims_[2] + c[2])];
 }
 
-double SlurryBody::renewed_drag_coefficient(double radius_m, const FlowAt& at, const Vec3& x,
-                                            const Vec3& v) const {
+double SlurryBody::renewed_drag_coefficient(std::size_t i, double radius_m, const FlowAt& at,
+                                            const Vec3& x, const Vec3& v) const {
+  if (field != nullptr && field[i].wet == 0.0) return 0.0;
+  const double eps =
+      field != nullptr ? field[i].voidage : (voidage != nullptr ? voidage->voidage_at(x) : 1.0);
   return drag_coefficient_N_s_m(settings->drag, settings->density_kg_m3, settings->viscosity_Pa_s,
-                                radius_m, norm(at.velocity_m_s - v),
-                                voidage != nullptr ? voidage->voidage_at(x) : 1.0);
+                                radius_m, norm(at.velocity_m_s - v), eps);
 }
 
 SlurryBody::FlowAt SlurryBody::swirl_at(const Vec3& d, const Vec3& radial, double rho_v) const {

@@ -8,6 +8,7 @@
 // the work F . (v_a + v_b)/2 h; of the drag's F_d . v, F_d . u is the flow's work on the bead
 // and F_d . (u - v) what the drag dissipates.
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -56,13 +57,26 @@ struct FluidSums {
   }
 };
 
+// A solved flow where a bead is, renewed at each coupling: the fluid's velocity and rotation (its
+// angular velocity about the axis there), the push per unit volume of the pressure's gradient
+// (-grad p, the hydrostatic part aside; a bead above the slurry's level: +rho_f g, its buoyancy
+// taken back), the voidage its drag is taken at, and whether it is in the slurry (1, else 0).
+struct FlowSample {
+  Vec3 velocity_m_s;
+  Vec3 angular_velocity_rad_s;
+  Vec3 push_N_m3;
+  double voidage = 1.0;
+  double wet = 0.0;
+};
+
 // The forces of one pass: the settings, the flow's angular speed and the voidage.
 struct SlurryBody {
   const SlurrySettings* settings = nullptr;
   Vec3 gravity_m_s2;
   double flow_speed_rad_s = 0.0;  // the flow's group's angular speed times its fraction
   const VoidageGrid* voidage = nullptr;
-  bool refresh = false;  // new drag coefficients at this pass's forces
+  const FlowSample* field = nullptr;  // by bead (a solved flow)
+  bool refresh = false;               // new drag coefficients at this pass's forces
 
   static double volume_m3(double radius_m) {
     return 4.0 / 3.0 * pi * radius_m * radius_m * radius_m;
@@ -84,23 +98,29 @@ struct SlurryBody {
     Vec3 angular_velocity_rad_s;
     Vec3 turning_N;
   };
-  FlowAt flow_at(const Vec3& x, double volume_m3) const {
+  FlowAt flow_at(std::size_t i, const Vec3& x, double volume_m3) const {
     switch (settings->flow.kind) {
       case FluidFlow::Kind::rest:
-        return flow_at<FluidFlow::Kind::rest>(x, volume_m3);
+        return flow_at<FluidFlow::Kind::rest>(i, x, volume_m3);
       case FluidFlow::Kind::solid_body:
-        return flow_at<FluidFlow::Kind::solid_body>(x, volume_m3);
+        return flow_at<FluidFlow::Kind::solid_body>(i, x, volume_m3);
       case FluidFlow::Kind::table:
+        return flow_at<FluidFlow::Kind::table>(i, x, volume_m3);
+      case FluidFlow::Kind::solved:
         break;
     }
-    return flow_at<FluidFlow::Kind::table>(x, volume_m3);
+    return flow_at<FluidFlow::Kind::solved>(i, x, volume_m3);
   }
-  // The same for a flow known to be of kind K (the kick's loops: only a table's calls out).
+  // The same for a flow known to be of kind K (the kick's loops: only a table's calls out), at
+  // bead i (a solved flow's samples are by bead).
   template <FluidFlow::Kind K>
-  FlowAt flow_at(const Vec3& x, double volume_m3) const {
+  FlowAt flow_at(std::size_t i, const Vec3& x, double volume_m3) const {
     const FluidFlow& flow = settings->flow;
     if constexpr (K == FluidFlow::Kind::rest) {
       return {};
+    } else if constexpr (K == FluidFlow::Kind::solved) {
+      const FlowSample& s = field[i];
+      return {s.velocity_m_s, s.angular_velocity_rad_s, s.push_N_m3 * volume_m3};
     } else {
       const Vec3 d = x - flow.axis_point_m;
       const Vec3 radial = d - flow.axis * dot(d, flow.axis);
@@ -129,14 +149,15 @@ struct SlurryBody {
   // A bead's body force and torque at (x, v, w), the flow there `at`, its drag coefficient
   // renewed first when `refresh`. (The kick that closes these forces computes the drag again
   // from the same numbers, for its energy: nothing more is stored per bead.)
-  void set(double mass_kg, double radius_m, double volume_m3, const FlowAt& at, const Vec3& x,
+  void set(std::size_t i, double mass_kg, double radius_m, double volume_m3, const FlowAt& at, const Vec3& x,
            const Vec3& v, const Vec3& w, double& drag_coefficient, Vec3& force_N,
            Vec3& torque_N_m) const {
-    if (refresh) drag_coefficient = renewed_drag_coefficient(radius_m, at, x, v);
+    if (refresh) drag_coefficient = renewed_drag_coefficient(i, radius_m, at, x, v);
     set_forces(mass_kg, radius_m, volume_m3, at, v, w, drag_coefficient, force_N, torque_N_m);
   }
-  // The drag coefficient at (x, v) (out of line: it calls out).
-  double renewed_drag_coefficient(double radius_m, const FlowAt& at, const Vec3& x,
+  // The drag coefficient of bead i at (x, v) (out of line: it calls out); none above a solved
+  // flow's level.
+  double renewed_drag_coefficient(std::size_t i, double radius_m, const FlowAt& at, const Vec3& x,
                                   const Vec3& v) const;
   // The forces under the drag coefficient as it is.
   void set_forces(double mass_kg, double radius_m, double volume_m3, const FlowAt& at,

@@ -72,6 +72,8 @@ class Simulation {
   double time_s() const { return time_s_; }
   std::uint64_t step_count() const { return step_count_; }
   const EnergyLedger& ledger() const { return ledger_; }
+  // What acts on the particles besides their contacts (a solved slurry's fluid, for its fields).
+  const AnyCoupling& coupling() const { return coupling_; }
   std::span<const GroupLoad> group_loads() const { return group_loads_; }
   // Force that each shape exerts on the particles at the current step (N).
   std::span<const Vec3> shape_forces() const { return shape_force_N_; }

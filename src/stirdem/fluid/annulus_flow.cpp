@@ -202,13 +202,26 @@ void AnnulusFlow::StrainRows::add_r_z_shears(const AnnulusGrid& g, const Annulus
   }
 }
 
-// The pressure Poisson equation, -V div grad phi = -V div u*, in flux form (symmetric and
-// positive once one cell is pinned), factored once.
+// The pressure Poisson equation, -V div(eps_f grad phi) = -V (div(eps_f u*) + d eps/dt), in
+// flux form (symmetric and positive once one cell is pinned): its pattern analysed once, its
+// values factored again whenever the voidage is set.
 struct AnnulusFlow::PressureSolver {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  Eigen::SparseMatrix<double> matrix;
   Eigen::VectorXd rhs;
 
   explicit PressureSolver(const AnnulusGrid& g) : rhs(g.cell_count()) {
+    assemble(g, std::vector<double>(g.face_count(), 1.0));
+    ldlt.analyzePattern(matrix);
+    factor();
+  }
+  void factor() {
+    ldlt.factorize(matrix);
+    if (ldlt.info() != Eigen::Success) {
+      throw std::runtime_error("AnnulusFlow: the pressure operator did not factor");
+    }
+  }
+  void assemble(const AnnulusGrid& g, const std::vector<double>& face_voidage) {
     std::vector<Eigen::Triplet<double>> entries;
     auto link = [&](int a, int b, double conductance) {
       // Cell 0 is pinned (phi = 0): its row and column are the identity.
@@ -224,19 +237,23 @@ struct AnnulusFlow::PressureSolver {
       for (int j = 0; j < g.ntheta(); ++j) {
         for (int i = 0; i < g.nr(); ++i) {
           const int c = g.cell(i, j, k);
-          if (i + 1 < g.nr()) link(c, g.cell(i + 1, j, k), g.r_face_area_m2(i + 1) / dr);
-          link(c, g.cell(i, j + 1, k), g.theta_face_area_m2() / (g.r_centre_m(i) * dth));
-          if (k + 1 < g.nz()) link(c, g.cell(i, j, k + 1), g.z_face_area_m2(i) / dz);
+          if (i + 1 < g.nr()) {
+            link(c, g.cell(i + 1, j, k),
+                 face_voidage[g.r_face(i + 1, j, k)] * g.r_face_area_m2(i + 1) / dr);
+          }
+          link(c, g.cell(i, j + 1, k),
+               face_voidage[g.theta_face(i, j + 1, k)] * g.theta_face_area_m2() /
+                   (g.r_centre_m(i) * dth));
+          if (k + 1 < g.nz()) {
+            link(c, g.cell(i, j, k + 1),
+                 face_voidage[g.z_face(i, j, k + 1)] * g.z_face_area_m2(i) / dz);
+          }
         }
       }
     }
     entries.emplace_back(0, 0, 1.0);
-    Eigen::SparseMatrix<double> a(g.cell_count(), g.cell_count());
-    a.setFromTriplets(entries.begin(), entries.end());
-    ldlt.compute(a);
-    if (ldlt.info() != Eigen::Success) {
-      throw std::runtime_error("AnnulusFlow: the pressure Laplacian did not factor");
-    }
+    matrix.resize(g.cell_count(), g.cell_count());
+    matrix.setFromTriplets(entries.begin(), entries.end());
   }
 };
 
@@ -251,6 +268,13 @@ AnnulusFlow::AnnulusFlow(const AnnulusGrid& grid, const AnnulusFlowSpec& spec)
   penal_target_m_s_.assign(n, 0.0);
   source_m_s2_.assign(n, 0.0);
   pressure_Pa_.assign(grid_.cell_count(), 0.0);
+  cell_voidage_.assign(grid_.cell_count(), 1.0);
+  face_voidage_.assign(n, 1.0);
+  voidage_rate_1_s_.assign(grid_.cell_count(), 0.0);
+  penal_momentum_kg_m_s_.assign(n, 0.0);
+  drag_momentum_kg_m_s_.assign(n, 0.0);
+  drag_1_s_.assign(n, 0.0);
+  drag_target_m_s_.assign(n, 0.0);
   face_volume_m3_.resize(n);
   for (int f = 0; f < n; ++f) {
     face_volume_m3_[f] = grid_.face_volume_m3(f);
@@ -422,11 +446,19 @@ std::vector<double> AnnulusFlow::acceleration(const std::vector<double>& u) cons
 
 // One forward-Euler stage of the Runge-Kutta scheme with the penalisation implicit, blended
 // with the step's start, then projected.
+// The penalisation's change of the face, dt k (u_s - v), is its momentum given in the stage;
+// `weight_in_step` the stage's weight in the step's result (1/6, 1/6, 2/3).
 void AnnulusFlow::stage(const std::vector<double>& u_old, double weight_old,
-                        const std::vector<double>& a, double dt, std::vector<double>& u_stage) {
+                        const std::vector<double>& a, double dt, double weight_in_step,
+                        std::vector<double>& u_stage) {
   for (int f : active_faces_) {
-    const double k = penal_1_s_[f];
-    const double v = (u_stage[f] + dt * a[f] + dt * k * penal_target_m_s_[f]) / (1.0 + dt * k);
+    const double k = penal_1_s_[f], kd = drag_1_s_[f];
+    const double v = (u_stage[f] + dt * a[f] + dt * k * penal_target_m_s_[f] +
+                      dt * kd * drag_target_m_s_[f]) /
+                     (1.0 + dt * (k + kd));
+    const double mass = weight_in_step * face_mass_kg(f) * dt;
+    penal_momentum_kg_m_s_[f] += mass * k * (penal_target_m_s_[f] - v);
+    drag_momentum_kg_m_s_[f] += mass * kd * (drag_target_m_s_[f] - v);
     u_stage[f] = weight_old * u_old[f] + (1.0 - weight_old) * v;
   }
   project(u_stage, (1.0 - weight_old) * dt);
@@ -436,14 +468,16 @@ void AnnulusFlow::step(double time_step_s) {
   if (!(time_step_s > 0.0)) throw std::invalid_argument("AnnulusFlow::step: need dt > 0");
   // Shu & Osher (1988): u1 = u + dt L(u); u2 = 3/4 u + 1/4 (u1 + dt L(u1));
   // u' = 1/3 u + 2/3 (u2 + dt L(u2)), each stage projected.
+  std::fill(penal_momentum_kg_m_s_.begin(), penal_momentum_kg_m_s_.end(), 0.0);
+  std::fill(drag_momentum_kg_m_s_.begin(), drag_momentum_kg_m_s_.end(), 0.0);
   const std::vector<double> u0 = velocity_m_s_;
   std::vector<double> u1 = u0;
-  stage(u0, 0.0, acceleration(u0), time_step_s, u1);
+  stage(u0, 0.0, acceleration(u0), time_step_s, 1.0 / 6.0, u1);
   std::vector<double> u2 = u1;
-  stage(u0, 0.75, acceleration(u1), time_step_s, u2);
+  stage(u0, 0.75, acceleration(u1), time_step_s, 1.0 / 6.0, u2);
   std::vector<double>& u3 = velocity_m_s_;
   u3 = u2;
-  stage(u0, 1.0 / 3.0, acceleration(u2), time_step_s, u3);
+  stage(u0, 1.0 / 3.0, acceleration(u2), time_step_s, 2.0 / 3.0, u3);
   time_s_ += time_step_s;
 }
 
@@ -453,19 +487,22 @@ std::vector<double> AnnulusFlow::divergence_1_s(const std::vector<double>& u) co
   for (int k = 0; k < g.nz(); ++k) {
     for (int j = 0; j < g.ntheta(); ++j) {
       for (int i = 0; i < g.nr(); ++i) {
+        auto flux = [&](int f) { return face_voidage_[f] * u[f]; };
         const double outflow =
-            g.r_face_area_m2(i + 1) * u[g.r_face(i + 1, j, k)] -
-            g.r_face_area_m2(i) * u[g.r_face(i, j, k)] +
-            g.theta_face_area_m2() * (u[g.theta_face(i, j + 1, k)] - u[g.theta_face(i, j, k)]) +
-            g.z_face_area_m2(i) * (u[g.z_face(i, j, k + 1)] - u[g.z_face(i, j, k)]);
-        div[g.cell(i, j, k)] = outflow / g.cell_volume_m3(i);
+            g.r_face_area_m2(i + 1) * flux(g.r_face(i + 1, j, k)) -
+            g.r_face_area_m2(i) * flux(g.r_face(i, j, k)) +
+            g.theta_face_area_m2() * (flux(g.theta_face(i, j + 1, k)) - flux(g.theta_face(i, j, k))) +
+            g.z_face_area_m2(i) * (flux(g.z_face(i, j, k + 1)) - flux(g.z_face(i, j, k)));
+        const int c = g.cell(i, j, k);
+        div[c] = outflow / g.cell_volume_m3(i) + voidage_rate_1_s_[c];
       }
     }
   }
   return div;
 }
 
-// Solves -V div grad phi = -V div u, then u <- u - grad phi; the pressure is rho phi / dt.
+// Solves -V div(eps_f grad phi) = -V (div(eps_f u) + d eps/dt), then u <- u - grad phi; the
+// pressure is rho phi / dt.
 void AnnulusFlow::project(std::vector<double>& u, double dt_effective_s) {
   const AnnulusGrid& g = grid_;
   const std::vector<double> div = divergence_1_s(u);
@@ -475,8 +512,9 @@ void AnnulusFlow::project(std::vector<double>& u, double dt_effective_s) {
     rhs[c] = -div[c] * g.cell_volume_m3(c % g.nr());
     mean += rhs[c];
   }
-  // The walls are closed: the outflows sum to zero but for round-off, which would otherwise
-  // all land in the pinned cell.
+  // The walls are closed: the outflows sum to zero but for round-off (and for a rate of the
+  // voidage whose sum is not zero: beads that came or went), which would otherwise all land in
+  // the pinned cell.
   mean /= g.cell_count();
   for (int c = 0; c < g.cell_count(); ++c) rhs[c] -= mean;
   rhs[0] = 0.0;
@@ -553,8 +591,59 @@ double AnnulusFlow::end_walls_torque_N_m() const {
 
 double AnnulusFlow::kinetic_energy_J() const {
   double sum = 0.0;
-  for (int f : active_faces_) sum += face_volume_m3_[f] * velocity_m_s_[f] * velocity_m_s_[f];
-  return 0.5 * spec_.density_kg_m3 * sum;
+  for (int f : active_faces_) sum += face_mass_kg(f) * velocity_m_s_[f] * velocity_m_s_[f];
+  return 0.5 * sum;
+}
+
+void AnnulusFlow::set_voidage(std::span<const double> cell_voidage, double interval_s) {
+  const AnnulusGrid& g = grid_;
+  if (cell_voidage.size() != cell_voidage_.size()) {
+    throw std::invalid_argument("AnnulusFlow::set_voidage: one value per cell");
+  }
+  for (int c = 0; c < g.cell_count(); ++c) {
+    voidage_rate_1_s_[c] = interval_s > 0.0 ? (cell_voidage[c] - cell_voidage_[c]) / interval_s : 0.0;
+    cell_voidage_[c] = cell_voidage[c];
+  }
+  // A face's: the mean of the two cells it parts; a wall face's, its cell's.
+  for (int f = 0; f < g.face_count(); ++f) {
+    const FaceIndex x = g.face_index(f);
+    double a = 0.0, b = 0.0;
+    switch (x.kind) {
+      case FaceKind::r:
+        a = cell_voidage_[g.cell(std::max(x.i - 1, 0), x.j, x.k)];
+        b = cell_voidage_[g.cell(std::min(x.i, g.nr() - 1), x.j, x.k)];
+        break;
+      case FaceKind::theta:
+        a = cell_voidage_[g.cell(x.i, x.j - 1, x.k)];
+        b = cell_voidage_[g.cell(x.i, x.j, x.k)];
+        break;
+      case FaceKind::z:
+        a = cell_voidage_[g.cell(x.i, x.j, std::max(x.k - 1, 0))];
+        b = cell_voidage_[g.cell(x.i, x.j, std::min(x.k, g.nz() - 1))];
+        break;
+    }
+    face_voidage_[f] = 0.5 * (a + b);
+  }
+  pressure_->assemble(g, face_voidage_);
+  pressure_->factor();
+}
+
+std::vector<double> AnnulusFlow::pressure_gradient_Pa_m() const {
+  const AnnulusGrid& g = grid_;
+  std::vector<double> grad(g.face_count(), 0.0);
+  const std::vector<double>& p = pressure_Pa_;
+  for (int k = 0; k < g.nz(); ++k) {
+    for (int j = 0; j < g.ntheta(); ++j) {
+      for (int i = 0; i < g.nr(); ++i) {
+        const double here = p[g.cell(i, j, k)];
+        if (i > 0) grad[g.r_face(i, j, k)] = (here - p[g.cell(i - 1, j, k)]) / g.dr_m();
+        grad[g.theta_face(i, j, k)] =
+            (here - p[g.cell(i, j - 1, k)]) / (g.r_centre_m(i) * g.dtheta_rad());
+        if (k > 0) grad[g.z_face(i, j, k)] = (here - p[g.cell(i, j, k - 1)]) / g.dz_m();
+      }
+    }
+  }
+  return grad;
 }
 
 double AnnulusFlow::viscous_dissipation_W() const {

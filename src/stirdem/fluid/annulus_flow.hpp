@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "stirdem/core/vec3.hpp"
@@ -59,6 +60,21 @@ struct AnnulusFlowSpec {
 // - Penalisation (Brinkman) on each face, implicit: u = (u* + dt k u_s) / (1 + dt k) in each
 //   stage; a body acceleration per face, explicit. Both zero by default.
 //
+// The beads' volume (unresolved CFD-DEM): the locally averaged equations of Anderson & Jackson
+// (1967) in the form "model A" (Gidaspow 1994; set II of Zhou, Kuang, Chu & Yu 2010, J. Fluid
+// Mech. 661, 482), for the fluid's interstitial velocity u at the fluid fraction eps:
+//   d eps/dt + div(eps u) = 0,
+//   rho (du/dt + u . grad u) = -grad p + div tau + f / eps,
+// f the beads' reaction per unit volume (the caller's source, per unit fluid mass here), the
+// pressure gradient's share on the beads (buoyancy, V grad p) theirs: model A because it
+// holds for an accelerating, non-uniform flow such as a stirred bed, where model B (all of
+// grad p on the fluid) does not (Zhou et al. 2010). The continuity enters the projection:
+// div(eps_f grad phi) = div(eps_f u*) + d eps/dt, eps_f the mean of a face's cells; its
+// operator changes with the voidage and is factored again (analysed once) when it is set.
+// The viscous term is taken as div tau of the interstitial velocity (the eps grad tau terms of
+// div(eps tau)/eps dropped, as in most unresolved codes). The mass on a face is rho eps_f V_f,
+// in the kinetic energy and in the penalisation's momentum.
+//
 // Units: SI. Velocities are per face, in the grid's flat face numbering; wall faces stay zero.
 class AnnulusFlow {
  public:
@@ -74,8 +90,27 @@ class AnnulusFlow {
   void set_inner_speed(double omega_rad_s) { inner_speed_rad_s_ = omega_rad_s; }
   double inner_speed_rad_s() const { return inner_speed_rad_s_; }
 
+  // The fluid's volume fraction per cell (1: no beads), from `interval_s` after the last one set
+  // (its rate of change enters the continuity; interval 0: taken as steady).
+  void set_voidage(std::span<const double> cell_voidage, double interval_s);
+  const std::vector<double>& cell_voidage() const { return cell_voidage_; }
+  const std::vector<double>& face_voidage() const { return face_voidage_; }
+  // The fluid's mass on a face's control volume, rho eps_f V_f.
+  double face_mass_kg(int face) const {
+    return spec_.density_kg_m3 * face_voidage_[face] * face_volume_m3_[face];
+  }
+
   // Advances by one step (no larger than stable_time_step_s()).
   void step(double time_step_s);
+  // The momentum the penalisation gave each face in the last step (along its component, kg m/s,
+  // with the Runge-Kutta weights of the stages): the bodies' push on the fluid, minus their
+  // reaction.
+  const std::vector<double>& penal_momentum_kg_m_s() const { return penal_momentum_kg_m_s_; }
+  // ... and the beads' drag gave (the same way).
+  const std::vector<double>& drag_momentum_kg_m_s() const { return drag_momentum_kg_m_s_; }
+  // The pressure's gradient per face (along its component, Pa/m; zero on the walls), as it
+  // stands after the last step.
+  std::vector<double> pressure_gradient_Pa_m() const;
   // Makes the current velocity divergence-free (after the caller set it, e.g. a start).
   void project();
   double time_s() const { return time_s_; }
@@ -96,6 +131,11 @@ class AnnulusFlow {
   const std::vector<double>& penal_target_m_s() const { return penal_target_m_s_; }
   std::vector<double>& source_m_s2() { return source_m_s2_; }
   const std::vector<double>& source_m_s2() const { return source_m_s2_; }
+  // Per face: a second implicit relaxation, the beads' drag (rate K = sum beta / (rho eps V),
+  // towards the beads' mean velocity), kept apart from the bodies' penalisation so that each
+  // one's momentum is known; applied in the same implicit update.
+  std::vector<double>& drag_1_s() { return drag_1_s_; }
+  std::vector<double>& drag_target_m_s() { return drag_target_m_s_; }
 
   // The viscous torques about +z: the one the shaft must supply (positive when a shaft
   // turning at a positive speed drives the fluid), and the ones the fluid exerts on the outer
@@ -123,7 +163,7 @@ class AnnulusFlow {
   void advective_acceleration(const std::vector<double>& u, std::vector<double>& a) const;
   // u <- weight_old u_old + weight_new (u_stage + dt a, penalised), then projected.
   void stage(const std::vector<double>& u_old, double weight_old, const std::vector<double>& a,
-             double dt, std::vector<double>& u_stage);
+             double dt, double weight_in_step, std::vector<double>& u_stage);
   void project(std::vector<double>& u, double dt_effective_s);
   std::vector<double> divergence_1_s(const std::vector<double>& u) const;
   double wall_torque(int tag) const;
@@ -139,6 +179,9 @@ class AnnulusFlow {
   std::vector<double> penal_target_m_s_;
   std::vector<double> source_m_s2_;
   std::vector<double> face_volume_m3_;
+  std::vector<double> cell_voidage_, face_voidage_, voidage_rate_1_s_;
+  std::vector<double> penal_momentum_kg_m_s_, drag_momentum_kg_m_s_;
+  std::vector<double> drag_1_s_, drag_target_m_s_;
   std::vector<int> active_faces_;  // not on a wall
   std::unique_ptr<StrainRows> strains_;
   std::unique_ptr<PressureSolver> pressure_;

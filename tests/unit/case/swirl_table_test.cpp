@@ -72,7 +72,7 @@ TEST(SwirlTable, ASolidBodysSwirlIsThatFlow) {
     std::uniform_real_distribution<double> u(-0.05, 0.05);
     for (int k = 0; k < 100; ++k) {
       const Vec3 x = axis_point + Vec3{u(rng), u(rng), u(rng) + 0.1};
-      const SlurryBody::FlowAt p = a.flow_at(x, 1e-7), q = b.flow_at(x, 1e-7);
+      const SlurryBody::FlowAt p = a.flow_at(0, x, 1e-7), q = b.flow_at(0, x, 1e-7);
       EXPECT_LT(norm(p.velocity_m_s - q.velocity_m_s), 1e-13) << speed;
       EXPECT_LT(norm(p.angular_velocity_rad_s - q.angular_velocity_rad_s), 1e-12) << speed;
       EXPECT_LT(norm(p.turning_N - q.turning_N), 1e-16) << speed;
@@ -80,7 +80,7 @@ TEST(SwirlTable, ASolidBodysSwirlIsThatFlow) {
     }
     // Standing, the table's flow stands.
     SlurryBody still{.settings = &table, .gravity_m_s2 = {0, 0, -9.81}, .flow_speed_rad_s = 0.0};
-    EXPECT_EQ(norm(still.flow_at(axis_point + Vec3{0.03, 0, 0}, 1e-7).velocity_m_s), 0.0);
+    EXPECT_EQ(norm(still.flow_at(0, axis_point + Vec3{0.03, 0, 0}, 1e-7).velocity_m_s), 0.0);
   }
 }
 
