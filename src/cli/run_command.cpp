@@ -238,11 +238,24 @@ void report_mill_run(const MillRunSummary& s, const RunDirectory& dir, int& exit
       "media\n",
       s.power.mean, s.power.standard_error, s.torque_mean_N_m,
       s.media_mass_kg > 0 ? s.power.mean / s.media_mass_kg : 0.0);
-  if (s.wet)
+  if (s.solved_flow) {
+    std::string swirl;
+    for (std::size_t k = 0; k < s.swirl.size(); ++k)
+      swirl += fmt::format("{}{:.3g} at {:.3g} mm", k == 0 ? "" : ", ", s.swirl[k],
+                           1e3 * s.swirl_radius_m[k]);
+    fmt::print(
+        "with the solved slurry: the shaft {:.4g} +- {:.2g} W = the beads' contacts {:.4g} W + "
+        "the fluid {:.4g} W (its viscous dissipation {:.4g} W; the exchange's mismatch {:.3g} "
+        "W); swirl u_theta / (omega r): {}\n",
+        s.power_with_flow.mean, s.power_with_flow.standard_error, s.power.mean,
+        s.channel_W[Channel::fluid_stirring], s.channel_W[Channel::fluid_viscous],
+        s.channel_W[Channel::fluid_work], swirl);
+  } else if (s.wet) {
     fmt::print(
         "with the slurry: the flow's work on the beads {:.4g} W; stirrer and flow {:.4g} +- "
         "{:.2g} W\n",
         s.channel_W[Channel::fluid_work], s.power_with_flow.mean, s.power_with_flow.standard_error);
+  }
   fmt::print("dissipation: {:.4g} W = normal {:.1f} % + shear {:.1f} % + rolling {:.1f} %{} ({})\n",
              d, pct(s.channel_W.sum(LossMode::normal)), pct(s.channel_W.sum(LossMode::shear)),
              pct(s.channel_W.sum(LossMode::rolling)),

@@ -38,7 +38,8 @@ void summarize_sampling(MillRunSummary& s, const EnergyLedger& window_start,
   double torque = 0.0;
   for (const PowerSample& p : samples) {
     power.push_back(p.power_W);
-    with_flow.push_back(p.power_W + p.channel_W[Channel::fluid_work]);
+    with_flow.push_back(p.power_W + (s.solved_flow ? p.channel_W[Channel::fluid_stirring]
+                                                   : p.channel_W[Channel::fluid_work]));
     torque += p.torque_N_m;
     normal.push_back(p.channel_W.sum(LossMode::normal));
     shear.push_back(p.channel_W.sum(LossMode::shear));
@@ -49,6 +50,10 @@ void summarize_sampling(MillRunSummary& s, const EnergyLedger& window_start,
   s.normal_share_sem = ratio_standard_error(normal, dissipation);
   s.shear_share_sem = ratio_standard_error(shear, dissipation);
   s.torque_mean_N_m = samples.empty() ? 0.0 : torque / static_cast<double>(samples.size());
+  s.swirl.assign(samples.empty() ? 0 : samples.front().swirl.size(), 0.0);
+  for (const PowerSample& p : samples)
+    for (std::size_t k = 0; k < s.swirl.size() && k < p.swirl.size(); ++k)
+      s.swirl[k] += p.swirl[k] / static_cast<double>(samples.size());
 }
 
 }  // namespace stirdem

@@ -49,7 +49,8 @@ struct MillRunSummary {
   std::string started_from;  // another run's state it started from (empty: a fill)
   double speed_rpm = 0.0;
   double tip_speed_m_s = 0.0;
-  bool wet = false;  // with a slurry
+  bool wet = false;           // with a slurry
+  bool solved_flow = false;   // ... whose flow is solved
   double wall_time_s = 0.0;
   double sampling_wall_time_s = 0.0;
   PhaseTimes phases;
@@ -57,8 +58,11 @@ struct MillRunSummary {
   // Over the sampling window:
   SeriesStatistics power;  // of the intervals' power
   // ... and of the stirrer's power with the work of the slurry's assumed flow on the beads
-  // (which the stirrer pays in the mill, through the fluid it drives).
+  // (which the stirrer pays in the mill, through the fluid it drives); with a solved flow, the
+  // shaft's: the beads' contacts' and the stirrer's work on the fluid (fluid_stirring).
   SeriesStatistics power_with_flow;
+  // A solved flow's swirl u_theta / (omega r) at the radii of swirl_radius_m, the window's mean.
+  std::vector<double> swirl_radius_m, swirl;
   double torque_mean_N_m = 0.0;
   // Standard errors of the normal and shear shares of the dissipation, from the sampled series.
   double normal_share_sem = 0.0;

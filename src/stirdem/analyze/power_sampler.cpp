@@ -35,6 +35,14 @@ bool PowerSampler::on_step(const Simulation& sim) {
     s.surface_dissipation_W.push_back(
         (b.surface_channel_J[k].losses() - a.surface_channel_J[k].losses()) / elapsed);
   }
+  if (const SolvedSlurry* fluid = std::get_if<SolvedSlurry>(&sim.coupling())) {
+    const double omega = sim.setup().groups[g].angular_speed_rad_s;
+    const AnnulusGrid& grid = fluid->flow().grid();
+    for (int k = 0; k < kSwirlRadii; ++k) {
+      const double r = swirl_radius_m(grid.r_inner_m(), grid.r_outer_m(), k);
+      s.swirl.push_back(omega != 0.0 ? fluid->mean_swirl_m_s(r) / (omega * r) : 0.0);
+    }
+  }
   samples_.push_back(s);
   interval_start_ = b;
   interval_start_s_ = sim.time_s();

@@ -22,9 +22,19 @@ struct PowerSample {
   double balance_error_W = 0.0;  // (work + model work - change of stored - losses) / interval
   std::vector<double> surface_power_W;        // the work of each shape / interval
   std::vector<double> surface_dissipation_W;  // the losses in each shape's contacts / interval
+  // A solved slurry's swirl at the end of the interval: u_theta / (omega r) at kSwirlRadii
+  // radii (swirl_radius_m), each the mean over theta and the slurry's height; else empty.
+  std::vector<double> swirl;
 
   double dissipation_W() const { return channel_W.losses(); }
 };
+
+// The radii a solved slurry's swirl is sampled at: the middles of five equal rings from the
+// shaft to the wall.
+inline constexpr int kSwirlRadii = 5;
+inline double swirl_radius_m(double r_inner_m, double r_outer_m, int k) {
+  return r_inner_m + (k + 0.5) / kSwirlRadii * (r_outer_m - r_inner_m);
+}
 
 // Cuts the run into intervals of `interval_s` and records a PowerSample for each. The power
 // is the stirrer group's work from the energy ledger (the same numbers the balance uses); the

@@ -44,6 +44,7 @@ void PowerSampler::save(ByteWriter& out) const {
     out.put(s.kinetic_J), out.put(s.balance_error_W);
     out.put_vector(s.surface_power_W);
     out.put_vector(s.surface_dissipation_W);
+    out.put_vector(s.swirl);
   }
 }
 
@@ -60,6 +61,7 @@ void PowerSampler::load(ByteReader& in) {
     in.get(s.kinetic_J), in.get(s.balance_error_W);
     in.get_vector(s.surface_power_W);
     in.get_vector(s.surface_dissipation_W);
+    in.get_vector(s.swirl);
   }
 }
 

@@ -202,6 +202,11 @@ class MillJob : JobHead {
     s.speed_rpm = c.mill.speed_rpm;
     s.tip_speed_m_s = c.mill.tip_speed_m_s();
     s.wet = c.slurry.has_value();
+    s.solved_flow = s.wet && c.settings.slurry.flow.kind == FluidFlow::Kind::solved;
+    if (s.solved_flow)
+      for (int k = 0; k < kSwirlRadii; ++k)
+        s.swirl_radius_m.push_back(swirl_radius_m(c.settings.slurry.solved.r_inner_m,
+                                                  c.settings.slurry.solved.r_outer_m, k));
     s.soft_stiffness_factor = c.preparation.soft ? c.preparation.stiffness_factor : 1.0;
     if (c.frame_interval_s > 0.0)
       frames_.emplace(out_.staged(""), c.setup, stirred_mill_tessellation(c.mill));

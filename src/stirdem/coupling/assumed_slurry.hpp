@@ -107,6 +107,10 @@ class AssumedSlurry {
 
   // Particle i taken out of the store (those after it move down by one).
   void remove(std::size_t i);
+  void reorder(std::span<const std::uint32_t> order) {
+    reorder_by_particle(drag_coefficient_, order);
+    points_preset_ = false;
+  }
   // The force that is not the contacts' or films': the slurry's apparent weight, turning push
   // and drag (N), as the present forces hold it. (The drag is at the drag coefficient of now,
   // which the step after a renewal no longer holds.)

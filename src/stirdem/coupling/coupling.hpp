@@ -31,6 +31,8 @@
 //   finish_opening()       the energies of the half kick and drift of a step that no pass made
 //                          (the first, or one after particles came or went), by thread
 //   remove(i)              particle i taken out of the run (its arrays follow the store's)
+//   reorder(order)         the particles sorted anew (new index k holds old index order[k]),
+//                          as the lists' rebuild sorts them: its arrays by particle follow
 //   body_force_N(p, i, dt) the body force on a particle, for the analyzers
 //   save(out), load(in, ...) its state in a checkpoint, in a section of its own
 //   memory_bytes()         what its arrays hold
@@ -116,11 +118,22 @@ concept Coupling = requires(C& c, const C& cc, const ParticleStore& p, std::size
   c.end_pass(true);
   c.merge(ledger);
   c.remove(i);
+  c.reorder(std::span<const std::uint32_t>{});
   { cc.body_force_N(p, i, dt) } -> std::same_as<Vec3>;
   cc.save(w);
   c.load(r, p.size(), true, preset);
   { cc.memory_bytes() } -> std::same_as<std::size_t>;
 };
+
+// An array by particle put in a new order (new index k holds old index order[k]); an array not
+// (yet) of the particles' length is left as it is.
+template <class T>
+void reorder_by_particle(std::vector<T>& v, std::span<const std::uint32_t> order) {
+  if (v.size() != order.size()) return;
+  std::vector<T> out(v.size());
+  for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
+  v.swap(out);
+}
 
 // A coupling's section of a checkpoint: its name, its length, then what `write(out)` puts.
 template <class Write>

@@ -53,6 +53,7 @@ class GravityOnly {
   void finish_opening() {}
 
   void remove(std::size_t) {}
+  void reorder(std::span<const std::uint32_t>) {}
   Vec3 body_force_N(const ParticleStore& p, std::size_t i, double) const {
     return gravity_.force_N(p.mass_kg[i]);
   }

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 
 #include "stirdem/fluid/solid_cover.hpp"
@@ -267,14 +266,6 @@ void SolvedSlurry::couple(const PassStart& start) {
   }
   step.kinetic_J = flow_->kinetic_energy_J();
   step.substeps = substeps;
-  if (std::getenv("STIRDEM_DEBUG_FLUID")) {
-    double umax = 0, smax = 0, emin = 1;
-    for (double q : flow_->velocity_m_s()) umax = std::max(umax, std::abs(q));
-    for (double q : flow_->source_m_s2()) smax = std::max(smax, std::abs(q));
-    for (double q : flow_->cell_voidage()) emin = std::min(emin, q);
-    fmt::print(stderr, "couple {} wet {} T {:.3g} sub {} KE {:.3g} umax {:.3g} smax {:.3g} emin {:.3g} div {:.3g}\n",
-               report_.couplings, wet_.size(), interval, substeps, step.kinetic_J, umax, smax, emin, flow_->max_divergence_1_s());
-  }
   step.given_to_beads_J = step.shaft_work_J + step.cover_work_J - step.viscous_J -
                           step.cover_dissipation_J - (step.kinetic_J - kinetic_before);
 
@@ -363,6 +354,13 @@ void SolvedSlurry::remove(std::size_t i) {
   wire();
 }
 
+void SolvedSlurry::reorder(std::span<const std::uint32_t> order) {
+  beads_.reorder(order);
+  for (std::vector<FlowSample>& s : samples_) reorder_by_particle(s, order);
+  reorder_by_particle(exchange_N_s_, order);
+  wire();
+}
+
 void SolvedSlurry::save(ByteWriter& out) const {
   save_section(out, kName, [&](ByteWriter& o) {
     beads_.save(o);
@@ -426,6 +424,13 @@ void SolvedSlurry::load(ByteReader& in, std::size_t particles, bool initialized,
   // A state of another coupling (dry, or an assumed flow) taken on with a fluid at rest.
   if (!ours) forces_preset = false;
   wire();
+}
+
+double SolvedSlurry::mean_swirl_m_s(double r_m) const {
+  const AnnulusGrid& g = flow_->grid();
+  double sum = 0.0;
+  for (int k = 0; k < g.nz(); ++k) sum += flow_->u_theta_at(r_m, g.z_centre_m(k));
+  return sum / g.nz();
 }
 
 std::size_t SolvedSlurry::memory_bytes() const {

@@ -127,6 +127,7 @@ class SolvedSlurry {
   void finish_opening() { beads_.finish_opening(); }
 
   void remove(std::size_t i);
+  void reorder(std::span<const std::uint32_t> order);
   Vec3 body_force_N(const ParticleStore& p, std::size_t i, double dt) const {
     return beads_.body_force_N(p, i, dt);
   }
@@ -139,6 +140,8 @@ class SolvedSlurry {
   const AnnulusFlow& flow() const { return *flow_; }
   const BeadField& bead_field() const { return *field_; }
   const FluidReport& report() const { return report_; }
+  // The fluid's swirl u_theta at radius r, its mean over theta and over the slurry's height.
+  double mean_swirl_m_s(double r_m) const;
   double bottom_z_m() const { return settings_.solved.bottom_z_m; }
 
  private:

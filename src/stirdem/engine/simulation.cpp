@@ -307,6 +307,7 @@ void Simulation::rebuild_neighbors() {
   for (std::size_t k = 0; k < n; ++k)
     new_index_of_old[grid_.order()[k]] = static_cast<std::uint32_t>(k);
   p.permute(grid_.order());
+  with_coupling(coupling_, [&](auto& c) { c.reorder(grid_.order()); });
   grid_.build(p.position_m, 2.0 * max_radius_m_ + skin);  // identity order now
 
   std::uint32_t max_id = 0;

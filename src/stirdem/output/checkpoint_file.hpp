@@ -16,7 +16,7 @@
 namespace stirdem {
 
 inline constexpr std::uint32_t kCheckpointFormat =
-    2;  // 2: a coupling's state in a section of its own
+    3;  // 2: a coupling's state in a section of its own; 3: the solved slurry's channels and store
 
 void write_checkpoint(const std::filesystem::path& path, std::string_view payload);
 // The payload; InputError naming the file when it is not a checkpoint, of another format or

@@ -230,6 +230,25 @@ std::string mill_summary_json(const MillRunSummary& s) {
         {"power_with_flow_mean_W", s.power_with_flow.mean},
         {"power_with_flow_sem_W", s.power_with_flow.standard_error},
     };
+  if (s.solved_flow) {
+    // The shaft's power, as the lab's torque sensor sees it: the beads' contacts' and the
+    // stirrer's work on the fluid; the parts beside it.
+    j["power_mean_W"] = s.power_with_flow.mean;
+    j["power_sem_W"] = s.power_with_flow.standard_error;
+    json swirl = json::array();
+    for (std::size_t k = 0; k < s.swirl.size(); ++k)
+      swirl.push_back({{"r_m", s.swirl_radius_m[k]}, {"u_theta_over_omega_r", s.swirl[k]}});
+    j["slurry"]["solved"] = {
+        {"power_on_beads_mean_W", s.power.mean},
+        {"power_on_beads_sem_W", s.power.standard_error},
+        {"power_on_fluid_W", s.channel_W[Channel::fluid_stirring]},
+        {"fluid_viscous_W", s.channel_W[Channel::fluid_viscous]},
+        {"fluid_share_of_dissipation",
+         d > 0.0 ? s.channel_W[Channel::fluid_viscous] / d : 0.0},
+        {"exchange_mismatch_W", s.channel_W[Channel::fluid_work]},
+        {"swirl", swirl},
+    };
+  }
   if (!s.figures_error.empty()) j["figures_error"] = s.figures_error;
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
