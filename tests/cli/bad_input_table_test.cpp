@@ -143,6 +143,30 @@ std::vector<Row> rows() {
       run_case("slurry_unknown_drag", mill, "[run]",
                "[slurry]\ndensity_kg_m3 = 1400\nviscosity_Pa_s = 0.01\ndrag = \"ergun\"\n\n[run]",
                "slurry.drag"),
+      // The solved flow's grid, interval and level.
+      run_case("slurry_solved_grid_too_coarse", mill, "[run]",
+               "[slurry]\ndensity_kg_m3 = 1400\nviscosity_Pa_s = 0.01\nvolume_m3 = 4e-5\n"
+               "flow = \"solved\"\nfluid_cell_m = 0.009\n\n[run]",
+               "slurry.fluid_cell_m: cells of 0.009 m"),
+      run_case("slurry_solved_interval_too_long", mill, "[run]",
+               "[slurry]\ndensity_kg_m3 = 1400\nviscosity_Pa_s = 0.01\nvolume_m3 = 4e-5\n"
+               "flow = \"solved\"\nfluid_cell_m = 0.004\ncoupling_steps = 100000\n\n[run]",
+               "slurry.coupling_steps: a fluid step of 100000 DEM steps"),
+      run_case("slurry_solved_above_the_chamber", mill, "[run]",
+               "[slurry]\ndensity_kg_m3 = 1400\nviscosity_Pa_s = 0.01\nvolume_m3 = 1e-3\n"
+               "flow = \"solved\"\n\n[run]",
+               "slurry.volume_m3: the slurry (0.001 m3) and the beads"),
+      run_case("slurry_solved_without_volume", mill, "[run]",
+               "[slurry]\ndensity_kg_m3 = 1400\nviscosity_Pa_s = 0.01\nflow = \"solved\"\n\n"
+               "[run]",
+               "slurry.volume_m3: a solved flow needs the slurry's volume"),
+      run_case("slurry_solved_in_a_scene", scene, "[contact]",
+               "[slurry]\ndensity_kg_m3 = 1400\nviscosity_Pa_s = 0.01\nflow = \"solved\"\n\n"
+               "[contact]",
+               "a solved flow needs a mill case"),
+      run_case("slurry_volume_without_solved", mill, "[run]",
+               "[slurry]\ndensity_kg_m3 = 1400\nviscosity_Pa_s = 0.01\nvolume_m3 = 4e-5\n\n[run]",
+               "slurry.volume_m3: goes with flow = \"solved\""),
       run_case("mill_unknown_key", mill, "speed_rpm", "speed_rmp", "did you mean \"speed_rpm\""),
       run_case("mill_no_species", mill, "[[species]]", "[[specie]]", "specie"),
       run_case("mill_pins_longer_than_chamber", mill, "pin_length_m = ", "pin_length_m = 10 + 0 * ",

@@ -53,6 +53,11 @@ void write_recorded(RunDirectory& out, const Simulation& sim, const MillCase& c,
     s.wear_zones = wear_prone_zones(*wear, 0.05);
   }
   if (fields) write_fields(out.staged("fields"), *fields);
+  if (const SolvedSlurry* fluid = std::get_if<SolvedSlurry>(&sim.coupling())) {
+    std::filesystem::create_directories(out.staged("fields"));
+    write_fluid_field(out.staged("fields") / "fluid.vtr", *fluid,
+                      c.setup.groups[static_cast<std::size_t>(c.stirrer_group)].angular_speed_rad_s);
+  }
   if (c.figures) try {
       if (fields) draw_field_maps(out.staged("fields"), *fields);
       if (wear) draw_surface_maps(out.staged("surfaces"), *wear);

@@ -257,7 +257,12 @@ std::optional<ReportSection> power_section(ReportBuild& b) {
     power.series.push_back({r.label, time, r.power.numbers("power_W"), "line"});
     torque.series.push_back({r.label, time, r.power.numbers("torque_N_m"), "line"});
     if (b.one && !time.empty()) {
-      const double m = number_at(s, {"power_mean_W"}), e = number_at(s, {"power_sem_W"});
+      // (power.csv's is the beads' part; with a solved slurry the shaft's adds the fluid's.)
+      const bool solved = s.contains("slurry") && s["slurry"].contains("solved");
+      const double m = solved ? number_at(s, {"slurry", "solved", "power_on_beads_mean_W"})
+                              : number_at(s, {"power_mean_W"});
+      const double e = solved ? number_at(s, {"slurry", "solved", "power_on_beads_sem_W"})
+                              : number_at(s, {"power_sem_W"});
       const std::vector<double> ends{time.front(), time.back()};
       power.series.push_back({"mean", ends, {m, m}, "line"});
       power.series.push_back({"mean ± standard error", ends, {m + e, m + e}, "line"});
@@ -470,6 +475,45 @@ std::optional<ReportSection> wear_section(ReportBuild& b) {
   return s;
 }
 
+// A solved slurry's share of the shaft's power and its swirl (runs without one: no section).
+std::optional<ReportSection> fluid_section(ReportBuild& b) {
+  ReportTable power{"The shaft's power with the solved slurry (the beads' contacts and the "
+                    "stirrer's work on the fluid; the fluid's viscous share of the dissipation)",
+                    {"run", "shaft (W)", "on the beads (W)", "on the fluid (W)",
+                     "fluid viscous (W)", "fluid's share of the dissipation", "slurry's share"},
+                    {}};
+  ReportTable swirl{"The fluid's swirl u_theta / (omega r), the mean over theta and the "
+                    "slurry's height, over the sampling window",
+                    {"run", "r (mm)", "u_theta / (omega r)"},
+                    {}};
+  FigurePanel profile{"r (mm)", "u_theta / (omega r)", false, {}};
+  for (const Run& r : b.runs) {
+    const json& s = r.summary;
+    if (!s.contains("slurry") || !s["slurry"].contains("solved")) continue;
+    const json& f = s["slurry"]["solved"];
+    power.rows.push_back(
+        {r.label, with_sem(number_at(s, {"power_mean_W"}), number_at(s, {"power_sem_W"})),
+         with_sem(number_at(f, {"power_on_beads_mean_W"}), number_at(f, {"power_on_beads_sem_W"})),
+         num(number_at(f, {"power_on_fluid_W"})), num(number_at(f, {"fluid_viscous_W"})),
+         num(number_at(f, {"fluid_share_of_dissipation"}), "{:.3f}"),
+         num(number_at(s, {"fluid_share_of_dissipation"}), "{:.3f}")});
+    std::vector<double> radius_mm, fraction;
+    for (const json& p : f.value("swirl", json::array())) {
+      radius_mm.push_back(1e3 * number_at(p, {"r_m"}));
+      fraction.push_back(number_at(p, {"u_theta_over_omega_r"}));
+      swirl.rows.push_back({r.label, num(radius_mm.back(), "{:.1f}"), num(fraction.back(), "{:.3f}")});
+    }
+    profile.series.push_back({r.label, radius_mm, fraction, "line"});
+  }
+  if (power.rows.empty()) return std::nullopt;
+  return ReportSection{"fluid",
+                       "The solved slurry",
+                       {},
+                       {power, swirl},
+                       {b.figure("swirl", {"the fluid's swirl across the chamber", {profile}})},
+                       ""};
+}
+
 // The lab beside the simulation, where the options name the lab's data.
 std::optional<ReportSection> lab_section(ReportBuild& b) {
   const ReportOptions& o = b.options;
@@ -517,6 +561,7 @@ constexpr auto kSections = std::to_array<SectionBuilder>({
     where_section,
     spectra_section,
     wear_section,
+    fluid_section,
     lab_section,
 });
 

@@ -158,8 +158,17 @@ inline std::optional<std::string> outside_bounds(const Simulation& sim, const Ve
       sim.step_count(), sim.time_s(), p.id[*first], material_of(sim, p.id[*first]), x.x, x.y, x.z);
 }
 
+// A solved slurry whose flow turned non-finite or ran away (its coupling says which cell).
+inline std::optional<std::string> fluid_blow_up(const Simulation& sim) {
+  const SolvedSlurry* fluid = std::get_if<SolvedSlurry>(&sim.coupling());
+  if (fluid == nullptr || fluid->problem().empty()) return std::nullopt;
+  return fmt::format("blew up at step {}, t = {:.6g} s: {}", sim.step_count(), sim.time_s(),
+                     fluid->problem());
+}
+
 // What the watchdog checks after a step, the first problem it finds.
 inline std::optional<std::string> watchdog(const Simulation& sim) {
+  if (auto why = fluid_blow_up(sim)) return why;
   if (auto why = blow_up(sim)) return why;
   if (auto why = too_deep(sim)) return why;
   return too_fast(sim);

@@ -57,9 +57,6 @@ class SceneReader {
       for (const ParticleInit& p : c.particles) r_max = std::max(r_max, p.radius_m);
       c.slurry = read_slurry(*slurry, c.setup.groups, -1, r_min, r_max, c.source);
       c.settings.slurry = c.slurry->settings;
-      if (c.settings.slurry.flow.kind == FluidFlow::Kind::solved)
-        throw InputError(slurry->where("flow") +
-                         "a solved flow needs a mill case: its grid is the mill's chamber");
       if (c.settings.slurry.wet_critical_stokes > 0.0)
         c.setup.contacts = c.setup.contacts.with_wet_restitution(
             c.settings.slurry.viscosity_Pa_s, c.settings.slurry.wet_critical_stokes);

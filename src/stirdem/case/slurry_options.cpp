@@ -128,6 +128,9 @@ CaseSlurry read_slurry(const OptionValues& t, const std::vector<ShapeGroup>& gro
   for (const char* key : {"volume_m3", "fluid_cell_m", "kernel_width_m"})
     if (flow != "solved" && t.has(key))
       throw InputError(t.where(key) + "goes with flow = \"solved\"");
+  if (flow == "solved" && flow_group < 0)
+    throw InputError(t.where("flow") +
+                     "a solved flow needs a mill case: its grid is the mill's chamber");
   if (flow != "rest") {
     int g = flow_group;
     if (t.has("flow_group")) {

@@ -222,8 +222,15 @@ void SolvedSlurry::couple(const PassStart& start) {
   const double interval = static_cast<double>(due_passes_) * dt;
   const double omega = stirrer_speed_rad_s_;
   flow_->set_inner_speed(omega);
-  const int substeps =
-      std::max(1, static_cast<int>(std::ceil(interval / flow_->stable_time_step_s())));
+  const double stable = flow_->stable_time_step_s();
+  const int substeps = std::max(
+      1, static_cast<int>(std::min(std::ceil(interval / stable), double{kMostSubsteps} + 1.0)));
+  if (substeps > kMostSubsteps) {
+    problem_ = describe_fastest("breaks its stability limit: a fluid step of the coupling "
+                                "interval would need more than " +
+                                std::to_string(kMostSubsteps) + " stable steps");
+    return;
+  }
   const double h = interval / substeps;
   for (std::size_t f = 0; f < faces; ++f) {
     const bool wall = g.is_wall_face(static_cast<int>(f));
@@ -265,6 +272,7 @@ void SolvedSlurry::couple(const PassStart& start) {
     if (!std::isfinite(flow_->kinetic_energy_J())) break;
   }
   step.kinetic_J = flow_->kinetic_energy_J();
+  if (!std::isfinite(step.kinetic_J)) problem_ = describe_fastest("is not finite");
   step.substeps = substeps;
   step.given_to_beads_J = step.shaft_work_J + step.cover_work_J - step.viscous_J -
                           step.cover_dissipation_J - (step.kinetic_J - kinetic_before);
@@ -291,7 +299,29 @@ void SolvedSlurry::couple(const PassStart& start) {
   since_coupling_s_ = 0.0;
 }
 
+// The face of the largest (or a non-finite) velocity, in words.
+std::string SolvedSlurry::describe_fastest(const std::string& what) const {
+  const AnnulusGrid& g = flow_->grid();
+  const std::vector<double>& u = flow_->velocity_m_s();
+  int worst = 0;
+  for (int f = 0; f < g.face_count(); ++f) {
+    if (!std::isfinite(u[f])) {
+      worst = f;
+      break;
+    }
+    if (std::abs(u[f]) > std::abs(u[worst])) worst = f;
+  }
+  const FaceIndex x = g.face_index(worst);
+  const CylindricalPoint c = g.face_centre(worst);
+  const char* component = x.kind == FaceKind::r ? "u_r" : x.kind == FaceKind::theta ? "u_theta" : "u_z";
+  return fmt::format("the solved slurry's velocity {}: {} = {:.4g} m/s at cell (r {}, theta {}, "
+                     "z {}) of the fluid's grid, r = {:.4g} m, theta = {:.4g} rad, z = {:.4g} m "
+                     "above the floor",
+                     what, component, u[worst], x.i, x.j, x.k, c.r_m, c.theta_rad, c.z_m);
+}
+
 void SolvedSlurry::sample_beads(const ParticleStore& p) {
+  const AnnulusGrid& g = flow_->grid();
   std::vector<FlowSample>& out = samples_[next_];
   out.assign(std::max(out.size(), p.size()), FlowSample{});
   // Above the level: no fluid, and the buoyancy that the apparent weight took off given back.
@@ -306,9 +336,13 @@ void SolvedSlurry::sample_beads(const ParticleStore& p) {
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = wet_[k];
     const Vec3& x = p.position_m[i];
-    const double r2 = x.x * x.x + x.y * x.y;
-    // The fluid's rotation about the axis there, u_theta / r (a solid body's locally).
-    const double spin = r2 > 0.0 ? (x.x * velocity[k].y - x.y * velocity[k].x) / r2 : 0.0;
+    const double r = std::hypot(x.x, x.y);
+    // The fluid's rotation about the axis there, u_theta / r (a solid body's locally), at the
+    // grid's radius for a bead nearer the axis than the shaft's surface (below the shaft's
+    // end), where the grid's flow is sampled too.
+    const double spin = r > 0.0 ? (x.x * velocity[k].y - x.y * velocity[k].x) / r /
+                                      std::max(r, g.r_inner_m())
+                                : 0.0;
     out[i] = {velocity[k], {0.0, 0.0, spin}, gradient[k] * -1.0, voidage[k], 1.0};
   }
 }

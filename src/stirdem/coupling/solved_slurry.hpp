@@ -35,6 +35,7 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <string>
 #include <span>
 #include <vector>
 
@@ -143,10 +144,16 @@ class SolvedSlurry {
   // The fluid's swirl u_theta at radius r, its mean over theta and over the slurry's height.
   double mean_swirl_m_s(double r_m) const;
   double bottom_z_m() const { return settings_.solved.bottom_z_m; }
+  // What went wrong with the fluid at the last coupling, naming the cell (empty: nothing): a
+  // velocity that is not finite, or one so fast that the interval needs more than
+  // kMostSubsteps of its stable steps (a flow running away).
+  static constexpr int kMostSubsteps = 200;
+  const std::string& problem() const { return problem_; }
 
  private:
   void couple(const PassStart& start);
   void sample_beads(const ParticleStore& p);
+  std::string describe_fastest(const std::string& what) const;
   void wire();
 
   SlurrySettings settings_;
@@ -170,6 +177,7 @@ class SolvedSlurry {
   double angle_rad_ = 0.0;         // the stirrer's turn since time zero
   double stirrer_speed_rad_s_ = 0.0;
   double time_step_s_ = 0.0;  // the DEM's, as the last kick took it
+  std::string problem_;
   FluidReport report_;
   FluidReport step_;                // the last coupling's step alone
   double step_kinetic_change_J_ = 0.0;

@@ -73,6 +73,58 @@ void write_vtr(const fs::path& path, const FieldRecorder& r, const FieldFrame& f
   close_checked(out, path);
 }
 
+}  // namespace
+
+void write_fluid_field(const fs::path& path, const SolvedSlurry& fluid, double omega_rad_s) {
+  const AnnulusFlow& flow = fluid.flow();
+  const AnnulusGrid& g = flow.grid();
+  const std::vector<double>& u = flow.velocity_m_s();
+  const auto n = static_cast<std::size_t>(g.cell_count());
+  std::vector<double> ur(n), ut(n), uz(n), swirl(n), pressure(flow.pressure_Pa()),
+      voidage(flow.cell_voidage());
+  for (int k = 0; k < g.nz(); ++k)
+    for (int j = 0; j < g.ntheta(); ++j)
+      for (int i = 0; i < g.nr(); ++i) {
+        // (The flat numbering of cells: i fastest, then theta, then z, as the frames' cells.)
+        const auto c = static_cast<std::size_t>(g.cell(i, j, k));
+        ur[c] = 0.5 * (u[g.r_face(i, j, k)] + u[g.r_face(i + 1, j, k)]);
+        ut[c] = 0.5 * (u[g.theta_face(i, j, k)] + u[g.theta_face(i, j + 1, k)]);
+        uz[c] = 0.5 * (u[g.z_face(i, j, k)] + u[g.z_face(i, j, k + 1)]);
+        swirl[c] = omega_rad_s != 0.0 ? ut[c] / (omega_rad_s * g.r_centre_m(i)) : 0.0;
+      }
+  std::ofstream out = open_for_writing(path);
+  const std::string extent = fmt::format("0 {} 0 {} 0 {}", g.nr(), g.ntheta(), g.nz());
+  out << "<?xml version=\"1.0\"?>\n"
+      << "<VTKFile type=\"RectilinearGrid\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+      << "  <RectilinearGrid WholeExtent=\"" << extent << "\">\n"
+      << "    <Piece Extent=\"" << extent << "\">\n"
+      << "      <CellData>\n";
+  data_array(out, "u_r_m_s", ur);
+  data_array(out, "u_theta_m_s", ut);
+  data_array(out, "u_z_m_s", uz);
+  data_array(out, "pressure_Pa", pressure);
+  data_array(out, "voidage", voidage);
+  data_array(out, "u_theta_over_omega_r", swirl);
+  out << "      </CellData>\n"
+      << "      <Coordinates>\n";
+  data_array(out, "r_m", edges(static_cast<std::size_t>(g.nr()), [&](std::size_t k) {
+               return g.r_face_m(static_cast<int>(k));
+             }));
+  data_array(out, "theta_rad", edges(static_cast<std::size_t>(g.ntheta()), [&](std::size_t k) {
+               return g.theta_face_rad(static_cast<int>(k));
+             }));
+  data_array(out, "z_m", edges(static_cast<std::size_t>(g.nz()), [&](std::size_t k) {
+               return fluid.bottom_z_m() + g.z_face_m(static_cast<int>(k));
+             }));
+  out << "      </Coordinates>\n"
+      << "    </Piece>\n"
+      << "  </RectilinearGrid>\n"
+      << "</VTKFile>\n";
+  close_checked(out, path);
+}
+
+namespace {
+
 void write_field_csv(const fs::path& path, const FieldFrame& f,
                      const std::vector<FieldQuantity>& q) {
   const CylindricalGrid& g = f.grid;
