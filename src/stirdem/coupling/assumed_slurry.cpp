@@ -79,7 +79,8 @@ template <FluidFlow::Kind K, bool Refresh>
     velocity[i] = v;
     angular_velocity[i] = w;
     // (The drag set with the forces acts over this half kick and, drifting on, the next one.)
-    if constexpr (K == FluidFlow::Kind::solved) exchange[i] += f_drag * (drift_next ? dt : half_dt);
+    if constexpr (K == FluidFlow::Kind::solved)
+      exchange[i] += cylindrical_impulse(position[i], f_drag, drift_next ? dt : half_dt);
     translational += 0.5 * mass[i] * norm2(v);
     rotational += 0.5 * inertia[i] * norm2(w);
     if (drift_next) {
@@ -280,7 +281,7 @@ void AssumedSlurry::opening(OpeningSums& sums, const ParticleStore& p, std::size
   const SlurryBody::FlowAt at =
       closing.flow_at(i, p.position_m[i], SlurryBody::volume_m3(p.radius_m[i]));
   const Vec3 drag = closing.drag_N(drag_coefficient_[i], at, p.velocity_m_s[i]);
-  if (exchange_ != nullptr) exchange_[i] += drag * (0.5 * dt);
+  if (exchange_ != nullptr) exchange_[i] += cylindrical_impulse(p.position_m[i], drag, 0.5 * dt);
   sums += closing.half_kick(at, drag,
                             closing.drag_torque_N_m(p.radius_m[i], at, p.angular_velocity_rad_s[i]),
                             p.velocity_m_s[i], d.velocity_m_s, p.angular_velocity_rad_s[i],

@@ -121,7 +121,8 @@ class AssumedSlurry {
   std::size_t memory_bytes() const;
 
   // A solved flow's samples by bead (coupling/solved_slurry.hpp): those the next forces are set
-  // with, those that set the present ones, and where each bead's drag impulse is summed (N s).
+  // with, those that set the present ones, and where each bead's drag impulse is summed
+  // (cylindrical_impulse: N s, N m s, N s).
   void use_field(const FlowSample* next, const FlowSample* closing, Vec3* exchange_N_s) {
     next_field_ = next;
     closing_field_ = closing;

@@ -48,6 +48,17 @@ void report_fields(Io&& io, Report& r) {
   io(r.couplings);
 }
 
+// A bead's summed cylindrical impulse (cylindrical_impulse) as the Cartesian one at where it is
+// now, so that spread at its theta the fluid gets its radial impulse and its angular impulse
+// about the axis (at the radius BeadField takes it at, clamped into the annulus).
+Vec3 cartesian_impulse(const AnnulusGrid& g, const Vec3& x, const Vec3& cylindrical) {
+  const double r = std::hypot(x.x, x.y);
+  if (!(r > 0.0)) return {0.0, 0.0, cylindrical.z};
+  const double at = std::clamp(r, g.r_inner_m(), g.r_outer_m());
+  const Vec3 e_r{x.x / r, x.y / r, 0.0}, e_t{-x.y / r, x.x / r, 0.0};
+  return e_r * cylindrical.x + e_t * (cylindrical.y / at) + Vec3{0.0, 0.0, cylindrical.z};
+}
+
 AnnulusGrid grid_of(const SolvedFlow& f) {
   return AnnulusGrid({f.r_inner_m, f.r_outer_m, f.fill_height_m, f.cells_r, f.cells_theta,
                       f.cells_z});
@@ -168,13 +179,21 @@ void SolvedSlurry::couple(const PassStart& start) {
   const ParticleStore& p = start.particles;
   const AnnulusGrid& g = flow_->grid();
   const double bottom = settings_.solved.bottom_z_m;
-  // The beads in the slurry, in the grid's frame.
+  // The beads in the slurry, in the grid's frame (and those that left it since the last
+  // coupling with the drag they took in it).
   wet_.clear();
-  std::vector<Vec3> x, v;
-  std::vector<double> r;
+  std::vector<Vec3> x, v, left_x, left_impulse;
+  std::vector<double> r, left_r;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Vec3 at{p.position_m[i].x, p.position_m[i].y, p.position_m[i].z - bottom};
-    if (!(at.z < g.height_m())) continue;
+    if (!(at.z < g.height_m())) {
+      if (i < exchange_N_s_.size() && !(exchange_N_s_[i] == Vec3{})) {
+        left_x.push_back(at);
+        left_r.push_back(p.radius_m[i]);
+        left_impulse.push_back(exchange_N_s_[i]);
+      }
+      continue;
+    }
     wet_.push_back(static_cast<std::uint32_t>(i));
     x.push_back(at);
     v.push_back(p.velocity_m_s[i]);
@@ -196,15 +215,22 @@ void SolvedSlurry::couple(const PassStart& start) {
     for (std::size_t k = 0; k < wet_.size(); ++k) {
       const std::size_t i = wet_[k];
       const double b = i < beta.size() ? beta[i] : 0.0;
-      impulse[k] = exchange_N_s_[i];
       const double c = x[k].x * x[k].x + x[k].y * x[k].y > 0.0 ? 1.0 / std::hypot(x[k].x, x[k].y)
                                                              : 0.0;
       // (Along e_r, e_theta and e_z at the bead: each face's component takes its own.)
       const Vec3 e_r{x[k].x * c, x[k].y * c, 0.0}, e_t{-x[k].y * c, x[k].x * c, 0.0};
+      impulse[k] = cartesian_impulse(g, x[k], exchange_N_s_[i]);
       weight[k] = (e_r + e_t + Vec3{0.0, 0.0, 1.0}) * b;
       momentum[k] = v[k] * b;
     }
     if (coupled_) field_->add_reaction_forces_N(impulse, correction_N_s);
+    if (coupled_ && !left_x.empty()) {
+      BeadField left(g, settings_.solved.kernel_width_m);
+      left.build(left_x, left_r, std::vector<Vec3>(left_x.size()));
+      for (std::size_t k = 0; k < left_x.size(); ++k)
+        left_impulse[k] = cartesian_impulse(g, left_x[k], left_impulse[k]);
+      left.add_reaction_forces_N(left_impulse, correction_N_s);
+    }
     field_->add_reaction_forces_N(weight, beta_sum);
     field_->add_reaction_forces_N(momentum, beta_velocity);
   }

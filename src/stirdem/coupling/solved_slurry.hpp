@@ -10,19 +10,24 @@
 // and voidage where each bead is, the pressure gradient's push, the rotational drag, buoyancy,
 // and the films or the wet restitution as sub-grid closures.
 //
-// The coupling: every `coupling_steps` DEM steps (one fluid step of that length, split into
-// stable ones where it is longer), in this order:
+// The coupling: every `coupling_interval_s` (coupling_steps of the case's DEM step; whole steps
+// of the step being taken), in this order:
 //   1. the beads in the slurry (below its level) mapped onto the grid (fluid/bead_field.hpp):
-//      the voidage per cell, and the drag impulse each bead took since the last coupling,
-//      spread back as its reaction on the fluid's faces (same weights: the exchange conserves
-//      momentum along z, about the axis and radially to round-off, whatever the beads did);
-//   2. the fluid stepped over the interval with that reaction as a source, the stirrer's cover
-//      turned to its angle (fluid/turning_cover.hpp);
+//      the voidage per cell, and each face's drag rate K = sum beta / (rho_f eps V) towards the
+//      beads' beta-weighted mean velocity;
+//   2. the fluid stepped over the next interval (in stable steps), the stirrer's cover turned
+//      to its angle (fluid/turning_cover.hpp), the drag implicit at those rates, and explicit
+//      the reaction of the drag impulses the beads took in the last interval less what the
+//      last step's implicit drag gave the fluid;
 //   3. the fluid's velocity, pressure gradient, rotation and voidage sampled at each bead, for
 //      the drag and push of the next interval's DEM steps.
-// The exchange is explicit (the beads' drag against the fluid of the last coupling, the fluid's
-// reaction from the beads' impulses), stable while the drag's relaxation rate K = sum beta /
-// (rho_f eps V) times the interval stays below 1: `check` refuses an interval beyond that.
+// Each bead's impulse is summed in cylindrical components (radial, about the axis, axial) and
+// spread with the weights its samples are read with, so that over a run the fluid gets exactly
+// the reaction of the beads' drag (z, about the axis and radially, to round-off; the last
+// step's implicit part ahead of the beads), and the stiff part of the exchange, a dense bed's
+// drag on the fluid, is implicit. `check` refuses an interval over which the drag would relax
+// the fluid more than twice (the beads' samples would lag it) or the stirrer's tip would move
+// more than the kernel's half-width.
 //
 // The energies: the stirrer's work on the fluid (the shaft's viscous torque, the pins' push)
 // is channel fluid_stirring; the fluid's viscous dissipation and that at the covered faces

@@ -69,6 +69,15 @@ struct FlowSample {
   double wet = 0.0;
 };
 
+// A force held for h at x, as the impulse a solved flow's exchange sums: along e_r at x, about
+// the axis (the z axis: r x F . e_z) and along z, so that the torque and the radial push the
+// fluid gets back are the bead's whatever it turned since (coupling/solved_slurry.hpp).
+inline Vec3 cylindrical_impulse(const Vec3& x, const Vec3& f, double h) {
+  const double r = std::sqrt(x.x * x.x + x.y * x.y);
+  const double radial = r > 0.0 ? (x.x * f.x + x.y * f.y) / r : 0.0;
+  return {radial * h, (x.x * f.y - x.y * f.x) * h, f.z * h};
+}
+
 // The forces of one pass: the settings, the flow's angular speed and the voidage.
 struct SlurryBody {
   const SlurrySettings* settings = nullptr;
