@@ -90,6 +90,16 @@ flow = "solid_body"
 flow_speed_fraction = 0.5
 rotational_drag = true
 )";
+// ... and with its flow solved (--slurry solved): the grid and coupling interval a case gets by
+// default.
+constexpr const char* kLabSolvedSlurry = R"(
+[slurry]
+solids_mass_kg = 0.85
+solids_density_kg_m3 = 2670
+water_mass_kg = 0.85
+flow = "solved"
+rotational_drag = true
+)";
 
 // The lab case text grown (or shrunk) to about `beads` beads: every length scaled, or, wide,
 // only the lengths across the axis.
@@ -197,6 +207,7 @@ nlohmann::json to_json(const Result& r) {
             {"bead_bead_contacts", r.phases.pair_contacts_s / wall},
             {"bead_wall_contacts", r.phases.wall_contacts_s / wall},
             {"integration", r.phases.integration_s / wall},
+            {"coupling", r.phases.coupling_s / wall},
             {"recorders", r.recorders_s / wall},
             {"other", rest / wall}}},
           {"contacts_per_bead", r.contacts_per_bead},
@@ -219,7 +230,8 @@ MillCase grown_case(const Options& o, long beads, bool wet = false) {
     if (!f) throw std::runtime_error("cannot read " + o.lab_case);
     return std::string(std::istreambuf_iterator<char>(f), {});
   }();
-  return parse_mill_case(scaled_case(lab_text, beads, o.grow) + (wet ? kLabSlurry : ""),
+  const char* slurry = !wet ? "" : o.slurry == "solved" ? kLabSolvedSlurry : kLabSlurry;
+  return parse_mill_case(scaled_case(lab_text, beads, o.grow) + slurry,
                          fmt::format("lab mill grown {} to {} beads", o.grow, beads));
 }
 
@@ -253,7 +265,7 @@ MillCase with_recorders(MillCase c, bool on) {
 // The settings to time of an off/on/both option: off, on, or each (side by side).
 std::vector<bool> settings_of(const std::string& option) {
   if (option == "both") return {false, true};
-  return {option == "on"};
+  return {option == "on" || option == "solved"};
 }
 
 std::vector<bool> stirrers_of(const std::string& option) {
@@ -444,7 +456,8 @@ Result from_json(const nlohmann::json& j) {
   r.phases = {s["neighbor_build"].get<double>() * r.wall_s,
               s["bead_bead_contacts"].get<double>() * r.wall_s,
               s["bead_wall_contacts"].get<double>() * r.wall_s,
-              s["integration"].get<double>() * r.wall_s};
+              s["integration"].get<double>() * r.wall_s,
+              s.value("coupling", 0.0) * r.wall_s};
   r.recorders_s = s["recorders"].get<double>() * r.wall_s;
   r.simulation_bytes = j["simulation_bytes"];
   r.contacts_per_bead = j["contacts_per_bead"];
@@ -523,8 +536,9 @@ int run(int argc, char** argv) {
   app.add_option("--slurry", o.slurry,
                  "the lab's slurry (examples/10_lab_mill_wet's [slurry]: drag, rotational drag, "
                  "squeeze films): off, on, or both (each timed; side by side, in alternating "
-                 "windows)")
-      ->check(CLI::IsMember({"off", "on", "both"}));
+                 "windows), or solved (the same slurry, its flow solved on the chamber's grid: "
+                 "the coupling's share is its phase)")
+      ->check(CLI::IsMember({"off", "on", "both", "solved"}));
   app.add_option("--state", o.states,
                  "a run's checkpoint (checkpoint.bin of `stirdem run`, in its spin-up or "
                  "sampling; may be given more than once): time that state too, in the run's own "
@@ -568,10 +582,15 @@ int run(int argc, char** argv) {
         r.peak_rss_bytes / 1048576.0, j["simulation_bytes_per_bead"].get<double>());
     std::printf(
         "%8s per bead: %.2f pair and %.2f shape list entries; a rebuild every %.0f steps (grown "
-        "%s)%s%s%s\n",
+        "%s)%s%s%s%s\n",
         "", r.pair_entries_per_bead, r.wall_entries_per_bead, r.steps_per_build, r.grow.c_str(),
         r.wear_recorders ? "; fields and wear recorded" : "", r.slurry ? "; wet" : "",
-        r.mesh ? "; mesh stirrer" : "");
+        r.mesh ? "; mesh stirrer" : "",
+        r.phases.coupling_s > 0.0
+            ? (std::string("; the coupling (a solved slurry's fluid) ") +
+               std::to_string(100.0 * s["coupling"].get<double>()).substr(0, 5) + "%")
+                  .c_str()
+            : "");
     std::fflush(stdout);
   };
   for (int threads : o.threads) {

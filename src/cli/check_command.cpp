@@ -35,6 +35,12 @@ std::string cost_report(const MillCase& c, const MillCost& cost) {
       "thread(s); the simulation holds {:.3g} MB\n",
       cost.probe_steps, cost.probe_ns_per_particle_step, c.settings.threads,
       static_cast<double>(cost.memory_bytes) / 1e6);
+  if (cost.coupling_interval_s > 0.0)
+    out += fmt::format(
+        "cost of the solved slurry: a coupling (the beads mapped, the pressure operator "
+        "factored, the fluid stepped) took {:.3g} s, one every {:.3g} s simulated: {:.2g} % of "
+        "the sampling's wall time (in the estimate)\n",
+        cost.coupling_s, cost.coupling_interval_s, 100.0 * cost.coupling_share);
   std::string stages;
   for (const MillCost::Stage& st : cost.stages)
     stages += fmt::format("{}{} {}", stages.empty() ? "" : ", ", st.name,

@@ -135,7 +135,7 @@ void summary_fields(Io& io, MillRunSummary& s) {
   io.each(s.stages, 1, [&](StageTime& t) {
     io(t.name, t.simulated_s, t.wall_s, t.steps, t.time_step_s);
     io(t.phases.neighbor_s, t.phases.pair_contacts_s, t.phases.wall_contacts_s,
-       t.phases.integration_s);
+       t.phases.integration_s, t.phases.coupling_s);
   });
 }
 
@@ -822,6 +822,11 @@ MillCost check_mill_cost(const MillCase& c) {
   // flow 3.7 (contacts last longer), the rise 2.9.
   sim->initialize();
   for (int k = 0; k < 5; ++k) sim->step();
+  // (The first step's pass made a solved slurry's first coupling; the probe's steps make none.)
+  if (c.settings.slurry.present && c.settings.slurry.flow.kind == FluidFlow::Kind::solved) {
+    cost.coupling_s = sim->phase_times().coupling_s;
+    cost.coupling_interval_s = c.settings.slurry.solved.coupling_interval_s;
+  }
   const auto t0 = Clock::now();
   const std::uint64_t most =
       std::max<std::uint64_t>(20, 20'000'000 / std::max<std::size_t>(1, p.size()));
@@ -854,7 +859,10 @@ MillCost check_mill_cost(const MillCase& c) {
     if (st.kind == StageKind::settle) least_s = std::min(MillJob::kMinSettleS, st.duration_s);
     if (st.kind == StageKind::spin_up) least_s = c.min_spin_up_s;
     if (st.kind == StageKind::sampling) least_s = least_sampling_steps_s(c);
-    const double per_s = per_probe_step * step_s / st.time_step_s;
+    const double fluid_per_s =
+        cost.coupling_interval_s > 0.0 ? cost.coupling_s / cost.coupling_interval_s : 0.0;
+    const double per_s = per_probe_step * step_s / st.time_step_s + fluid_per_s;
+    if (st.kind == StageKind::sampling) cost.coupling_share = fluid_per_s / per_s;
     if (!cost.stages.empty() && st.kind == StageKind::rise) {
       if (cost.stages.back().name == "rise") {
         cost.stages.back().least_wall_s += least_s * per_s;

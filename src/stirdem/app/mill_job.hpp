@@ -51,6 +51,11 @@ struct MillCost {
   std::uint64_t probe_steps = 0;
   double probe_ns_per_particle_step = 0.0;
   std::size_t memory_bytes = 0;  // the simulation's
+  // A solved slurry's coupling as the probe's first one took it (the beads' mapping, the
+  // pressure operator's factorisation, a fluid step), s, and its interval; in the stages' costs.
+  double coupling_s = 0.0;
+  double coupling_interval_s = 0.0;
+  double coupling_share = 0.0;  // of the sampling's wall time
   struct Stage {
     std::string name;
     double least_wall_s = 0.0;

@@ -268,6 +268,7 @@ void solved_flow_grid(const OptionValues& t, const StirredMill& mill, double bea
   f.r_inner_m = 0.5 * mill.shaft_diameter_m;
   f.r_outer_m = 0.5 * mill.chamber_diameter_m;
   f.bottom_z_m = 0.0;
+  f.shaft_from_z_m = std::max(0.0, mill.chamber_height_m - mill.shaft_length_m);
   // The level: the slurry and the beads fill the annulus from the floor, less the stirrer's
   // parts below it (the stirrer's volume in proportion to the height, fixed-point).
   const std::optional<double> volume =

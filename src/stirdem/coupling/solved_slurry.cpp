@@ -86,7 +86,7 @@ SolvedSlurry::SolvedSlurry(const SlurrySettings& settings, const Vec3& gravity_m
   const AnnulusGrid grid = grid_of(f);
   flow_ = std::make_unique<AnnulusFlow>(
       grid, AnnulusFlowSpec{settings_.density_kg_m3, settings_.viscosity_Pa_s, EndWall::no_slip,
-                            EndWall::free_slip});
+                            EndWall::free_slip, f.shaft_from_z_m - f.bottom_z_m});
   field_ = std::make_unique<BeadField>(grid, f.kernel_width_m);
   implicit_drag_N_s_.assign(static_cast<std::size_t>(grid.face_count()), 0.0);
   // The stirrer's parts that the grid does not already hold as its inner wall (the coaxial
@@ -282,16 +282,17 @@ void SolvedSlurry::couple(const PassStart& start) {
     step.shaft_work_J += 0.5 * (torque_before + torque_after) * omega * h;
     step.viscous_J += 0.5 * (viscous_before + flow_->viscous_dissipation_W()) * h;
     const std::vector<double>& push = flow_->penal_momentum_kg_m_s();
-    const std::vector<double>& u = flow_->velocity_m_s();
     const std::vector<double>& target = flow_->penal_target_m_s();
     double cover_torque = 0.0;
+    double cover_work = 0.0;
     for (int f = 0; f < g.face_count(); ++f) {
       if (push[f] == 0.0) continue;
-      step.cover_work_J += push[f] * target[f];
-      step.cover_dissipation_J += push[f] * (target[f] - u[f]);
+      cover_work += push[f] * target[f];
       const FaceIndex fi = g.face_index(f);
       if (fi.kind == FaceKind::theta) cover_torque += g.r_centre_m(fi.i) * push[f] / h;
     }
+    step.cover_work_J += cover_work;
+    step.cover_dissipation_J += cover_work - flow_->penal_kinetic_J();
     step.cover_torque_N_m = cover_torque;
     const std::vector<double>& drag = flow_->drag_momentum_kg_m_s();
     for (std::size_t f = 0; f < faces; ++f) implicit_drag_N_s_[f] += drag[f];

@@ -433,11 +433,13 @@ template <NormalLaw Law, class C>
 void Simulation::fused_pass(C& coupling, double dt, bool drift_next) {
   const int threads = settings_.threads;
   const std::uint64_t pass = ++pass_;
+  const auto coupling_start = Clock::now();
   coupling.begin_pass({.particles = particles_,
                        .groups = setup_.groups,
                        .pass = pass,
                        .chunks = schedule_.count(),
                        .forces_preset = forces_preset_});
+  phase_times_.coupling_s += seconds_since(coupling_start);
   const ContactPassInputs in{
       .particles = particles_,
       .lists = lists_,

@@ -28,19 +28,23 @@ struct PhaseTimes {
   double pair_contacts_s = 0.0;
   double wall_contacts_s = 0.0;
   double integration_s = 0.0;
-  double total() const { return neighbor_s + pair_contacts_s + wall_contacts_s + integration_s; }
+  double coupling_s = 0.0;  // the coupling's own work at a pass's start (a solved slurry's fluid)
+  double total() const {
+    return neighbor_s + pair_contacts_s + wall_contacts_s + integration_s + coupling_s;
+  }
   PhaseTimes& operator+=(const PhaseTimes& o) {
     neighbor_s += o.neighbor_s;
     pair_contacts_s += o.pair_contacts_s;
     wall_contacts_s += o.wall_contacts_s;
     integration_s += o.integration_s;
+    coupling_s += o.coupling_s;
     return *this;
   }
   // The time spent between two readings of phase_times().
   friend PhaseTimes operator-(const PhaseTimes& later, const PhaseTimes& earlier) {
     return {later.neighbor_s - earlier.neighbor_s, later.pair_contacts_s - earlier.pair_contacts_s,
             later.wall_contacts_s - earlier.wall_contacts_s,
-            later.integration_s - earlier.integration_s};
+            later.integration_s - earlier.integration_s, later.coupling_s - earlier.coupling_s};
   }
 };
 

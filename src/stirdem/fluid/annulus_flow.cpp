@@ -86,7 +86,7 @@ struct AnnulusFlow::StrainRows {
   }
 
   void add_normal_strains(const AnnulusGrid& g, double mu);
-  void add_r_theta_shears(const AnnulusGrid& g, double mu);
+  void add_r_theta_shears(const AnnulusGrid& g, const AnnulusFlowSpec& spec);
   void add_theta_z_shears(const AnnulusGrid& g, const AnnulusFlowSpec& spec);
   void add_r_z_shears(const AnnulusGrid& g, const AnnulusFlowSpec& spec);
 };
@@ -121,7 +121,9 @@ void AnnulusFlow::StrainRows::add_normal_strains(const AnnulusGrid& g, double mu
 // I = int_a^b dr/r^3, and the edge's weight r_e^4 I dtheta dz (about r_e dr dtheta dz), so
 // that the force on u_theta is the difference of the angular-momentum fluxes r_e^2 tau and
 // both are exact for u_theta = A r + B/r. On the walls, u_theta is the wall's.
-void AnnulusFlow::StrainRows::add_r_theta_shears(const AnnulusGrid& g, double mu) {
+void AnnulusFlow::StrainRows::add_r_theta_shears(const AnnulusGrid& g,
+                                                 const AnnulusFlowSpec& spec) {
+  const double mu = spec.viscosity_Pa_s;
   const double dth = g.dtheta_rad(), dz = g.dz_m();
   for (int k = 0; k < g.nz(); ++k) {
     for (int j = 0; j < g.ntheta(); ++j) {
@@ -132,6 +134,8 @@ void AnnulusFlow::StrainRows::add_r_theta_shears(const AnnulusGrid& g, double mu
         const double integral = inverse_cube_integral(ra, rb);
         const double w = 1.0 / (re * re * integral);
         const double volume = re * re * re * re * integral * dth * dz;
+        // (Below the shaft's end the inner boundary takes no shear.)
+        if (i == 0 && g.z_centre_m(k) < spec.shaft_from_z_m) continue;
         const int tag_value = i == 0 ? inner_wall : (i == g.nr() ? outer_wall : interior);
         // The inner wall's u_theta / r is omega.
         begin(mu * volume, tag_value, i == 0 ? -w : 0.0);
@@ -187,6 +191,7 @@ void AnnulusFlow::StrainRows::add_r_z_shears(const AnnulusGrid& g, const Annulus
       for (int i = 0; i <= g.nr(); ++i) {
         const bool inner = i == 0, outer = i == g.nr();
         if ((inner || outer) && (bottom || top)) continue;
+        if (inner && g.z_face_m(k) < spec.shaft_from_z_m) continue;
         const double dr_edge = (inner || outer) ? 0.5 * dr : dr;
         begin(mu * g.r_face_m(i) * dr_edge * dth * dz_edge, interior);
         if (!inner && !outer) {
@@ -282,7 +287,7 @@ AnnulusFlow::AnnulusFlow(const AnnulusGrid& grid, const AnnulusFlowSpec& spec)
   }
   strains_ = std::make_unique<StrainRows>();
   strains_->add_normal_strains(grid_, spec_.viscosity_Pa_s);
-  strains_->add_r_theta_shears(grid_, spec_.viscosity_Pa_s);
+  strains_->add_r_theta_shears(grid_, spec_);
   strains_->add_theta_z_shears(grid_, spec_);
   strains_->add_r_z_shears(grid_, spec_);
   pressure_ = std::make_unique<PressureSolver>(grid_);
@@ -457,7 +462,9 @@ void AnnulusFlow::stage(const std::vector<double>& u_old, double weight_old,
                       dt * kd * drag_target_m_s_[f]) /
                      (1.0 + dt * (k + kd));
     const double mass = weight_in_step * face_mass_kg(f) * dt;
-    penal_momentum_kg_m_s_[f] += mass * k * (penal_target_m_s_[f] - v);
+    const double push = mass * k * (penal_target_m_s_[f] - v);
+    penal_momentum_kg_m_s_[f] += push;
+    penal_kinetic_J_ += push * 0.5 * (v + u_stage[f] + dt * a[f]);
     drag_momentum_kg_m_s_[f] += mass * kd * (drag_target_m_s_[f] - v);
     u_stage[f] = weight_old * u_old[f] + (1.0 - weight_old) * v;
   }
@@ -470,6 +477,7 @@ void AnnulusFlow::step(double time_step_s) {
   // u' = 1/3 u + 2/3 (u2 + dt L(u2)), each stage projected.
   std::fill(penal_momentum_kg_m_s_.begin(), penal_momentum_kg_m_s_.end(), 0.0);
   std::fill(drag_momentum_kg_m_s_.begin(), drag_momentum_kg_m_s_.end(), 0.0);
+  penal_kinetic_J_ = 0.0;
   const std::vector<double> u0 = velocity_m_s_;
   std::vector<double> u1 = u0;
   stage(u0, 0.0, acceleration(u0), time_step_s, 1.0 / 6.0, u1);
@@ -679,7 +687,13 @@ double AnnulusFlow::component_at(FaceKind kind, double r_m, double theta_rad, do
     const int r_count = r_on_faces ? nr + 1 : nr;
     const int z_count = z_on_faces ? nz + 1 : nz;
     if (i < 0 || i >= r_count) {
-      if (kind == FaceKind::theta && i < 0) return inner_speed_rad_s_ * r1;
+      if (kind == FaceKind::theta && i < 0) {
+        if (g.z_centre_m(std::clamp(k, 0, nz - 1)) >= spec_.shaft_from_z_m)
+          return inner_speed_rad_s_ * r1;
+        i = 0;  // (free slip below the shaft's end: the nearest value)
+      } else {
+        return 0.0;
+      }
       return 0.0;
     }
     if (k < 0 || k >= z_count) {

@@ -19,6 +19,10 @@ struct AnnulusFlowSpec {
   double viscosity_Pa_s = 1e-3;
   EndWall bottom = EndWall::no_slip;
   EndWall top = EndWall::free_slip;
+  // The shaft's surface (the inner wall) from this height up; below it (a shaft that ends above
+  // the floor) the inner boundary takes no shear (free slip, at rest), as the fluid on the axis
+  // below the shaft's end would not.
+  double shaft_from_z_m = 0.0;
 };
 
 // Incompressible Navier-Stokes of a Newtonian fluid in the annulus of an AnnulusGrid, in the
@@ -106,6 +110,10 @@ class AnnulusFlow {
   // with the Runge-Kutta weights of the stages): the bodies' push on the fluid, minus their
   // reaction.
   const std::vector<double>& penal_momentum_kg_m_s() const { return penal_momentum_kg_m_s_; }
+  // ... and the kinetic energy its implicit update gave the fluid in the last step (J, the same
+  // weights; a push dp changing a face from w to v gives dp (v + w) / 2): the bodies' work
+  // push . u_s less this is what the penalisation dissipated.
+  double penal_kinetic_J() const { return penal_kinetic_J_; }
   // ... and the beads' drag gave (the same way).
   const std::vector<double>& drag_momentum_kg_m_s() const { return drag_momentum_kg_m_s_; }
   // The pressure's gradient per face (along its component, Pa/m; zero on the walls), as it
@@ -186,6 +194,7 @@ class AnnulusFlow {
   std::unique_ptr<StrainRows> strains_;
   std::unique_ptr<PressureSolver> pressure_;
   double viscous_rate_bound_1_s_ = 0.0;  // Gershgorin bound on the viscous operator
+  double penal_kinetic_J_ = 0.0;
 };
 
 }  // namespace stirdem

@@ -9,7 +9,8 @@ nlohmann::json phase_share_json(const PhaseTimes& phases) {
   return {{"neighbor", share(phases.neighbor_s)},
           {"bead_bead_contacts", share(phases.pair_contacts_s)},
           {"bead_wall_contacts", share(phases.wall_contacts_s)},
-          {"integration", share(phases.integration_s)}};
+          {"integration", share(phases.integration_s)},
+          {"coupling", share(phases.coupling_s)}};
 }
 
 nlohmann::json losses_json(const ChannelEnergies& values, double per_s) {
