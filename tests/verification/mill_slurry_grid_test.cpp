@@ -186,15 +186,12 @@ struct Works {
   double shaft_J = 0.0;          // the shaft's viscous torque x its turn (trapezoid over a step)
   double cover_J = 0.0;          // the pins' push x their velocity
   double viscous_J = 0.0;        // the grid's viscous dissipation (trapezoid over a step)
-  double cover_loss_J = 0.0;     // at the covered faces: the push x the slip left after the step
-  double implicit_loss_J = 0.0;  // (k h / 2) x that: see the energy balance below
+  double cover_loss_J = 0.0;  // at the covered faces: their work less the kinetic energy it gave
   double kinetic_J = 0.0;
 
   Works operator-(const Works& o) const {
-    return {
-        time_s - o.time_s,       shaft_J - o.shaft_J,           cover_J - o.cover_J,
-        viscous_J - o.viscous_J, cover_loss_J - o.cover_loss_J, implicit_loss_J - o.implicit_loss_J,
-        kinetic_J - o.kinetic_J};
+    return {time_s - o.time_s,       shaft_J - o.shaft_J,           cover_J - o.cover_J,
+            viscous_J - o.viscous_J, cover_loss_J - o.cover_loss_J, kinetic_J - o.kinetic_J};
   }
   double power_W() const { return (shaft_J + cover_J) / time_s; }
 };
@@ -259,16 +256,13 @@ class StirredSlurry {
     torque_N_m_ = torque;
     viscous_W_ = viscous;
     const std::vector<double>& push = flow_.penal_momentum_kg_m_s();
-    const std::vector<double>& u = flow_.velocity_m_s();
     const std::vector<double>& target = flow_.penal_target_m_s();
-    const std::vector<double>& k = flow_.penal_1_s();
-    for (std::size_t f = 0; f < push.size(); ++f) {
-      if (push[f] == 0.0) continue;
-      totals_.cover_J += push[f] * target[f];
-      const double loss = push[f] * (target[f] - u[f]);
-      totals_.cover_loss_J += loss;
-      totals_.implicit_loss_J += 0.5 * k[f] * h * loss;
-    }
+    double cover_J = 0.0;
+    for (std::size_t f = 0; f < push.size(); ++f) cover_J += push[f] * target[f];
+    totals_.cover_J += cover_J;
+    // (What the covered faces dissipate: the bodies' work less the kinetic energy the
+    // penalisation's implicit update gave the fluid, as SolvedSlurry books it.)
+    totals_.cover_loss_J += cover_J - flow_.penal_kinetic_J();
     totals_.time_s += h;
     ++steps_;
     if (steps_ % 16 == 0)
@@ -412,18 +406,14 @@ TEST(MillSlurryGrid, TheStirrersPowerOnTheCaseGridAndOnOneTwiceAsFine) {
 
   // The work balance on the case's grid over the last two turns, as SolvedSlurry's ledger
   // books it: what the shaft and the pins put in = the viscous dissipation + the covered
-  // faces' (push x slip) + the kinetic energy's change. (Printed besides: (k h / 2) x the
-  // covered faces' loss, the loss of the penalisation's implicit update itself,
-  // 1/2 m (v - u*)^2 a stage, which that ledger does not book, estimated from the step's
-  // push: the first suspect should the balance not close.)
+  // faces' + the kinetic energy's change.
   const double in_J = last.shaft_J + last.cover_J;
   const double out_J = last.viscous_J + last.cover_loss_J + last.kinetic_J;
   std::printf(
       "[measured] balance over two turns: in %.6e J (shaft %.4e, pins %.4e), viscous %.6e, "
-      "covered faces %.4e, kinetic change %+.3e: residual %+.3e of in; the implicit "
-      "update's own loss ~ %.3e of in\n",
+      "covered faces %.4e, kinetic change %+.3e: residual %+.3e of in\n",
       in_J, last.shaft_J, last.cover_J, last.viscous_J, last.cover_loss_J, last.kinetic_J,
-      (in_J - out_J) / in_J, last.implicit_loss_J / in_J);
+      (in_J - out_J) / in_J);
 
   for (const Works* w : {&last, &fine_last}) {
     EXPECT_TRUE(std::isfinite(w->power_W()));
