@@ -456,8 +456,7 @@ Result from_json(const nlohmann::json& j) {
   r.phases = {s["neighbor_build"].get<double>() * r.wall_s,
               s["bead_bead_contacts"].get<double>() * r.wall_s,
               s["bead_wall_contacts"].get<double>() * r.wall_s,
-              s["integration"].get<double>() * r.wall_s,
-              s.value("coupling", 0.0) * r.wall_s};
+              s["integration"].get<double>() * r.wall_s, s.value("coupling", 0.0) * r.wall_s};
   r.recorders_s = s["recorders"].get<double>() * r.wall_s;
   r.simulation_bytes = j["simulation_bytes"];
   r.contacts_per_bead = j["contacts_per_bead"];

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // A run on two threads killed with SIGKILL and resumed ends bitwise equal to a run that was
-// never stopped, dry, wet and with the solved slurry (resume_test.cpp has the rest, on one thread). A test executable
-// of its own, so that CTest gives it both cores.
+// never stopped, dry, wet and with the solved slurry (resume_test.cpp has the rest, on one thread).
+// A test executable of its own, so that CTest gives it both cores.
 
 #include <gtest/gtest.h>
 

@@ -183,9 +183,9 @@ StirrerParts lab_stirrer_parts() {
 // kinetic energy and time when taken.
 struct Works {
   double time_s = 0.0;
-  double shaft_J = 0.0;          // the shaft's viscous torque x its turn (trapezoid over a step)
-  double cover_J = 0.0;          // the pins' push x their velocity
-  double viscous_J = 0.0;        // the grid's viscous dissipation (trapezoid over a step)
+  double shaft_J = 0.0;       // the shaft's viscous torque x its turn (trapezoid over a step)
+  double cover_J = 0.0;       // the pins' push x their velocity
+  double viscous_J = 0.0;     // the grid's viscous dissipation (trapezoid over a step)
   double cover_loss_J = 0.0;  // at the covered faces: their work less the kinetic energy it gave
   double kinetic_J = 0.0;
 

@@ -49,8 +49,8 @@ struct MillRunSummary {
   std::string started_from;  // another run's state it started from (empty: a fill)
   double speed_rpm = 0.0;
   double tip_speed_m_s = 0.0;
-  bool wet = false;           // with a slurry
-  bool solved_flow = false;   // ... whose flow is solved
+  bool wet = false;          // with a slurry
+  bool solved_flow = false;  // ... whose flow is solved
   double wall_time_s = 0.0;
   double sampling_wall_time_s = 0.0;
   PhaseTimes phases;

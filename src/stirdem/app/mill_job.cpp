@@ -55,8 +55,9 @@ void write_recorded(RunDirectory& out, const Simulation& sim, const MillCase& c,
   if (fields) write_fields(out.staged("fields"), *fields);
   if (const SolvedSlurry* fluid = std::get_if<SolvedSlurry>(&sim.coupling())) {
     std::filesystem::create_directories(out.staged("fields"));
-    write_fluid_field(out.staged("fields") / "fluid.vtr", *fluid,
-                      c.setup.groups[static_cast<std::size_t>(c.stirrer_group)].angular_speed_rad_s);
+    write_fluid_field(
+        out.staged("fields") / "fluid.vtr", *fluid,
+        c.setup.groups[static_cast<std::size_t>(c.stirrer_group)].angular_speed_rad_s);
   }
   if (c.figures) try {
       if (fields) draw_field_maps(out.staged("fields"), *fields);

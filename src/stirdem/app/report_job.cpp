@@ -477,15 +477,17 @@ std::optional<ReportSection> wear_section(ReportBuild& b) {
 
 // A solved slurry's share of the shaft's power and its swirl (runs without one: no section).
 std::optional<ReportSection> fluid_section(ReportBuild& b) {
-  ReportTable power{"The shaft's power with the solved slurry (the beads' contacts and the "
-                    "stirrer's work on the fluid; the fluid's viscous share of the dissipation)",
-                    {"run", "shaft (W)", "on the beads (W)", "on the fluid (W)",
-                     "fluid viscous (W)", "fluid's share of the dissipation", "slurry's share"},
-                    {}};
-  ReportTable swirl{"The fluid's swirl u_theta / (omega r), the mean over theta and the "
-                    "slurry's height, over the sampling window",
-                    {"run", "r (mm)", "u_theta / (omega r)"},
-                    {}};
+  ReportTable power{
+      "The shaft's power with the solved slurry (the beads' contacts and the "
+      "stirrer's work on the fluid; the fluid's viscous share of the dissipation)",
+      {"run", "shaft (W)", "on the beads (W)", "on the fluid (W)", "fluid viscous (W)",
+       "fluid's share of the dissipation", "slurry's share"},
+      {}};
+  ReportTable swirl{
+      "The fluid's swirl u_theta / (omega r), the mean over theta and the "
+      "slurry's height, over the sampling window",
+      {"run", "r (mm)", "u_theta / (omega r)"},
+      {}};
   FigurePanel profile{"r (mm)", "u_theta / (omega r)", false, {}};
   for (const Run& r : b.runs) {
     const json& s = r.summary;
@@ -501,7 +503,8 @@ std::optional<ReportSection> fluid_section(ReportBuild& b) {
     for (const json& p : f.value("swirl", json::array())) {
       radius_mm.push_back(1e3 * number_at(p, {"r_m"}));
       fraction.push_back(number_at(p, {"u_theta_over_omega_r"}));
-      swirl.rows.push_back({r.label, num(radius_mm.back(), "{:.1f}"), num(fraction.back(), "{:.3f}")});
+      swirl.rows.push_back(
+          {r.label, num(radius_mm.back(), "{:.1f}"), num(fraction.back(), "{:.3f}")});
     }
     profile.series.push_back({r.label, radius_mm, fraction, "line"});
   }

@@ -217,8 +217,8 @@ std::string describe_slurry(const CaseSlurry& c) {
   out += fmt::format("; {} drag", drag);
   switch (s.flow.kind) {
     case FluidFlow::Kind::solid_body:
-      out += fmt::format(" against a flow turning at {} of its group's speed",
-                         s.flow.speed_fraction);
+      out +=
+          fmt::format(" against a flow turning at {} of its group's speed", s.flow.speed_fraction);
       break;
     case FluidFlow::Kind::table:
       out += fmt::format(" against a swirl from a table of {} radii x {} heights",
@@ -278,10 +278,12 @@ void solved_flow_grid(const OptionValues& t, const StirredMill& mill, double bea
     throw InputError(t.where("volume_m3") +
                      "a solved flow needs the slurry's volume: volume_m3, or the recipe");
   const double area = pi * (f.r_outer_m * f.r_outer_m - f.r_inner_m * f.r_inner_m);
-  const double parts = mill.stirrer_volume_m3() - pi * f.r_inner_m * f.r_inner_m * mill.shaft_length_m;
+  const double parts =
+      mill.stirrer_volume_m3() - pi * f.r_inner_m * f.r_inner_m * mill.shaft_length_m;
   double level = (*volume + beads_volume_m3) / area;
   for (int k = 0; k < 20; ++k)
-    level = (*volume + beads_volume_m3 + parts * std::min(1.0, level / mill.chamber_height_m)) / area;
+    level =
+        (*volume + beads_volume_m3 + parts * std::min(1.0, level / mill.chamber_height_m)) / area;
   if (!(level <= mill.chamber_height_m))
     throw InputError(fmt::format(
         "{}the slurry ({:.4g} m3) and the beads ({:.4g} m3) fill the chamber to {:.4g} m, above "
@@ -291,8 +293,8 @@ void solved_flow_grid(const OptionValues& t, const StirredMill& mill, double bea
   f.fill_height_m = level;
   const double cell = t.optional_real("fluid_cell_m").value_or(1.5 * d_max_m);
   f.cells_r = std::max(1, static_cast<int>(std::lround((f.r_outer_m - f.r_inner_m) / cell)));
-  f.cells_theta = std::max(
-      3, static_cast<int>(std::lround(pi * (f.r_inner_m + f.r_outer_m) / cell)));
+  f.cells_theta =
+      std::max(3, static_cast<int>(std::lround(pi * (f.r_inner_m + f.r_outer_m) / cell)));
   f.cells_z = std::max(1, static_cast<int>(std::lround(level / cell)));
   f.kernel_width_m = t.optional_real("kernel_width_m").value_or(2.0 * d_max_m);
   // A grid too coarse for the stirrer: two cells at least from the shaft to the tips, and the

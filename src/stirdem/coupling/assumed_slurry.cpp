@@ -216,9 +216,9 @@ void AssumedSlurry::set_body_forces(const ParticleStore& p, std::size_t lo, std:
   for (std::size_t i = lo; i < hi; ++i) {
     const double volume = SlurryBody::volume_m3(p.radius_m[i]);
     next_body_.set(i, p.mass_kg[i], p.radius_m[i], volume,
-                   next_body_.flow_at(i, p.position_m[i], volume),
-                   p.position_m[i], p.velocity_m_s[i], p.angular_velocity_rad_s[i],
-                   drag_coefficient_[i], force[i], torque[i]);
+                   next_body_.flow_at(i, p.position_m[i], volume), p.position_m[i],
+                   p.velocity_m_s[i], p.angular_velocity_rad_s[i], drag_coefficient_[i], force[i],
+                   torque[i]);
   }
 }
 
@@ -226,9 +226,12 @@ KickSums AssumedSlurry::kick(std::size_t chunk, std::size_t lo, std::size_t hi, 
                              bool drift_next, double half_skin2, const KickArrays& a,
                              EnergyLedger& sums) {
   const WetKick wet{
-      drag_coefficient_.data(), points_.empty() ? nullptr : points_.data(),
+      drag_coefficient_.data(),
+      points_.empty() ? nullptr : points_.data(),
       point_angular_velocity_rad_s_.empty() ? nullptr : point_angular_velocity_rad_s_.data(),
-      &closing_body_, &next_body_, exchange_};
+      &closing_body_,
+      &next_body_,
+      exchange_};
   const auto run = [&]<FluidFlow::Kind K>() {
     return next_body_.refresh ? wet_kick<K, true>(lo, hi, dt, drift_next, half_skin2, a, wet)
                               : wet_kick<K, false>(lo, hi, dt, drift_next, half_skin2, a, wet);

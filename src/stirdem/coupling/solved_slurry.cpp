@@ -60,8 +60,8 @@ Vec3 cartesian_impulse(const AnnulusGrid& g, const Vec3& x, const Vec3& cylindri
 }
 
 AnnulusGrid grid_of(const SolvedFlow& f) {
-  return AnnulusGrid({f.r_inner_m, f.r_outer_m, f.fill_height_m, f.cells_r, f.cells_theta,
-                      f.cells_z});
+  return AnnulusGrid(
+      {f.r_inner_m, f.r_outer_m, f.fill_height_m, f.cells_r, f.cells_theta, f.cells_z});
 }
 
 // The beads' drag relaxes the fluid at the rate K = sum beta / (rho_f eps V); at the densest
@@ -96,12 +96,13 @@ SolvedSlurry::SolvedSlurry(const SlurrySettings& settings, const Vec3& gravity_m
     if (s.moves() && s.sweep_radius_m() > 0.0) parts.push_back(s);
   if (!parts.empty()) {
     const double bottom = f.bottom_z_m;
-    cover_ = std::make_unique<TurningCover>(grid, [parts = std::move(parts), bottom](const Vec3& x) {
-      const Vec3 world{x.x, x.y, x.z + bottom};
-      double d = std::numeric_limits<double>::infinity();
-      for (const PlacedShape& p : parts) d = std::min(d, p.query(world).distance_m);
-      return d;
-    });
+    cover_ =
+        std::make_unique<TurningCover>(grid, [parts = std::move(parts), bottom](const Vec3& x) {
+          const Vec3 world{x.x, x.y, x.z + bottom};
+          double d = std::numeric_limits<double>::infinity();
+          for (const PlacedShape& p : parts) d = std::min(d, p.query(world).distance_m);
+          return d;
+        });
   }
 }
 
@@ -133,12 +134,13 @@ std::optional<CouplingProblem> SolvedSlurry::check(const SlurrySettings& s, doub
   if (drag > 2.0) {
     return CouplingProblem{
         "coupling_steps",
-        fmt::format("a fluid step of {} DEM steps ({:.3g} s) is beyond the drag's relaxation "
-                    "(the beads' drag would relax the fluid by {:.3g} times in it, at most 2: the beads' "
-                    "samples of the fluid would lag it): "
-                    "at most {} steps",
-                    f.coupling_steps, interval, drag,
-                    static_cast<long long>(2.0 * f.coupling_steps / drag))};
+        fmt::format(
+            "a fluid step of {} DEM steps ({:.3g} s) is beyond the drag's relaxation "
+            "(the beads' drag would relax the fluid by {:.3g} times in it, at most 2: the beads' "
+            "samples of the fluid would lag it): "
+            "at most {} steps",
+            f.coupling_steps, interval, drag,
+            static_cast<long long>(2.0 * f.coupling_steps / drag))};
   }
   // Within one interval the stirrer's tip crosses at most the kernel's half-width.
   if (tip_speed_m_s * interval > f.kernel_width_m) {
@@ -215,8 +217,8 @@ void SolvedSlurry::couple(const PassStart& start) {
     for (std::size_t k = 0; k < wet_.size(); ++k) {
       const std::size_t i = wet_[k];
       const double b = i < beta.size() ? beta[i] : 0.0;
-      const double c = x[k].x * x[k].x + x[k].y * x[k].y > 0.0 ? 1.0 / std::hypot(x[k].x, x[k].y)
-                                                             : 0.0;
+      const double c =
+          x[k].x * x[k].x + x[k].y * x[k].y > 0.0 ? 1.0 / std::hypot(x[k].x, x[k].y) : 0.0;
       // (Along e_r, e_theta and e_z at the bead: each face's component takes its own.)
       const Vec3 e_r{x[k].x * c, x[k].y * c, 0.0}, e_t{-x[k].y * c, x[k].x * c, 0.0};
       impulse[k] = cartesian_impulse(g, x[k], exchange_N_s_[i]);
@@ -252,9 +254,10 @@ void SolvedSlurry::couple(const PassStart& start) {
   const int substeps = std::max(
       1, static_cast<int>(std::min(std::ceil(interval / stable), double{kMostSubsteps} + 1.0)));
   if (substeps > kMostSubsteps) {
-    problem_ = describe_fastest("breaks its stability limit: a fluid step of the coupling "
-                                "interval would need more than " +
-                                std::to_string(kMostSubsteps) + " stable steps");
+    problem_ = describe_fastest(
+        "breaks its stability limit: a fluid step of the coupling "
+        "interval would need more than " +
+        std::to_string(kMostSubsteps) + " stable steps");
     return;
   }
   const double h = interval / substeps;
@@ -340,11 +343,14 @@ std::string SolvedSlurry::describe_fastest(const std::string& what) const {
   }
   const FaceIndex x = g.face_index(worst);
   const CylindricalPoint c = g.face_centre(worst);
-  const char* component = x.kind == FaceKind::r ? "u_r" : x.kind == FaceKind::theta ? "u_theta" : "u_z";
-  return fmt::format("the solved slurry's velocity {}: {} = {:.4g} m/s at cell (r {}, theta {}, "
-                     "z {}) of the fluid's grid, r = {:.4g} m, theta = {:.4g} rad, z = {:.4g} m "
-                     "above the floor",
-                     what, component, u[worst], x.i, x.j, x.k, c.r_m, c.theta_rad, c.z_m);
+  const char* component = x.kind == FaceKind::r       ? "u_r"
+                          : x.kind == FaceKind::theta ? "u_theta"
+                                                      : "u_z";
+  return fmt::format(
+      "the solved slurry's velocity {}: {} = {:.4g} m/s at cell (r {}, theta {}, "
+      "z {}) of the fluid's grid, r = {:.4g} m, theta = {:.4g} rad, z = {:.4g} m "
+      "above the floor",
+      what, component, u[worst], x.i, x.j, x.k, c.r_m, c.theta_rad, c.z_m);
 }
 
 void SolvedSlurry::sample_beads(const ParticleStore& p) {
@@ -367,9 +373,9 @@ void SolvedSlurry::sample_beads(const ParticleStore& p) {
     // The fluid's rotation about the axis there, u_theta / r (a solid body's locally), at the
     // grid's radius for a bead nearer the axis than the shaft's surface (below the shaft's
     // end), where the grid's flow is sampled too.
-    const double spin = r > 0.0 ? (x.x * velocity[k].y - x.y * velocity[k].x) / r /
-                                      std::max(r, g.r_inner_m())
-                                : 0.0;
+    const double spin =
+        r > 0.0 ? (x.x * velocity[k].y - x.y * velocity[k].x) / r / std::max(r, g.r_inner_m())
+                : 0.0;
     out[i] = {velocity[k], {0.0, 0.0, spin}, gradient[k] * -1.0, voidage[k], 1.0};
   }
 }

@@ -40,8 +40,8 @@
 #include <array>
 #include <memory>
 #include <optional>
-#include <string>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "stirdem/coupling/assumed_slurry.hpp"
@@ -54,15 +54,15 @@ namespace stirdem {
 
 // The fluid's energies since the start (J) and what the last coupling measured.
 struct FluidReport {
-  double shaft_work_J = 0.0;       // the shaft's viscous torque x its angle turned
-  double cover_work_J = 0.0;       // the pins' and discs' push on the fluid x their velocity
-  double viscous_J = 0.0;          // the grid's viscous dissipation
+  double shaft_work_J = 0.0;         // the shaft's viscous torque x its angle turned
+  double cover_work_J = 0.0;         // the pins' and discs' push on the fluid x their velocity
+  double viscous_J = 0.0;            // the grid's viscous dissipation
   double cover_dissipation_J = 0.0;  // at the covered faces
-  double given_to_beads_J = 0.0;   // what the fluid's own balance says it gave the beads
-  double kinetic_J = 0.0;          // now
-  double shaft_torque_N_m = 0.0;   // the last coupling's: on the shaft's surface
-  double cover_torque_N_m = 0.0;   // ... on the covered parts
-  int substeps = 0;                // fluid steps in the last coupling interval
+  double given_to_beads_J = 0.0;     // what the fluid's own balance says it gave the beads
+  double kinetic_J = 0.0;            // now
+  double shaft_torque_N_m = 0.0;     // the last coupling's: on the shaft's surface
+  double cover_torque_N_m = 0.0;     // ... on the covered parts
+  int substeps = 0;                  // fluid steps in the last coupling interval
   std::uint64_t couplings = 0;
 };
 
@@ -70,8 +70,8 @@ class SolvedSlurry {
  public:
   static constexpr std::string_view kName = "solved_slurry";
   static constexpr std::array<Channel, 6> kChannels{
-      Channel::drag,           Channel::rotational_drag, Channel::fluid_work,
-      Channel::lubrication,    Channel::fluid_stirring,  Channel::fluid_viscous};
+      Channel::drag,        Channel::rotational_drag, Channel::fluid_work,
+      Channel::lubrication, Channel::fluid_stirring,  Channel::fluid_viscous};
 
   // `shapes`: the run's shapes, placed at time zero (those of the flow's group that turn are
   // the stirrer's parts the fluid sees besides the shaft).
@@ -172,10 +172,10 @@ class SolvedSlurry {
   std::array<std::vector<FlowSample>, 2> samples_;
   int next_ = 0;
   bool closing_old_ = false;
-  std::vector<Vec3> exchange_N_s_;  // each bead's drag impulse since the last coupling
+  std::vector<Vec3> exchange_N_s_;         // each bead's drag impulse since the last coupling
   std::vector<double> implicit_drag_N_s_;  // by face: what the last step's implicit drag gave
   std::uint64_t due_passes_ = 1;           // DEM steps from the last coupling to the next
-  std::vector<std::uint32_t> wet_;  // the beads below the level at the last coupling
+  std::vector<std::uint32_t> wet_;         // the beads below the level at the last coupling
   std::uint64_t last_coupling_pass_ = 0;
   bool coupled_ = false;
   double since_coupling_s_ = 0.0;  // DEM time since the last coupling
@@ -184,7 +184,7 @@ class SolvedSlurry {
   double time_step_s_ = 0.0;  // the DEM's, as the last kick took it
   std::string problem_;
   FluidReport report_;
-  FluidReport step_;                // the last coupling's step alone
+  FluidReport step_;  // the last coupling's step alone
   double step_kinetic_change_J_ = 0.0;
   // What the ledger holds of the fluid's energies.
   double merged_stirring_J_ = 0.0, merged_viscous_J_ = 0.0, merged_given_J_ = 0.0;

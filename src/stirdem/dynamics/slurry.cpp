@@ -56,9 +56,11 @@ double drag_coefficient_N_s_m(DragLaw law, double density_kg_m3, double viscosit
         beta_v = 150.0 * solids * solids * viscosity_Pa_s / (eps * d * d) +
                  1.75 * solids * density_kg_m3 * relative_speed_m_s / d;
       } else {
-        const double re = particle_reynolds(density_kg_m3, viscosity_Pa_s, d, eps * relative_speed_m_s);
+        const double re =
+            particle_reynolds(density_kg_m3, viscosity_Pa_s, d, eps * relative_speed_m_s);
         // C_d Re_eps / 24 (finite as Re -> 0), C_d of Schiller & Naumann at eps Re.
-        const double cd_re_over_24 = re < 1000.0 ? 1.0 + 0.15 * std::pow(re, 0.687) : 0.44 * re / 24.0;
+        const double cd_re_over_24 =
+            re < 1000.0 ? 1.0 + 0.15 * std::pow(re, 0.687) : 0.44 * re / 24.0;
         // 3/4 C_d rho eps (1 - eps) |u - v| eps^-2.65 / d, with C_d |u - v| = 24 mu/(rho d eps) x
         // (C_d Re/24).
         beta_v = 18.0 * viscosity_Pa_s * solids * cd_re_over_24 * std::pow(eps, -2.65) / (d * d);

@@ -179,8 +179,8 @@ struct FluidFlow {
 struct SolvedFlow {
   double r_inner_m = 0.0;
   double r_outer_m = 0.0;
-  double fill_height_m = 0.0;  // the free surface, a free-slip lid
-  double bottom_z_m = 0.0;     // the chamber's bottom
+  double fill_height_m = 0.0;   // the free surface, a free-slip lid
+  double bottom_z_m = 0.0;      // the chamber's bottom
   double shaft_from_z_m = 0.0;  // the shaft's end: the grid's inner wall turns above it
   int cells_r = 0;
   int cells_theta = 0;

@@ -158,8 +158,8 @@ struct SlurryBody {
   // A bead's body force and torque at (x, v, w), the flow there `at`, its drag coefficient
   // renewed first when `refresh`. (The kick that closes these forces computes the drag again
   // from the same numbers, for its energy: nothing more is stored per bead.)
-  void set(std::size_t i, double mass_kg, double radius_m, double volume_m3, const FlowAt& at, const Vec3& x,
-           const Vec3& v, const Vec3& w, double& drag_coefficient, Vec3& force_N,
+  void set(std::size_t i, double mass_kg, double radius_m, double volume_m3, const FlowAt& at,
+           const Vec3& x, const Vec3& v, const Vec3& w, double& drag_coefficient, Vec3& force_N,
            Vec3& torque_N_m) const {
     if (refresh) drag_coefficient = renewed_drag_coefficient(i, radius_m, at, x, v);
     set_forces(mass_kg, radius_m, volume_m3, at, v, w, drag_coefficient, force_N, torque_N_m);

@@ -458,9 +458,9 @@ void AnnulusFlow::stage(const std::vector<double>& u_old, double weight_old,
                         std::vector<double>& u_stage) {
   for (int f : active_faces_) {
     const double k = penal_1_s_[f], kd = drag_1_s_[f];
-    const double v = (u_stage[f] + dt * a[f] + dt * k * penal_target_m_s_[f] +
-                      dt * kd * drag_target_m_s_[f]) /
-                     (1.0 + dt * (k + kd));
+    const double v =
+        (u_stage[f] + dt * a[f] + dt * k * penal_target_m_s_[f] + dt * kd * drag_target_m_s_[f]) /
+        (1.0 + dt * (k + kd));
     const double mass = weight_in_step * face_mass_kg(f) * dt;
     const double push = mass * k * (penal_target_m_s_[f] - v);
     penal_momentum_kg_m_s_[f] += push;
@@ -499,7 +499,8 @@ std::vector<double> AnnulusFlow::divergence_1_s(const std::vector<double>& u) co
         const double outflow =
             g.r_face_area_m2(i + 1) * flux(g.r_face(i + 1, j, k)) -
             g.r_face_area_m2(i) * flux(g.r_face(i, j, k)) +
-            g.theta_face_area_m2() * (flux(g.theta_face(i, j + 1, k)) - flux(g.theta_face(i, j, k))) +
+            g.theta_face_area_m2() *
+                (flux(g.theta_face(i, j + 1, k)) - flux(g.theta_face(i, j, k))) +
             g.z_face_area_m2(i) * (flux(g.z_face(i, j, k + 1)) - flux(g.z_face(i, j, k)));
         const int c = g.cell(i, j, k);
         div[c] = outflow / g.cell_volume_m3(i) + voidage_rate_1_s_[c];
@@ -609,7 +610,8 @@ void AnnulusFlow::set_voidage(std::span<const double> cell_voidage, double inter
     throw std::invalid_argument("AnnulusFlow::set_voidage: one value per cell");
   }
   for (int c = 0; c < g.cell_count(); ++c) {
-    voidage_rate_1_s_[c] = interval_s > 0.0 ? (cell_voidage[c] - cell_voidage_[c]) / interval_s : 0.0;
+    voidage_rate_1_s_[c] =
+        interval_s > 0.0 ? (cell_voidage[c] - cell_voidage_[c]) / interval_s : 0.0;
     cell_voidage_[c] = cell_voidage[c];
   }
   // A face's: the mean of the two cells it parts; a wall face's, its cell's.

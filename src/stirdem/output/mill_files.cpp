@@ -243,8 +243,7 @@ std::string mill_summary_json(const MillRunSummary& s) {
         {"power_on_beads_sem_W", s.power.standard_error},
         {"power_on_fluid_W", s.channel_W[Channel::fluid_stirring]},
         {"fluid_viscous_W", s.channel_W[Channel::fluid_viscous]},
-        {"fluid_share_of_dissipation",
-         d > 0.0 ? s.channel_W[Channel::fluid_viscous] / d : 0.0},
+        {"fluid_share_of_dissipation", d > 0.0 ? s.channel_W[Channel::fluid_viscous] / d : 0.0},
         {"exchange_mismatch_W", s.channel_W[Channel::fluid_work]},
         {"swirl", swirl},
     };
