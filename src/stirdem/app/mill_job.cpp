@@ -534,6 +534,25 @@ class MillJob : JobHead {
       extra.push_back(std::move(shear));
       extra.push_back(std::move(archard));
     }
+    if (const SolvedSlurry* fluid = std::get_if<SolvedSlurry>(&sim_->coupling())) {
+      // The solved slurry as each bead feels it (its last coupling's samples).
+      const std::size_t n = sim_->particles().size();
+      const std::vector<FlowSample>& at = fluid->samples();
+      BeadArray velocity{"fluid_velocity_m_s", 3, std::vector<double>(3 * n, 0.0)};
+      BeadArray voidage{"fluid_voidage", 1, std::vector<double>(n, 1.0)};
+      BeadArray push{"fluid_pressure_push_N_m3", 3, std::vector<double>(3 * n, 0.0)};
+      for (std::size_t i = 0; i < n && i < at.size(); ++i) {
+        const Vec3& u = at[i].velocity_m_s;
+        const Vec3& f = at[i].push_N_m3;
+        velocity.values[3 * i] = u.x, velocity.values[3 * i + 1] = u.y;
+        velocity.values[3 * i + 2] = u.z;
+        push.values[3 * i] = f.x, push.values[3 * i + 1] = f.y, push.values[3 * i + 2] = f.z;
+        voidage.values[i] = at[i].voidage;
+      }
+      extra.push_back(std::move(velocity));
+      extra.push_back(std::move(voidage));
+      extra.push_back(std::move(push));
+    }
     frames_->write(*sim_, frame_species_, extra);
   }
 
@@ -886,9 +905,12 @@ FrameCost frame_cost(const MillCase& c, std::size_t particles) {
   const bool wear =
       std::find(c.frame_stages.begin(), c.frame_stages.end(), "sampling") != c.frame_stages.end() &&
       c.wear.record;
+  // (A solved slurry's fluid at each bead: its velocity, voidage and pressure push.)
+  const bool solved = c.settings.slurry.present &&
+                      c.settings.slurry.flow.kind == FluidFlow::Kind::solved;
   cost.bytes_per_frame =
       static_cast<double>(FrameSeries({}, c.setup, stirred_mill_tessellation(c.mill))
-                              .bytes_per_frame(particles, wear ? 4 : 1));
+                              .bytes_per_frame(particles, (wear ? 4 : 1) + (solved ? 7 : 0)));
   cost.bytes = cost.bytes_per_frame * static_cast<double>(cost.frames);
   return cost;
 }

@@ -118,7 +118,12 @@ class SolvedSlurry {
   }
   KickSums kick(std::size_t chunk, std::size_t lo, std::size_t hi, double dt, bool drift_next,
                 double half_skin2, const KickArrays& a, EnergyLedger& sums);
-  void end_pass(bool drift_next) { beads_.end_pass(drift_next); }
+  // (The forces the pass set are the new samples': from now on those close them.)
+  void end_pass(bool drift_next) {
+    beads_.end_pass(drift_next);
+    closing_old_ = false;
+    wire();
+  }
   void merge(EnergyLedger& ledger);
 
   using OpeningSums = AssumedSlurry::OpeningSums;
@@ -146,6 +151,8 @@ class SolvedSlurry {
   const AnnulusFlow& flow() const { return *flow_; }
   const BeadField& bead_field() const { return *field_; }
   const FluidReport& report() const { return report_; }
+  // The fluid at each bead as the last coupling sampled it (by particle index).
+  const std::vector<FlowSample>& samples() const { return samples_[next_]; }
   // The fluid's swirl u_theta at radius r, its mean over theta and over the slurry's height.
   double mean_swirl_m_s(double r_m) const;
   double bottom_z_m() const { return settings_.solved.bottom_z_m; }

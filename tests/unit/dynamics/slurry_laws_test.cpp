@@ -75,6 +75,36 @@ TEST(Drag, DiFeliceIsTheForceOfItsDefinition) {
   EXPECT_NEAR(di_felice_exponent(1e-6), 3.7, 1e-6);
 }
 
+TEST(Drag, GidaspowIsErgunsBedAndWenYusSuspension) {
+  // Per unit volume beta_V (u - v): Ergun (1952) below eps = 0.8, Wen and Yu (1966) above
+  // (Gidaspow 1994); a bead's share beta_V V / (1 - eps).
+  const double mu = 2e-3, rho = 1400, r = 7e-4, d = 2 * r;
+  const double volume = 4.0 / 3.0 * pi * r * r * r;
+  for (double eps : {0.36, 0.5, 0.79})
+    for (double u : {1e-3, 0.5}) {
+      const double ergun = 150 * (1 - eps) * (1 - eps) * mu / (eps * d * d) +
+                           1.75 * (1 - eps) * rho * u / d;
+      EXPECT_NEAR(drag_coefficient_N_s_m(DragLaw::gidaspow, rho, mu, r, u, eps) /
+                      (ergun * volume / (1 - eps)),
+                  1.0, 1e-12)
+          << "eps " << eps << " u " << u;
+    }
+  for (double eps : {0.81, 0.95})
+    for (double u : {1e-3, 0.5}) {
+      const double re = eps * d * u * rho / mu;
+      const double cd = 24 / re * (1 + 0.15 * std::pow(re, 0.687));
+      const double wen_yu = 0.75 * cd * rho * eps * (1 - eps) * u * std::pow(eps, -2.65) / d;
+      EXPECT_NEAR(drag_coefficient_N_s_m(DragLaw::gidaspow, rho, mu, r, u, eps) /
+                      (wen_yu * volume / (1 - eps)),
+                  1.0, 1e-12)
+          << "eps " << eps << " u " << u;
+    }
+  // A lone bead at rest: Stokes.
+  EXPECT_NEAR(drag_coefficient_N_s_m(DragLaw::gidaspow, rho, mu, r, 1e-12, 1.0 - 1e-9) /
+                  (6 * pi * mu * r),
+              1.0, 1e-6);
+}
+
 TEST(Lubrication, SqueezeFilmBetweenItsCutOffs) {
   const Lubrication l{1e-3, 1e-4, 1e-6};
   const double r = 1e-3;
