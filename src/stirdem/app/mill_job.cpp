@@ -906,8 +906,8 @@ FrameCost frame_cost(const MillCase& c, std::size_t particles) {
       std::find(c.frame_stages.begin(), c.frame_stages.end(), "sampling") != c.frame_stages.end() &&
       c.wear.record;
   // (A solved slurry's fluid at each bead: its velocity, voidage and pressure push.)
-  const bool solved = c.settings.slurry.present &&
-                      c.settings.slurry.flow.kind == FluidFlow::Kind::solved;
+  const bool solved =
+      c.settings.slurry.present && c.settings.slurry.flow.kind == FluidFlow::Kind::solved;
   cost.bytes_per_frame =
       static_cast<double>(FrameSeries({}, c.setup, stirred_mill_tessellation(c.mill))
                               .bytes_per_frame(particles, (wear ? 4 : 1) + (solved ? 7 : 0)));

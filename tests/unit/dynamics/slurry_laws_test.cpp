@@ -82,8 +82,8 @@ TEST(Drag, GidaspowIsErgunsBedAndWenYusSuspension) {
   const double volume = 4.0 / 3.0 * pi * r * r * r;
   for (double eps : {0.36, 0.5, 0.79})
     for (double u : {1e-3, 0.5}) {
-      const double ergun = 150 * (1 - eps) * (1 - eps) * mu / (eps * d * d) +
-                           1.75 * (1 - eps) * rho * u / d;
+      const double ergun =
+          150 * (1 - eps) * (1 - eps) * mu / (eps * d * d) + 1.75 * (1 - eps) * rho * u / d;
       EXPECT_NEAR(drag_coefficient_N_s_m(DragLaw::gidaspow, rho, mu, r, u, eps) /
                       (ergun * volume / (1 - eps)),
                   1.0, 1e-12)
@@ -100,9 +100,9 @@ TEST(Drag, GidaspowIsErgunsBedAndWenYusSuspension) {
           << "eps " << eps << " u " << u;
     }
   // A lone bead at rest: Stokes.
-  EXPECT_NEAR(drag_coefficient_N_s_m(DragLaw::gidaspow, rho, mu, r, 1e-12, 1.0 - 1e-9) /
-                  (6 * pi * mu * r),
-              1.0, 1e-6);
+  EXPECT_NEAR(
+      drag_coefficient_N_s_m(DragLaw::gidaspow, rho, mu, r, 1e-12, 1.0 - 1e-9) / (6 * pi * mu * r),
+      1.0, 1e-6);
 }
 
 TEST(Lubrication, SqueezeFilmBetweenItsCutOffs) {
