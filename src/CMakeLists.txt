@@ -65,7 +65,7 @@ stirdem_layer(dynamics
 # (scene/ is headers only: plain values)
 stirdem_layer(fluid
   SOURCES stirdem/fluid/annulus_flow.cpp stirdem/fluid/bead_field.cpp stirdem/fluid/solid_cover.cpp
-          stirdem/fluid/turning_cover.cpp
+          stirdem/fluid/turning_cover.cpp stirdem/fluid/drag_exchange.cpp
   LINKS stirdem::bodies)
 target_link_libraries(stirdem_fluid PRIVATE Eigen3::Eigen)
 stirdem_layer(coupling

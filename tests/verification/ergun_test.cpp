@@ -47,6 +47,7 @@
 #include "stirdem/dynamics/slurry.hpp"
 #include "stirdem/fluid/annulus_flow.hpp"
 #include "stirdem/fluid/bead_field.hpp"
+#include "stirdem/fluid/drag_exchange.hpp"
 
 namespace stirdem {
 namespace {
@@ -186,31 +187,19 @@ BedFlow flow_through_bed(DragLaw law, double gradient_Pa_m) {
   };
 
   BedFlow out;
-  std::vector<Vec3> fluid_m_s(n), weight(n);
-  std::vector<double> beta_sum(static_cast<std::size_t>(faces));
+  std::vector<Vec3> fluid_m_s(n);
+  std::vector<double> beta(n);
   double last_m_s = 0.0;
   for (int sweep = 1; sweep <= 100 && !out.converged; ++sweep) {
     out.sweeps = sweep;
-    // The drag as SolvedSlurry::couple sets it: each bead's beta at its slip (the beads at
-    // rest: the fluid's velocity) and voidage, spread along e_r, e_theta and e_z with the
-    // reaction's weights (which add minus the bead's: hence the sign), K_f = B_f / m_f toward
-    // the beads' velocity, zero.
+    // The drag as SolvedSlurry::couple sets it (set_implicit_drag): each bead's beta at its slip
+    // (the beads at rest: the fluid's velocity) and voidage, K_f = B_f / m_f toward the beads'
+    // velocity, zero.
     field.fluid_velocity_at_beads(flow.velocity_m_s(), fluid_m_s);
-    for (std::size_t b = 0; b < n; ++b) {
-      const double beta = drag_coefficient_N_s_m(law, density_kg_m3, viscosity_Pa_s, bead_radius_m,
-                                                 norm(fluid_m_s[b]), voidage[b]);
-      const Vec3& x = position_m[b];
-      const double c = 1.0 / std::hypot(x.x, x.y);
-      const Vec3 e_r{x.x * c, x.y * c, 0.0}, e_theta{-x.y * c, x.x * c, 0.0};
-      weight[b] = (e_r + e_theta + Vec3{0.0, 0.0, 1.0}) * beta;
-    }
-    std::fill(beta_sum.begin(), beta_sum.end(), 0.0);
-    field.add_reaction_forces_N(weight, beta_sum);
-    for (int f = 0; f < faces; ++f) {
-      const double b = -beta_sum[static_cast<std::size_t>(f)];
-      flow.drag_1_s()[f] = grid.is_wall_face(f) || !(b > 0.0) ? 0.0 : b / flow.face_mass_kg(f);
-      flow.drag_target_m_s()[f] = 0.0;
-    }
+    for (std::size_t b = 0; b < n; ++b)
+      beta[b] = drag_coefficient_N_s_m(law, density_kg_m3, viscosity_Pa_s, bead_radius_m,
+                                       norm(fluid_m_s[b]), voidage[b]);
+    set_implicit_drag(field, position_m, at_rest, beta, flow);
     // The steady state at these coefficients. The drag is implicit, so the step is the
     // viscous and advective limit however far beyond 1/K it goes (dt K is a few hundred):
     // each step then leaves about a third of the departure (the Runge-Kutta stages' blend).

@@ -56,6 +56,7 @@
 #include "stirdem/dynamics/slurry.hpp"
 #include "stirdem/fluid/annulus_flow.hpp"
 #include "stirdem/fluid/bead_field.hpp"
+#include "stirdem/fluid/drag_exchange.hpp"
 
 namespace stirdem {
 namespace {
@@ -157,8 +158,7 @@ Fall fall(double grid_viscosity_Pa_s, double duration_s) {
   double j_r = 0.0, j_theta = 0.0, j_z = 0.0;
   double u_r = 0.0, u_theta = 0.0, u_z = 0.0;  // the fluid at the sphere, last sampled
   std::vector<double> implicit_N_s(static_cast<std::size_t>(faces), 0.0);
-  std::vector<double> correction_N_s(implicit_N_s.size()), beta_sum(implicit_N_s.size()),
-      beta_velocity(implicit_N_s.size());
+  std::vector<double> correction_N_s(implicit_N_s.size());
   Fall out;
   double torque_N_m = walls_torque_on_fluid_N_m(flow);
   for (int c = 0; c < couplings; ++c) {
@@ -175,23 +175,11 @@ Fall fall(double grid_viscosity_Pa_s, double duration_s) {
       field.add_reaction_forces_N(impulse, correction_N_s);
     }
     for (std::size_t f = 0; f < correction_N_s.size(); ++f) correction_N_s[f] -= implicit_N_s[f];
-    // The drag's rate and target per face, from beta along e_r, e_theta, e_z spread as the
-    // reaction (minus: hence the signs).
-    const std::array<Vec3, 1> weight{(e_r + e_theta + e_z) * beta_N_s_m};
-    const std::array<Vec3, 1> momentum{velocity[0] * beta_N_s_m};
-    std::fill(beta_sum.begin(), beta_sum.end(), 0.0);
-    std::fill(beta_velocity.begin(), beta_velocity.end(), 0.0);
-    field.add_reaction_forces_N(weight, beta_sum);
-    field.add_reaction_forces_N(momentum, beta_velocity);
-    for (int f = 0; f < faces; ++f) {
-      const std::size_t s = static_cast<std::size_t>(f);
-      const bool wall = grid.is_wall_face(f);
-      const double mass = flow.face_mass_kg(f);
-      const double b = -beta_sum[s];
-      flow.source_m_s2()[f] = wall ? 0.0 : correction_N_s[s] / (mass * coupling_interval_s);
-      flow.drag_1_s()[f] = wall || !(b > 0.0) ? 0.0 : b / mass;
-      flow.drag_target_m_s()[f] = wall || !(b > 0.0) ? 0.0 : -beta_velocity[s] / b;
-    }
+    // The drag's rate and target per face, and the correction as a source, as the coupling
+    // sets them.
+    const std::array<double, 1> beta{beta_N_s_m};
+    set_implicit_drag(field, position, velocity, beta, flow);
+    set_exchange_source(correction_N_s, coupling_interval_s, flow);
 
     // 2. The fluid over the interval, in stable steps.
     const int substeps =

@@ -92,6 +92,7 @@
 #include "stirdem/dynamics/slurry.hpp"
 #include "stirdem/fluid/annulus_flow.hpp"
 #include "stirdem/fluid/bead_field.hpp"
+#include "stirdem/fluid/drag_exchange.hpp"
 
 namespace stirdem {
 namespace {
@@ -240,11 +241,10 @@ Settling settle(int q, const Regime& regime) {
 
   const std::vector<double> radius_m(count, bead_radius_m);
   std::vector<Vec3> position_m(count), velocity_m_s(count), fluid_m_s(count), gradient_Pa_m(count);
-  std::vector<Vec3> impulse_N_s(count), weight(count), momentum(count);
+  std::vector<Vec3> impulse_N_s(count);
   std::vector<double> voidage(count), beta_N_s_m(count);
   std::vector<double> implicit_N_s(static_cast<std::size_t>(faces), 0.0);
-  std::vector<double> correction_N_s(implicit_N_s.size()), beta_sum(implicit_N_s.size()),
-      beta_velocity(implicit_N_s.size());
+  std::vector<double> correction_N_s(implicit_N_s.size());
   double drop_m = 0.0, v_m_s = 0.0;  // the lattice's displacement and velocity along z
   Settling out;
   for (int c = 0; c < regime.couplings; ++c) {
@@ -265,28 +265,10 @@ Settling settle(int q, const Regime& regime) {
     std::fill(correction_N_s.begin(), correction_N_s.end(), 0.0);
     if (c > 0) field.add_reaction_forces_N(impulse_N_s, correction_N_s);
     for (std::size_t f = 0; f < correction_N_s.size(); ++f) correction_N_s[f] -= implicit_N_s[f];
-    // The drag's rate and target per face, from beta along e_r, e_theta, e_z spread as the
-    // reaction (minus: hence the signs).
-    for (std::size_t b = 0; b < count; ++b) {
-      const Vec3& x = position_m[b];
-      const double inverse_r = 1.0 / std::hypot(x.x, x.y);
-      const Vec3 e_r{x.x * inverse_r, x.y * inverse_r, 0.0}, e_theta{-e_r.y, e_r.x, 0.0};
-      weight[b] = (e_r + e_theta + Vec3{0.0, 0.0, 1.0}) * beta_N_s_m[b];
-      momentum[b] = velocity_m_s[b] * beta_N_s_m[b];
-    }
-    std::fill(beta_sum.begin(), beta_sum.end(), 0.0);
-    std::fill(beta_velocity.begin(), beta_velocity.end(), 0.0);
-    field.add_reaction_forces_N(weight, beta_sum);
-    field.add_reaction_forces_N(momentum, beta_velocity);
-    for (int f = 0; f < faces; ++f) {
-      const std::size_t s = static_cast<std::size_t>(f);
-      const bool wall = grid.is_wall_face(f);
-      const double mass = flow.face_mass_kg(f);
-      const double b = -beta_sum[s];
-      flow.source_m_s2()[f] = wall ? 0.0 : correction_N_s[s] / (mass * interval_s);
-      flow.drag_1_s()[f] = wall || !(b > 0.0) ? 0.0 : b / mass;
-      flow.drag_target_m_s()[f] = wall || !(b > 0.0) ? 0.0 : -beta_velocity[s] / b;
-    }
+    // The drag's rate and target per face, and the correction as a source, as the coupling
+    // sets them.
+    set_implicit_drag(field, position_m, velocity_m_s, beta_N_s_m, flow);
+    set_exchange_source(correction_N_s, interval_s, flow);
 
     // 2. The fluid over the interval, in stable steps.
     const int substeps =

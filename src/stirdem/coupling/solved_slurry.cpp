@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "stirdem/fluid/drag_exchange.hpp"
 #include "stirdem/fluid/solid_cover.hpp"
 
 namespace stirdem {
@@ -203,39 +204,29 @@ void SolvedSlurry::couple(const PassStart& start) {
   }
   field_->build(x, r, v);
 
-  // 1. The drag: implicit in the fluid, at each face's rate K = sum beta / m towards the beads'
-  // beta-weighted mean velocity (the sums spread with the reaction's weights: a bead's beta
-  // along each component); and, explicit, what the beads took since the last coupling less
-  // what the implicit drag of the last step gave the fluid, so that over the run the fluid gets
-  // exactly the reaction of the beads' drag impulses (the last step's implicit part ahead).
+  // 1. The drag (fluid/drag_exchange.hpp): implicit at the beads' drag coefficients, and
+  // explicit what the beads took since the last coupling less what the implicit drag of the
+  // last step gave the fluid, so that over the run the fluid gets exactly the reaction of the
+  // beads' drag impulses (the last step's implicit part ahead).
   const double elapsed = since_coupling_s_;
   const std::size_t faces = static_cast<std::size_t>(g.face_count());
-  std::vector<double> correction_N_s(faces, 0.0), beta_sum(faces, 0.0), beta_velocity(faces, 0.0);
-  {
-    const std::vector<double>& beta = beads_.drag_coefficients();
-    std::vector<Vec3> impulse(wet_.size()), weight(wet_.size()), momentum(wet_.size());
-    for (std::size_t k = 0; k < wet_.size(); ++k) {
-      const std::size_t i = wet_[k];
-      const double b = i < beta.size() ? beta[i] : 0.0;
-      const double c =
-          x[k].x * x[k].x + x[k].y * x[k].y > 0.0 ? 1.0 / std::hypot(x[k].x, x[k].y) : 0.0;
-      // (Along e_r, e_theta and e_z at the bead: each face's component takes its own.)
-      const Vec3 e_r{x[k].x * c, x[k].y * c, 0.0}, e_t{-x[k].y * c, x[k].x * c, 0.0};
-      impulse[k] = cartesian_impulse(g, x[k], exchange_N_s_[i]);
-      weight[k] = (e_r + e_t + Vec3{0.0, 0.0, 1.0}) * b;
-      momentum[k] = v[k] * b;
-    }
-    if (coupled_) field_->add_reaction_forces_N(impulse, correction_N_s);
-    if (coupled_ && !left_x.empty()) {
+  std::vector<double> correction_N_s(faces, 0.0), beta(wet_.size());
+  if (coupled_) {
+    std::vector<Vec3> impulse(wet_.size());
+    for (std::size_t k = 0; k < wet_.size(); ++k)
+      impulse[k] = cartesian_impulse(g, x[k], exchange_N_s_[wet_[k]]);
+    field_->add_reaction_forces_N(impulse, correction_N_s);
+    if (!left_x.empty()) {
       BeadField left(g, settings_.solved.kernel_width_m);
       left.build(left_x, left_r, std::vector<Vec3>(left_x.size()));
       for (std::size_t k = 0; k < left_x.size(); ++k)
         left_impulse[k] = cartesian_impulse(g, left_x[k], left_impulse[k]);
       left.add_reaction_forces_N(left_impulse, correction_N_s);
     }
-    field_->add_reaction_forces_N(weight, beta_sum);
-    field_->add_reaction_forces_N(momentum, beta_velocity);
   }
+  const std::vector<double>& coefficients = beads_.drag_coefficients();
+  for (std::size_t k = 0; k < wet_.size(); ++k)
+    beta[k] = wet_[k] < coefficients.size() ? coefficients[wet_[k]] : 0.0;
   // (A bead above the level took no drag: its impulse is zero.)
   std::fill(exchange_N_s_.begin(), exchange_N_s_.end(), Vec3{});
   for (std::size_t f = 0; f < faces; ++f) correction_N_s[f] -= implicit_drag_N_s_[f];
@@ -261,15 +252,8 @@ void SolvedSlurry::couple(const PassStart& start) {
     return;
   }
   const double h = interval / substeps;
-  for (std::size_t f = 0; f < faces; ++f) {
-    const bool wall = g.is_wall_face(static_cast<int>(f));
-    const double mass = flow_->face_mass_kg(static_cast<int>(f));
-    // (The sums came as reactions: minus the beads'.)
-    const double b = -beta_sum[f];
-    flow_->source_m_s2()[f] = wall ? 0.0 : correction_N_s[f] / (mass * interval);
-    flow_->drag_1_s()[f] = wall || !(b > 0.0) ? 0.0 : b / mass;
-    flow_->drag_target_m_s()[f] = wall || !(b > 0.0) ? 0.0 : -beta_velocity[f] / b;
-  }
+  set_implicit_drag(*field_, x, v, beta, *flow_);
+  set_exchange_source(correction_N_s, interval, *flow_);
   std::fill(implicit_drag_N_s_.begin(), implicit_drag_N_s_.end(), 0.0);
   FluidReport step;
   for (int s = 0; s < substeps; ++s) {
