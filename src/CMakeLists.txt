@@ -6,7 +6,8 @@
 #        -> engine -> analyze -> output -> app -> (cli)
 #   (bodies, contact, dynamics, scene, fluid and coupling are the model: the physics,
 #   `stirdem::model`; fluid: the solved slurry's flow on its own grid;
-#   lab: the lab tables, which a case's tables are read with too)
+#   lab: the lab tables, which a case's tables are read with too; grind: the ore's population
+#   balance)
 set(stirdem_layers
   "core:core"
   "bodies:particles,geometry,cells"
@@ -16,6 +17,7 @@ set(stirdem_layers
   "fluid:fluid"
   "coupling:coupling"
   "lab:lab"
+  "grind:grind"
   "case:case"
   "engine:engine"
   "analyze:analyze"
@@ -31,11 +33,12 @@ set(stirdem_layer_links
   "fluid:core,bodies"
   "coupling:core,bodies,contact,dynamics,scene,fluid"
   "lab:core,${model_layers}"
+  "grind:core,lab"
   "case:core,${model_layers},lab"
   "engine:core,${model_layers}"
   "analyze:core,${model_layers},case,engine"
   "output:core,${model_layers},case,engine,analyze"
-  "app:core,${model_layers},case,lab,engine,analyze,output")
+  "app:core,${model_layers},case,lab,grind,engine,analyze,output")
 
 function(stirdem_layer name)
   cmake_parse_arguments(L "" "" "SOURCES;LINKS;PUBLIC_DEPS" ${ARGN})
@@ -79,6 +82,10 @@ stirdem_layer(lab
   SOURCES stirdem/lab/table.cpp stirdem/lab/fit.cpp stirdem/lab/mill_log.cpp stirdem/lab/sieve.cpp
           stirdem/lab/wear.cpp
   LINKS stirdem::model)
+stirdem_layer(grind
+  SOURCES stirdem/grind/population_balance.cpp
+  LINKS stirdem::lab)
+target_link_libraries(stirdem_grind PRIVATE Eigen3::Eigen)
 target_include_directories(stirdem_lab PRIVATE ${CSV_INCLUDE_DIR})
 target_link_libraries(stirdem_lab PRIVATE ${CSV_LIBRARY})
 stirdem_layer(case
@@ -113,7 +120,7 @@ target_link_libraries(stirdem_output PRIVATE ZLIB::ZLIB assimp::assimp)
 stirdem_layer(app SOURCES stirdem/app/scene_job.cpp stirdem/app/mill_job.cpp stirdem/app/lab_jobs.cpp
               stirdem/app/wear_jobs.cpp stirdem/app/sweep.cpp stirdem/app/calibration.cpp
               stirdem/app/report_job.cpp stirdem/app/geometry_job.cpp stirdem/app/export_job.cpp
-              LINKS stirdem::output stirdem::lab)
+              LINKS stirdem::output stirdem::lab stirdem::grind)
 
 # The build fails on an include that goes up (or across) the layers.
 string(REPLACE ";" "|" layers_arg "${stirdem_layers}")
@@ -132,7 +139,7 @@ add_custom_command(
   COMMENT "Checking that every include goes down the layers"
   VERBATIM)
 add_custom_target(stirdem_layer_check ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/layers.ok)
-foreach(layer core bodies contact dynamics fluid coupling case lab engine analyze output app)
+foreach(layer core bodies contact dynamics fluid coupling case lab grind engine analyze output app)
   add_dependencies(stirdem_${layer} stirdem_layer_check)
 endforeach()
 
