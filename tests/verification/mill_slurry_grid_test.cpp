@@ -44,6 +44,7 @@
 #include "stirdem/fluid/turning_cover.hpp"
 #include "stirdem/geometry/shape.hpp"
 #include "stirdem/geometry/stirred_mill.hpp"
+#include "support/couette.hpp"
 
 namespace stirdem {
 namespace {
@@ -65,21 +66,12 @@ AnnulusGrid case_grid(int refinement) {
                       refinement * case_nz});
 }
 
-// Taylor-Couette: T = 4 pi mu L omega R1^2 R2^2 / (R2^2 - R1^2) (Landau & Lifshitz, Fluid
-// Mechanics, sec. 18).
+// Couette flow in this chamber (tests/support/couette.hpp).
 double couette_torque_N_m(double viscosity_Pa_s, double omega_rad_s, double length_m) {
-  const double r1 = r_inner_m, r2 = r_outer_m;
-  return 4.0 * pi * viscosity_Pa_s * length_m * omega_rad_s * r1 * r1 * r2 * r2 /
-         (r2 * r2 - r1 * r1);
+  return test::couette_torque_N_m(viscosity_Pa_s, omega_rad_s, r_inner_m, r_outer_m, length_m);
 }
-
-// Couette flow u_theta = A r + B / r, A = -omega R1^2 / (R2^2 - R1^2),
-// B = omega R1^2 R2^2 / (R2^2 - R1^2) (Landau & Lifshitz, Fluid Mechanics, sec. 18).
 double couette_u_theta_m_s(double omega_rad_s, double r_m) {
-  const double r1 = r_inner_m, r2 = r_outer_m;
-  const double a = -omega_rad_s * r1 * r1 / (r2 * r2 - r1 * r1);
-  const double b = omega_rad_s * r1 * r1 * r2 * r2 / (r2 * r2 - r1 * r1);
-  return a * r_m + b / r_m;
+  return test::couette_u_theta_m_s(omega_rad_s, r_m, r_inner_m, r_outer_m);
 }
 
 // The case's grid holds the shaft as its turning inner wall, whatever resolution it has in
