@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cmath>
 #include <map>
+#include <stdexcept>
 
 #include "stirdem/core/constants.hpp"
 #include "stirdem/core/error.hpp"
@@ -187,8 +188,17 @@ struct MeshFile {
   SurfaceMesh mesh;
 };
 
+// The angle a group has turned through at the deck's start (rad).
+double start_angle(const LiggghtsDeckInput& in, int group) {
+  if (in.group_angles_rad.empty()) return 0.0;
+  if (in.group_angles_rad.size() != in.setup.groups.size())
+    throw std::invalid_argument("liggghts_deck: one start angle per shape group expected");
+  return in.group_angles_rad[static_cast<std::size_t>(group)];
+}
+
 // The surfaces that LIGGGHTS has no primitive wall for, an ASCII STL per group and material (a
-// moving group's every shape is a mesh that LIGGGHTS moves), in the order the shapes name them.
+// moving group's every shape is a mesh that LIGGGHTS moves, written turned to the group's
+// start angle), in the order the shapes name them.
 std::vector<MeshFile> mesh_files(const LiggghtsDeckInput& in) {
   std::vector<MeshFile> meshes;
   for (const Shape& s : in.setup.shapes) {
@@ -208,7 +218,11 @@ std::vector<MeshFile> mesh_files(const LiggghtsDeckInput& in) {
         id += "_" + std::to_string(meshes.size());
       it = meshes.insert(meshes.end(), {id, s.group, s.material, {}});
     }
-    it->mesh.append(tessellate(s.geometry, in.tessellation));
+    SurfaceMesh mesh = tessellate(s.geometry, in.tessellation);
+    if (s.group >= 0)
+      if (const double angle = start_angle(in, s.group); angle != 0.0)
+        mesh = turned(std::move(mesh), in.setup.groups[static_cast<std::size_t>(s.group)], angle);
+    it->mesh.append(mesh);
   }
   return meshes;
 }
@@ -307,8 +321,15 @@ std::string preamble(DeckBuild& b) {
   for (const ParticleInit& p : b.in.particles) smallest_r = std::min(smallest_r, p.radius_m);
   const double skin =
       b.in.settings.neighbor_skin_m > 0.0 ? b.in.settings.neighbor_skin_m : 0.2 * smallest_r;
+  const std::string continues =
+      b.in.mill && b.in.mill->continued()
+          ? fmt::format(
+                "# It continues the state of {}: the particles as they were, the\n"
+                "# stirrer's mesh turned to where it stood.\n",
+                b.in.mill->continues)
+          : std::string();
   return fmt::format(
-      "# LIGGGHTS 3.8 input deck written by `stirdem export liggghts` from {}.\n"
+      "# LIGGGHTS 3.8 input deck written by `stirdem export liggghts` from {}.\n{}"
       "# Run: liggghts -in in.liggghts (README.md says what differs from stirdem's run).\n"
       "# SI units. Atom types 1-{}: particles (a material's mass bin); {}-{}: surfaces.\n\n"
       "atom_style granular\natom_modify map array\nboundary f f f\nnewton off\n"
@@ -316,7 +337,7 @@ std::string preamble(DeckBuild& b) {
       "neighbor {:.10g} bin\nneigh_modify delay 0\n"
       "# The case's moduli as given (LIGGGHTS refuses E > 1e9 Pa without this).\n"
       "hard_particles yes\n\n",
-      b.in.source, b.atoms.particle_types, b.atoms.particle_types + 1, b.types(), skin);
+      b.in.source, continues, b.atoms.particle_types, b.atoms.particle_types + 1, b.types(), skin);
 }
 
 // Hertz's law: the moduli per type, the restitution per pair.
@@ -472,9 +493,10 @@ std::string scene_run(DeckBuild& b) {
                             kColumns, line_format());
 }
 
-// A mill's settling, the stirrer at rest: checked every 0.01 s (at least a step).
+// A mill's settling, the stirrer at rest: checked every 0.01 s (at least a step); none where
+// the deck continues a run's state.
 std::string mill_settling(DeckBuild& b) {
-  if (!b.in.mill) return {};
+  if (!b.in.mill || b.in.mill->continued()) return {};
   const LiggghtsMillStages& st = *b.in.mill;
   const long long check = std::max(1LL, b.steps(0.01));
   const long long checks = std::max(1LL, b.steps(st.settle_max_s) / check);
@@ -490,12 +512,17 @@ std::string mill_settling(DeckBuild& b) {
       check, st.settle_kinetic_J, st.settle_max_s, checks, kColumns, line_format());
 }
 
-// A mill's spin-up and sampling: the stirrer turning, its power into power.txt.
+// A mill's spin-up and sampling: the stirrer turning, its power into power.txt. Continuing a
+// run's state, the thermo output also has the mean number of particles each particle touches
+// (`compute contact/atom`, which lists the neighbours anew each time it is asked: so only every
+// tenth of the sampling), and a spin-up of no steps is left out.
 std::string mill_power(DeckBuild& b) {
   if (!b.in.mill) return {};
   const LiggghtsMillStages& st = *b.in.mill;
   const ShapeGroup& stirrer = b.in.setup.groups.at(static_cast<std::size_t>(st.stirrer_group));
   const long long interval = std::max(1LL, b.steps(st.power_interval_s));
+  const long long spin_up = b.steps(st.spin_up_s);
+  const long long sampling = st.sampling_steps > 0 ? st.sampling_steps : b.steps(st.sampling_s);
   const Vec3 axis = stirrer.axis * (stirrer.angular_speed_rad_s >= 0.0 ? 1.0 : -1.0);
   const double omega = std::abs(stirrer.angular_speed_rad_s);
   std::string text;
@@ -512,19 +539,37 @@ std::string mill_power(DeckBuild& b) {
   if (torque.empty())
     throw InputError(b.in.source + ": the stirrer has no surface to write into the deck");
   // What the drive pays: minus the beads' torque on the stirrer times its speed.
+  text += fmt::format("variable power_W equal -({})*{:.17g}\n", torque, omega);
+  std::string columns = "step time atoms ke c_rotational_ke v_power_W";
+  long long thermo = interval;
+  if (st.continued()) {
+    // (The thermo output heads the column with the compute's id, its first 8 characters.)
+    text +=
+        "# The mean number of particles each particle touches (a pair counted for both).\n"
+        "compute touching all contact/atom\ncompute contacts all reduce ave c_touching\n";
+    columns += " c_contacts";
+    thermo = std::max(interval, sampling / 10);
+  }
+  text += fmt::format("thermo_style custom {}\nthermo_modify lost ignore norm no\nthermo {}\n\n",
+                      columns, thermo);
+  const std::string window = st.sampling_steps > 0 ? fmt::format("{} steps", sampling)
+                                                   : fmt::format("{:.6g} s", st.sampling_s);
+  if (spin_up > 0)
+    text += fmt::format(
+        "# Spin-up, {:.6g} s; then the sampling, {}: the power averaged over every step of\n"
+        "# each {:.6g} s into power.txt.\n"
+        "fix spin_up_power all ave/time 1 {} {} v_power_W file spin_up_power.txt\n"
+        "run {}\nunfix spin_up_power\n",
+        st.spin_up_s, window, st.power_interval_s, interval, interval, spin_up);
+  else
+    text += fmt::format(
+        "# No spin-up; the sampling, {}: the power averaged over every step of each {:.6g} s\n"
+        "# into power.txt.\n",
+        window, st.power_interval_s);
   text += fmt::format(
-      "variable power_W equal -({})*{:.17g}\n"
-      "thermo_style custom step time atoms ke c_rotational_ke v_power_W\n"
-      "thermo_modify lost ignore norm no\n"
-      "thermo {}\n\n"
-      "# Spin-up, {:.6g} s; then the sampling, {:.6g} s: the power averaged over every step of\n"
-      "# each {:.6g} s into power.txt.\n"
-      "fix spin_up_power all ave/time 1 {} {} v_power_W file spin_up_power.txt\n"
-      "run {}\nunfix spin_up_power\n"
       "fix power all ave/time 1 {} {} v_power_W file power.txt\n"
       "run {}\nwrite_dump all custom final.txt {} modify {}\n",
-      torque, omega, interval, st.spin_up_s, st.sampling_s, st.power_interval_s, interval, interval,
-      b.steps(st.spin_up_s), interval, interval, b.steps(st.sampling_s), kColumns, line_format());
+      interval, interval, sampling, kColumns, line_format());
   return text;
 }
 

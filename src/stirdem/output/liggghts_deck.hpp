@@ -20,7 +20,10 @@ namespace stirdem {
 // kinetic energy per particle is under the threshold (checked every 0.01 s, that is every
 // round(0.01 s / time step) steps and at least one, at most settle_max_s), a spin-up and a
 // sampling window at the stirrer's speed; the stirrer's power averaged over every step of each
-// power interval into power.txt.
+// power interval into power.txt. A deck that continues a run's state (`export --from`: the
+// particles as they were, the stirrer turned to where it stood) has no settling: the spin-up
+// (none for 0 s) and the sampling from its first step, the mean number of particles each
+// particle touches in the thermo output.
 struct LiggghtsMillStages {
   int stirrer_group = 0;
   double settle_kinetic_J = 0.0;
@@ -28,6 +31,9 @@ struct LiggghtsMillStages {
   double spin_up_s = 0.0;
   double sampling_s = 0.0;
   double power_interval_s = 0.0;
+  std::string continues;         // the state continued (named in the deck); empty: none
+  long long sampling_steps = 0;  // the sampling as so many steps (0: sampling_s's)
+  bool continued() const { return !continues.empty(); }
 };
 
 struct LiggghtsDeckInput {
@@ -37,6 +43,10 @@ struct LiggghtsDeckInput {
   SimulationSettings settings;  // time step, gravity, neighbour skin
   ViewBox box;                  // LIGGGHTS's simulation box: every particle and surface inside
   Tessellation tessellation;    // the surfaces that LIGGGHTS has no primitive wall for
+  // The angle (rad, about its axis by the right hand) each shape group has turned through at
+  // the deck's start, one per group (empty: every group at zero): a moving group's mesh is
+  // written turned so (LIGGGHTS's move/mesh turns the mesh from where it was read).
+  std::vector<double> group_angles_rad;
   // The linear law's dashpot depends on the pair's effective mass, which LIGGGHTS's
   // hooke/stiffness takes per pair of atom types: each material's particles are binned by mass
   // into at most this many types.

@@ -236,5 +236,106 @@ TEST(LiggghtsDeck, NoTangentialDashpotAndTheClampedNormalForceAreTheModelsSettin
   EXPECT_NE(text.find(" zplane 0 limitForce on\n"), std::string::npos);
 }
 
+// A mill of the box: a paddle turning at 10 rad/s about the vertical through the box's middle,
+// its power sampled; the particles spinning.
+LiggghtsDeckInput paddle_mill(const ContactSpec& spec) {
+  LiggghtsDeckInput in = gas_in_a_box(spec, 4);
+  in.setup.groups.push_back({"paddle", {0.025, 0.025, 0}, {0, 0, 1}, 10.0});
+  in.setup.shapes.push_back(
+      Shape{"blade", Capsule{{0.01, 0.025, 0.01}, {0.04, 0.025, 0.01}, 0.003}, 2, 0});
+  for (std::size_t i = 0; i < in.particles.size(); ++i)
+    in.particles[i].angular_velocity_rad_s = {0.5 * static_cast<double>(i), -3.25, 1.0 / 3.0};
+  in.mill = LiggghtsMillStages{.stirrer_group = 0,
+                               .settle_kinetic_J = 1e-9,
+                               .settle_max_s = 0.1,
+                               .spin_up_s = 0.002,
+                               .sampling_s = 0.01,
+                               .power_interval_s = 1e-3,
+                               .continues = {},
+                               .sampling_steps = 0};
+  return in;
+}
+
+// The vertices of an ASCII STL, in the order written.
+std::vector<Vec3> stl_vertices(const std::string& stl) {
+  std::vector<Vec3> out;
+  std::istringstream in(stl);
+  for (std::string word; in >> word;)
+    if (word == "vertex") {
+      Vec3 v;
+      in >> v.x >> v.y >> v.z;
+      out.push_back(v);
+    }
+  return out;
+}
+
+TEST(LiggghtsDeck, AContinuedStateHasItsVelocitiesAndItsStirrerTurnedToItsAngle) {
+  ContactSpec spec;
+  const LiggghtsDeckInput fresh = paddle_mill(spec);
+  LiggghtsDeckInput in = fresh;
+  const double angle = 2.0 * pi * 3 + 0.7;  // three turns and 0.7 rad
+  in.group_angles_rad = {angle};
+  in.mill->continues = "run/checkpoint.bin";
+  in.mill->spin_up_s = 0.0;
+  in.mill->sampling_steps = 1234;
+  const LiggghtsDeck deck = liggghts_deck(in);
+
+  // Every particle's velocity and spin, 17 digits: the same numbers.
+  const std::string& data = file(deck, "particles.data");
+  std::istringstream vel(data.substr(data.find("\nVelocities\n\n") + 13));
+  std::size_t rows = 0;
+  for (std::string line; std::getline(vel, line) && !line.empty(); ++rows) {
+    std::istringstream l(line);
+    int id = 0;
+    Vec3 v, w;
+    l >> id >> v.x >> v.y >> v.z >> w.x >> w.y >> w.z;
+    ASSERT_GE(id, 1);
+    const ParticleInit& p = in.particles.at(static_cast<std::size_t>(id - 1));
+    EXPECT_EQ(v, p.velocity_m_s) << id;
+    EXPECT_EQ(w, p.angular_velocity_rad_s) << id;
+  }
+  EXPECT_EQ(rows, in.particles.size());
+  EXPECT_NE(in.particles[3].velocity_m_s, Vec3{});
+
+  // The paddle's STL turned through the angle about its axis: each vertex the fresh deck's,
+  // rotated (to the STL's float precision).
+  const std::vector<Vec3> at_zero = stl_vertices(file(liggghts_deck(fresh), "paddle_wall.stl"));
+  const std::vector<Vec3> turned_so = stl_vertices(file(deck, "paddle_wall.stl"));
+  ASSERT_EQ(turned_so.size(), at_zero.size());
+  ASSERT_GT(at_zero.size(), 10u);
+  const Vec3 o{0.025, 0.025, 0};
+  double moved = 0.0;
+  for (std::size_t k = 0; k < at_zero.size(); ++k) {
+    const Vec3 d = at_zero[k] - o;
+    const Vec3 want = o + Vec3{d.x * std::cos(angle) - d.y * std::sin(angle),
+                               d.x * std::sin(angle) + d.y * std::cos(angle), d.z};
+    EXPECT_NEAR(norm(turned_so[k] - want), 0.0, 1e-7) << k;
+    moved = std::max(moved, norm(turned_so[k] - at_zero[k]));
+  }
+  EXPECT_GT(moved, 0.01);  // the blade's tip, 18 mm out, moved by 2 sin(0.35) of that
+
+  // The stages: no settling, no spin-up (0 s), the sampling in exactly the steps asked, the
+  // contacts per particle in the thermo output.
+  const std::string& text = file(deck, "in.liggghts");
+  EXPECT_EQ(text.find("label settle"), std::string::npos);
+  EXPECT_EQ(text.find("settled.txt"), std::string::npos);
+  EXPECT_EQ(text.find("spin_up_power"), std::string::npos);
+  EXPECT_NE(text.find("fix power all ave/time 1 100 100 v_power_W file power.txt\nrun 1234\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("compute touching all contact/atom\n"), std::string::npos);
+  EXPECT_NE(text.find("thermo_style custom step time atoms ke c_rotational_ke v_power_W "
+                      "c_contacts\n"),
+            std::string::npos);
+  EXPECT_NE(text.find("continues the state of run/checkpoint.bin"), std::string::npos);
+  EXPECT_NE(text.find("rotate origin 0.025000000000000001 0.025000000000000001 0 axis 0 0 1"),
+            std::string::npos);
+  // A fresh deck settles and spins up, the stirrer at zero.
+  const std::string& own = file(liggghts_deck(fresh), "in.liggghts");
+  EXPECT_NE(own.find("label settle"), std::string::npos);
+  EXPECT_NE(own.find("run 200\nunfix spin_up_power\n"), std::string::npos) << own;
+  EXPECT_EQ(own.find("contact/atom"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace stirdem
