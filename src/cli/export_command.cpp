@@ -25,6 +25,23 @@ void add_export_command(CLI::App& app, int& exit_status) {
                   "(default 8)")
       ->check(CLI::Range(1, 64));
   lig->add_flag("--overwrite", o->overwrite, "replace an earlier deck there");
+  lig->add_option("--from", o->from_dir,
+                  "a mill case's deck that continues a finished `stirdem run` of the case (the "
+                  "same charge and geometry): its last state (RUNDIR/checkpoint.bin) as the "
+                  "particles, the stirrer turned to where it stood; no fill, no settling");
+  lig->add_option("--spin-up-s", o->spin_up_s,
+                  "a mill's spin-up in the deck, s (default: the case's most; with --from, its "
+                  "least)")
+      ->check(CLI::NonNegativeNumber);
+  auto* sampling = lig->add_option("--sampling-s", o->sampling_s,
+                                   "a mill's sampling window in the deck, s (default: the "
+                                   "case's most)")
+                       ->check(CLI::PositiveNumber);
+  lig->add_option("--steps", o->steps,
+                  "a mill's sampling window in the deck as exactly this many steps (a speed "
+                  "comparison's)")
+      ->check(CLI::PositiveNumber)
+      ->excludes(sampling);
   lig->callback([=, &exit_status] {
     fmt::print("{}", liggghts_export_job(*o).table);
     exit_status = 0;

@@ -4,8 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 
@@ -192,6 +195,140 @@ TEST(ExportCli, WithLiggghtsConventionsStirdemGivesLiggghtsNumbers) {
   EXPECT_NEAR(std::stod(own[own.size() - 1].at("vz_m_s")), 0.2, 2e-4);
   EXPECT_GT(std::abs(deck.at(1).at("vx") / std::stod(own[own.size() - 2].at("vx_m_s")) - 1.0),
             0.03);
+}
+
+// A stirred state of the small pin mill in about a second (bench/'s run of it, no figures).
+constexpr const char* kShortRun =
+    " --set run.settle_max_s=0.05 --set run.soft_spin_up_revolutions=0.1"
+    " --set run.rise_revolutions=0.05 --set run.spin_up_revolutions=0.05"
+    " --set run.sampling_revolutions=0.05 --set output.figures=false";
+
+// The vertices of an ASCII STL, in the order written.
+std::vector<std::array<double, 3>> stl_vertices(const std::filesystem::path& p) {
+  std::vector<std::array<double, 3>> out;
+  std::istringstream in(read_text(p));
+  for (std::string word; in >> word;)
+    if (word == "vertex") {
+      std::array<double, 3> v{};
+      in >> v[0] >> v[1] >> v[2];
+      out.push_back(v);
+    }
+  return out;
+}
+
+// The stirrer's STL of a deck (the small mill's one mesh).
+std::filesystem::path stirrer_stl(const std::filesystem::path& deck) {
+  std::vector<std::filesystem::path> found;
+  for (const auto& e : std::filesystem::directory_iterator(deck))
+    if (e.path().extension() == ".stl") found.push_back(e.path());
+  EXPECT_EQ(found.size(), 1u);
+  return found.empty() ? deck / "none.stl" : found[0];
+}
+
+TEST(ExportCli, ADeckContinuesARunsStateWithItsStirrerWhereItStood) {
+  const auto dir = test::scratch_dir("export_from");
+  const std::string small = "'" + test::example("08_small_pin_mill") + "'";
+  const auto run = test::run_stirdem("run " + small + " --out run" + kShortRun, dir);
+  ASSERT_EQ(run.exit_status, 0) << run.output;
+  ASSERT_EQ(test::run_stirdem("export liggghts " + small + " fresh", dir).exit_status, 0);
+  const auto r =
+      test::run_stirdem("export liggghts " + small + " deck --from run --steps 500", dir);
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  EXPECT_NE(r.output.find("differs: the deck continues the last state of run/checkpoint.bin"),
+            std::string::npos)
+      << r.output;
+
+  // The angle it reports is the run's: its speed times the time it stirred (every stage but
+  // the settling, at 300 rpm).
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex(R"(the stirrer turned through (\S+) rad)")))
+      << r.output;
+  const double angle = std::stod(m[1].str());
+  const auto summary = nlohmann::json::parse(read_text(dir / "run/summary.json"));
+  double stirred_s = 0.0;
+  for (const auto& st : summary["stages"])
+    if (st["name"] != "settle") stirred_s += st["simulated_s"].get<double>();
+  EXPECT_GT(stirred_s, 0.0);
+  EXPECT_NEAR(angle, 2.0 * M_PI * 300.0 / 60.0 * stirred_s, 1e-6 * std::abs(angle));
+
+  // The stirrer's STL turned through it about the axis (+z: the angle by the right hand about
+  // it, whichever way the stirrer turns): each vertex the fresh deck's, rotated.
+  const std::string deck = read_text(dir / "deck/in.liggghts");
+  ASSERT_TRUE(
+      std::regex_search(deck, m, std::regex(R"(rotate origin (\S+) (\S+) \S+ axis \S+ \S+ \S+ )")))
+      << deck;
+  const double ox = std::stod(m[1].str()), oy = std::stod(m[2].str());
+  const auto at_zero = stl_vertices(stirrer_stl(dir / "fresh"));
+  const auto turned = stl_vertices(stirrer_stl(dir / "deck"));
+  ASSERT_EQ(turned.size(), at_zero.size());
+  ASSERT_FALSE(at_zero.empty());
+  for (std::size_t k = 0; k < at_zero.size(); k += 7) {
+    const double dx = at_zero[k][0] - ox, dy = at_zero[k][1] - oy;
+    EXPECT_NEAR(turned[k][0], ox + dx * std::cos(angle) - dy * std::sin(angle), 1e-6) << k;
+    EXPECT_NEAR(turned[k][1], oy + dx * std::sin(angle) + dy * std::cos(angle), 1e-6) << k;
+    EXPECT_NEAR(turned[k][2], at_zero[k][2], 1e-6) << k;
+  }
+
+  // The run's particles, moving; no settling; the sampling exactly the steps asked.
+  const std::string data = read_text(dir / "deck/particles.data");
+  EXPECT_NE(data.find("\n400 atoms\n"), std::string::npos);
+  std::istringstream vel(data.substr(data.find("\nVelocities\n\n") + 13));
+  int rows = 0;
+  double fastest = 0.0;
+  for (std::string line; std::getline(vel, line) && !line.empty(); ++rows) {
+    std::istringstream l(line);
+    double id = 0, vx = 0, vy = 0, vz = 0;
+    l >> id >> vx >> vy >> vz;
+    fastest = std::max(fastest, std::sqrt(vx * vx + vy * vy + vz * vz));
+  }
+  EXPECT_EQ(rows, 400);
+  EXPECT_GT(fastest, 0.01);
+  EXPECT_EQ(deck.find("label settle"), std::string::npos);
+  EXPECT_NE(deck.find("file power.txt\nrun 500\n"), std::string::npos) << deck;
+  EXPECT_NE(
+      read_text(dir / "deck/README.md")
+          .find("It continues the last state of a `stirdem run` of this case, run/checkpoint.bin"),
+      std::string::npos);
+  if (!have_liggghts()) GTEST_SKIP() << "LIGGGHTS is not installed: the deck was not run";
+  // Ten steps of each stage: the beads clear of the stirrer where it stood (none lost, none
+  // flung off it), the contacts per bead in the thermo output.
+  std::string short_deck = std::regex_replace(deck, std::regex(R"(\nrun \d+)"), "\nrun 10");
+  short_deck =
+      std::regex_replace(short_deck, std::regex(R"(ave/time 1 \d+ \d+)"), "ave/time 1 5 5");
+  std::ofstream(dir / "deck/in.liggghts") << short_deck;
+  const auto lig = run_liggghts(dir / "deck");
+  ASSERT_EQ(lig.exit_status, 0) << lig.output;
+  EXPECT_EQ(lig.output.find("ERROR"), std::string::npos) << lig.output;
+  EXPECT_TRUE(
+      std::regex_search(lig.output, std::regex(R"(Step +Time +Atoms .* power_W +contacts)")))
+      << lig.output;
+  const auto atoms = dump_atoms(dir / "deck/final.txt");
+  EXPECT_EQ(atoms.size(), 400u);
+  for (const auto& [id, a] : atoms)
+    EXPECT_LT(std::hypot(a.at("vx"), a.at("vy"), a.at("vz")), 5.0) << id;  // tip: 0.7 m/s
+}
+
+TEST(ExportCli, ARunDirectoryWithoutAStateOrOfAnotherChargeIsRefused) {
+  const auto dir = test::scratch_dir("export_from_bad");
+  const std::string small = test::read_text(test::example("08_small_pin_mill"));
+  std::ofstream(dir / "small.toml") << small;
+  std::ofstream(dir / "fewer.toml") << test::with(small, "count = 400", "count = 300");
+  std::filesystem::create_directories(dir / "empty");
+  auto refused = [&](const std::string& args, const std::string& says) {
+    const auto r = test::run_stirdem("export liggghts " + args + " deck", dir);
+    EXPECT_EQ(r.exit_status, 2) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_NE(r.output.find(says), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "deck"));
+  };
+  refused("small.toml --from empty", "empty/checkpoint.bin: no such state");
+  refused("small.toml --from nowhere", "nowhere/checkpoint.bin: no such state");
+  ASSERT_EQ(test::run_stirdem("run small.toml --out run" + std::string(kShortRun), dir).exit_status,
+            0);
+  refused("fewer.toml --from run", "cannot continue run/checkpoint.bin: another charge");
+  // A scene has no run to continue.
+  std::ofstream(dir / "impact.toml") << kImpact;
+  refused("impact.toml --from run", "a mill case's");
 }
 
 TEST(ExportCli, BadInputIsOneLineAndNothingWritten) {
