@@ -98,6 +98,10 @@ void add_check_command(CLI::App& app, int& exit_status) {
     fmt::print("# time step {:.6g} s, {:.4g} steps per contact (shortest contact {:.6g} s: {})\n",
                c.settings.time_step_s, c.steps_per_contact, c.time_step_limit.shortest_contact_s,
                c.time_step_limit.limiting_pair);
+    const std::string accuracy = describe_step_accuracy(c.time_step_limit, c.steps_per_contact);
+    for (std::size_t at = 0, end; (end = accuracy.find('\n', at)) != std::string::npos;
+         at = end + 1)
+      fmt::print("# {}\n", accuracy.substr(at, end - at));
     fmt::print("# {:.0f} steps for {:g} s\n", std::ceil(c.duration_s / c.settings.time_step_s),
                c.duration_s);
     exit_status = 0;

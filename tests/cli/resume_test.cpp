@@ -74,7 +74,9 @@ TEST(Resume, AnInterruptedRunKeepsWhatItHadAndGoesOn) {
 TEST(Resume, AFinishedRunSampledFurtherEndsAsALongerRun) {
   // 2 revolutions sampled, then 0.4 s (2 more) with --extend-s, against 4 at once.
   const fs::path dir = test::scratch_dir("extend");
-  const std::string text = resumable_case();
+  // (At 20 steps per contact 2 + 2 revolutions come to the steps of 4: the sum of two windows'
+  // rounded steps need not be the rounded steps of their sum.)
+  const std::string text = test::with(resumable_case(), "[run]", "[run]\nsteps_per_contact = 20");
   std::ofstream(dir / "short.toml") << text;
   std::ofstream(dir / "long.toml")
       << test::with(text, "sampling_revolutions = 2", "sampling_revolutions = 4");

@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "stirdem/core/constants.hpp"
 #include "support/scenes.hpp"
@@ -184,6 +186,59 @@ TEST(RollingResistance, ConstantTorqueDeceleratesARollingSphereAtFiveSeventhsMuR
   EXPECT_NEAR(sim.particles().velocity_m_s[0].x / expected, 1.0, 0.01);
   std::printf("[measured] constant rolling torque: v / (v0 - 5/7 mu_r g t) = %.5f\n",
               sim.particles().velocity_m_s[0].x / expected);
+}
+
+TEST(TangentialDashpot, StableAboveItsLimitAndUnstableBelow) {
+  // A sphere resting on a plane with a slip of 1 um/s at its contact point: the tangential
+  // dashpot (gamma_t = gamma_n of e = 0.2) on the contact point's mass (2/7) m damps the slip
+  // away above dashpot_stability's limit and amplifies it below, until the Coulomb cap
+  // (Adams-Bashforth 2 on the predicted velocity: gamma dt / m < 1; the half-step velocity of
+  // the LIGGGHTS convention: < 2).
+  const Material bead = material("alumina", 4000, 380e9, 0.23);
+  const double radius = 0.0025, g = 9.81, slip0 = 1e-6, e = 0.2;
+  const double mass = 4000 * 4.0 / 3.0 * pi * std::pow(radius, 3);
+  const double t_c = linear_contact_duration_s(1e7, mass, e);
+  for (ContactConvention convention : {ContactConvention::stirdem, ContactConvention::liggghts}) {
+    ContactSpec spec;
+    spec.restitution = e;
+    spec.sliding_friction = 0.4;
+    spec.normal_stiffness_N_m = 1e7;
+    spec.convention = convention;
+    const SceneSetup setup = test::setup_with({bead, test::rigid_wall()}, spec, {},
+                                              {test::plane_shape({0, 0, 0}, {0, 0, 1}, 1)});
+    const DashpotStability limit =
+        dashpot_stability(setup.contacts.get(0, 1), mass, radius, t_c, 1.0);
+    const double log_e = std::log(e);
+    const double analytic = 3.5 * 2.0 * damping_ratio_for_restitution(e) *
+                            std::sqrt(pi * pi + log_e * log_e) /
+                            (convention == ContactConvention::liggghts ? 2.0 : 1.0);
+    EXPECT_NEAR(limit.tangential_steps / analytic, 1.0, 1e-12);
+    EXPECT_LT(limit.normal_steps, limit.tangential_steps);
+    for (double factor : {1.25, 0.8}) {
+      const double dt = t_c / (factor * limit.tangential_steps);
+      Simulation sim(SceneSetup(setup), test::settings(dt, {0, 0, -g}, 0.1 * radius));
+      sim.add_particle({{0, 0, radius - mass * g / 1e7}, {slip0, 0, 0}, {}, radius, 0});
+      double last_slip = 0.0;
+      for (int k = 0; k < 400; ++k) {
+        sim.step();
+        const ParticleStore& p = sim.particles();
+        last_slip =
+            std::max(k < 350 ? 0.0 : last_slip,
+                     std::abs(p.velocity_m_s[0].x - p.angular_velocity_rad_s[0].y * radius));
+      }
+      SCOPED_TRACE(std::string(convention == ContactConvention::liggghts ? "liggghts" : "stirdem") +
+                   " at " + std::to_string(factor) + " x the limit");
+      if (factor > 1.0)
+        EXPECT_LT(last_slip, 1e-3 * slip0);
+      else
+        EXPECT_GT(last_slip, 10.0 * slip0);
+      std::printf(
+          "[measured] %s, %.2f x the tangential dashpot's limit (%.3g steps per contact): "
+          "slip %.3g of the initial\n",
+          convention == ContactConvention::liggghts ? "liggghts" : "stirdem", factor,
+          factor * limit.tangential_steps, last_slip / slip0);
+    }
+  }
 }
 
 }  // namespace

@@ -3,7 +3,10 @@
 
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "stirdem/contact/contact_law_registry.hpp"
+#include "stirdem/dynamics/time_step.hpp"
 
 namespace stirdem {
 
@@ -151,6 +154,21 @@ OptionSpec list(std::string key, std::string unit, std::string help) {
   return o;
 }
 
+OptionSpec steps_per_contact_option() {
+  return real("steps_per_contact", std::nullopt, "", 1.0, 1e6,
+              fmt::format("the step as the shortest contact's duration over this (default {:g}, "
+                          "or {:g} x the dashpots' stability limit if more; fewer than that is "
+                          "refused: docs/performance.md, \"The step chosen by accuracy\"); not "
+                          "with time_step_s",
+                          default_steps_per_contact, stability_margin));
+}
+
+OptionSpec allow_any_step_option() {
+  return other("allow_any_step", OptionType::boolean, false, "",
+               "accept a step below the least, an unstable one too (to measure a step's bias: "
+               "validation/step_accuracy.py)");
+}
+
 OptionSpec threads_option() {
   return integer("threads", 1, 1, 256, "OpenMP threads");
 }
@@ -268,8 +286,10 @@ std::vector<TableSpec> scene_schema() {
                {
                    required(positive("duration_s", std::nullopt, "s", "simulated time of a scene")),
                    positive("time_step_s", std::nullopt, "s",
-                            "time step (default: the 20-steps-per-contact rule; a larger step is "
-                            "refused)"),
+                            "time step (default: from steps_per_contact; a step that gives fewer "
+                            "steps per contact than that key's least is refused)"),
+                   steps_per_contact_option(),
+                   allow_any_step_option(),
                    threads_option(),
                    gravity_option(),
                    positive("neighbor_skin_m", std::nullopt, "m",
@@ -548,8 +568,10 @@ TableSpec mill_run_table() {
               integer("seed", 1, 0, 1e15, "random seed of the fill"),
               gravity_option(),
               positive("time_step_s", std::nullopt, "s",
-                       "time step (default: the 20-steps-per-contact rule; a larger step is "
-                       "refused)"),
+                       "time step (default: from steps_per_contact; a step that gives fewer "
+                       "steps per contact than that key's least is refused)"),
+              steps_per_contact_option(),
+              allow_any_step_option(),
               positive("neighbor_skin_m", std::nullopt, "m",
                        "Verlet skin (default: 0.4 x the smallest radius)"),
               positive("max_impact_speed_m_s", std::nullopt, "m/s",

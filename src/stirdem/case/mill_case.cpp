@@ -522,9 +522,12 @@ class MillReader {
     const double impact = run.optional_real("max_impact_speed_m_s")
                               .value_or(std::max(2.0 * c.mill.tip_speed_m_s(), 1.0));
     c.time_step_limit = time_step_limit(c.setup.materials, c.setup.contacts, sizes,
-                                        {c.mill.wall_material, c.mill.stirrer_material}, impact);
+                                        {c.mill.wall_material, c.mill.stirrer_material}, impact,
+                                        run.optional_real("steps_per_contact"));
     c.settings.time_step_s = resolve_time_step(c.time_step_limit, run, 1e-5);
     c.steps_per_contact = c.time_step_limit.shortest_contact_s / c.settings.time_step_s;
+    c.setup.contacts =
+        c.setup.contacts.with_step_correction_at(correction_steps(c.steps_per_contact));
   }
 
   CaseReader base_;
@@ -590,7 +593,6 @@ std::string resolved_case_toml(const MillCase& c) {
       "# stirdem resolved case, from {}\n# time step {:.6g} s = shortest contact ({}) / {:.2f}\n",
       c.source, c.settings.time_step_s, c.time_step_limit.limiting_pair, c.steps_per_contact);
   std::map<std::string, std::string> filled{
-      {"run.time_step_s", fmt::format("{}", c.settings.time_step_s)},
       {"run.neighbor_skin_m", fmt::format("{}", c.settings.neighbor_skin_m)},
       {"run.settle_kinetic_J", fmt::format("{}", c.settle_kinetic_J)},
       {"output.power_interval_s", fmt::format("{}", c.power_interval_s)},
@@ -603,6 +605,8 @@ std::string resolved_case_toml(const MillCase& c) {
   const OptionValues& run =
       *std::find_if(c.tables.begin(), c.tables.end(),
                     [](const OptionValues& t) { return t.spec().name == "run"; });
+  if (!run.has("steps_per_contact"))  // the step follows from that key
+    filled["run.time_step_s"] = fmt::format("{}", c.settings.time_step_s);
   auto fill_length = [&](const std::string& key, double value_s) {
     if (!run.has(key + "_revolutions")) filled["run." + key + "_s"] = fmt::format("{}", value_s);
   };
@@ -641,6 +645,7 @@ std::string describe_mill_case(const MillCase& c) {
       fmt::format("time step: {:.4g} s, {:.4g} steps per contact (shortest contact {:.4g} s, {})\n",
                   c.settings.time_step_s, c.steps_per_contact, c.time_step_limit.shortest_contact_s,
                   c.time_step_limit.limiting_pair);
+  out += describe_step_accuracy(c.time_step_limit, c.steps_per_contact);
   const double v_t = c.mill.tip_speed_m_s();
   out += fmt::format("tip speed: {:.4g} m/s ({:g} rpm, tip radius {:g} m)\n", v_t, c.mill.speed_rpm,
                      c.mill.tip_radius_m());

@@ -180,18 +180,45 @@ class SceneReader {
     }
     std::vector<int> wall_materials;
     for (const Shape& s : c.setup.shapes) wall_materials.push_back(s.material);
-    c.time_step_limit = time_step_limit(c.setup.materials, c.setup.contacts, sizes, wall_materials,
-                                        run.real("max_impact_speed_m_s"));
+    c.time_step_limit =
+        time_step_limit(c.setup.materials, c.setup.contacts, sizes, wall_materials,
+                        run.real("max_impact_speed_m_s"), run.optional_real("steps_per_contact"));
     c.settings.time_step_s = resolve_time_step(c.time_step_limit, run, c.duration_s / 1000);
     c.steps_per_contact = c.time_step_limit.shortest_contact_s > 0.0
                               ? c.time_step_limit.shortest_contact_s / c.settings.time_step_s
                               : 0.0;
+    if (c.steps_per_contact > 0.0)
+      c.setup.contacts =
+          c.setup.contacts.with_step_correction_at(correction_steps(c.steps_per_contact));
     check_step_count(c.duration_s, c.settings.time_step_s, run, "duration_s", true);
   }
 
   CaseReader base_;
   std::map<std::string, int> group_of_name_;
 };
+
+// Refuses a step beyond the dashpots' stability limit, or fewer steps per contact than the
+// least that was measured accurate.
+void check_steps(const TimeStepLimit& lim, double dt, const OptionValues& run,
+                 const std::string& key) {
+  if (run.boolean("allow_any_step")) return;
+  const double steps = lim.shortest_contact_s / dt;
+  const std::string given =
+      fmt::format("{}{}{:.4g} steps per contact (shortest contact {:.4g} s, {})", run.where(key),
+                  key == "time_step_s" ? fmt::format("{:g} s gives ", dt) : "", steps,
+                  lim.shortest_contact_s, lim.limiting_pair);
+  if (lim.stable_time_step_s > 0.0 && dt > lim.stable_time_step_s * (1.0 + 1e-12))
+    throw InputError(fmt::format(
+        "{}: the {} dashpot is unstable below {:.4g} (its damping times the step exceeds the "
+        "contact point's mass; docs/theory/contact-laws.md, \"Time step\")",
+        given, lim.stability_dashpot, lim.stable_steps_per_contact()));
+  if (lim.max_time_step_s > 0.0 && dt > lim.max_time_step_s * (1.0 + 1e-12))
+    throw InputError(fmt::format(
+        "{}: fewer than the least, {:.4g} ({:g}, or {:g} x the dashpots' stability limit {:.4g}; "
+        "docs/performance.md, \"The step chosen by accuracy\"): at most {:.4g} s",
+        given, lim.shortest_contact_s / lim.max_time_step_s, min_steps_per_contact,
+        stability_margin, lim.stable_steps_per_contact(), lim.max_time_step_s));
+}
 
 }  // namespace
 
@@ -205,16 +232,16 @@ double resolve_time_step(const TimeStepLimit& lim, const OptionValues& run, doub
         "Young's modulus and Poisson ratio, the stiffness and the restitution)",
         run.where(""), lim.limiting_pair, lim.shortest_contact_s));
   if (run.has("time_step_s")) {
+    if (run.has("steps_per_contact"))
+      throw InputError(fmt::format("{}give the time step or the steps per contact, not both",
+                                   run.where("steps_per_contact")));
     const double dt = run.real("time_step_s");
-    if (lim.max_time_step_s > 0.0 && dt > lim.max_time_step_s * (1.0 + 1e-12))
-      throw InputError(fmt::format(
-          "{}{:g} s gives {:.4g} steps per contact (shortest contact {:.4g} s, {}); at most "
-          "{:.4g} s keeps {:g} steps per contact",
-          run.where("time_step_s"), dt, lim.shortest_contact_s / dt, lim.shortest_contact_s,
-          lim.limiting_pair, lim.max_time_step_s, min_steps_per_contact));
+    check_steps(lim, dt, run, "time_step_s");
     return dt;
   }
-  return lim.recommended_s > 0.0 ? lim.recommended_s : fallback_s;
+  if (!(lim.recommended_s > 0.0)) return fallback_s;
+  check_steps(lim, lim.recommended_s, run, "steps_per_contact");
+  return lim.recommended_s;
 }
 
 void check_step_count(double duration_s, double time_step_s, const OptionValues& run,
@@ -246,12 +273,15 @@ std::string resolved_case_toml(const SceneCase& c) {
   const std::string header = fmt::format(
       "# stirdem resolved case, from {}\n# time step {:.6g} s = shortest contact ({}) / {:.2f}\n",
       c.source, c.settings.time_step_s, c.time_step_limit.limiting_pair, c.steps_per_contact);
-  return header + format_resolved_tables(
-                      c.tables,
-                      {{"run.time_step_s", fmt::format("{}", c.settings.time_step_s)},
-                       {"run.neighbor_skin_m", fmt::format("{}", c.settings.neighbor_skin_m)},
-                       {"output.trajectory_interval_s", fmt::format("{}", c.trajectory_interval_s)},
-                       {"output.energy_interval_s", fmt::format("{}", c.energy_interval_s)}});
+  std::map<std::string, std::string> filled{
+      {"run.neighbor_skin_m", fmt::format("{}", c.settings.neighbor_skin_m)},
+      {"output.trajectory_interval_s", fmt::format("{}", c.trajectory_interval_s)},
+      {"output.energy_interval_s", fmt::format("{}", c.energy_interval_s)}};
+  const auto run = std::find_if(c.tables.begin(), c.tables.end(),
+                                [](const OptionValues& t) { return t.spec().name == "run"; });
+  if (run == c.tables.end() || !run->has("steps_per_contact"))  // the step follows from that key
+    filled["run.time_step_s"] = fmt::format("{}", c.settings.time_step_s);
+  return header + format_resolved_tables(c.tables, filled);
 }
 
 ViewBox scene_box(const SceneCase& c) {

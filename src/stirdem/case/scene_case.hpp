@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <cmath>
+
 #include <optional>
 #include <string>
 #include <string_view>
@@ -36,9 +38,16 @@ struct SceneCase {
   std::vector<OptionValues> tables;
 };
 
-// The step a case asks for, checked against the 20-steps-per-contact limit, or the
-// recommended one (fallback when the limit is unknown: no particles, no contacts).
+// The step a case asks for, checked against the least steps per contact, or the recommended
+// one (fallback when the limit is unknown: no particles, no contacts).
 double resolve_time_step(const TimeStepLimit& limit, const OptionValues& run, double fallback_s);
+
+// The steps per contact the scheme's correction is made at: the case's to 9 digits, so that a
+// case read back from its resolved file (the step written to 17 digits) gets the same one.
+inline double correction_steps(double steps_per_contact) {
+  const double scale = std::pow(10.0, 8 - std::floor(std::log10(steps_per_contact)));
+  return std::round(steps_per_contact * scale) / scale;
+}
 
 // Refuses a stage of `duration_s` (the option `key` of `run`) that is not a finite number of
 // steps of `time_step_s`, more than kMaxSteps of them, or (with `at_least_one`) none.

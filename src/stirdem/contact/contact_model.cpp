@@ -115,7 +115,7 @@ double scheme_restitution(const ContactModel& model, double steps_per_contact) {
   return sum / phases;
 }
 
-double damping_step_correction(const ContactModel& model) {
+double damping_step_correction(const ContactModel& model, double steps_per_contact) {
   if (!(model.restitution > 0.0 && model.restitution < 1.0)) return 0.0;
   ContactModel m = model;
   m.damping_step_correction = 0.0;
@@ -124,9 +124,37 @@ double damping_step_correction(const ContactModel& model) {
   double low = -2.0, high = 1.0;  // more correction, more damping, a lower e
   for (int iteration = 0; iteration < 40; ++iteration) {
     m.damping_step_correction = 0.5 * (low + high);
-    (scheme_restitution(m, 20.0) > target ? low : high) = m.damping_step_correction;
+    (scheme_restitution(m, steps_per_contact) > target ? low : high) = m.damping_step_correction;
   }
   return 0.5 * (low + high);
+}
+
+DashpotStability dashpot_stability(const ContactModel& model, double effective_mass_kg,
+                                   double effective_radius_m, double contact_duration_s,
+                                   double impact_speed_m_s) {
+  const double overlap_m = model.law == NormalLaw::linear
+                               ? 0.0
+                               : hertz_max_overlap_m(model.youngs_star_Pa, effective_radius_m,
+                                                     effective_mass_kg, impact_speed_m_s);
+  const detail::NormalSpring spring =
+      model.law == NormalLaw::linear
+          ? detail::normal_spring<NormalLaw::linear>(model, effective_radius_m, 0.0)
+          : detail::normal_spring<NormalLaw::hertz>(model, effective_radius_m, overlap_m);
+  const double k_t = model.law == NormalLaw::linear
+                         ? detail::tangential_stiffness<NormalLaw::linear>(
+                               model, spring, effective_radius_m, overlap_m)
+                         : detail::tangential_stiffness<NormalLaw::hertz>(
+                               model, spring, effective_radius_m, overlap_m);
+  const double gamma_n =
+      model.normal_damping_factor * std::sqrt(effective_mass_kg * spring.tangent_stiffness_N_m);
+  const double gamma_t =
+      detail::tangential_damping_coefficient(model, gamma_n, effective_mass_kg, k_t);
+  const double bound = model.liggghts_convention ? 2.0 : 1.0;  // gamma dt / m
+  const double contact_point_mass_kg = 2.0 / 7.0 * effective_mass_kg;
+  return {contact_duration_s * gamma_n / (bound * effective_mass_kg),
+          model.sliding_friction > 0.0  // else the slider holds no tangential force
+              ? contact_duration_s * gamma_t / (bound * contact_point_mass_kg)
+              : 0.0};
 }
 
 double linear_contact_duration_s(double stiffness_N_m, double effective_mass_kg,
@@ -180,6 +208,14 @@ ContactTable ContactTable::with_stiffness_times(double factor) const {
     m.youngs_star_Pa *= factor;
     m.shear_star_Pa *= factor;
   }
+  return t;
+}
+
+ContactTable ContactTable::with_step_correction_at(double steps_per_contact) const {
+  ContactTable t = *this;
+  for (ContactModel& m : t.models_)
+    if (!m.liggghts_convention)
+      m.damping_step_correction = damping_step_correction(m, steps_per_contact);
   return t;
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
@@ -60,7 +61,8 @@ struct ContactModel {
   // gamma_n = normal_damping_factor * sqrt(m* S_n), S_n the normal tangent stiffness.
   double normal_damping_factor = 0.0;
   // a in the normal dashpot's factor (1 + a dt^2 S_n / m*): what makes the scheme's own impact
-  // rebound with the given e at 20 steps per contact (damping_step_correction below).
+  // rebound with the given e at the case's steps per contact (damping_step_correction below;
+  // 20 until the case's step is chosen).
   double damping_step_correction = 0.0;
   TangentialDamping tangential_damping = TangentialDamping::equal_normal;
   double tangential_damping_ratio = 1.0;
@@ -93,10 +95,26 @@ ContactModel resolve_contact(const ContactSpec& spec, const Material& a, const M
 double scheme_restitution(const ContactModel& model, double steps_per_contact, double phase);
 // The mean over 16 phases of the first touch.
 double scheme_restitution(const ContactModel& model, double steps_per_contact);
-// The correction a for which the scheme's impact at 20 steps per contact, averaged over where in
+// The correction a for which the scheme's impact at `steps_per_contact`, averaged over where in
 // a step it begins, rebounds as the continuous law does (with e itself unless
 // limit_normal_force). Found by bisection on the one-dimensional impact.
-double damping_step_correction(const ContactModel& model);
+double damping_step_correction(const ContactModel& model, double steps_per_contact = 20.0);
+
+// The fewest steps per contact duration t_c that keep a contact's dashpots stable. A dashpot
+// gamma on the velocity predicted from the last step's acceleration, v + a dt / 2, steps as
+// two-step Adams-Bashforth, stable while gamma dt / m < 1 (on the half-step velocity of the
+// LIGGGHTS convention, forward Euler: < 2). The normal one acts on m*; the tangential one on
+// the contact point, which two solid spheres free to roll move as the mass (2/7) m*
+// (1/m* + R^2/I per sphere, I = 2/5 m R^2). Hertz: at the overlap of an impact at
+// `impact_speed_m_s`.
+struct DashpotStability {
+  double normal_steps = 0.0;
+  double tangential_steps = 0.0;
+  double steps() const { return std::max(normal_steps, tangential_steps); }
+};
+DashpotStability dashpot_stability(const ContactModel& model, double effective_mass_kg,
+                                   double effective_radius_m, double contact_duration_s,
+                                   double impact_speed_m_s);
 
 // Effective moduli (LIGGGHTS global_properties.cpp; Mindlin's combination for G*).
 double effective_youngs_modulus_Pa(const Material& a, const Material& b);
@@ -123,6 +141,9 @@ class ContactTable {
   // The same contacts with every stiffness (linear k_n, k_t; Hertz E*, G*) times `factor`; the
   // restitution, so the damping factor, stays (a soft preparation).
   ContactTable with_stiffness_times(double factor) const;
+  // Every pair's scheme correction made at the case's steps per contact (of its shortest
+  // contact; a longer one has more steps, and the correction's dt^2 scales with them).
+  ContactTable with_step_correction_at(double steps_per_contact) const;
   // Every pair's impacts damped as in a fluid of this viscosity (the wet-restitution closure).
   ContactTable with_wet_restitution(double viscosity_Pa_s, double critical_stokes) const;
   // How much longer every contact lasts at `factor` times the stiffness: linear t_c ~ k^-1/2,
