@@ -333,11 +333,16 @@ std::string preamble(DeckBuild& b) {
       "# Run: liggghts -in in.liggghts (README.md says what differs from stirdem's run).\n"
       "# SI units. Atom types 1-{}: particles (a material's mass bin); {}-{}: surfaces.\n\n"
       "atom_style granular\natom_modify map array\nboundary f f f\nnewton off\n"
-      "communicate single vel yes\nunits si\n\nread_data particles.data\n"
+      "communicate single vel yes\nunits si\n{}\nread_data particles.data\n"
       "neighbor {:.10g} bin\nneigh_modify delay 0\n"
       "# The case's moduli as given (LIGGGHTS refuses E > 1e9 Pa without this).\n"
       "hard_particles yes\n\n",
-      b.in.source, continues, b.atoms.particle_types, b.atoms.particle_types + 1, b.types(), skin);
+      b.in.source, continues, b.atoms.particle_types, b.atoms.particle_types + 1, b.types(),
+      b.in.mill
+          ? "# Ranks side by side, never one above another: the bed lies at the bottom, and "
+            "a cut\n# across gravity would leave the upper rank nearly idle.\nprocessors * * 1\n"
+          : "",
+      skin);
 }
 
 // Hertz's law: the moduli per type, the restitution per pair.
