@@ -32,6 +32,16 @@ test::CommandResult run_liggghts(const std::filesystem::path& dir) {
   return test::run_shell("cd '" + dir.string() + "' && liggghts -in in.liggghts -echo none 2>&1");
 }
 
+// The deck of `dir` cut to ten steps a stage (its averages every 5, its loops once) and run.
+test::CommandResult run_short_deck(const std::filesystem::path& dir, const std::string& deck) {
+  std::string short_deck = std::regex_replace(deck, std::regex(R"(\nrun \d+)"), "\nrun 10");
+  short_deck = std::regex_replace(short_deck, std::regex(R"(loop \d+)"), "loop 1");
+  short_deck =
+      std::regex_replace(short_deck, std::regex(R"(ave/time 1 \d+ \d+)"), "ave/time 1 5 5");
+  std::ofstream(dir / "in.liggghts") << short_deck;
+  return run_liggghts(dir);
+}
+
 // The last snapshot of a LIGGGHTS dump: each atom's columns by name, by id.
 std::map<int, std::map<std::string, double>> dump_atoms(const std::filesystem::path& p) {
   std::istringstream in(read_text(p));
@@ -74,12 +84,7 @@ TEST(ExportCli, TheDemoMillsDeckHoldsItsChargeAndRunsInLiggghts) {
             std::string::npos);
   if (!have_liggghts()) GTEST_SKIP() << "LIGGGHTS is not installed: the deck was not run";
   // Ten steps of each stage: every command of the deck is taken, no particle is lost.
-  std::string short_deck = std::regex_replace(deck, std::regex(R"(\nrun \d+)"), "\nrun 10");
-  short_deck = std::regex_replace(short_deck, std::regex(R"(loop \d+)"), "loop 1");
-  short_deck =
-      std::regex_replace(short_deck, std::regex(R"(ave/time 1 \d+ \d+)"), "ave/time 1 5 5");
-  std::ofstream(dir / "deck/in.liggghts") << short_deck;
-  const auto run = run_liggghts(dir / "deck");
+  const auto run = run_short_deck(dir / "deck", deck);
   ASSERT_EQ(run.exit_status, 0) << run.output;
   EXPECT_EQ(run.output.find("ERROR"), std::string::npos) << run.output;
   EXPECT_EQ(dump_atoms(dir / "deck/final.txt").size(), std::stoul(m[1].str()));
@@ -292,11 +297,7 @@ TEST(ExportCli, ADeckContinuesARunsStateWithItsStirrerWhereItStood) {
   if (!have_liggghts()) GTEST_SKIP() << "LIGGGHTS is not installed: the deck was not run";
   // Ten steps of each stage: the beads clear of the stirrer where it stood (none lost, none
   // flung off it), the contacts per bead in the thermo output.
-  std::string short_deck = std::regex_replace(deck, std::regex(R"(\nrun \d+)"), "\nrun 10");
-  short_deck =
-      std::regex_replace(short_deck, std::regex(R"(ave/time 1 \d+ \d+)"), "ave/time 1 5 5");
-  std::ofstream(dir / "deck/in.liggghts") << short_deck;
-  const auto lig = run_liggghts(dir / "deck");
+  const auto lig = run_short_deck(dir / "deck", deck);
   ASSERT_EQ(lig.exit_status, 0) << lig.output;
   EXPECT_EQ(lig.output.find("ERROR"), std::string::npos) << lig.output;
   EXPECT_TRUE(
