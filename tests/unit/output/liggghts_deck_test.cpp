@@ -331,7 +331,7 @@ TEST(LiggghtsDeck, AContinuedStateHasItsVelocitiesAndItsStirrerTurnedToItsAngle)
   EXPECT_NE(text.find("rotate origin 0.025000000000000001 0.025000000000000001 0 axis 0 0 1"),
             std::string::npos);
   // A fresh deck settles and spins up, the stirrer at zero.
-  const std::string& own = file(liggghts_deck(fresh), "in.liggghts");
+  const std::string own = file(liggghts_deck(fresh), "in.liggghts");
   EXPECT_NE(own.find("label settle"), std::string::npos);
   EXPECT_NE(own.find("run 200\nunfix spin_up_power\n"), std::string::npos) << own;
   EXPECT_EQ(own.find("contact/atom"), std::string::npos);
